@@ -1,0 +1,149 @@
+use super::{bernstein, check_degree, powers, said_ball, wang_ball, Monomial};
+use crate::domain;
+use crate::error::Error;
+use crate::point::Scalar;
+
+/// One of the three classic bases.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Classic {
+    /// Bernstein (Bézier curves).
+    Bernstein,
+    /// Said-Ball.
+    SaidBall,
+    /// Wang-Ball.
+    WangBall,
+}
+
+impl Classic {
+    /// Basis function `i` of degree `n` (`i ≤ n`) as a monomial `c t^a s^b`.
+    #[inline]
+    pub const fn term(self, n: usize, i: usize) -> Monomial {
+        match self {
+            Classic::Bernstein => bernstein::term(n, i),
+            Classic::SaidBall => said_ball::term(n, i),
+            Classic::WangBall => wang_ball::term(n, i),
+        }
+    }
+}
+
+/// A basis family of any degree: a classic basis or one of the paper's shape-parameter
+/// families, generalised to degree `n` (SPEC §6).
+///
+/// - `Alpha(α)`: `b_i = (1 − α) W_i + α S_i`; `α = 0` Wang-Ball, `α = 1` Said-Ball.
+/// - `Beta(β)`: `c_i = (1 − β) S_i + β B_i`; `β = 0` Said-Ball, `β = 1` Bernstein.
+///
+/// The parameter must lie in [`domain::alpha`]`(n)` / [`domain::beta`]`(n)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Family {
+    /// Bernstein basis (Bézier curves).
+    Bernstein,
+    /// Said-Ball basis.
+    SaidBall,
+    /// Wang-Ball basis.
+    WangBall,
+    /// The α-B family `(1 − α) W + α S` (paper §2).
+    Alpha(f64),
+    /// The β-B family `(1 − β) S + β B` (paper §3).
+    Beta(f64),
+}
+
+impl Family {
+    /// The family as a blend `w₀·K₀ + w₁·K₁` of classic bases: this is the one place where the
+    /// paper's families are defined (`b = (1−α)W + αS`, `c = (1−β)S + βB`).
+    #[inline]
+    pub fn blend(self) -> [(f64, Classic); 2] {
+        match self {
+            Family::Bernstein => [(1.0, Classic::Bernstein), (0.0, Classic::Bernstein)],
+            Family::SaidBall => [(1.0, Classic::SaidBall), (0.0, Classic::SaidBall)],
+            Family::WangBall => [(1.0, Classic::WangBall), (0.0, Classic::WangBall)],
+            Family::Alpha(a) => [(1.0 - a, Classic::WangBall), (a, Classic::SaidBall)],
+            Family::Beta(b) => [(1.0 - b, Classic::SaidBall), (b, Classic::Bernstein)],
+        }
+    }
+
+    /// The shape parameter, if the family has one.
+    #[inline]
+    pub fn parameter(self) -> Option<f64> {
+        match self {
+            Family::Alpha(a) => Some(a),
+            Family::Beta(b) => Some(b),
+            _ => None,
+        }
+    }
+
+    /// A short name: `"bernstein"`, `"said-ball"`, `"wang-ball"`, `"alpha"`, `"beta"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Family::Bernstein => "bernstein",
+            Family::SaidBall => "said-ball",
+            Family::WangBall => "wang-ball",
+            Family::Alpha(_) => "alpha",
+            Family::Beta(_) => "beta",
+        }
+    }
+
+    /// The same family with a new shape parameter (classic families are returned unchanged).
+    #[inline]
+    pub fn with_parameter(self, p: f64) -> Family {
+        match self {
+            Family::Alpha(_) => Family::Alpha(p),
+            Family::Beta(_) => Family::Beta(p),
+            f => f,
+        }
+    }
+
+    /// Checks the degree (`1..=24`) and the parameter against its admissible interval.
+    pub fn validate(self, n: usize) -> Result<(), Error> {
+        check_degree(n)?;
+        match self {
+            Family::Alpha(a) => domain::check("alpha", a, n, domain::alpha(n)),
+            Family::Beta(b) => domain::check("beta", b, n, domain::beta(n)),
+            _ => Ok(()),
+        }
+    }
+
+    /// Coefficient of `B_j` in basis function `i` of degree `n`: the blend of the classic
+    /// closed forms ([`Monomial::bernstein_coefficient`]). No validation.
+    #[inline]
+    pub fn bernstein_entry(self, n: usize, i: usize, j: usize) -> f64 {
+        let [(w0, k0), (w1, k1)] = self.blend();
+        let e0 = k0.term(n, i).bernstein_coefficient(n, j);
+        if w1 == 0.0 {
+            return w0 * e0;
+        }
+        w0 * e0 + w1 * k1.term(n, i).bernstein_coefficient(n, j)
+    }
+
+    /// Values of the `n + 1` functions at `t` into `out[..=n]`. No validation (`n ≤ 24`,
+    /// `out.len() > n` required; shorter `out` is filled as far as it goes).
+    #[inline]
+    pub fn eval_unchecked<S: Scalar>(self, n: usize, t: S, out: &mut [S]) {
+        let (tp, sp) = powers(n, t);
+        let [(w0, k0), (w1, k1)] = self.blend();
+        let (w0, w1) = (S::from_f64(w0), S::from_f64(w1));
+        for (i, o) in out.iter_mut().enumerate().take(n + 1) {
+            let v0 = k0.term(n, i).value(&tp, &sp);
+            *o = if k0 == k1 {
+                v0
+            } else {
+                w0 * v0 + w1 * k1.term(n, i).value(&tp, &sp)
+            };
+        }
+    }
+
+    /// Derivatives of the `n + 1` functions at `t` into `out[..=n]`. No validation.
+    #[inline]
+    pub fn deriv_unchecked<S: Scalar>(self, n: usize, t: S, out: &mut [S]) {
+        let (tp, sp) = powers(n, t);
+        let [(w0, k0), (w1, k1)] = self.blend();
+        let (w0, w1) = (S::from_f64(w0), S::from_f64(w1));
+        for (i, o) in out.iter_mut().enumerate().take(n + 1) {
+            let v0 = k0.term(n, i).derivative(&tp, &sp);
+            *o = if k0 == k1 {
+                v0
+            } else {
+                w0 * v0 + w1 * k1.term(n, i).derivative(&tp, &sp)
+            };
+        }
+    }
+}

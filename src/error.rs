@@ -1,0 +1,122 @@
+//! The one error type of the public API.
+
+use core::fmt;
+
+use crate::domain::Interval;
+
+/// Why a call was refused. Every variant names the offending input and what is allowed.
+///
+/// Implements [`core::error::Error`] and [`Display`](fmt::Display); the message is meant to be
+/// shown to a user as is (the wasm wrapper throws it as a JavaScript `Error`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum Error {
+    /// A shape parameter is NaN, infinite, or outside the admissible interval of its degree.
+    Parameter {
+        /// `"alpha"` or `"beta"`.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// The degree the parameter is for.
+        degree: usize,
+        /// The admissible interval for that degree (see [`crate::domain`]).
+        interval: Interval,
+    },
+    /// A degree outside `min..=max`.
+    Degree {
+        /// The degree given.
+        degree: usize,
+        /// Smallest supported degree.
+        min: usize,
+        /// Largest supported degree.
+        max: usize,
+    },
+    /// A slice has the wrong length.
+    Length {
+        /// The argument's name.
+        name: &'static str,
+        /// The length required.
+        expected: usize,
+        /// The length given.
+        actual: usize,
+    },
+    /// A control point (or other input value) is NaN or infinite.
+    NonFinite {
+        /// The argument's name.
+        name: &'static str,
+        /// Index of the first non-finite entry.
+        index: usize,
+    },
+    /// A scalar argument other than a shape parameter is out of range (e.g. a sample count).
+    Range {
+        /// The argument's name.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// Human-readable allowed range.
+        allowed: &'static str,
+    },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Error::Parameter {
+                name,
+                value,
+                degree,
+                interval,
+            } => write!(
+                f,
+                "{name} = {value} is outside the admissible interval {interval} for degree {degree}"
+            ),
+            Error::Degree { degree, min, max } => {
+                write!(
+                    f,
+                    "degree = {degree} is not supported; allowed: {min}..={max}"
+                )
+            }
+            Error::Length {
+                name,
+                expected,
+                actual,
+            } => write!(f, "{name} has length {actual}; expected {expected}"),
+            Error::NonFinite { name, index } => {
+                write!(
+                    f,
+                    "{name}[{index}] is not finite (NaN or infinite); all entries must be finite"
+                )
+            }
+            Error::Range {
+                name,
+                value,
+                allowed,
+            } => write!(f, "{name} = {value} is out of range; allowed: {allowed}"),
+        }
+    }
+}
+
+impl core::error::Error for Error {}
+
+/// Checks a slice length.
+#[inline]
+pub(crate) fn check_len(name: &'static str, expected: usize, actual: usize) -> Result<(), Error> {
+    if expected == actual {
+        Ok(())
+    } else {
+        Err(Error::Length {
+            name,
+            expected,
+            actual,
+        })
+    }
+}
+
+/// Checks that all points are finite.
+#[inline]
+pub(crate) fn check_finite<P: crate::Point>(name: &'static str, pts: &[P]) -> Result<(), Error> {
+    match pts.iter().position(|p| !p.is_finite_point()) {
+        None => Ok(()),
+        Some(index) => Err(Error::NonFinite { name, index }),
+    }
+}

@@ -1,0 +1,56 @@
+//! # ballcurve
+//!
+//! Generalized Ball curves with shape parameters, after Tu & Yan, *Two Extensions of Sextic
+//! Generalized Ball Curves* (2022), extended to every degree `1 ≤ n ≤ 24`.
+//!
+//! - [`basis`]: Bernstein, Said-Ball, Wang-Ball, and the paper's families
+//!   `α`: `(1 − α)·Wang-Ball + α·Said-Ball` and `β`: `(1 − β)·Said-Ball + β·Bernstein`;
+//!   sextic types [`AlphaBasis`], [`BetaBasis`] (paper Definitions 1 and 3).
+//! - [`domain`]: the admissible parameter interval of each family and degree.
+//! - [`convert`]: conversion to and from Bézier (Bernstein) control points, `V = P·M(α)`
+//!   (paper eq. 6, 14).
+//! - [`curve`]: [`AlphaCurve`], [`BetaCurve`] (sextic, paper eq. 2, 10) and the runtime-degree
+//!   [`Curve`] for every family.
+//! - [`eval`]: the evaluation algorithms (basis sum, de Casteljau, Volk–Schumaker Horner).
+//! - [`construction`]: the paper's geometric drawing method (the de Casteljau triangle),
+//!   splitting, and the geometric meaning of the parameters (paper §2.3, §3.3).
+//!
+//! ```
+//! use ballcurve::{AlphaCurve, glam::DVec2};
+//! let pts = [(0., 0.), (1., 2.), (2., 0.), (3., 2.), (4., 0.), (5., 2.), (6., 0.)]
+//!     .map(|(x, y)| DVec2::new(x, y));
+//! let c = AlphaCurve::new(pts, 0.5)?;
+//! assert_eq!(c.eval(0.0), pts[0]);
+//! assert_eq!(c.eval(1.0), pts[6]);
+//! // p'(0) = (2α + 2)(P1 − P0), paper §2.2
+//! assert!((c.deriv(0.0) - 3.0 * (pts[1] - pts[0])).length() < 1e-12);
+//! # Ok::<(), ballcurve::Error>(())
+//! ```
+//!
+//! `no_std`: disable the default `std` feature and enable `libm`.
+#![cfg_attr(not(feature = "std"), no_std)]
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+#[cfg(not(any(feature = "std", feature = "libm")))]
+compile_error!(
+    "ballcurve needs the `std` feature (default) or the `libm` feature for no_std builds"
+);
+
+pub use glam;
+
+pub mod basis;
+pub mod construction;
+pub mod convert;
+pub mod curve;
+pub mod domain;
+mod error;
+pub mod eval;
+mod math;
+mod point;
+
+pub use basis::{AlphaBasis, BetaBasis, Family};
+pub use construction::Construction;
+pub use curve::{AlphaCurve, BetaCurve, Curve};
+pub use error::Error;
+pub use point::{Point, Scalar};

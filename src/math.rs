@@ -1,0 +1,41 @@
+//! Small exact integer helpers shared by the closed forms.
+
+/// Binomial coefficient `C(n, k)` (0 when `k > n`), exact for the degrees supported.
+#[inline]
+pub const fn binomial(n: usize, k: usize) -> u64 {
+    if k > n {
+        return 0;
+    }
+    let k = if k > n - k { n - k } else { k };
+    let mut r: u64 = 1;
+    let mut i = 0;
+    while i < k {
+        // r * (n - i) / (i + 1) stays an integer at every step.
+        r = r * (n - i) as u64 / (i + 1) as u64;
+        i += 1;
+    }
+    r
+}
+
+/// Greatest common divisor.
+pub const fn gcd(mut a: u64, mut b: u64) -> u64 {
+    while b != 0 {
+        let r = a % b;
+        a = b;
+        b = r;
+    }
+    a
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[test]
+    fn binomials() {
+        assert_eq!(binomial(6, 3), 20);
+        assert_eq!(binomial(24, 12), 2_704_156);
+        assert_eq!(binomial(5, 7), 0);
+        assert_eq!(binomial(0, 0), 1);
+        assert_eq!(gcd(12, 18), 6);
+    }
+}
