@@ -38,7 +38,11 @@ fn check<P: Point>(inp: &mut Input, c: Curve<P>, in_range: bool) {
         Ok((l, r)) => {
             assert_eq!((l.degree(), r.degree()), (n, n));
             assert_finite("split", l.points());
-            assert_finite("split", r.bezier_points());
+            assert_finite("split", r.points());
+            if t_ok {
+                assert_finite("split", l.bezier_points());
+                assert_finite("split", r.bezier_points());
+            }
         }
         Err(e) => check_error(&e),
     }

@@ -63,10 +63,20 @@ macro_rules! exercise {
             }
             match c.split(t) {
                 Ok((l, r)) => {
-                    assert_finite("split", l.points());
-                    assert_finite("split", r.points());
-                    assert_finite("split", &l.to_bezier());
-                    assert_finite("split", &r.to_bezier());
+                    // split checks the pieces' control points; their Bézier polygons are
+                    // finite when the input is in range (at |P| ≈ f64::MAX, P·M can overflow).
+                    let (lb, rb) = (l.to_bezier(), r.to_bezier());
+                    let all: &[&[$P]] = if t_ok {
+                        &[l.points(), r.points(), &lb, &rb]
+                    } else {
+                        &[l.points(), r.points()]
+                    };
+                    if !all.iter().all(|s| s.iter().all(|q| q.is_finite_point())) {
+                        panic!(
+                            "split({t:?}) of {:?} (parameter {p:?}) gave non-finite pieces {all:?}",
+                            c.points()
+                        );
+                    }
                 }
                 Err(e) => check_error(&e),
             }
