@@ -1,0 +1,430 @@
+//! The steps of `cargo xtask test`, in the order they run.
+//!
+//! **To add a step**, push it in [`all`] at the right place:
+//!
+//! ```
+//! use xtask::cmd::Cmd;
+//! use xtask::runner::{Gate, Step};
+//!
+//! let step = Step::check("my-check", |ctx| {
+//!     Cmd::cargo().args(["test", "-p", "foo"]).dir(&ctx.root).run()
+//! })
+//! .when(|ctx| Gate::when(ctx.exists("foo/Cargo.toml"), "no foo/ crate yet"))
+//! .slow(); // optional: `--quick` skips it
+//! # let _ = step;
+//! ```
+//!
+//! A step that tests something another part of the project adds (a directory, a script in a
+//! `package.json`, a dev-dependency) must be gated on it with `.when(...)`, so that it is
+//! skipped, not failed, until that part lands. Install steps (`Step::install`) must check
+//! before installing, so that a second run is fast.
+
+use std::path::Path;
+
+use crate::cmd::{self, Cmd};
+use crate::runner::{Ctx, Gate, Step};
+use crate::Result;
+
+/// The wasm-bindgen version the CLI and the wasm crate are pinned to.
+pub const WASM_BINDGEN_VERSION: &str = "0.2.130";
+/// Rust targets the checks build for.
+pub const RUST_TARGETS: [&str; 2] = ["wasm32-unknown-unknown", "x86_64-unknown-none"];
+/// Directories with a `package.json` whose npm dependencies, `build` and `test` scripts are
+/// installed and run (in this order) when the `package.json` exists.
+pub const NPM_DIRS: [&str; 2] = ["wasm", "demo"];
+/// Executions per fuzz target in the smoke run.
+pub const FUZZ_SMOKE_RUNS: u32 = 20_000;
+
+const CHROMIUM: &str = "/usr/bin/chromium";
+const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
+
+/// Every step, installs first.
+pub fn all() -> Vec<Step> {
+    let mut steps = vec![
+        // ---- installs (skipped by --quick / --no-install) ----
+        Step::install("rustup", |_| install_rustup_parts()),
+        Step::install("wasm-bindgen-cli", |_| install_wasm_bindgen()),
+        Step::install("chromium", |_| install_chromium()),
+        Step::install("cargo-fuzz", |_| install_cargo_fuzz()).when(has_fuzz),
+    ];
+    for dir in NPM_DIRS {
+        steps.push(
+            Step::install(format!("npm-install:{dir}"), move |ctx| {
+                npm_install(&ctx.path(dir))
+            })
+            .when(move |ctx| has_package_json(ctx, dir)),
+        );
+    }
+    steps.extend([
+        // ---- the core checks ----
+        Step::check("fmt", |ctx| cargo(ctx, "fmt --all --check")),
+        Step::check("clippy", |ctx| {
+            cargo(
+                ctx,
+                "clippy --workspace --all-targets --all-features -- -D warnings",
+            )
+        }),
+        Step::check("test", |ctx| cargo(ctx, "test --workspace")),
+        Step::check("no_std:wasm32", |ctx| {
+            no_std_build(ctx, "wasm32-unknown-unknown")
+        }),
+        Step::check("no_std:x86_64-none", |ctx| {
+            no_std_build(ctx, "x86_64-unknown-none")
+        }),
+        Step::check("bench-build", |ctx| {
+            cargo(ctx, "bench -p ballcurve --no-run")
+        })
+        .when(has_benches),
+        // ---- the wasm wrapper (issue 4) ----
+        Step::check("wasm-bindgen-test:node", |ctx| {
+            wasm_bindgen_test(ctx, false)
+        })
+        .when(has_wasm_bindgen_tests),
+        Step::check("wasm-bindgen-test:chromium", |ctx| {
+            wasm_bindgen_test(ctx, true)
+        })
+        .when(has_wasm_bindgen_tests)
+        .slow(),
+    ]);
+    // ---- npm packages: `npm run build` then `npm test` (issues 4, 5, 7) ----
+    for dir in NPM_DIRS {
+        steps.push(
+            Step::check(format!("npm-build:{dir}"), move |ctx| {
+                npm(ctx, dir, "run build")
+            })
+            .when(move |ctx| has_npm_script(ctx, dir, "build")),
+        );
+        steps.push(
+            Step::check(format!("npm-test:{dir}"), move |ctx| npm(ctx, dir, "test"))
+                .when(move |ctx| has_npm_script(ctx, dir, "test")),
+        );
+    }
+    steps.extend([
+        // ---- slow smoke runs (issues 6, 7) ----
+        Step::check("bench-smoke", |ctx| {
+            // Criterion's `--test`: run every benchmark once, without measuring.
+            cargo(ctx, "bench -p ballcurve --benches -- --test")
+        })
+        .when(has_benches)
+        .slow(),
+        Step::check("fuzz-smoke", fuzz_smoke).when(has_fuzz).slow(),
+    ]);
+    steps
+}
+
+// ---------------------------------------------------------------- gates
+
+fn has_benches(ctx: &Ctx) -> Gate {
+    let any_rs = std::fs::read_dir(ctx.path("benches"))
+        .map(|dir| {
+            dir.filter_map(|e| e.ok())
+                .any(|e| e.path().extension().is_some_and(|x| x == "rs"))
+        })
+        .unwrap_or(false);
+    Gate::when(any_rs, "no benches/*.rs yet")
+}
+
+fn has_fuzz(ctx: &Ctx) -> Gate {
+    Gate::when(ctx.exists("fuzz/Cargo.toml"), "no fuzz/Cargo.toml yet")
+}
+
+fn has_wasm_bindgen_tests(ctx: &Ctx) -> Gate {
+    let deps = ctx
+        .read("wasm/Cargo.toml")
+        .is_some_and(|t| t.contains("wasm-bindgen-test"));
+    Gate::when(
+        deps,
+        "wasm/Cargo.toml has no wasm-bindgen-test dev-dependency yet",
+    )
+}
+
+fn has_package_json(ctx: &Ctx, dir: &str) -> Gate {
+    Gate::when(
+        ctx.exists(Path::new(dir).join("package.json")),
+        format!("no {dir}/package.json yet"),
+    )
+}
+
+fn has_npm_script(ctx: &Ctx, dir: &str, script: &str) -> Gate {
+    let json = ctx.read(Path::new(dir).join("package.json"));
+    Gate::when(
+        json.is_some_and(|j| npm_script_defined(&j, script)),
+        format!("no \"{script}\" script in {dir}/package.json yet"),
+    )
+}
+
+// ---------------------------------------------------------------- installs
+
+fn install_rustup_parts() -> Result {
+    let installed = Cmd::new("rustup")
+        .args(["target", "list", "--installed"])
+        .read()
+        .unwrap_or_default();
+    let missing: Vec<&str> = RUST_TARGETS
+        .into_iter()
+        .filter(|t| !installed.lines().any(|l| l.trim() == *t))
+        .collect();
+    if missing.is_empty() {
+        println!("targets {} already installed", RUST_TARGETS.join(", "));
+    } else {
+        Cmd::new("rustup")
+            .args(["target", "add"])
+            .args(&missing)
+            .run()?;
+    }
+    let mut components = Vec::new();
+    if Cmd::cargo().args(["fmt", "--version"]).read().is_none() {
+        components.push("rustfmt");
+    }
+    if Cmd::cargo().args(["clippy", "--version"]).read().is_none() {
+        components.push("clippy");
+    }
+    if components.is_empty() {
+        println!("rustfmt and clippy already installed");
+        Ok(())
+    } else {
+        Cmd::new("rustup")
+            .args(["component", "add"])
+            .args(&components)
+            .run()
+    }
+}
+
+fn install_wasm_bindgen() -> Result {
+    let want = format!("wasm-bindgen {WASM_BINDGEN_VERSION}");
+    let have = Cmd::new("wasm-bindgen").arg("--version").read();
+    if have.as_deref().map(str::trim) == Some(want.as_str()) {
+        println!("{want} already installed");
+        return Ok(());
+    }
+    // No `--locked`: the registry here lacks one locked dependency version (TOOLCHAIN.md).
+    Cmd::cargo()
+        .args([
+            "install",
+            "wasm-bindgen-cli",
+            "--version",
+            WASM_BINDGEN_VERSION,
+        ])
+        .run()
+}
+
+fn install_chromium() -> Result {
+    if Path::new(CHROMIUM).exists() && Path::new(CHROMEDRIVER).exists() {
+        println!("{CHROMIUM} and {CHROMEDRIVER} already installed");
+        return Ok(());
+    }
+    let apt = |args: &[&str]| {
+        let c = if cmd::is_root() {
+            Cmd::new("apt-get")
+        } else {
+            Cmd::new("sudo").args(["-n", "apt-get"])
+        };
+        c.env("DEBIAN_FRONTEND", "noninteractive").args(args).run()
+    };
+    apt(&["update"])?;
+    apt(&[
+        "install",
+        "-y",
+        "--no-install-recommends",
+        "chromium",
+        "chromium-driver",
+    ])
+}
+
+fn install_cargo_fuzz() -> Result {
+    if Cmd::cargo().args(["fuzz", "--version"]).read().is_some() {
+        println!("cargo-fuzz already installed");
+        return Ok(());
+    }
+    Cmd::cargo().args(["install", "cargo-fuzz"]).run()
+}
+
+/// `npm ci` (with a lock file) or `npm install`, unless `node_modules` is newer than both
+/// `package.json` and the lock file.
+fn npm_install(dir: &Path) -> Result {
+    let mtime = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    let lock = dir.join("package-lock.json");
+    let installed = mtime(&dir.join("node_modules/.package-lock.json"));
+    let inputs = [mtime(&dir.join("package.json")), mtime(&lock)];
+    if installed.is_some_and(|i| inputs.iter().flatten().all(|t| *t <= i)) {
+        println!("{}/node_modules is up to date", dir.display());
+        return Ok(());
+    }
+    let verb = if lock.exists() { "ci" } else { "install" };
+    Cmd::new("npm")
+        .args([verb, "--no-audit", "--no-fund"])
+        .dir(dir)
+        .run()
+}
+
+// ---------------------------------------------------------------- checks
+
+/// `cargo ARGS` in the repository root; `args` is split on whitespace.
+fn cargo(ctx: &Ctx, args: &str) -> Result {
+    Cmd::cargo()
+        .args(args.split_whitespace())
+        .dir(&ctx.root)
+        .run()
+}
+
+/// The no_std build of the core for `target`.
+fn no_std_build(ctx: &Ctx, target: &str) -> Result {
+    let features = "--no-default-features --features libm";
+    cargo(
+        ctx,
+        &format!("build -p ballcurve {features} --target {target}"),
+    )
+}
+
+/// `npm ARGS` in `root/dir`; `args` is split on whitespace.
+fn npm(ctx: &Ctx, dir: &str, args: &str) -> Result {
+    Cmd::new("npm")
+        .args(args.split_whitespace())
+        .dir(ctx.path(dir))
+        .run()
+}
+
+/// `cargo test` of the wasm crate on wasm32 through `wasm-bindgen-test-runner`: in Node, or
+/// (`browser`) in headless Chromium. Test binaries that call
+/// `wasm_bindgen_test_configure!(run_in_browser)` run in Chromium in both runs.
+fn wasm_bindgen_test(ctx: &Ctx, browser: bool) -> Result {
+    let manifest = ctx.read("wasm/Cargo.toml").unwrap_or_default();
+    let name = package_name(&manifest).ok_or("wasm/Cargo.toml has no [package] name")?;
+    let mut c = Cmd::cargo()
+        .env(
+            "CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER",
+            "wasm-bindgen-test-runner",
+        )
+        .args(["test", "-p", &name, "--target", "wasm32-unknown-unknown"])
+        .dir(&ctx.root);
+    if browser {
+        c = c
+            .env("WASM_BINDGEN_USE_BROWSER", "1")
+            .env("CHROMEDRIVER", CHROMEDRIVER);
+    }
+    c.run()
+}
+
+/// A short fixed-seed run of every fuzz target (`cargo +nightly fuzz list`).
+fn fuzz_smoke(ctx: &Ctx) -> Result {
+    let list = Cmd::cargo()
+        .args(["+nightly", "fuzz", "list"])
+        .dir(&ctx.root)
+        .read()
+        .ok_or("`cargo +nightly fuzz list` failed")?;
+    let runs = format!("-runs={FUZZ_SMOKE_RUNS}");
+    for target in list.lines().map(str::trim).filter(|t| !t.is_empty()) {
+        Cmd::cargo()
+            .args(["+nightly", "fuzz", "run", target, "--", &runs, "-seed=1"])
+            .dir(&ctx.root)
+            .run()?;
+    }
+    Ok(())
+}
+
+// ---------------------------------------------------------------- tiny parsers
+
+/// The `name` in the `[package]` table of a Cargo manifest.
+pub fn package_name(manifest: &str) -> Option<String> {
+    let mut in_package = false;
+    for line in manifest.lines().map(str::trim) {
+        if line.starts_with('[') {
+            in_package = line == "[package]";
+        } else if in_package {
+            if let Some((key, value)) = line.split_once('=') {
+                if key.trim() == "name" {
+                    return Some(value.trim().trim_matches('"').to_string());
+                }
+            }
+        }
+    }
+    None
+}
+
+/// Whether the `"scripts"` object of a `package.json` has the key `script`.
+pub fn npm_script_defined(package_json: &str, script: &str) -> bool {
+    let Some(at) = package_json.find("\"scripts\"") else {
+        return false;
+    };
+    let rest = &package_json[at + "\"scripts\"".len()..];
+    let Some(open) = rest.find('{') else {
+        return false;
+    };
+    // Walk the object, tracking strings and nesting; look for `"script"` as a key at depth 1.
+    let body = &rest[open + 1..];
+    let (mut depth, mut in_str, mut escaped, mut key_start) = (1, false, false, 0);
+    let want = format!("\"{script}\"");
+    for (i, c) in body.char_indices() {
+        if in_str {
+            match c {
+                _ if escaped => escaped = false,
+                '\\' => escaped = true,
+                '"' => {
+                    in_str = false;
+                    let token = &body[key_start..=i];
+                    let after = body[i + 1..].trim_start();
+                    if depth == 1 && token == want && after.starts_with(':') {
+                        return true;
+                    }
+                }
+                _ => {}
+            }
+            continue;
+        }
+        match c {
+            '"' => {
+                in_str = true;
+                key_start = i;
+            }
+            '{' | '[' => depth += 1,
+            '}' | ']' => {
+                depth -= 1;
+                if depth == 0 {
+                    return false;
+                }
+            }
+            _ => {}
+        }
+    }
+    false
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn step_names_are_unique() {
+        let steps = all();
+        let mut names: Vec<&str> = steps.iter().map(|s| s.name.as_str()).collect();
+        names.sort_unstable();
+        let len = names.len();
+        names.dedup();
+        assert_eq!(names.len(), len, "duplicate step names");
+    }
+
+    #[test]
+    fn reads_package_name() {
+        let manifest = "[workspace]\nname = \"no\"\n\n[package]\nversion = \"1\"\n\
+                        name = \"ballcurve-wasm\"\n[dependencies]\nname = \"no\"\n";
+        assert_eq!(package_name(manifest).as_deref(), Some("ballcurve-wasm"));
+        assert_eq!(package_name("[workspace]\n"), None);
+    }
+
+    #[test]
+    fn finds_npm_scripts() {
+        let json = r#"{
+          "name": "ballcurve", "build": "not a script",
+          "scripts": { "build": "node build.mjs", "test": "node --test", "x": "echo \"test\": {" },
+          "files": ["test"]
+        }"#;
+        assert!(npm_script_defined(json, "build"));
+        assert!(npm_script_defined(json, "test"));
+        assert!(!npm_script_defined(json, "lint"));
+        assert!(!npm_script_defined(r#"{"name": "a", "test": "x"}"#, "test"));
+        assert!(!npm_script_defined(
+            r#"{"scripts": {"pretest": "x"}, "test": 1}"#,
+            "test"
+        ));
+    }
+}
