@@ -215,15 +215,35 @@ impl Interval {
 
 impl fmt::Display for Interval {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let approx = |f: &mut fmt::Formatter<'_>, r: Ratio| {
+            if r.den == 1 {
+                write!(f, "{r}")
+            } else {
+                write!(f, "{r} (≈ {:.6})", r.to_f64())
+            }
+        };
         match self.lo {
-            Bound::Unbounded => write!(f, "(-inf, ")?,
-            Bound::Closed(r) => write!(f, "[{r} (≈ {}), ", r.to_f64())?,
-            Bound::Open(r) => write!(f, "({r} (≈ {}), ", r.to_f64())?,
+            Bound::Unbounded => write!(f, "(-inf")?,
+            Bound::Closed(r) => {
+                write!(f, "[")?;
+                approx(f, r)?
+            }
+            Bound::Open(r) => {
+                write!(f, "(")?;
+                approx(f, r)?
+            }
         }
+        write!(f, ", ")?;
         match self.hi {
             Bound::Unbounded => write!(f, "inf)"),
-            Bound::Closed(r) => write!(f, "{r}]"),
-            Bound::Open(r) => write!(f, "{r})"),
+            Bound::Closed(r) => {
+                approx(f, r)?;
+                write!(f, "]")
+            }
+            Bound::Open(r) => {
+                approx(f, r)?;
+                write!(f, ")")
+            }
         }
     }
 }
@@ -317,6 +337,15 @@ mod tests {
         assert_eq!(Ratio::new(-1, 3).cmp_f64(-5e-324), Ordering::Less);
         assert_eq!(Ratio::new(0, 1).cmp_f64(-0.0), Ordering::Equal);
         assert_eq!(Ratio::new(3, 1).cmp_f64(1e300), Ordering::Less);
+    }
+
+    #[test]
+    fn display() {
+        extern crate std;
+        use std::string::ToString;
+        assert_eq!(alpha(6).to_string(), "(-2/3 (≈ -0.666667), 1]");
+        assert_eq!(beta(4).to_string(), "(-3, 1]");
+        assert_eq!(alpha(2).to_string(), "(-inf, inf)");
     }
 
     #[test]
