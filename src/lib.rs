@@ -54,3 +54,8 @@ pub use construction::Construction;
 pub use curve::{AlphaCurve, BetaCurve, Curve};
 pub use error::Error;
 pub use point::{Point, Scalar};
+
+/// The README's examples, compiled and run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
