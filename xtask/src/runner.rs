@@ -228,14 +228,13 @@ pub fn run(root: &Path, steps: &[Step], opts: &TestOptions) -> Result {
     let elapsed = fmt_duration(start.elapsed());
     match failed {
         None => {
-            println!("xtask test: OK: {passed} passed, {skipped} skipped, in {elapsed}");
+            println!("xtask test: all steps passed in {elapsed}");
+            println!("steps: {passed} passed, 0 failed, {skipped} skipped");
             Ok(())
         }
         Some((name, e)) => {
-            println!(
-                "xtask test: FAILED at step {name}: {passed} passed, {skipped} skipped, \
-                 {not_run} not run, in {elapsed}"
-            );
+            println!("xtask test: FAILED at step {name} ({not_run} not run) in {elapsed}");
+            println!("steps: {passed} passed, 1 failed, {skipped} skipped");
             Err(format!("step {name} failed: {e}").into())
         }
     }
