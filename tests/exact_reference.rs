@@ -456,6 +456,7 @@ fn degree_n_bases_values_derivatives_and_matrices() {
         for (family, fam) in families(n) {
             let polys = deg.polys(&fam);
             let dpolys: Vec<Poly> = polys.iter().map(Poly::deriv).collect();
+            let scaler = fam.scaler(n);
             let mut out = vec![0.0; n + 1];
             let mut dout = vec![0.0; n + 1];
             for &t in &ts {
@@ -490,8 +491,8 @@ fn degree_n_bases_values_derivatives_and_matrices() {
                     }
                 }
                 let k = (n + 2) as f64;
-                let scale = fam.value_scales(n, t);
-                let dscale = fam.deriv_scales(n, t);
+                let scale = scaler.values(t);
+                let dscale = scaler.derivs(t);
                 for i in 0..=n {
                     let w = || format!("{family:?} n={n} t={t} i={i}");
                     val.check(out[i], &polys[i].eval(&tq), scale[i] * k, w);

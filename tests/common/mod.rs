@@ -282,6 +282,11 @@ impl Term {
     pub fn poly(&self) -> Poly {
         monomial(Q::from_integer(self.coeff.clone()), self.a, self.b)
     }
+    /// `c · t^a · (1−t)^b` in `f64` (for numerical searches, not for reference values).
+    pub fn value_f64(&self, t: f64) -> f64 {
+        let c = q_to_f64(&Q::from_integer(self.coeff.clone()));
+        c * t.powi(self.a as i32) * (1.0 - t).powi(self.b as i32)
+    }
     /// `|c| · |t|^a · |1−t|^b`: the magnitude scale of the value (for error bounds; `f64`
     /// is accurate enough for a tolerance).
     pub fn value_scale(&self, t: f64) -> f64 {
@@ -415,6 +420,15 @@ impl Fam {
             .collect()
     }
 
+    /// The term tables behind [`Fam::value_scales`], built once for repeated use.
+    pub fn scaler(&self, n: usize) -> Scaler {
+        let [(w0, k0), (w1, k1)] = self.parts();
+        Scaler {
+            w: [q_to_f64(&w0.abs()), q_to_f64(&w1.abs())],
+            terms: [terms(k0, n), terms(k1, n)],
+        }
+    }
+
     /// Error scale of the values at `t`: `|w0| |K0_i|(t) + |w1| |K1_i|(t)` per function
     /// (what a careful `f64` evaluation of the blend can be expected to be accurate to,
     /// relative to ε).
@@ -436,6 +450,57 @@ impl Fam {
             .zip(&b)
             .map(|(x, y)| w0 * f(x, t) + w1 * f(y, t))
             .collect()
+    }
+}
+
+/// Precomputed error scales of a family (see [`Fam::value_scales`]).
+pub struct Scaler {
+    w: [f64; 2],
+    terms: [Vec<Term>; 2],
+}
+
+impl Scaler {
+    /// `|w0| |K0_i(t)| + |w1| |K1_i(t)|` for every `i`.
+    pub fn values(&self, t: f64) -> Vec<f64> {
+        self.apply(t, Term::value_scale)
+    }
+    /// The same for derivatives.
+    pub fn derivs(&self, t: f64) -> Vec<f64> {
+        self.apply(t, Term::deriv_scale)
+    }
+    fn apply(&self, t: f64, f: fn(&Term, f64) -> f64) -> Vec<f64> {
+        self.terms[0]
+            .iter()
+            .zip(&self.terms[1])
+            .map(|(x, y)| self.w[0] * f(x, t) + self.w[1] * f(y, t))
+            .collect()
+    }
+}
+
+/// A polynomial over a common denominator, `(Σ a_k t^k) / L` with integer `a_k`, `L > 0`: for
+/// fast exact sign tests.
+pub struct IntPoly {
+    a: Vec<BigInt>,
+}
+
+impl IntPoly {
+    /// The integer numerator polynomial of `p` (same sign as `p` everywhere).
+    pub fn new(p: &Poly) -> IntPoly {
+        let l = p.c.iter().fold(BigInt::one(), |l, x| lcm(&l, x.denom()));
+        IntPoly {
+            a: p.c.iter().map(|c| c.numer() * (&l / c.denom())).collect(),
+        }
+    }
+    /// The sign of the polynomial at `t` (exact).
+    pub fn sign_at(&self, t: &Q) -> Ordering {
+        let (num, den) = (t.numer(), t.denom());
+        let mut acc = BigInt::zero();
+        let mut dpow = BigInt::one();
+        for a in self.a.iter().rev() {
+            acc = acc * num + a * &dpow;
+            dpow *= den;
+        }
+        acc.cmp(&BigInt::zero())
     }
 }
 

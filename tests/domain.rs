@@ -1,0 +1,312 @@
+//! The admissible parameter intervals of `ballcurve::domain`, for every degree 1..=24 and both
+//! families, checked against independent computations in exact arithmetic (`common`):
+//!
+//! - the lower ends against the sympy-derived table (n ≤ 12) and, for every degree, against a
+//!   numerical search of the nonnegativity threshold over `(i, t)`;
+//! - nonnegativity on a dense rational `t` grid just inside both ends (exact), and in the
+//!   crate's `f64` evaluation; since every basis function is affine in the parameter,
+//!   nonnegativity at both ends of `[lo + δ, 1]` implies it on the whole interval;
+//! - a negative basis value (exact) just outside each finite end;
+//! - nonsingularity: the exact determinant of the conversion matrix is nonzero at many
+//!   rational parameters inside, and zero at the open lower end.
+
+mod common;
+
+use ballcurve::basis::{self, Family};
+use ballcurve::domain::{self, Bound, Interval, Ratio};
+use common::*;
+use num_bigint::BigInt;
+use num_traits::{One, Pow, Zero};
+
+const MAX_N: usize = 24;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Which {
+    Alpha,
+    Beta,
+}
+
+fn interval(w: Which, n: usize) -> Interval {
+    match w {
+        Which::Alpha => domain::alpha(n),
+        Which::Beta => domain::beta(n),
+    }
+}
+
+fn fam(w: Which, p: Q) -> Fam {
+    match w {
+        Which::Alpha => Fam::Alpha(p),
+        Which::Beta => Fam::Beta(p),
+    }
+}
+
+fn family(w: Which, p: f64) -> Family {
+    match w {
+        Which::Alpha => Family::Alpha(p),
+        Which::Beta => Family::Beta(p),
+    }
+}
+
+fn ratio_q(r: Ratio) -> Q {
+    q(r.num, r.den as i64)
+}
+
+/// The exact lower end, if finite (and checks that it is open).
+fn lower_end(w: Which, n: usize) -> Option<Q> {
+    match interval(w, n).lo {
+        Bound::Unbounded => None,
+        Bound::Open(r) => Some(ratio_q(r)),
+        Bound::Closed(r) => panic!("{w:?} n={n}: closed lower end {r}"),
+    }
+}
+
+/// Degrees below which the parameter has no effect (W = S for n ≤ 3, S = B for n ≤ 2).
+fn trivial(w: Which, n: usize) -> bool {
+    match w {
+        Which::Alpha => n <= 3,
+        Which::Beta => n <= 2,
+    }
+}
+
+/// Dense exact grid on [0, 1]: `k/128` plus points approaching both ends (`10⁻ᵏ`, `1 − 10⁻ᵏ`).
+fn grid() -> Vec<Q> {
+    let mut g: Vec<Q> = (0..=128).map(|k| q(k, 128)).collect();
+    for k in 2u32..=8 {
+        let e = Q::new(BigInt::one(), BigInt::from(10).pow(k));
+        g.push(e.clone());
+        g.push(Q::one() - e);
+    }
+    g
+}
+
+/// The first basis function and grid point where the value is negative (exact sign), with the
+/// value, or `None` when all are `≥ 0`.
+fn first_negative(polys: &[Poly], grid: &[Q]) -> Option<(usize, Q, f64)> {
+    for (i, p) in polys.iter().enumerate() {
+        let ip = IntPoly::new(p);
+        for t in grid {
+            if ip.sign_at(t) == core::cmp::Ordering::Less {
+                return Some((i, t.clone(), q_to_f64(&p.eval(t))));
+            }
+        }
+    }
+    None
+}
+
+#[test]
+fn upper_ends_and_unbounded_cases() {
+    let one = Bound::Closed(Ratio::new(1, 1));
+    for n in 1..=MAX_N {
+        for w in [Which::Alpha, Which::Beta] {
+            let i = interval(w, n);
+            if trivial(w, n) {
+                assert_eq!(i, Interval::ALL, "{w:?} n={n}");
+                assert_eq!(i.lo_f64(), f64::NEG_INFINITY);
+                assert_eq!(i.hi_f64(), f64::INFINITY);
+                // The parameter really has no effect: the blend is the classic basis exactly.
+                for p in [q(-100, 1), q(-7, 3), q(5, 2), q(1000, 1)] {
+                    let base = match w {
+                        Which::Alpha => classic(Kind::Wang, n),
+                        Which::Beta => classic(Kind::Said, n),
+                    };
+                    assert_eq!(fam(w, p).polys(n), base, "{w:?} n={n}");
+                }
+            } else {
+                assert_eq!(i.hi, one, "{w:?} n={n}: upper end");
+                assert!(i.hi_closed() && !i.lo_closed(), "{w:?} n={n}");
+                assert_eq!(i.hi_f64(), 1.0);
+                assert!(
+                    i.contains(1.0) && !i.contains(1.0 + f64::EPSILON),
+                    "{w:?} n={n}"
+                );
+            }
+        }
+    }
+}
+
+/// The sympy-derived lower ends quoted in the documentation of `src/domain.rs` (n ≤ 12).
+#[test]
+fn lower_ends_match_the_sympy_table() {
+    let alpha: [(usize, i64, u64); 9] = [
+        (4, -2, 1),
+        (5, -2, 1),
+        (6, -2, 3),
+        (7, -2, 3),
+        (8, -8, 27),
+        (9, -8, 27),
+        (10, -8, 55),
+        (11, -8, 55),
+        (12, -16, 215),
+    ];
+    let beta: [(usize, i64, u64); 10] = [
+        (3, -2, 1),
+        (4, -3, 1),
+        (5, -3, 2),
+        (6, -2, 1),
+        (7, -10, 11),
+        (8, -15, 13),
+        (9, -5, 7),
+        (10, -7, 8),
+        (11, -56, 109),
+        (12, -21, 34),
+    ];
+    for (w, table) in [(Which::Alpha, &alpha[..]), (Which::Beta, &beta[..])] {
+        for &(n, num, den) in table {
+            assert_eq!(
+                interval(w, n).lo,
+                Bound::Open(Ratio::new(num, den)),
+                "{w:?} n={n}"
+            );
+            let lo = interval(w, n).lo_f64();
+            assert!(
+                (lo - num as f64 / den as f64).abs() <= 1e-16 * lo.abs(),
+                "{w:?} n={n}"
+            );
+        }
+    }
+}
+
+/// Independent numerical computation of the lower end for every degree: each basis function
+/// is `f = K0 + p (K1 − K0)` (α: K0 = W, K1 = S; β: K0 = S, K1 = B), so for `p < 0` it stays
+/// nonnegative at `t` iff `p ≥ −K0(t) / (K1(t) − K0(t))` wherever `K1 > K0`. The lower end is
+/// the supremum of that threshold over `i` and `t ∈ (0, 1)`, searched on a fine grid that
+/// approaches both ends (where the β threshold attains its supremum in the limit). Likewise
+/// the upper end is the infimum of `K0 / (K0 − K1)` where `K0 > K1`.
+#[test]
+fn lower_and_upper_ends_match_a_numerical_threshold_search() {
+    let mut ts: Vec<f64> = (1..4000).map(|k| k as f64 / 4000.0).collect();
+    for k in 3..=9 {
+        let e = 10f64.powi(-k);
+        ts.extend([e, 1.0 - e]);
+    }
+    for n in 1..=MAX_N {
+        for w in [Which::Alpha, Which::Beta] {
+            if trivial(w, n) {
+                continue;
+            }
+            let (k0, k1) = match w {
+                Which::Alpha => (wang_terms(n), said_terms(n)),
+                Which::Beta => (said_terms(n), bernstein_terms(n)),
+            };
+            let (mut sup_lo, mut inf_hi) = (f64::NEG_INFINITY, f64::INFINITY);
+            for &t in &ts {
+                for (a, b) in k0.iter().zip(&k1) {
+                    let (x, y) = (a.value_f64(t), b.value_f64(t));
+                    if y > x * (1.0 + 1e-12) {
+                        sup_lo = sup_lo.max(-x / (y - x));
+                    }
+                    if x > y * (1.0 + 1e-12) {
+                        inf_hi = inf_hi.min(x / (x - y));
+                    }
+                }
+            }
+            let i = interval(w, n);
+            let lo = i.lo_f64();
+            assert!(
+                (sup_lo - lo).abs() <= 1e-6 * lo.abs(),
+                "{w:?} n={n}: numerical lower end {sup_lo}, domain says {lo} ({i})"
+            );
+            assert!(
+                (inf_hi - 1.0).abs() <= 1e-6,
+                "{w:?} n={n}: numerical upper end {inf_hi}"
+            );
+        }
+    }
+}
+
+/// Exact nonnegativity on the grid at `lo + (1 − lo)·10⁻⁶` and at `1`, and the crate's `f64`
+/// values there are `≥ −4(n+2) ε · scale` (rounding of values that are exactly ≥ 0).
+#[test]
+fn nonnegative_just_inside_both_ends() {
+    let g = grid();
+    let tiny = q(1, 1_000_000);
+    for n in 1..=MAX_N {
+        let deg = Degree::new(n);
+        for w in [Which::Alpha, Which::Beta] {
+            let Some(lo) = lower_end(w, n) else { continue };
+            let inside = &lo + (Q::one() - &lo) * &tiny;
+            for p in [inside, Q::one()] {
+                let polys = deg.polys(&fam(w, p.clone()));
+                if let Some((i, t, v)) = first_negative(&polys, &g) {
+                    panic!("{w:?} n={n} p={p}: f_{i}({t}) = {v:e} < 0");
+                }
+                // The crate at the nearest double (which it must accept).
+                let pf = q_to_f64(&p);
+                assert!(interval(w, n).contains(pf), "{w:?} n={n}: {pf} rejected");
+                let scaler = fam(w, f64_to_q(pf)).scaler(n);
+                let mut out = vec![0.0; n + 1];
+                for t in &g {
+                    let tf = q_to_f64(t);
+                    basis::eval(family(w, pf), n, tf, &mut out).expect("admissible");
+                    let scale = scaler.values(tf);
+                    for (k, (&o, s)) in out.iter().zip(&scale).enumerate() {
+                        let bound = -4.0 * (n + 2) as f64 * f64::EPSILON * s;
+                        assert!(o >= bound, "{w:?} n={n} p={pf} t={tf}: f_{k} = {o:e}");
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// A negative value (exact) somewhere on the grid at `lo − (1 − lo)·10⁻³` and at
+/// `1 + 10⁻³`, and the crate rejects both.
+#[test]
+fn negative_just_outside_each_finite_end() {
+    let g = grid();
+    let margin = q(1, 1000);
+    for n in 1..=MAX_N {
+        let deg = Degree::new(n);
+        for w in [Which::Alpha, Which::Beta] {
+            let Some(lo) = lower_end(w, n) else { continue };
+            let below = &lo - (Q::one() - &lo) * &margin;
+            let above = Q::one() + &margin;
+            for p in [below, above] {
+                let neg = first_negative(&deg.polys(&fam(w, p.clone())), &g);
+                assert!(
+                    neg.is_some(),
+                    "{w:?} n={n} p={p}: no negative value on the grid"
+                );
+                let pf = q_to_f64(&p);
+                assert!(!interval(w, n).contains(pf), "{w:?} n={n}: {pf} accepted");
+                let mut out = vec![0.0; n + 1];
+                assert!(basis::eval(family(w, pf), n, 0.5, &mut out).is_err());
+            }
+        }
+    }
+}
+
+/// Exact determinant of the conversion matrix: nonzero at rational parameters across the
+/// interval (`lo + (1 − lo)·k/7`, `k = 1..=7`, and `lo + (1 − lo)/1000`), zero at the open
+/// lower end. For the degrees where the parameter has no effect, nonzero everywhere tried.
+#[test]
+fn conversion_matrix_nonsingular_inside_singular_at_lower_end() {
+    for n in 1..=MAX_N {
+        let deg = Degree::new(n);
+        for w in [Which::Alpha, Which::Beta] {
+            match lower_end(w, n) {
+                None => {
+                    for p in [q(-50, 1), q(-1, 3), q(2, 1), q(77, 1)] {
+                        let d = det(&deg.matrix(&fam(w, p.clone())));
+                        assert!(!d.is_zero(), "{w:?} n={n} p={p}: singular");
+                    }
+                }
+                Some(lo) => {
+                    let width = Q::one() - &lo;
+                    let mut ps: Vec<Q> = (1..=7).map(|k| &lo + &width * q(k, 7)).collect();
+                    ps.push(&lo + &width * q(1, 1000));
+                    for p in ps {
+                        let d = det(&deg.matrix(&fam(w, p.clone())));
+                        assert!(!d.is_zero(), "{w:?} n={n} p={p}: singular inside");
+                    }
+                    let d = det(&deg.matrix(&fam(w, lo.clone())));
+                    assert!(
+                        d.is_zero(),
+                        "{w:?} n={n}: det at the open lower end {lo} is {} (not singular)",
+                        q_to_f64(&d)
+                    );
+                }
+            }
+        }
+    }
+}
