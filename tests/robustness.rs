@@ -104,14 +104,30 @@ fn constructors_validate_degree_length_parameter_and_finiteness() {
         f64::INFINITY,
     ] {
         assert!(
-            matches!(AlphaCurve::new(p, bad), Err(Error::Parameter { name: "alpha", degree: 6, .. })),
+            matches!(
+                AlphaCurve::new(p, bad),
+                Err(Error::Parameter {
+                    name: "alpha",
+                    degree: 6,
+                    ..
+                })
+            ),
             "alpha = {bad}"
         );
         assert!(AlphaBasis::new(bad).is_err());
     }
-    for bad in [next_down(lo_b), -2.0, next_up(1.0), f64::NAN, f64::NEG_INFINITY] {
+    for bad in [
+        next_down(lo_b),
+        -2.0,
+        next_up(1.0),
+        f64::NAN,
+        f64::NEG_INFINITY,
+    ] {
         assert!(
-            matches!(BetaCurve::new(p, bad), Err(Error::Parameter { name: "beta", .. })),
+            matches!(
+                BetaCurve::new(p, bad),
+                Err(Error::Parameter { name: "beta", .. })
+            ),
             "beta = {bad}"
         );
         assert!(BetaBasis::new(bad).is_err());
@@ -178,8 +194,14 @@ fn evaluation_takes_any_t() {
         let s = c.eval_basis_sum(t);
         let d = eval::de_casteljau(c.bezier_points(), t).unwrap();
         let scale = h.abs().max_element().max(1.0);
-        assert!((h - s).abs().max_element() <= 1e-9 * scale, "t={t}: {h} vs {s}");
-        assert!((h - d).abs().max_element() <= 1e-9 * scale, "t={t}: {h} vs {d}");
+        assert!(
+            (h - s).abs().max_element() <= 1e-9 * scale,
+            "t={t}: {h} vs {s}"
+        );
+        assert!(
+            (h - d).abs().max_element() <= 1e-9 * scale,
+            "t={t}: {h} vs {d}"
+        );
     }
     // Basis values at any t, NaN for NaN.
     let mut out = [0.0; 7];
@@ -200,7 +222,9 @@ fn split_and_transform_refuse_non_finite() {
     assert!((l.eval(1.0) - c.eval(2.0)).length() < 1e-9 * c.eval(2.0).length().max(1.0));
     assert!((r.eval(0.0) - c.eval(2.0)).length() < 1e-9 * c.eval(2.0).length().max(1.0));
     // A split whose pieces overflow is refused, not returned with infinities.
-    let big: Vec<DVec2> = (0..=24).map(|i| DVec2::splat(1e300 * (i as f64 - 12.0))).collect();
+    let big: Vec<DVec2> = (0..=24)
+        .map(|i| DVec2::splat(1e300 * (i as f64 - 12.0)))
+        .collect();
     let b = Curve::bezier(&big).unwrap();
     assert!(matches!(b.split(1e10), Err(Error::NonFinite { .. })));
     // Transform results must be finite.
@@ -217,7 +241,11 @@ fn slice_functions_validate_lengths_and_parameters() {
     let mut out = vec![DVec2::ZERO; 6];
     assert!(matches!(
         convert::to_bezier(Family::Bernstein, &pts, &mut out),
-        Err(Error::Length { name: "out", expected: 7, actual: 6 })
+        Err(Error::Length {
+            name: "out",
+            expected: 7,
+            actual: 6
+        })
     ));
     assert!(matches!(
         convert::from_bezier(Family::Alpha(5.0), &pts, &mut [DVec2::ZERO; 7]),
@@ -234,8 +262,15 @@ fn slice_functions_validate_lengths_and_parameters() {
     convert::to_bezier(Family::Bernstein, &nanpts, &mut v).unwrap();
     assert!(v[2].x.is_nan());
     assert!(eval::horner(&nanpts, 0.5).unwrap().x.is_nan());
-    assert!(eval::basis_sum(Family::WangBall, &nanpts, 0.5).unwrap().x.is_nan());
-    for f in [eval::horner::<DVec2>, eval::de_casteljau, eval::horner_deriv] {
+    assert!(eval::basis_sum(Family::WangBall, &nanpts, 0.5)
+        .unwrap()
+        .x
+        .is_nan());
+    for f in [
+        eval::horner::<DVec2>,
+        eval::de_casteljau,
+        eval::horner_deriv,
+    ] {
         assert!(matches!(f(&[], 0.5), Err(Error::Length { .. })));
         assert!(matches!(f(&zigzag(25), 0.5), Err(Error::Degree { .. })));
     }
@@ -348,7 +383,8 @@ impl Rng {
 }
 
 fn in_range_pts(p: &[DVec2]) -> bool {
-    p.iter().all(|q| q.is_finite() && q.abs().max_element() <= 1e100)
+    p.iter()
+        .all(|q| q.is_finite() && q.abs().max_element() <= 1e100)
 }
 
 fn in_range_t(t: f64) -> bool {
@@ -456,8 +492,7 @@ fn random_and_extreme_inputs() {
             .map(|_| DVec2::new(rng.coord(), rng.coord()))
             .collect();
         let t = rng.t();
-        let ok = len >= 2
-            && len <= 25
+        let ok = (2..=25).contains(&len)
             && in_range_pts(&pts)
             && in_range_family(family, n)
             && in_range_t(t);
@@ -560,7 +595,12 @@ fn extreme_but_in_range_inputs_stay_finite() {
             } else {
                 -1e6
             };
-            for p in [lo, 1.0, 0.0, if iv.hi_f64().is_finite() { 1.0 } else { 1e6 }] {
+            for p in [
+                lo,
+                1.0,
+                0.0,
+                if iv.hi_f64().is_finite() { 1.0 } else { 1e6 },
+            ] {
                 fams.push(if alpha {
                     Family::Alpha(p)
                 } else {
