@@ -80,6 +80,15 @@ fn run<S: Scalar>(inp: &mut Input, n: usize, family: Family, t: S) {
         }
     }
     let _ = basis::check_degree(n).map_err(|e| check_error(&e));
+    // The family's own accessors.
+    let [(w0, _), (w1, _)] = family.blend();
+    if let Some(p) = family.parameter() {
+        assert!(w1.to_bits() == p.to_bits() || w1.is_nan());
+        assert_eq!(family.with_parameter(p).name(), family.name());
+    } else {
+        assert_eq!((w0, w1), (1.0, 0.0));
+        assert_eq!(family.with_parameter(inp.float()), family);
+    }
 }
 
 fn sextic(inp: &mut Input, t: f64) {
