@@ -86,7 +86,8 @@ macro_rules! exercise {
             match c.transform(|q| q * a + b) {
                 Ok(k) => {
                     assert_finite("transform", k.points());
-                    if in_range {
+                    // In range is about the new curve's own points (b may be near f64::MAX).
+                    if fam_ok && points_in_range(k.points()) {
                         assert_finite("transform", &k.to_bezier());
                     }
                 }

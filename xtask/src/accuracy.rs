@@ -179,6 +179,8 @@ pub fn run(args: &[String]) -> Result<(), String> {
                 "--release",
                 "--package",
                 "xtask",
+                "--bin",
+                "xtask",
                 "--",
                 "accuracy",
             ])
