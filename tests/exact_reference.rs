@@ -22,6 +22,17 @@ use num_traits::{One, Signed, Zero};
 
 const EPS: f64 = f64::EPSILON;
 
+/// A family, its exact typed matrix, the crate's matrix, the parameter.
+type MatrixCase = (Family, Vec<Vec<Q>>, [[f64; 7]; 7], f64);
+/// The paper's polynomials, exact V (eq. 7/15), the crate's V, and `t ↦ [eval, basis sum,
+/// deriv]` of the crate's curve.
+type SexticCase = (
+    Vec<Poly>,
+    Vec<QPoint>,
+    [DVec2; 7],
+    Box<dyn Fn(f64) -> [DVec2; 3]>,
+);
+
 // ---------------------------------------------------------------------------------------------
 // The paper's polynomials, typed from SPEC §2 and §3
 // ---------------------------------------------------------------------------------------------
@@ -368,7 +379,7 @@ fn sextic_matrices_entry_for_entry() {
         EPS,
     );
     let mut neg = ErrorTracker::new("M/N entries, negative parameter", 4.0, EPS);
-    let cases: Vec<(Family, Vec<Vec<Q>>, [[f64; 7]; 7], f64)> = ALPHAS
+    let cases: Vec<MatrixCase> = ALPHAS
         .iter()
         .map(|&a| {
             let m = AlphaBasis::new(a).expect("admissible").bernstein_matrix();
@@ -639,12 +650,7 @@ fn sextic_curve_points_and_bezier_polygons() {
     for (k, &param) in ALPHAS.iter().chain(BETAS.iter()).enumerate() {
         let is_alpha = k < ALPHAS.len();
         let aq = f64_to_q(param);
-        let (polys, v_exact, v, c_eval): (
-            Vec<Poly>,
-            Vec<QPoint>,
-            [DVec2; 7],
-            Box<dyn Fn(f64) -> [DVec2; 3]>,
-        ) = if is_alpha {
+        let (polys, v_exact, v, c_eval): SexticCase = if is_alpha {
             let c = AlphaCurve::new(p, param).expect("admissible");
             assert_eq!(c.alpha(), param);
             (
