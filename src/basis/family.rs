@@ -104,29 +104,43 @@ impl Family {
 
     /// Coefficient of `B_j` in basis function `i` of degree `n`: the blend of the classic
     /// closed forms ([`Monomial::bernstein_coefficient`]). No validation.
+    ///
+    /// Where both blended functions are the same monomial (e.g. Wang-Ball = Said-Ball for
+    /// `n ≤ 3`, or the middle Said-Ball and Bernstein functions) the blend is that monomial
+    /// itself (the weights sum to 1), so the parameter cannot spoil it by rounding.
     #[inline]
     pub fn bernstein_entry(self, n: usize, i: usize, j: usize) -> f64 {
         let [(w0, k0), (w1, k1)] = self.blend();
-        let e0 = k0.term(n, i).bernstein_coefficient(n, j);
+        let (m0, m1) = (k0.term(n, i), k1.term(n, i));
+        let e0 = m0.bernstein_coefficient(n, j);
+        if m0 == m1 {
+            return e0;
+        }
         if w1 == 0.0 {
             return w0 * e0;
         }
-        w0 * e0 + w1 * k1.term(n, i).bernstein_coefficient(n, j)
+        w0 * e0 + w1 * m1.bernstein_coefficient(n, j)
     }
 
     /// Values of the `n + 1` functions at `t` into `out[..=n]`. No validation (`n ≤ 24`,
     /// `out.len() > n` required; shorter `out` is filled as far as it goes).
+    ///
+    /// A function that is the same monomial in both blended bases is evaluated once, without
+    /// the weights: e.g. for `n ≤ 3` every finite `α` is admissible and gives Wang-Ball values
+    /// exactly, even for `|α| ~ 1e300` where `(1 − α)·W + α·W` would round to 0.
     #[inline]
     pub fn eval_unchecked<S: Scalar>(self, n: usize, t: S, out: &mut [S]) {
         let (tp, sp) = powers(n, t);
         let [(w0, k0), (w1, k1)] = self.blend();
         let (w0, w1) = (S::from_f64(w0), S::from_f64(w1));
         for (i, o) in out.iter_mut().enumerate().take(n + 1) {
-            let v0 = k0.term(n, i).value(&tp, &sp);
-            *o = if k0 == k1 {
+            let (m0, m1) = (k0.term(n, i), k1.term(n, i));
+            let v0 = m0.value(&tp, &sp);
+            // Identical monomials: the blend is the monomial (weights sum to 1).
+            *o = if m0 == m1 {
                 v0
             } else {
-                w0 * v0 + w1 * k1.term(n, i).value(&tp, &sp)
+                w0 * v0 + w1 * m1.value(&tp, &sp)
             };
         }
     }
@@ -138,11 +152,13 @@ impl Family {
         let [(w0, k0), (w1, k1)] = self.blend();
         let (w0, w1) = (S::from_f64(w0), S::from_f64(w1));
         for (i, o) in out.iter_mut().enumerate().take(n + 1) {
-            let v0 = k0.term(n, i).derivative(&tp, &sp);
-            *o = if k0 == k1 {
+            let (m0, m1) = (k0.term(n, i), k1.term(n, i));
+            let v0 = m0.derivative(&tp, &sp);
+            // Identical monomials: the blend is the monomial (weights sum to 1).
+            *o = if m0 == m1 {
                 v0
             } else {
-                w0 * v0 + w1 * k1.term(n, i).derivative(&tp, &sp)
+                w0 * v0 + w1 * m1.derivative(&tp, &sp)
             };
         }
     }
