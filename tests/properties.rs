@@ -231,6 +231,41 @@ proptest! {
         }
     }
 
+    /// Where the parameter has no effect (α for n ≤ 3, where Wang-Ball = Said-Ball; β for
+    /// n ≤ 2, where Said-Ball = Bernstein) every finite parameter is admissible, and the basis,
+    /// its derivatives, its matrix and curves must not depend on it, even for huge values:
+    /// values within `4(n+2) ε · scale_i` of the classic basis (scale of the classic terms,
+    /// independent of the parameter), matrices within `2 ε`, curve points within
+    /// `1e−13 · size`.
+    #[test]
+    fn parameter_without_effect(n in 1usize..=3, p in prop_oneof![-1e300f64..1e300, -1e6f64..1e6, -3.0f64..3.0],
+                                is_alpha in any::<bool>(), t in unit(),
+                                c in prop::collection::vec(prop::array::uniform2(-100.0f64..100.0), 4)) {
+        let (f, g) = if is_alpha || n == 3 {
+            (Family::Alpha(p), Family::WangBall)
+        } else {
+            (Family::Beta(p), Family::SaidBall)
+        };
+        let (v, w) = (basis_values(f, n, t), basis_values(g, n, t));
+        let (dv, dw) = (basis_derivs(f, n, t), basis_derivs(g, n, t));
+        let sc = twin(g).scaler(n);
+        let (s, ds) = (sc.values(t), sc.derivs(t));
+        for i in 0..=n {
+            let k = 4.0 * (n + 2) as f64 * EPS;
+            prop_assert!((v[i] - w[i]).abs() <= k * s[i], "{:?} f_{}: {:e} vs {:e}", f, i, v[i], w[i]);
+            prop_assert!((dv[i] - dw[i]).abs() <= k * ds[i], "{:?} f_{}': {:e} vs {:e}", f, i, dv[i], dw[i]);
+        }
+        let (m, mg) = (matrix(f, n), matrix(g, n));
+        for i in 0..=n {
+            for j in 0..=n {
+                prop_assert!((m[i][j] - mg[i][j]).abs() <= 2.0 * EPS * mg[i][j].abs(), "{:?} M[{}][{}]", f, i, j);
+            }
+        }
+        let pts: Vec<DVec2> = c[..=n].iter().map(|&[x, y]| DVec2::new(x, y)).collect();
+        let (cf, cg) = (Curve::new(f, &pts).expect("admissible"), Curve::new(g, &pts).expect("valid"));
+        prop_assert!(dist(cf.eval(t), cg.eval(t)) <= 1e-13 * size(&pts));
+    }
+
     /// `Σ_j M_ij B_j(t) = f_i(t)` within `4(n+2) ε (scale_i + Σ_j |M_ij| B_j(t))`.
     #[test]
     fn matrix_times_bernstein_is_the_basis((n, f) in degree_family(), t in unit()) {
