@@ -310,3 +310,128 @@ fn conversion_matrix_nonsingular_inside_singular_at_lower_end() {
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// No singular parameter anywhere inside: det as a polynomial in the parameter, Sturm count
+// ---------------------------------------------------------------------------------------------
+
+/// `det((1 − p) K0 + p K1)` as an exact polynomial in `p`: every row of the matrix is affine
+/// in `p`, so the determinant has degree ≤ n + 1; interpolated (Newton divided differences)
+/// from exact determinants at `p = 0, 1, …, n + 1`, and checked at one more point.
+fn det_polynomial(deg: &Degree, w: Which) -> Poly {
+    let n = deg.n;
+    let xs: Vec<Q> = (0..=n as i64 + 1).map(qi).collect();
+    let mut c: Vec<Q> = xs
+        .iter()
+        .map(|x| det(&deg.matrix(&fam(w, x.clone()))))
+        .collect();
+    for k in 1..c.len() {
+        for i in (k..c.len()).rev() {
+            c[i] = (&c[i] - &c[i - 1]) / (&xs[i] - &xs[i - k]);
+        }
+    }
+    let mut p = Poly::zero();
+    for i in (0..c.len()).rev() {
+        let lin = Poly::lin(&[-xs[i].clone(), Q::one()]);
+        p = &(&p * &lin) + &Poly::constant(c[i].clone());
+    }
+    let x = q(-1, 3);
+    assert_eq!(
+        p.eval(&x),
+        det(&deg.matrix(&fam(w, x.clone()))),
+        "{w:?} n={n}: interpolation"
+    );
+    p
+}
+
+/// Remainder of `a` divided by `b` (exact long division).
+fn rem(a: &Poly, b: &Poly) -> Poly {
+    let mut r = a.clone();
+    let db = b.degree();
+    let lb = b.coeff(db);
+    while !r.is_zero() && r.degree() >= db {
+        let k = r.degree() - db;
+        let f = r.coeff(r.degree()) / &lb;
+        let mut sh = vec![Q::zero(); k];
+        sh.push(f);
+        r = &r - &(&Poly::from_coeffs(sh) * b);
+    }
+    r
+}
+
+/// `p` times a positive constant making its coefficients coprime integers (same signs
+/// everywhere, so the Sturm sign counts are unchanged; keeps the numbers small).
+fn primitive(p: &Poly) -> Poly {
+    if p.is_zero() {
+        return p.clone();
+    }
+    let cs: Vec<Q> = (0..=p.degree()).map(|k| p.coeff(k)).collect();
+    let l = cs.iter().fold(BigInt::one(), |l, x| lcm(&l, x.denom()));
+    let ints: Vec<BigInt> = cs.iter().map(|x| x.numer() * (&l / x.denom())).collect();
+    let g = ints.iter().fold(BigInt::zero(), |g, x| gcd(&g, x));
+    Poly::from_coeffs(ints.into_iter().map(|x| Q::from_integer(x / &g)).collect())
+}
+
+/// `p / (x − a)` for a root `a` (synthetic division).
+fn deflate(p: &Poly, a: &Q) -> Poly {
+    let d = p.degree();
+    let mut out = vec![Q::zero(); d];
+    let mut acc = Q::zero();
+    for k in (1..=d).rev() {
+        acc = acc * a + p.coeff(k);
+        out[k - 1] = acc.clone();
+    }
+    Poly::from_coeffs(out)
+}
+
+/// Number of sign changes of the Sturm sequence at `x`.
+fn sign_changes(seq: &[Poly], x: &Q) -> usize {
+    let signs: Vec<bool> = seq
+        .iter()
+        .map(|p| p.eval(x))
+        .filter(|v| !v.is_zero())
+        .map(|v| v > Q::zero())
+        .collect();
+    signs.windows(2).filter(|w| w[0] != w[1]).count()
+}
+
+/// The determinant of the conversion matrix has the open lower end as a root and no root in
+/// `(lo, 1]` (Sturm's theorem on the determinant with the factor `(p − lo)` divided out), and
+/// is a nonzero constant where the parameter has no effect. Heavier than the tests above, so
+/// run on every degree but with one Sturm sequence per family.
+#[test]
+fn no_singular_parameter_inside_the_interval() {
+    for n in 1..=MAX_N {
+        let deg = Degree::new(n);
+        for w in [Which::Alpha, Which::Beta] {
+            let mut d = det_polynomial(&deg, w);
+            let Some(lo) = lower_end(w, n) else {
+                assert_eq!(d.degree(), 0, "{w:?} n={n}: det depends on the parameter");
+                assert!(!d.is_zero(), "{w:?} n={n}: singular");
+                continue;
+            };
+            let mut mult = 0;
+            while d.eval(&lo).is_zero() {
+                d = deflate(&d, &lo);
+                mult += 1;
+            }
+            assert!(
+                mult >= 1,
+                "{w:?} n={n}: det does not vanish at the lower end {lo}"
+            );
+            assert!(!d.eval(&Q::one()).is_zero(), "{w:?} n={n}: singular at 1");
+            let mut seq = vec![primitive(&d), primitive(&d.deriv())];
+            while !seq[seq.len() - 1].is_zero() {
+                let k = seq.len();
+                let r = rem(&seq[k - 2], &seq[k - 1]);
+                seq.push(primitive(&-&r));
+            }
+            seq.pop();
+            let roots = sign_changes(&seq, &lo) - sign_changes(&seq, &Q::one());
+            assert_eq!(
+                roots, 0,
+                "{w:?} n={n}: det has {roots} root(s) in ({lo}, 1]"
+            );
+        }
+    }
+}

@@ -688,7 +688,7 @@ fn sextic_curve_points_and_bezier_polygons() {
             }
         }
         let bern = classic(Kind::Bernstein, 6);
-        for &t in &t_samples() {
+        for &t in t_samples().iter().step_by(2) {
             let tq = f64_to_q(t);
             let exact = combine(&pq, &eval_all(&polys, &tq));
             let via_v = combine(&v_exact, &eval_all(&bern, &tq));

@@ -250,9 +250,14 @@ impl Mul for &Poly {
     }
 }
 
-/// `coeff · t^a · (1 − t)^b`.
+/// `coeff · t^a · (1 − t)^b = Σ_k coeff · C(b, k) (−1)^k t^(a+k)` (binomial expansion).
 pub fn monomial(coeff: Q, a: usize, b: usize) -> Poly {
-    (&Poly::t().pow(a) * &Poly::s().pow(b)).scale(&coeff)
+    let mut c = vec![Q::zero(); a + b + 1];
+    for k in 0..=b {
+        let x = &coeff * binom_q(b, k);
+        c[a + k] = if k % 2 == 0 { x } else { -x };
+    }
+    Poly::from_coeffs(c)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -598,12 +603,14 @@ pub fn det(m: &[Vec<Q>]) -> Q {
     Q::from_integer(sign * prev) / scale
 }
 
-fn lcm(a: &BigInt, b: &BigInt) -> BigInt {
+/// Least common multiple.
+pub fn lcm(a: &BigInt, b: &BigInt) -> BigInt {
     let g = gcd(a, b);
     (a / &g) * b
 }
 
-fn gcd(a: &BigInt, b: &BigInt) -> BigInt {
+/// Greatest common divisor (nonnegative).
+pub fn gcd(a: &BigInt, b: &BigInt) -> BigInt {
     let (mut x, mut y) = (a.abs(), b.abs());
     while !y.is_zero() {
         let r = &x % &y;
@@ -692,8 +699,8 @@ pub struct Degree {
     pub n: usize,
     /// Bernstein, Said-Ball, Wang-Ball polynomials.
     pub polys: [Vec<Poly>; 3],
-    /// Their Bernstein matrices, solved from the power basis.
-    pub matrices: [Vec<Vec<Q>>; 3],
+    /// Their Bernstein matrices, solved from the power basis (computed on first use).
+    matrices: std::cell::OnceCell<[Vec<Vec<Q>>; 3]>,
 }
 
 fn kind_index(k: Kind) -> usize {
@@ -708,8 +715,17 @@ impl Degree {
     /// Builds the reference for degree `n`.
     pub fn new(n: usize) -> Degree {
         let polys = [Kind::Bernstein, Kind::Said, Kind::Wang].map(|k| classic(k, n));
-        let matrices = [0, 1, 2].map(|k| to_bernstein(&polys[k], n));
-        Degree { n, polys, matrices }
+        Degree {
+            n,
+            polys,
+            matrices: std::cell::OnceCell::new(),
+        }
+    }
+
+    /// The three classic matrices.
+    pub fn matrices(&self) -> &[Vec<Vec<Q>>; 3] {
+        self.matrices
+            .get_or_init(|| [0, 1, 2].map(|k| to_bernstein(&self.polys[k], self.n)))
     }
 
     /// The family's `n + 1` polynomials.
@@ -726,8 +742,8 @@ impl Degree {
     pub fn matrix(&self, fam: &Fam) -> Vec<Vec<Q>> {
         let [(w0, k0), (w1, k1)] = fam.parts();
         let (a, b) = (
-            &self.matrices[kind_index(k0)],
-            &self.matrices[kind_index(k1)],
+            &self.matrices()[kind_index(k0)],
+            &self.matrices()[kind_index(k1)],
         );
         a.iter()
             .zip(b)
@@ -739,8 +755,8 @@ impl Degree {
     pub fn matrix_scale(&self, fam: &Fam) -> Vec<Vec<f64>> {
         let [(w0, k0), (w1, k1)] = fam.parts();
         let (a, b) = (
-            &self.matrices[kind_index(k0)],
-            &self.matrices[kind_index(k1)],
+            &self.matrices()[kind_index(k0)],
+            &self.matrices()[kind_index(k1)],
         );
         a.iter()
             .zip(b)
