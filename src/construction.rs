@@ -25,10 +25,20 @@ const fn level_start(n: usize, k: usize) -> usize {
     k * (n + 1) - k * (k.saturating_sub(1)) / 2
 }
 
+/// The largest `k` with `k(k + 1)/2 ≤ cap`: the longest polygon whose triangle fits `cap`.
+const fn max_len(cap: usize) -> usize {
+    let mut k = 0;
+    while (k + 1) * (k + 2) / 2 <= cap {
+        k += 1;
+    }
+    k
+}
+
 impl<P: Point, const CAP: usize> Construction<P, CAP> {
     /// Builds the triangle of `bezier` (degree `bezier.len() − 1`) at `t`.
     ///
-    /// Errors when the triangle does not fit `CAP` or `bezier` is empty.
+    /// Errors ([`Error::Length`], naming the longest polygon that fits) when the triangle
+    /// does not fit `CAP` or `bezier` is empty.
     ///
     /// ```
     /// use ballcurve::Construction;
@@ -43,7 +53,8 @@ impl<P: Point, const CAP: usize> Construction<P, CAP> {
         if k == 0 || need > CAP {
             return Err(Error::Length {
                 name: "bezier",
-                expected: CAP,
+                // The longest polygon whose triangle fits (at least 1 point is needed).
+                expected: if k == 0 { 1 } else { max_len(CAP) },
                 actual: k,
             });
         }
