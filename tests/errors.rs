@@ -338,12 +338,15 @@ fn wrong_out_length() {
         2,
         0,
     );
-    // a construction that does not fit its capacity
+    // A construction that does not fit its capacity names the longest polygon that fits:
+    // 10 triangle points hold a polygon of 4 (4·5/2 = 10), 28 one of 7.
     let r = ballcurve::Construction::<f64, 10>::new(&[0.0; 5], 0.5).map(drop);
-    assert!(
-        matches!(r, Err(Error::Length { name: "bezier", .. })),
-        "{r:?}"
-    );
+    assert_length_error(r, "bezier", 4, 5);
+    assert!(ballcurve::Construction::<f64, 10>::new(&[0.0; 4], 0.5).is_ok());
+    let r = ballcurve::Construction::<f64, 28>::new(&[0.0; 8], 0.5).map(drop);
+    assert_length_error(r, "bezier", 7, 8);
+    let r = ballcurve::Construction::<f64, 28>::new(&[], 0.5).map(drop);
+    assert_length_error(r, "bezier", 1, 0);
 }
 
 fn assert_nonfinite(r: Result<(), Error>, name: &str, index: usize) {
