@@ -3,7 +3,7 @@
 use super::Monomial;
 use crate::math::binomial;
 
-/// `B_i` of degree `n` as a monomial (`i ≤ n`).
+/// `B_i` of degree `n` as a monomial (`i ≤ n ≤ 24`; otherwise [`Monomial::ZERO`]).
 ///
 /// ```
 /// use ballcurve::basis::{bernstein, Monomial};
@@ -11,6 +11,9 @@ use crate::math::binomial;
 /// ```
 #[inline]
 pub const fn term(n: usize, i: usize) -> Monomial {
+    if i > n || n > super::MAX_DEGREE {
+        return Monomial::ZERO;
+    }
     Monomial {
         coeff: binomial(n, i),
         t_pow: i,

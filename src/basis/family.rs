@@ -1,4 +1,4 @@
-use super::{bernstein, check_degree, powers, said_ball, wang_ball, Monomial};
+use super::{bernstein, check_degree, powers, said_ball, wang_ball, Monomial, MAX_DEGREE};
 use crate::domain;
 use crate::error::Error;
 use crate::point::Scalar;
@@ -15,7 +15,8 @@ pub enum Classic {
 }
 
 impl Classic {
-    /// Basis function `i` of degree `n` (`i ≤ n`) as a monomial `c t^a s^b`.
+    /// Basis function `i` of degree `n` (`i ≤ n ≤ 24`) as a monomial `c t^a s^b`
+    /// ([`Monomial::ZERO`] out of range).
     #[inline]
     pub const fn term(self, n: usize, i: usize) -> Monomial {
         match self {
@@ -103,13 +104,17 @@ impl Family {
     }
 
     /// Coefficient of `B_j` in basis function `i` of degree `n`: the blend of the classic
-    /// closed forms ([`Monomial::bernstein_coefficient`]). No validation.
+    /// closed forms ([`Monomial::bernstein_coefficient`]). No validation of the parameter;
+    /// NaN for `n > 24`, `i > n` or `j > n`.
     ///
     /// Where both blended functions are the same monomial (e.g. Wang-Ball = Said-Ball for
     /// `n ≤ 3`, or the middle Said-Ball and Bernstein functions) the blend is that monomial
     /// itself (the weights sum to 1), so the parameter cannot spoil it by rounding.
     #[inline]
     pub fn bernstein_entry(self, n: usize, i: usize, j: usize) -> f64 {
+        if n > MAX_DEGREE || i > n || j > n {
+            return f64::NAN;
+        }
         let [(w0, k0), (w1, k1)] = self.blend();
         let (m0, m1) = (k0.term(n, i), k1.term(n, i));
         let e0 = m0.bernstein_coefficient(n, j);
@@ -122,14 +127,21 @@ impl Family {
         w0 * e0 + w1 * m1.bernstein_coefficient(n, j)
     }
 
-    /// Values of the `n + 1` functions at `t` into `out[..=n]`. No validation (`n ≤ 24`,
-    /// `out.len() > n` required; shorter `out` is filled as far as it goes).
+    /// Values of the `n + 1` functions at `t` into `out[..=n]`. No validation of the
+    /// parameter; `out.len() > n` expected (a shorter `out` is filled as far as it goes);
+    /// NaN for `n > 24`.
     ///
     /// A function that is the same monomial in both blended bases is evaluated once, without
     /// the weights: e.g. for `n ≤ 3` every finite `α` is admissible and gives Wang-Ball values
     /// exactly, even for `|α| ~ 1e300` where `(1 − α)·W + α·W` would round to 0.
     #[inline]
     pub fn eval_unchecked<S: Scalar>(self, n: usize, t: S, out: &mut [S]) {
+        if n > MAX_DEGREE {
+            out.iter_mut()
+                .take(n + 1)
+                .for_each(|o| *o = S::from_f64(f64::NAN));
+            return;
+        }
         let (tp, sp) = powers(n, t);
         let [(w0, k0), (w1, k1)] = self.blend();
         let (w0, w1) = (S::from_f64(w0), S::from_f64(w1));
@@ -145,9 +157,16 @@ impl Family {
         }
     }
 
-    /// Derivatives of the `n + 1` functions at `t` into `out[..=n]`. No validation.
+    /// Derivatives of the `n + 1` functions at `t` into `out[..=n]`. No validation of the
+    /// parameter; NaN for `n > 24`.
     #[inline]
     pub fn deriv_unchecked<S: Scalar>(self, n: usize, t: S, out: &mut [S]) {
+        if n > MAX_DEGREE {
+            out.iter_mut()
+                .take(n + 1)
+                .for_each(|o| *o = S::from_f64(f64::NAN));
+            return;
+        }
         let (tp, sp) = powers(n, t);
         let [(w0, k0), (w1, k1)] = self.blend();
         let (w0, w1) = (S::from_f64(w0), S::from_f64(w1));

@@ -60,6 +60,14 @@ pub struct Monomial {
 }
 
 impl Monomial {
+    /// The zero function `0 · t⁰ s⁰`: what the `term` functions return for an index above
+    /// the degree or a degree above [`MAX_DEGREE`] (instead of panicking).
+    pub const ZERO: Monomial = Monomial {
+        coeff: 0,
+        t_pow: 0,
+        s_pow: 0,
+    };
+
     /// The mirror image `f(1 − t)`: swaps the powers of `t` and `s`.
     #[inline]
     pub const fn mirror(self) -> Monomial {
@@ -70,15 +78,23 @@ impl Monomial {
         }
     }
 
-    /// `c · t^a · s^b` from tables of powers `tp[k] = t^k`, `sp[k] = s^k`.
+    /// `c · t^a · s^b` from tables of powers `tp[k] = t^k`, `sp[k] = s^k`
+    /// (NaN if a table is too short).
     #[inline(always)]
     pub fn value<S: Scalar>(self, tp: &[S], sp: &[S]) -> S {
-        S::from_f64(self.coeff as f64) * tp[self.t_pow] * sp[self.s_pow]
+        match (tp.get(self.t_pow), sp.get(self.s_pow)) {
+            (Some(&x), Some(&y)) => S::from_f64(self.coeff as f64) * x * y,
+            _ => S::from_f64(f64::NAN),
+        }
     }
 
-    /// Derivative `c · (a t^(a−1) s^b − b t^a s^(b−1))` from tables of powers.
+    /// Derivative `c · (a t^(a−1) s^b − b t^a s^(b−1))` from tables of powers
+    /// (NaN if a table is too short).
     #[inline(always)]
     pub fn derivative<S: Scalar>(self, tp: &[S], sp: &[S]) -> S {
+        if self.t_pow >= tp.len() || self.s_pow >= sp.len() {
+            return S::from_f64(f64::NAN);
+        }
         let mut d = S::ZERO;
         if self.t_pow > 0 {
             d = d + S::from_f64(self.t_pow as f64) * tp[self.t_pow - 1] * sp[self.s_pow];
@@ -95,8 +111,12 @@ impl Monomial {
     /// `c · C(n−a−b, j−a) / C(n, j)` for `a ≤ j ≤ n − b`, else 0.
     ///
     /// Numerator and denominator are exact integers, so the result is correctly rounded.
+    /// NaN for `n >` [`MAX_DEGREE`] (where the integers could overflow).
     #[inline]
     pub fn bernstein_coefficient(self, n: usize, j: usize) -> f64 {
+        if n > MAX_DEGREE {
+            return f64::NAN;
+        }
         let k = self.t_pow + self.s_pow;
         if j < self.t_pow || j + self.s_pow > n || k > n {
             return 0.0;

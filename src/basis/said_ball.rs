@@ -9,7 +9,7 @@
 use super::Monomial;
 use crate::math::binomial;
 
-/// `S_i` of degree `n` as a monomial (`i ≤ n`).
+/// `S_i` of degree `n` as a monomial (`i ≤ n ≤ 24`; otherwise [`Monomial::ZERO`]).
 ///
 /// ```
 /// use ballcurve::basis::{said_ball, Monomial};
@@ -19,6 +19,9 @@ use crate::math::binomial;
 /// ```
 #[inline]
 pub const fn term(n: usize, i: usize) -> Monomial {
+    if i > n || n > super::MAX_DEGREE {
+        return Monomial::ZERO;
+    }
     let m = n / 2;
     let lower_end = n.div_ceil(2); // indices < lower_end form the lower half
     if i < lower_end {

@@ -9,7 +9,7 @@
 
 use super::Monomial;
 
-/// `W_i` of degree `n` as a monomial (`i ≤ n`).
+/// `W_i` of degree `n` as a monomial (`i ≤ n ≤ 24`; otherwise [`Monomial::ZERO`]).
 ///
 /// ```
 /// use ballcurve::basis::{wang_ball, Monomial};
@@ -19,6 +19,9 @@ use super::Monomial;
 /// ```
 #[inline]
 pub const fn term(n: usize, i: usize) -> Monomial {
+    if i > n || n > super::MAX_DEGREE {
+        return Monomial::ZERO;
+    }
     let m = n / 2;
     let half_up = n.div_ceil(2);
     if i < m {
