@@ -577,3 +577,54 @@ fn huge_t_does_not_panic() {
     // The overflow shows as infinities, not as a wrong finite value.
     assert!(!a.eval(1e300).is_finite());
 }
+
+/// The public low-level helpers (`Family::eval_unchecked`, `deriv_unchecked`,
+/// `bernstein_entry`, `Classic::term`, `Monomial::value`/`derivative`/
+/// `bernstein_coefficient`) skip validation for speed, but out-of-contract input (degree
+/// above 24, index above the degree, short power tables) must not panic: it yields NaN (values)
+/// or the zero function (terms), never an index or overflow panic.
+#[test]
+fn unchecked_helpers_do_not_panic() {
+    use ballcurve::basis::{Classic, Monomial};
+    for n in [40usize, 25, 70, 200] {
+        let mut out = vec![0.0f64; n + 1];
+        for f in [
+            Family::Bernstein,
+            Family::SaidBall,
+            Family::WangBall,
+            Family::Alpha(0.5),
+            Family::Beta(0.5),
+        ] {
+            f.eval_unchecked(n, 0.5, &mut out);
+            assert!(out.iter().all(|x| x.is_nan()), "{f:?} n={n}: {out:?}");
+            f.deriv_unchecked(n, 0.5, &mut out);
+            assert!(out.iter().all(|x| x.is_nan()), "{f:?} n={n}");
+            assert!(f.bernstein_entry(n, 1, 1).is_nan(), "{f:?} n={n}");
+        }
+    }
+    for f in [Family::SaidBall, Family::WangBall, Family::Beta(0.5)] {
+        // index above the degree
+        assert!(f.bernstein_entry(6, 7, 2).is_nan());
+        assert!(f.bernstein_entry(6, 2, 9).is_nan());
+    }
+    for c in [Classic::Bernstein, Classic::SaidBall, Classic::WangBall] {
+        let zero = Monomial {
+            coeff: 0,
+            t_pow: 0,
+            s_pow: 0,
+        };
+        assert_eq!(c.term(6, 7), zero, "{c:?}");
+        assert_eq!(c.term(200, 100), zero, "{c:?}");
+        assert!(c.term(6, 2).coeff > 0);
+    }
+    let m = Monomial {
+        coeff: 3,
+        t_pow: 5,
+        s_pow: 2,
+    };
+    let short = [1.0f64, 0.5];
+    assert!(m.value(&short, &short).is_nan());
+    assert!(m.derivative(&short, &short).is_nan());
+    assert!(m.bernstein_coefficient(200, 100).is_nan());
+    assert_eq!(m.bernstein_coefficient(7, 5), 3.0 / 21.0);
+}
