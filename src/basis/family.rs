@@ -110,21 +110,30 @@ impl Family {
     /// Where both blended functions are the same monomial (e.g. Wang-Ball = Said-Ball for
     /// `n ≤ 3`, or the middle Said-Ball and Bernstein functions) the blend is that monomial
     /// itself (the weights sum to 1), so the parameter cannot spoil it by rounding.
+    /// Otherwise `(a0 + p (a1 − a0)) / C(n, j)` with the exact integer numerators `a0, a1` of
+    /// the two closed forms and the parameter `p`, evaluated with error-free transformations:
+    /// every entry is within about 1 ulp of the exact value for the given `p`, also where the
+    /// blend cancels near the lower end of the admissible interval.
     #[inline]
     pub fn bernstein_entry(self, n: usize, i: usize, j: usize) -> f64 {
         if n > MAX_DEGREE || i > n || j > n {
             return f64::NAN;
         }
-        let [(w0, k0), (w1, k1)] = self.blend();
+        let [(_, k0), (w1, k1)] = self.blend();
         let (m0, m1) = (k0.term(n, i), k1.term(n, i));
-        let e0 = m0.bernstein_coefficient(n, j);
-        if m0 == m1 {
-            return e0;
+        // Identical functions, or weight 0 on the second one (then w0 = 1 − 0 = 1).
+        if m0 == m1 || w1 == 0.0 {
+            return m0.bernstein_coefficient(n, j);
         }
-        if w1 == 0.0 {
-            return w0 * e0;
-        }
-        w0 * e0 + w1 * m1.bernstein_coefficient(n, j)
+        // Both coefficients share the denominator C(n, j): with exact integer numerators
+        // a0, a1 and the parameter p = w1 (w0 = 1 − p) the entry is (a0 + p (a1 − a0)) / C(n, j).
+        // The numerator is computed with error-free transformations, so even where it
+        // cancels (p near the lower end of the interval) the entry stays within ~1 ulp.
+        let a0 = m0.bernstein_numerator(n, j) as f64;
+        let d = m1.bernstein_numerator(n, j) as f64 - a0; // exact: integers < 2^53
+        let (prod, prod_err) = two_product(w1, d);
+        let (sum, sum_err) = two_sum(a0, prod);
+        (sum + (sum_err + prod_err)) / crate::math::binomial(n, j) as f64
     }
 
     /// Values of the `n + 1` functions at `t` into `out[..=n]`. No validation of the
@@ -181,4 +190,27 @@ impl Family {
             };
         }
     }
+}
+
+/// `a · b = p + e` exactly (Dekker's product with Veltkamp splitting; no FMA needed).
+#[inline]
+fn two_product(a: f64, b: f64) -> (f64, f64) {
+    fn split(x: f64) -> (f64, f64) {
+        let c = 134_217_729.0 * x; // 2^27 + 1
+        let hi = c - (c - x);
+        (hi, x - hi)
+    }
+    let p = a * b;
+    let (ah, al) = split(a);
+    let (bh, bl) = split(b);
+    let e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+    (p, e)
+}
+
+/// `a + b = s + e` exactly (Knuth's two-sum).
+#[inline]
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
 }

@@ -117,12 +117,18 @@ impl Monomial {
         if n > MAX_DEGREE {
             return f64::NAN;
         }
+        self.bernstein_numerator(n, j) as f64 / crate::math::binomial(n, j) as f64
+    }
+
+    /// The exact numerator `c · C(n−a−b, j−a)` of [`Monomial::bernstein_coefficient`] over
+    /// the common denominator `C(n, j)` (0 outside `a ≤ j ≤ n − b`; `n ≤ 24` assumed).
+    #[inline]
+    pub(crate) fn bernstein_numerator(self, n: usize, j: usize) -> u64 {
         let k = self.t_pow + self.s_pow;
         if j < self.t_pow || j + self.s_pow > n || k > n {
-            return 0.0;
+            return 0;
         }
-        let num = self.coeff * crate::math::binomial(n - k, j - self.t_pow);
-        num as f64 / crate::math::binomial(n, j) as f64
+        self.coeff * crate::math::binomial(n - k, j - self.t_pow)
     }
 }
 
