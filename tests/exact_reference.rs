@@ -366,19 +366,13 @@ fn sextic_beta_basis_against_definition_3() {
 // (b) M(α), N(β) entry for entry
 // ---------------------------------------------------------------------------------------------
 
-/// Every entry within 2 ulp of the exact typed entry (`|err| ≤ 2 ε |exact|`), and exact zeros
-/// where the paper has zeros. Entries are blends `w0·e0 + w1·e1` of correctly rounded classic
-/// entries; for negative parameters cancellation can cost a little more, so the bound there is
-/// `2 ε |exact| + 2 ε (|w0 e0| + |w1 e1|)`.
+/// Every entry within 2 ulp of the exact typed entry (`|err| ≤ 2 ε |exact|`), for every
+/// parameter including negative ones where the blend cancels (e.g. `(4 + 6α)/15` at
+/// `α = −0.666`), and exact zeros where the paper has zeros.
 #[test]
 fn sextic_matrices_entry_for_entry() {
     let deg = Degree::new(6);
-    let mut rel = ErrorTracker::new(
-        "M/N entries, parameter in [0,1] (units of eps*|exact|)",
-        2.0,
-        EPS,
-    );
-    let mut neg = ErrorTracker::new("M/N entries, negative parameter", 4.0, EPS);
+    let mut rel = ErrorTracker::new("M/N entries (units of eps*|exact|)", 2.0, EPS);
     let cases: Vec<MatrixCase> = ALPHAS
         .iter()
         .map(|&a| {
@@ -408,17 +402,13 @@ fn sextic_matrices_entry_for_entry() {
                 let w = || format!("{family:?} [{i}][{j}]");
                 if exact[i][j].is_zero() && scale[i][j] == 0.0 {
                     assert_eq!(m[i][j], 0.0, "{}", w());
-                } else if p >= 0.0 {
-                    rel.check(m[i][j], &exact[i][j], q_to_f64(&exact[i][j].abs()), w);
                 } else {
-                    let s = q_to_f64(&exact[i][j].abs()) + scale[i][j];
-                    neg.check(m[i][j], &exact[i][j], s, w);
+                    rel.check(m[i][j], &exact[i][j], q_to_f64(&exact[i][j].abs()), w);
                 }
             }
         }
     }
     rel.report();
-    neg.report();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -453,7 +443,7 @@ fn families(n: usize) -> Vec<(Family, Fam)> {
 
 /// Values: `|err| ≤ 4(n+2) ε · scale_i`; derivatives `≤ 4(n+2) ε · dscale_i` (scale = term
 /// magnitudes as above, so e.g. at `t` where a function is tiny but its terms are not, the
-/// bound is relative to the terms). Matrices: `≤ 2 ε (|exact| + |w0 e0| + |w1 e1|)`.
+/// bound is relative to the terms). Matrix entries: `≤ 2 ε |exact|` (2 ulp relative).
 #[test]
 fn degree_n_bases_values_derivatives_and_matrices() {
     let mut rng = Rng(11);
@@ -521,7 +511,7 @@ fn degree_n_bases_values_derivatives_and_matrices() {
                     if e.is_zero() && scale[i][j] == 0.0 {
                         assert_eq!(m[i * (n + 1) + j], 0.0, "{}", w());
                     } else {
-                        mat.check(m[i * (n + 1) + j], e, q_to_f64(&e.abs()) + scale[i][j], w);
+                        mat.check(m[i * (n + 1) + j], e, q_to_f64(&e.abs()), w);
                     }
                 }
             }
