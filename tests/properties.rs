@@ -149,18 +149,19 @@ proptest! {
         }
     }
 
-    /// `|Σ f_i(t) − 1| ≤ (n+4)/2 · ε · (|w0| + |w1|)`, the sum taken exactly. This is the
-    /// first-order rounding bound of the evaluation (each value `c·tᵃ·sᵇ` costs up to `n + 1`
-    /// roundings, the blend three more, each at most `ε/2` relative to its terms). The issue's
-    /// `4 ε` holds for the sextic (tested on a dense grid in `sextic_partition_of_unity_4_eps`)
-    /// but not for every degree: proptest found `4.5 ε` for Bernstein `n = 12`.
+    /// `|Σ f_i(t) − 1| ≤ (n + 2) ε (|w0| + |w1|)`, the sum taken exactly: the first-order
+    /// worst case of the evaluation. A value `c·tᵃ·sᵇ` carries `a + b` multiplication
+    /// roundings and the rounding of `s = fl(1 − t)` raised to the power `b`, in all at most
+    /// `2n` units `u = ε/2`; the blend adds three. The issue's `4 ε` holds for the sextic
+    /// (tested on a dense grid in `sextic_partition_of_unity_4_eps`) but not for every degree:
+    /// proptest found `4.5 ε` for Bernstein `n = 12`, and 20000 samples at `n = 24` reach `5 ε`.
     #[test]
     fn partition_of_unity((n, f) in degree_family(), t in unit()) {
         let v = basis_values(f, n, t);
         let sum = v.iter().fold(Q::zero(), |acc, &x| acc + f64_to_q(x));
         let err = q_to_f64(&(sum - Q::one()).abs());
         let w: f64 = f.blend().iter().map(|(x, _)| x.abs()).sum();
-        let bound = (n + 4) as f64 / 2.0 * EPS * w;
+        let bound = (n + 2) as f64 * EPS * w;
         prop_assert!(err <= bound, "|sum - 1| = {:e} = {} eps", err, err / EPS);
     }
 
