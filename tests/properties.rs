@@ -181,8 +181,8 @@ proptest! {
     }
 
     /// Ends: `f_0(0) = 1`, `f_i(0) = 0` (i > 0), `f_n(1) = 1`, `f_i(1) = 0` (i < n); only
-    /// `f_0, f_1` have a nonzero derivative at 0, with `f_1'(0) = −f_0'(0) = n (1 − M_01)`…
-    /// precisely `f_0'(0) = n (M_01 − M_00)`, mirrored at 1. Values within `2 ε (|w0|+|w1|)`,
+    /// `f_0, f_1` can have a nonzero derivative at 0, with `f_0'(0) = n (M_01 − M_00)` (from
+    /// `f_0 = Σ_j M_0j B_j`) and `f_1'(0) = −f_0'(0)`, mirrored at 1. Values within `2 ε (|w0|+|w1|)`,
     /// derivatives within `8 n ε (|w0|+|w1|)`.
     #[test]
     fn endpoint_values_and_derivatives((n, f) in degree_family()) {
