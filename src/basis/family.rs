@@ -130,46 +130,45 @@ impl Family {
         // The numerator is computed with error-free transformations, so even where it
         // cancels (p near the lower end of the interval) the entry stays within ~1 ulp.
         let a0 = m0.bernstein_numerator(n, j) as f64;
-        let d = m1.bernstein_numerator(n, j) as f64 - a0; // exact: integers < 2^53
-        let (prod, prod_err) = two_product(w1, d);
-        let (sum, sum_err) = two_sum(a0, prod);
-        (sum + (sum_err + prod_err)) / crate::math::binomial(n, j) as f64
+        let a1 = m1.bernstein_numerator(n, j) as f64;
+        blend_exact(a0, a1, w1) / crate::math::binomial(n, j) as f64
     }
 
     /// Values of the `n + 1` functions at `t` into `out[..=n]`. No validation of the
     /// parameter; `out.len() > n` expected (a shorter `out` is filled as far as it goes);
     /// NaN for `n > 24`.
     ///
-    /// A function that is the same monomial in both blended bases is evaluated once, without
-    /// the weights: e.g. for `n ≤ 3` every finite `α` is admissible and gives Wang-Ball values
-    /// exactly, even for `|α| ~ 1e300` where `(1 − α)·W + α·W` would round to 0.
+    /// How each blend `w0·f + w1·g` (`w0 = 1 − p`, `w1 = p`) is evaluated:
+    /// - `f` and `g` the same monomial, or `p = 0`: just `f` (the weights sum to 1). E.g. for
+    ///   `n ≤ 3` every finite `α` is admissible and gives Wang-Ball values exactly, even for
+    ///   `|α| ~ 1e300` where `(1 − α)·W + α·W` would round to 0.
+    /// - the same powers `tᵃsᵇ` with coefficients `c0, c1` (e.g. sextic `b2 = (4 + 6α) t²s⁴`,
+    ///   and in general the functions that vanish at the lower end of the interval): one
+    ///   monomial with the coefficient `c0 + p (c1 − c0)` computed with error-free
+    ///   transformations, so the value stays accurate to a few ulps where the blend cancels.
+    /// - otherwise `w0·f + w1·g`.
     #[inline]
     pub fn eval_unchecked<S: Scalar>(self, n: usize, t: S, out: &mut [S]) {
-        if n > MAX_DEGREE {
-            out.iter_mut()
-                .take(n + 1)
-                .for_each(|o| *o = S::from_f64(f64::NAN));
-            return;
-        }
-        let (tp, sp) = powers(n, t);
-        let [(w0, k0), (w1, k1)] = self.blend();
-        let (w0, w1) = (S::from_f64(w0), S::from_f64(w1));
-        for (i, o) in out.iter_mut().enumerate().take(n + 1) {
-            let (m0, m1) = (k0.term(n, i), k1.term(n, i));
-            let v0 = m0.value(&tp, &sp);
-            // Identical monomials: the blend is the monomial (weights sum to 1).
-            *o = if m0 == m1 {
-                v0
-            } else {
-                w0 * v0 + w1 * m1.value(&tp, &sp)
-            };
-        }
+        self.blend_into(n, t, out, Monomial::value_with);
     }
 
-    /// Derivatives of the `n + 1` functions at `t` into `out[..=n]`. No validation of the
-    /// parameter; NaN for `n > 24`.
+    /// Derivatives of the `n + 1` functions at `t` into `out[..=n]`, evaluated like
+    /// [`Family::eval_unchecked`]. No validation of the parameter; NaN for `n > 24`.
     #[inline]
     pub fn deriv_unchecked<S: Scalar>(self, n: usize, t: S, out: &mut [S]) {
+        self.blend_into(n, t, out, Monomial::derivative_with);
+    }
+
+    /// The blend of [`Family::eval_unchecked`] for `f` = value or derivative of a monomial
+    /// with a given coefficient.
+    #[inline(always)]
+    fn blend_into<S: Scalar>(
+        self,
+        n: usize,
+        t: S,
+        out: &mut [S],
+        f: fn(Monomial, f64, &[S], &[S]) -> S,
+    ) {
         if n > MAX_DEGREE {
             out.iter_mut()
                 .take(n + 1)
@@ -177,19 +176,30 @@ impl Family {
             return;
         }
         let (tp, sp) = powers(n, t);
-        let [(w0, k0), (w1, k1)] = self.blend();
-        let (w0, w1) = (S::from_f64(w0), S::from_f64(w1));
+        let [(w0f, k0), (p, k1)] = self.blend();
+        let (w0, w1) = (S::from_f64(w0f), S::from_f64(p));
         for (i, o) in out.iter_mut().enumerate().take(n + 1) {
             let (m0, m1) = (k0.term(n, i), k1.term(n, i));
-            let v0 = m0.derivative(&tp, &sp);
-            // Identical monomials: the blend is the monomial (weights sum to 1).
-            *o = if m0 == m1 {
-                v0
+            let (c0, c1) = (m0.coeff as f64, m1.coeff as f64);
+            *o = if m0 == m1 || p == 0.0 {
+                f(m0, c0, &tp, &sp)
+            } else if (m0.t_pow, m0.s_pow) == (m1.t_pow, m1.s_pow) {
+                f(m0, blend_exact(c0, c1, p), &tp, &sp)
             } else {
-                w0 * v0 + w1 * m1.derivative(&tp, &sp)
+                w0 * f(m0, c0, &tp, &sp) + w1 * f(m1, c1, &tp, &sp)
             };
         }
     }
+}
+
+/// `a0 + p (a1 − a0)` for integers `a0, a1 < 2^53` (so `a1 − a0` is exact), with the product
+/// and the sum made error-free (Dekker, Knuth): within about 1 ulp of the exact value even
+/// when it cancels. `= a0` for `p = 0` and `= a1` for `p = 1`, exactly.
+#[inline]
+fn blend_exact(a0: f64, a1: f64, p: f64) -> f64 {
+    let (prod, prod_err) = two_product(p, a1 - a0);
+    let (sum, sum_err) = two_sum(a0, prod);
+    sum + (sum_err + prod_err)
 }
 
 /// `a · b = p + e` exactly (Dekker's product with Veltkamp splitting; no FMA needed).

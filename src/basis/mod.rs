@@ -82,8 +82,14 @@ impl Monomial {
     /// (NaN if a table is too short).
     #[inline(always)]
     pub fn value<S: Scalar>(self, tp: &[S], sp: &[S]) -> S {
+        self.value_with(self.coeff as f64, tp, sp)
+    }
+
+    /// `c · t^a · s^b` with the coefficient `c` given instead of `self.coeff`.
+    #[inline(always)]
+    pub(crate) fn value_with<S: Scalar>(self, c: f64, tp: &[S], sp: &[S]) -> S {
         match (tp.get(self.t_pow), sp.get(self.s_pow)) {
-            (Some(&x), Some(&y)) => S::from_f64(self.coeff as f64) * x * y,
+            (Some(&x), Some(&y)) => S::from_f64(c) * x * y,
             _ => S::from_f64(f64::NAN),
         }
     }
@@ -92,6 +98,12 @@ impl Monomial {
     /// (NaN if a table is too short).
     #[inline(always)]
     pub fn derivative<S: Scalar>(self, tp: &[S], sp: &[S]) -> S {
+        self.derivative_with(self.coeff as f64, tp, sp)
+    }
+
+    /// The derivative with the coefficient `c` given instead of `self.coeff`.
+    #[inline(always)]
+    pub(crate) fn derivative_with<S: Scalar>(self, c: f64, tp: &[S], sp: &[S]) -> S {
         if self.t_pow >= tp.len() || self.s_pow >= sp.len() {
             return S::from_f64(f64::NAN);
         }
@@ -102,7 +114,7 @@ impl Monomial {
         if self.s_pow > 0 {
             d = d - S::from_f64(self.s_pow as f64) * tp[self.t_pow] * sp[self.s_pow - 1];
         }
-        S::from_f64(self.coeff as f64) * d
+        S::from_f64(c) * d
     }
 
     /// Coefficient of the degree-`n` Bernstein polynomial `B_j` in this monomial
