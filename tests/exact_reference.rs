@@ -327,6 +327,40 @@ fn sextic_alpha_basis_against_definition_1() {
     }
 }
 
+/// The single-monomial functions of Definitions 1 and 3 (`b2 = (4 + 6α) t²s⁴`,
+/// `b3 = (8 + 12α) t³s³`, `b4`; `c2 = (10 + 5β) t²s⁴`, `c3 = 20 t³s³`, `c4`) have relative
+/// accuracy `16 ε · |exact|` at every admissible parameter, also near the lower end where
+/// `4 + 6α → 0` (a naive blend `(1−α)·W + α·S` loses up to ~250 ulp there).
+#[test]
+fn sextic_single_monomials_relative_accuracy() {
+    let mut tr = ErrorTracker::new("b2..b4, c2..c4 (units eps*|exact|)", 16.0, EPS);
+    let near_end = [-0.666, -0.6666, -0.66666, -1.999, -1.9999];
+    for (k, &p) in ALPHAS.iter().chain(&BETAS).chain(&near_end).enumerate() {
+        let is_alpha = k < ALPHAS.len() || (k >= ALPHAS.len() + BETAS.len() && p > -1.0);
+        let pq = f64_to_q(p);
+        let paper = if is_alpha {
+            paper_alpha(&pq)
+        } else {
+            paper_beta(&pq)
+        };
+        for &t in &t_samples() {
+            let tq = f64_to_q(t);
+            let v: [f64; 7] = if is_alpha {
+                AlphaBasis::new(p).expect("admissible").eval(t)
+            } else {
+                BetaBasis::new(p).expect("admissible").eval(t)
+            };
+            for i in 2..=4 {
+                let e = paper[i].eval(&tq);
+                tr.check(v[i], &e, q_to_f64(&e.abs()), || {
+                    format!("p={p} t={t} i={i}")
+                });
+            }
+        }
+    }
+    tr.report();
+}
+
 /// Same tolerances as the α test.
 #[test]
 fn sextic_beta_basis_against_definition_3() {
