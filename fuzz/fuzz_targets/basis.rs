@@ -23,7 +23,10 @@ fn run<S: Scalar>(inp: &mut Input, n: usize, family: Family, t: S) {
     };
     let mut out = vec![S::ZERO; len];
     type F<S> = fn(Family, usize, S, &mut [S]) -> Result<(), ballcurve::Error>;
-    for (name, f) in [("eval", basis::eval as F<S>), ("deriv", basis::deriv as F<S>)] {
+    for (name, f) in [
+        ("eval", basis::eval as F<S>),
+        ("deriv", basis::deriv as F<S>),
+    ] {
         match f(family, n, t, &mut out) {
             Ok(()) => {
                 assert!(valid && out.len() == n + 1, "{name} accepted invalid input");
@@ -51,33 +54,59 @@ fn run<S: Scalar>(inp: &mut Input, n: usize, family: Family, t: S) {
     let mlen = if inp.byte() % 8 == 0 {
         inp.byte() as usize
     } else {
-        n.saturating_add(1).saturating_mul(n.saturating_add(1)).min(1 << 12)
+        n.saturating_add(1)
+            .saturating_mul(n.saturating_add(1))
+            .min(1 << 12)
     };
     let mut m = vec![0.0f64; mlen];
     match basis::bernstein_matrix(family, n, &mut m) {
         Ok(()) => assert_finite_scalars("bernstein_matrix", &m),
         Err(e) => check_error(&e),
     }
-    // Within the documented preconditions (n ≤ 24, i, j ≤ n, tables long enough).
-    if (1..=MAX_DEGREE).contains(&n) {
-        let mut v = [S::ZERO; MAX_POINTS];
-        family.eval_unchecked(n, t, &mut v);
-        family.deriv_unchecked(n, t, &mut v);
-        let i = inp.byte() as usize % (n + 1);
-        let j = inp.byte() as usize % (n + 1);
-        let e = family.bernstein_entry(n, i, j);
-        if valid {
-            assert!(e.is_finite(), "bernstein_entry({n}, {i}, {j}) = {e}");
+    // The helpers without a `Result`: total functions (NaN or `Monomial::ZERO` out of their
+    // contract), so any degree, index and table length.
+    // (Not `usize::MAX`: `eval_unchecked(usize::MAX, …)` overflows `n + 1`, ACCURACY.md
+    // finding 4.)
+    let nn = if inp.byte() % 4 == 0 {
+        inp.u64() as usize
+    } else {
+        n
+    }
+    .min(usize::MAX - 1);
+    let mut v = vec![S::ZERO; inp.byte() as usize % 40];
+    family.eval_unchecked(nn, t, &mut v);
+    family.deriv_unchecked(nn, t, &mut v);
+    let i = if inp.byte() % 4 == 0 {
+        inp.u64() as usize
+    } else {
+        inp.byte() as usize % (n.min(64) + 1)
+    };
+    // (Not near `usize::MAX`: `Monomial::bernstein_coefficient(n, j)` overflows `j + b` there,
+    // ACCURACY.md finding 4.)
+    let j = if inp.byte() % 4 == 0 {
+        (inp.u64() >> 1) as usize
+    } else {
+        inp.byte() as usize % (n.min(64) + 1)
+    };
+    let e = family.bernstein_entry(nn, i, j);
+    if valid && nn == n && i <= n && j <= n {
+        assert!(e.is_finite(), "bernstein_entry({n}, {i}, {j}) = {e}");
+    }
+    let tp = vec![t; inp.byte() as usize % (MAX_POINTS + 2)];
+    for k in [Classic::Bernstein, Classic::SaidBall, Classic::WangBall] {
+        let mono = k.term(nn, i);
+        if nn <= MAX_DEGREE && i <= nn {
+            assert!(
+                mono.t_pow + mono.s_pow <= nn,
+                "{k:?} term({nn}, {i}) = {mono:?}"
+            );
         }
-        for k in [Classic::Bernstein, Classic::SaidBall, Classic::WangBall] {
-            let mono = k.term(n, i);
-            assert!(mono.t_pow + mono.s_pow <= n, "{k:?} term({n}, {i}) = {mono:?}");
-            assert_eq!(mono.mirror().mirror(), mono);
-            let c = mono.bernstein_coefficient(n, j);
+        assert_eq!(mono.mirror().mirror(), mono);
+        let c = mono.bernstein_coefficient(nn, j);
+        if nn <= MAX_DEGREE && i <= nn && j <= nn {
             assert!(c.is_finite() && c >= 0.0, "{mono:?} coefficient {j}: {c}");
-            let tp = [t; MAX_POINTS + 1];
-            let _ = (mono.value(&tp, &tp), mono.derivative(&tp, &tp));
         }
+        let _ = (mono.value(&tp, &tp), mono.derivative(&tp, &tp));
     }
     let _ = basis::check_degree(n).map_err(|e| check_error(&e));
     // The family's own accessors.
@@ -132,7 +161,9 @@ fn sextic(inp: &mut Input, t: f64) {
 }
 
 fn intervals(inp: &mut Input) {
-    let n = inp.byte() as usize % (MAX_DEGREE + 1);
+    // Any degree up to 62 (`domain::alpha`/`beta` still overflow from n = 63/64, ACCURACY.md
+    // finding 4).
+    let n = inp.byte() as usize % 63;
     let x = inp.float();
     for iv in [domain::alpha(n), domain::beta(n), domain::Interval::ALL] {
         let inside = iv.contains(x);

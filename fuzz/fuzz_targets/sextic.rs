@@ -113,11 +113,31 @@ macro_rules! exercise {
 
 fn run<P: Point>(inp: &mut Input) {
     if inp.byte() & 1 == 0 {
-        exercise!(inp, P, AlphaCurve, Alpha, true, alpha, with_alpha, set_alpha, alpha_geometry,
-            [v1, v3, v5, q1, q2]);
+        exercise!(
+            inp,
+            P,
+            AlphaCurve,
+            Alpha,
+            true,
+            alpha,
+            with_alpha,
+            set_alpha,
+            alpha_geometry,
+            [v1, v3, v5, q1, q2]
+        );
     } else {
-        exercise!(inp, P, BetaCurve, Beta, false, beta, with_beta, set_beta, beta_geometry,
-            [v1, v2, v4, v5]);
+        exercise!(
+            inp,
+            P,
+            BetaCurve,
+            Beta,
+            false,
+            beta,
+            with_beta,
+            set_beta,
+            beta_geometry,
+            [v1, v2, v4, v5]
+        );
     }
 }
 

@@ -219,7 +219,10 @@ pub fn t_in_range<S: Scalar>(t: S) -> bool {
 #[track_caller]
 pub fn assert_finite<P: Point>(what: &str, pts: &[P]) {
     if let Some(i) = pts.iter().position(|p| !p.is_finite_point()) {
-        panic!("{what}: non-finite result {:?} at index {i} for in-range input", pts[i]);
+        panic!(
+            "{what}: non-finite result {:?} at index {i} for in-range input",
+            pts[i]
+        );
     }
 }
 
@@ -227,7 +230,10 @@ pub fn assert_finite<P: Point>(what: &str, pts: &[P]) {
 #[track_caller]
 pub fn assert_finite_scalars<S: Scalar>(what: &str, xs: &[S]) {
     if let Some(i) = xs.iter().position(|x| !x.is_finite()) {
-        panic!("{what}: non-finite result {:?} at index {i} for in-range input", xs[i]);
+        panic!(
+            "{what}: non-finite result {:?} at index {i} for in-range input",
+            xs[i]
+        );
     }
 }
 

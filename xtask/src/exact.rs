@@ -521,17 +521,18 @@ pub fn draw_polygon(rng: &mut Rng, n: usize, kind: u64) -> Vec<DVec2> {
 }
 
 /// The kinds of shape parameter drawn (α and β families).
-pub const PARAM_KINDS: [&str; 5] = [
+pub const PARAM_KINDS: [&str; 6] = [
     "uniform in the admissible interval",
     "upper end 1",
     "lower end, 1–4 ulps inside",
     "0",
     "uniform in the paper's [0, 1]",
+    "±10ᵏ, k ≤ 300, where every value is admissible (α: n ≤ 3, β: n ≤ 2), else uniform",
 ];
 
 /// The interval from which the shape parameter of `family` at degree `n` is drawn: the
 /// admissible interval, with `[−1, 1]` where it is unbounded (degrees where the parameter
-/// has no effect or everything is admissible).
+/// has no effect); the last kind of [`PARAM_KINDS`] adds huge values there.
 fn param_range(family: Family, n: usize) -> (f64, f64, domain::Interval) {
     let iv = match family {
         Family::Alpha(_) => domain::alpha(n),
@@ -562,7 +563,9 @@ pub fn draw_param(rng: &mut Rng, family: Family, n: usize, kind: u64) -> f64 {
             x
         }
         3 => 0.0,
-        _ => rng.unit(),
+        4 => rng.unit(),
+        _ if iv == domain::Interval::ALL => rng.sign() * 10f64.powi(rng.below(301) as i32),
+        _ => rng.range(lo, hi),
     };
     debug_assert!(iv.contains(p));
     p
