@@ -1,1 +1,74 @@
-//! WebAssembly bindings of ballcurve (work in progress).
+//! WebAssembly bindings of [`ballcurve`]: the npm package `ballcurve`.
+//!
+//! The JavaScript API (camelCase, flat `Float64Array` coordinates in and out):
+//!
+//! - classes [`AlphaCurve`], [`BetaCurve`] (the paper's sextic curves) and [`Curve`] (any
+//!   family, degree 1..=24), each holding a 2D or 3D core curve ([`ballcurve::AlphaCurve`],
+//!   [`ballcurve::BetaCurve`], [`ballcurve::Curve`] over `DVec2`/`DVec3`);
+//! - functions `alphaBasis`, `betaBasis`, `alphaMatrix`, `betaMatrix`, `basis`, `basisDeriv`,
+//!   `basisMatrix`, `admissibleInterval`, `alphaGeometry`, `betaGeometry`.
+//!
+//! Bad input never traps: every export returns `Result<_, `[`Error`]`>`, thrown in JavaScript
+//! as a `RangeError` or `TypeError` whose message names the argument and the allowed values.
+//! The core crate knows nothing of JavaScript; all argument checking beyond the core's lives
+//! in `args`.
+
+mod args;
+mod curves;
+mod error;
+mod flat;
+mod functions;
+mod interval;
+mod object;
+
+pub use curves::{AlphaCurve, BetaCurve, Curve};
+pub use error::Error;
+pub use functions::{
+    alpha_basis, alpha_geometry, alpha_matrix, basis, basis_deriv, basis_matrix, beta_basis,
+    beta_geometry, beta_matrix,
+};
+pub use interval::admissible_interval;
+
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen(typescript_custom_section)]
+const TS_TYPES: &'static str = r#"
+/** A basis family: Bernstein (Bézier), Said-Ball, Wang-Ball, or the paper's shape-parameter
+ *  families `"alpha"` ((1 − α)·Wang-Ball + α·Said-Ball) and `"beta"` ((1 − β)·Said-Ball + β·Bernstein). */
+export type Family = "bernstein" | "said-ball" | "wang-ball" | "alpha" | "beta";
+
+/** The admissible shape parameters of a family and degree (see `admissibleInterval`). */
+export interface AdmissibleInterval {
+  /** Lower end (`-Infinity` when unbounded). */
+  lo: number;
+  /** Upper end (`Infinity` when unbounded). */
+  hi: number;
+  /** Whether `lo` belongs to the interval. */
+  loClosed: boolean;
+  /** Whether `hi` belongs to the interval. */
+  hiClosed: boolean;
+  /** The exact interval, e.g. `"(-2/3, 1]"`. */
+  text: string;
+}
+
+/** The geometric meaning of α (see `alphaGeometry`); each point is a `Float64Array(dim)`. */
+export interface AlphaGeometry {
+  v1: Float64Array;
+  v3: Float64Array;
+  v5: Float64Array;
+  q1: Float64Array;
+  q2: Float64Array;
+  /** `[1 + α, 2 − α]`. */
+  ratio: Float64Array;
+}
+
+/** The geometric meaning of β (see `betaGeometry`); each point is a `Float64Array(dim)`. */
+export interface BetaGeometry {
+  v1: Float64Array;
+  v2: Float64Array;
+  v4: Float64Array;
+  v5: Float64Array;
+  /** `[2 + β, 1 − β]`. */
+  ratio: Float64Array;
+}
+"#;

@@ -1,0 +1,267 @@
+//! The curve classes `AlphaCurve`, `BetaCurve` (the paper's sextic curves) and `Curve` (any
+//! family, any degree 1..=24).
+
+use ballcurve::glam::{DVec2, DVec3};
+use ballcurve::Family;
+use wasm_bindgen::prelude::*;
+
+use crate::args::{check_t, degree_arg, family_arg, space_of, Space};
+use crate::error::Error;
+use crate::flat::{on_dim, read_points, read_sextic, Dim};
+
+/// The methods every curve class shares, documented once.
+macro_rules! curve_methods {
+    ($class:ident) => {
+        #[wasm_bindgen]
+        impl $class {
+            /// The point `p(t) = Σ Pᵢ fᵢ(t)`, as `Float64Array(dim)`.
+            ///
+            /// Computed on the cached equivalent Bézier polygon `V` by the Volk–Schumaker
+            /// Horner scheme, accurate to a few ulps of the polygon's size. Any finite `t` is
+            /// accepted; outside `[0, 1]` the polynomial is extrapolated. Throws `RangeError`
+            /// if `t` is NaN or infinite.
+            pub fn eval(&self, t: f64) -> Result<Vec<f64>, Error> {
+                self.inner.eval(t)
+            }
+
+            /// The first derivative `p'(t) = Σ Pᵢ fᵢ'(t)`, as `Float64Array(dim)` (the
+            /// hodograph `n Σ (Vᵢ₊₁ − Vᵢ) Bᵢⁿ⁻¹(t)`). Throws `RangeError` for a non-finite `t`.
+            pub fn deriv(&self, t: f64) -> Result<Vec<f64>, Error> {
+                self.inner.deriv(t)
+            }
+
+            /// The points at every parameter of `ts`, as one flat
+            /// `Float64Array(ts.length * dim)`: `[x(t₀), y(t₀), (z(t₀),) x(t₁), …]`. Equal to
+            /// calling `eval` for each `t`, in one call. Throws `RangeError` naming the first
+            /// non-finite entry of `ts`.
+            #[wasm_bindgen(js_name = evalMany)]
+            pub fn eval_many(&self, ts: &[f64]) -> Result<Vec<f64>, Error> {
+                self.inner.eval_many(ts)
+            }
+
+            /// The first derivatives at every parameter of `ts`, flat like `evalMany`.
+            #[wasm_bindgen(js_name = derivMany)]
+            pub fn deriv_many(&self, ts: &[f64]) -> Result<Vec<f64>, Error> {
+                self.inner.deriv_many(ts)
+            }
+
+            /// The equivalent Bézier control points `V = P·M` (paper eq. 6 and 14 for the sextic
+            /// families), as `Float64Array((degree + 1) * dim)`.
+            #[wasm_bindgen(js_name = toBezier)]
+            pub fn to_bezier(&self) -> Vec<f64> {
+                self.inner.to_bezier()
+            }
+
+            /// The paper's geometric drawing method: the whole de Casteljau triangle on the
+            /// Bézier polygon at `t`, level by level, flat. Level 0 is `V` (`n + 1` points),
+            /// level `k` holds the `n + 1 − k` points
+            /// `Vᵢᵏ = (1 − t) Vᵢᵏ⁻¹ + t Vᵢ₊₁ᵏ⁻¹`, and the last point (level `n`) is the curve
+            /// point `p(t)`: `(n + 1)(n + 2)/2` points, 28 for a sextic curve. Throws
+            /// `RangeError` for a non-finite `t`.
+            pub fn construction(&self, t: f64) -> Result<Vec<f64>, Error> {
+                self.inner.construction(t)
+            }
+
+            /// The control points, flat, as given to the constructor (or produced by `split`).
+            #[wasm_bindgen(getter)]
+            pub fn points(&self) -> Vec<f64> {
+                self.inner.points()
+            }
+
+            /// The dimension of the points: 2 or 3.
+            #[wasm_bindgen(getter)]
+            pub fn dim(&self) -> usize {
+                self.inner.dim()
+            }
+
+            /// The polynomial degree `n` (the number of control points minus one).
+            #[wasm_bindgen(getter)]
+            pub fn degree(&self) -> usize {
+                self.inner.degree()
+            }
+        }
+    };
+}
+
+/// The sextic classes of the paper, which differ only in the family and parameter name.
+macro_rules! sextic_class {
+    (
+        $class:ident, $variant:ident, $param:ident, $with:ident, $set:ident,
+        class: $class_doc:literal, ctor: $ctor_doc:literal, get: $get_doc:literal,
+        set: $set_doc:literal, split: $split_ty:literal
+    ) => {
+        #[doc = $class_doc]
+        #[wasm_bindgen]
+        #[derive(Clone, Debug)]
+        pub struct $class {
+            inner: Dim<ballcurve::$class<DVec2>, ballcurve::$class<DVec3>>,
+        }
+
+        #[wasm_bindgen]
+        impl $class {
+            #[doc = $ctor_doc]
+            #[wasm_bindgen(constructor)]
+            pub fn new(points: &[f64], $param: f64) -> Result<$class, Error> {
+                let inner = match space_of("points", 7, points)? {
+                    Space::D2 => Dim::Two(ballcurve::$class::new(read_sextic(points), $param)?),
+                    Space::D3 => {
+                        Dim::Three(ballcurve::$class::new(read_sextic(points), $param)?)
+                    }
+                };
+                Ok($class { inner })
+            }
+
+            #[doc = $get_doc]
+            #[wasm_bindgen(getter)]
+            pub fn $param(&self) -> f64 {
+                on_dim!(&self.inner, c => c.$param())
+            }
+
+            #[doc = $set_doc]
+            #[wasm_bindgen(setter)]
+            pub fn $set(&mut self, value: f64) -> Result<(), Error> {
+                self.inner = match &self.inner {
+                    Dim::Two(c) => Dim::Two(c.$with(value)?),
+                    Dim::Three(c) => Dim::Three(c.$with(value)?),
+                };
+                Ok(())
+            }
+
+            /// Subdivides at `t` into `[left, right]`, two curves of the same class and
+            /// parameter that trace `p` on `[0, t]` and `[t, 1]` (the outer edges of the de
+            /// Casteljau triangle, converted back to this basis). Throws `RangeError` for a
+            /// non-finite `t`.
+            #[wasm_bindgen(unchecked_return_type = $split_ty)]
+            pub fn split(&self, t: f64) -> Result<Vec<$class>, Error> {
+                check_t(t)?;
+                let (l, r) = match &self.inner {
+                    Dim::Two(c) => {
+                        let (l, r) = c.split(t)?;
+                        (Dim::Two(l), Dim::Two(r))
+                    }
+                    Dim::Three(c) => {
+                        let (l, r) = c.split(t)?;
+                        (Dim::Three(l), Dim::Three(r))
+                    }
+                };
+                Ok(vec![$class { inner: l }, $class { inner: r }])
+            }
+        }
+
+        curve_methods!($class);
+    };
+}
+
+sextic_class!(
+    AlphaCurve, Alpha, alpha, with_alpha, set_alpha,
+    class: "The paper's sextic α-B curve `p(t) = Σᵢ₌₀⁶ Pᵢ bᵢ(t)` (Tu & Yan 2022, eq. 2), with the \
+            α-B basis `bᵢ = (1 − α) Wᵢ + α Sᵢ` (Definition 1): Wang-Ball at `α = 0`, Said-Ball \
+            at `α = 1`.",
+    ctor: "A curve from 7 control points, flat: `points.length` is 14 (2D, `[x0, y0, x1, …]`) \
+           or 21 (3D), all finite; `alpha` must lie in the admissible interval `(−2/3, 1]` \
+           (the paper uses `[0, 1]`). Throws `RangeError` naming the argument otherwise.",
+    get: "The shape parameter `α`.",
+    set: "Sets `α` (the control points stay, the curve changes). Throws `RangeError` if `α` is \
+          outside `(−2/3, 1]` or not finite; the curve is then unchanged.",
+    split: "[AlphaCurve, AlphaCurve]"
+);
+
+sextic_class!(
+    BetaCurve, Beta, beta, with_beta, set_beta,
+    class: "The paper's sextic β-B curve `q(t) = Σᵢ₌₀⁶ Qᵢ cᵢ(t)` (Tu & Yan 2022, eq. 10), with \
+            the β-B basis `cᵢ = (1 − β) Sᵢ + β Bᵢ` (Definition 3): Said-Ball at `β = 0`, Bézier \
+            at `β = 1`.",
+    ctor: "A curve from 7 control points, flat: `points.length` is 14 (2D, `[x0, y0, x1, …]`) \
+           or 21 (3D), all finite; `beta` must lie in the admissible interval `(−2, 1]` (the \
+           paper uses `[0, 1]`). Throws `RangeError` naming the argument otherwise.",
+    get: "The shape parameter `β`.",
+    set: "Sets `β` (the control points stay, the curve changes). Throws `RangeError` if `β` is \
+          outside `(−2, 1]` or not finite; the curve is then unchanged.",
+    split: "[BetaCurve, BetaCurve]"
+);
+
+/// A curve `Σᵢ₌₀ⁿ Pᵢ fᵢ(t)` of any degree `1 ≤ n ≤ 24` in any basis family: `"bernstein"`
+/// (Bézier), `"said-ball"`, `"wang-ball"`, `"alpha"` (`(1 − α) W + α S`) or `"beta"`
+/// (`(1 − β) S + β B`).
+#[wasm_bindgen]
+#[derive(Clone, Debug)]
+pub struct Curve {
+    inner: Dim<ballcurve::Curve<DVec2>, ballcurve::Curve<DVec3>>,
+}
+
+#[wasm_bindgen]
+impl Curve {
+    /// A curve of `degree` (an integer 1..=24) in `family` from `degree + 1` control points,
+    /// flat: `points.length` is `2 (degree + 1)` (2D) or `3 (degree + 1)` (3D), all finite.
+    /// `parameter` is required for `"alpha"` and `"beta"` (see `admissibleInterval`) and must
+    /// be omitted for the classic families. Throws `RangeError` (bad length, degree, value,
+    /// unknown family) or `TypeError` (family not a string, parameter missing or superfluous).
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "Family")] family: JsValue,
+        degree: f64,
+        points: &[f64],
+        parameter: Option<f64>,
+    ) -> Result<Curve, Error> {
+        let n = degree_arg(degree)?;
+        let family = family_arg(&family, n, parameter)?;
+        let inner = match space_of("points", n + 1, points)? {
+            Space::D2 => Dim::Two(ballcurve::Curve::new(family, &read_points(points))?),
+            Space::D3 => Dim::Three(ballcurve::Curve::new(family, &read_points(points))?),
+        };
+        Ok(Curve { inner })
+    }
+
+    fn core_family(&self) -> Family {
+        on_dim!(&self.inner, c => c.family())
+    }
+
+    /// The family name: `"bernstein"`, `"said-ball"`, `"wang-ball"`, `"alpha"` or `"beta"`.
+    #[wasm_bindgen(getter, unchecked_return_type = "Family")]
+    pub fn family(&self) -> String {
+        self.core_family().name().to_string()
+    }
+
+    /// The shape parameter (`α` or `β`), or `undefined` for a classic family.
+    #[wasm_bindgen(getter)]
+    pub fn parameter(&self) -> Option<f64> {
+        self.core_family().parameter()
+    }
+
+    /// Sets the shape parameter (the control points stay, the curve changes). Throws
+    /// `RangeError` if it is outside the admissible interval of the family and degree, and
+    /// `TypeError` for a classic family; the curve is then unchanged.
+    #[wasm_bindgen(setter)]
+    pub fn set_parameter(&mut self, value: f64) -> Result<(), Error> {
+        let family = self.core_family();
+        if family.parameter().is_none() {
+            return Err(Error::NoParameter(family.name()));
+        }
+        self.inner = match &self.inner {
+            Dim::Two(c) => Dim::Two(c.with_parameter(value)?),
+            Dim::Three(c) => Dim::Three(c.with_parameter(value)?),
+        };
+        Ok(())
+    }
+
+    /// Subdivides at `t` into `[left, right]`, two curves of the same family, degree and
+    /// parameter that trace the curve on `[0, t]` and `[t, 1]`. Throws `RangeError` for a
+    /// non-finite `t`.
+    #[wasm_bindgen(unchecked_return_type = "[Curve, Curve]")]
+    pub fn split(&self, t: f64) -> Result<Vec<Curve>, Error> {
+        check_t(t)?;
+        let (l, r) = match &self.inner {
+            Dim::Two(c) => {
+                let (l, r) = c.split(t)?;
+                (Dim::Two(l), Dim::Two(r))
+            }
+            Dim::Three(c) => {
+                let (l, r) = c.split(t)?;
+                (Dim::Three(l), Dim::Three(r))
+            }
+        };
+        Ok(vec![Curve { inner: l }, Curve { inner: r }])
+    }
+}
+
+curve_methods!(Curve);
