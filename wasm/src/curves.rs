@@ -87,10 +87,10 @@ macro_rules! curve_methods {
 macro_rules! sextic_class {
     (
         $class:ident, $variant:ident, $param:ident, $with:ident, $set:ident,
-        class: $class_doc:literal, ctor: $ctor_doc:literal, get: $get_doc:literal,
-        set: $set_doc:literal, split: $split_ty:literal
+        class: [$($class_doc:literal),*], ctor: [$($ctor_doc:literal),*],
+        get: $get_doc:literal, set: [$($set_doc:literal),*], split: $split_ty:literal
     ) => {
-        #[doc = $class_doc]
+        $(#[doc = $class_doc])*
         #[wasm_bindgen]
         #[derive(Clone, Debug)]
         pub struct $class {
@@ -99,7 +99,7 @@ macro_rules! sextic_class {
 
         #[wasm_bindgen]
         impl $class {
-            #[doc = $ctor_doc]
+            $(#[doc = $ctor_doc])*
             #[wasm_bindgen(constructor)]
             pub fn new(points: &[f64], $param: f64) -> Result<$class, Error> {
                 let inner = match space_of("points", 7, points)? {
@@ -117,7 +117,7 @@ macro_rules! sextic_class {
                 on_dim!(&self.inner, c => c.$param())
             }
 
-            #[doc = $set_doc]
+            $(#[doc = $set_doc])*
             #[wasm_bindgen(setter)]
             pub fn $set(&mut self, value: f64) -> Result<(), Error> {
                 self.inner = match &self.inner {
@@ -154,29 +154,41 @@ macro_rules! sextic_class {
 
 sextic_class!(
     AlphaCurve, Alpha, alpha, with_alpha, set_alpha,
-    class: "The paper's sextic α-B curve `p(t) = Σᵢ₌₀⁶ Pᵢ bᵢ(t)` (Tu & Yan 2022, eq. 2), with the \
-            α-B basis `bᵢ = (1 − α) Wᵢ + α Sᵢ` (Definition 1): Wang-Ball at `α = 0`, Said-Ball \
-            at `α = 1`.",
-    ctor: "A curve from 7 control points, flat: `points.length` is 14 (2D, `[x0, y0, x1, …]`) \
-           or 21 (3D), all finite; `alpha` must lie in the admissible interval `(−2/3, 1]` \
-           (the paper uses `[0, 1]`). Throws `RangeError` naming the argument otherwise.",
+    class: [
+        "The paper's sextic α-B curve `p(t) = Σᵢ₌₀⁶ Pᵢ bᵢ(t)` (Tu & Yan 2022, eq. 2), with the",
+        "α-B basis `bᵢ = (1 − α) Wᵢ + α Sᵢ` (Definition 1): Wang-Ball at `α = 0`, Said-Ball",
+        "at `α = 1`."
+    ],
+    ctor: [
+        "A curve from 7 control points, flat: `points.length` is 14 (2D, `[x0, y0, x1, …]`)",
+        "or 21 (3D), all finite; `alpha` must lie in the admissible interval `(−2/3, 1]`",
+        "(the paper uses `[0, 1]`). Throws `RangeError` naming the argument otherwise."
+    ],
     get: "The shape parameter `α`.",
-    set: "Sets `α` (the control points stay, the curve changes). Throws `RangeError` if `α` is \
-          outside `(−2/3, 1]` or not finite; the curve is then unchanged.",
+    set: [
+        "Sets `α` (the control points stay, the curve changes). Throws `RangeError` if `α` is",
+        "outside `(−2/3, 1]` or not finite; the curve is then unchanged."
+    ],
     split: "[AlphaCurve, AlphaCurve]"
 );
 
 sextic_class!(
     BetaCurve, Beta, beta, with_beta, set_beta,
-    class: "The paper's sextic β-B curve `q(t) = Σᵢ₌₀⁶ Qᵢ cᵢ(t)` (Tu & Yan 2022, eq. 10), with \
-            the β-B basis `cᵢ = (1 − β) Sᵢ + β Bᵢ` (Definition 3): Said-Ball at `β = 0`, Bézier \
-            at `β = 1`.",
-    ctor: "A curve from 7 control points, flat: `points.length` is 14 (2D, `[x0, y0, x1, …]`) \
-           or 21 (3D), all finite; `beta` must lie in the admissible interval `(−2, 1]` (the \
-           paper uses `[0, 1]`). Throws `RangeError` naming the argument otherwise.",
+    class: [
+        "The paper's sextic β-B curve `q(t) = Σᵢ₌₀⁶ Qᵢ cᵢ(t)` (Tu & Yan 2022, eq. 10), with",
+        "the β-B basis `cᵢ = (1 − β) Sᵢ + β Bᵢ` (Definition 3): Said-Ball at `β = 0`, Bézier",
+        "at `β = 1`."
+    ],
+    ctor: [
+        "A curve from 7 control points, flat: `points.length` is 14 (2D, `[x0, y0, x1, …]`)",
+        "or 21 (3D), all finite; `beta` must lie in the admissible interval `(−2, 1]` (the",
+        "paper uses `[0, 1]`). Throws `RangeError` naming the argument otherwise."
+    ],
     get: "The shape parameter `β`.",
-    set: "Sets `β` (the control points stay, the curve changes). Throws `RangeError` if `β` is \
-          outside `(−2, 1]` or not finite; the curve is then unchanged.",
+    set: [
+        "Sets `β` (the control points stay, the curve changes). Throws `RangeError` if `β` is",
+        "outside `(−2, 1]` or not finite; the curve is then unchanged."
+    ],
     split: "[BetaCurve, BetaCurve]"
 );
 

@@ -1,0 +1,136 @@
+// Builds the npm package `ballcurve` into wasm/pkg/:
+//
+//   1. cargo build -p ballcurve-wasm --target wasm32-unknown-unknown --release
+//   2. wasm-bindgen (the pinned CLI 0.2.130) for two targets, --typescript --weak-refs:
+//        pkg/web/  --target web     ES module + init; browsers (<script type="module">,
+//                                   Vite and other bundlers) and the Node ESM entry
+//        pkg/cjs/  --target nodejs  CommonJS, for require('ballcurve')
+//   3. npm binaryen's wasm-opt -O3 on each .wasm (never Debian's binaryen)
+//   4. pkg/node.js (Node ESM entry: the web build initialised synchronously from the bytes),
+//      pkg/cjs/package.json, pkg/package.json, pkg/README.md
+//   5. prints the .wasm sizes, raw and gzipped
+//
+// Usage: node scripts/build.mjs   (or `npm run build` in wasm/)
+
+import { execFileSync } from 'node:child_process';
+import { copyFileSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
+
+const WASM_BINDGEN_VERSION = '0.2.130';
+const here = dirname(fileURLToPath(import.meta.url));
+const crateDir = join(here, '..');
+const pkgDir = join(crateDir, 'pkg');
+const outName = 'ballcurve';
+
+function run(cmd, args, opts = {}) {
+  console.error(`$ ${cmd} ${args.join(' ')}`);
+  return execFileSync(cmd, args, { cwd: crateDir, stdio: ['ignore', 'pipe', 'inherit'], ...opts });
+}
+
+// wasm-bindgen refuses Wasm built against another version; fail early with a clear message.
+const bindgenVersion = run('wasm-bindgen', ['--version']).toString().trim();
+if (!bindgenVersion.endsWith(` ${WASM_BINDGEN_VERSION}`)) {
+  throw new Error(`need wasm-bindgen ${WASM_BINDGEN_VERSION} on PATH, found "${bindgenVersion}"`);
+}
+
+const meta = JSON.parse(
+  run('cargo', ['metadata', '--format-version', '1', '--no-deps']).toString(),
+);
+const crate = meta.packages.find((p) => p.name === 'ballcurve-wasm');
+const core = meta.packages.find((p) => p.name === 'ballcurve');
+if (!crate || !core) throw new Error('cargo metadata lists no ballcurve-wasm / ballcurve package');
+
+run('cargo', ['build', '-p', 'ballcurve-wasm', '--target', 'wasm32-unknown-unknown', '--release'], {
+  stdio: ['ignore', 'inherit', 'inherit'],
+});
+const input = join(meta.target_directory, 'wasm32-unknown-unknown', 'release', 'ballcurve_wasm.wasm');
+
+rmSync(pkgDir, { recursive: true, force: true });
+mkdirSync(pkgDir, { recursive: true });
+
+const wasmOpt = join(crateDir, 'node_modules', '.bin', 'wasm-opt');
+// The features rustc enables by default for wasm32-unknown-unknown; wasm-opt must accept them.
+const features = [
+  '--enable-bulk-memory',
+  '--enable-mutable-globals',
+  '--enable-nontrapping-float-to-int',
+  '--enable-sign-ext',
+  '--enable-reference-types',
+  '--enable-multivalue',
+];
+
+const sizes = [];
+for (const [dir, target] of [['web', 'web'], ['cjs', 'nodejs']]) {
+  const outDir = join(pkgDir, dir);
+  run('wasm-bindgen', [
+    '--target', target, '--out-dir', outDir, '--out-name', outName,
+    '--typescript', '--weak-refs', input,
+  ]);
+  const wasm = join(outDir, `${outName}_bg.wasm`);
+  run(wasmOpt, ['-O3', ...features, wasm, '-o', wasm]);
+  const bytes = readFileSync(wasm);
+  sizes.push({ file: `pkg/${dir}/${outName}_bg.wasm`, raw: bytes.length, gzip: gzipSync(bytes, { level: 9 }).length });
+}
+
+// The nodejs target is CommonJS; the package is "type": "module".
+writeFileSync(join(pkgDir, 'cjs', 'package.json'), `${JSON.stringify({ type: 'commonjs' }, null, 2)}\n`);
+
+writeFileSync(
+  join(pkgDir, 'node.js'),
+  `// Node entry of \`ballcurve\` (ES module): the web build, initialised synchronously from the
+// .wasm file next to it, so \`import { AlphaCurve } from 'ballcurve'\` needs no init call.
+// \`init()\` and \`initSync()\` are re-exported and return at once (already initialised).
+import { readFileSync } from 'node:fs';
+import { initSync } from './web/${outName}.js';
+
+initSync({ module: readFileSync(new URL('./web/${outName}_bg.wasm', import.meta.url)) });
+
+export * from './web/${outName}.js';
+export { default } from './web/${outName}.js';
+`,
+);
+
+const webTypes = `./web/${outName}.d.ts`;
+const pkgJson = {
+  name: 'ballcurve',
+  version: crate.version,
+  description:
+    'Generalized Ball curves with shape parameters (Tu & Yan 2022) in WebAssembly: alpha-B and beta-B sextic curves, Bezier, Said-Ball and Wang-Ball curves of any degree up to 24, exact conversion to Bezier form.',
+  license: crate.license,
+  repository: core.repository ?? undefined,
+  keywords: ['ball-curve', 'bezier', 'cad', 'geometry', 'wasm', 'webassembly'],
+  type: 'module',
+  main: `./cjs/${outName}.js`,
+  module: `./web/${outName}.js`,
+  types: webTypes,
+  exports: {
+    '.': {
+      node: {
+        import: { types: webTypes, default: './node.js' },
+        require: { types: `./cjs/${outName}.d.ts`, default: `./cjs/${outName}.js` },
+      },
+      types: webTypes,
+      browser: `./web/${outName}.js`,
+      default: `./web/${outName}.js`,
+    },
+    './web': { types: webTypes, default: `./web/${outName}.js` },
+    './ballcurve_bg.wasm': `./web/${outName}_bg.wasm`,
+    './package.json': './package.json',
+  },
+  files: ['node.js', 'web/', 'cjs/', 'README.md'],
+  engines: { node: '>=18' },
+};
+writeFileSync(join(pkgDir, 'package.json'), `${JSON.stringify(pkgJson, null, 2)}\n`);
+copyFileSync(join(crateDir, 'README.md'), join(pkgDir, 'README.md'));
+
+for (const s of sizes) {
+  console.log(`${s.file}: ${s.raw} bytes raw (${(s.raw / 1024).toFixed(1)} KiB), ${s.gzip} bytes gzipped (${(s.gzip / 1024).toFixed(1)} KiB)`);
+}
+// The size budget of issue 4: 64 KiB raw. Reported, not enforced (see wasm/README.md, "Size").
+const budget = 64 * 1024;
+for (const s of sizes) {
+  if (s.raw > budget) console.warn(`warning: ${s.file} is ${s.raw} bytes, over the ${budget}-byte budget`);
+}
+console.log(`built ${pkgDir} (ballcurve ${crate.version})`);
