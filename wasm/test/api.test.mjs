@@ -1,0 +1,326 @@
+// The JS API of the built package against exact references derived by hand from SPEC §2–3
+// (and BigInt binomials), every error path, and evalMany ≡ eval.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import {
+  AlphaCurve, BetaCurve, Curve, alphaBasis, betaBasis, alphaMatrix, betaMatrix, basis,
+  basisDeriv, basisMatrix, admissibleInterval, alphaGeometry, betaGeometry,
+} from './load.mjs';
+
+const ZIGZAG = [0, 0, 1, 2, 2, 0, 3, 2, 4, 0, 5, 2, 6, 0];
+const P = () => new Float64Array(ZIGZAG);
+const P3 = () => new Float64Array([0, 0, 0, 1, 2, 1, 2, 0, 2, 3, 2, 3, 4, 0, 4, 5, 2, 5, 6, 0, 6]);
+
+/** |a − b| ≤ tol·max(1, |b|) for every entry. */
+function close(actual, expected, tol = 4e-16) {
+  assert.equal(actual.length, expected.length, 'length');
+  for (let i = 0; i < expected.length; i++) {
+    const err = Math.abs(actual[i] - expected[i]);
+    assert.ok(err <= tol * Math.max(1, Math.abs(expected[i])), `[${i}]: ${actual[i]} vs ${expected[i]}`);
+  }
+}
+
+function binom(n, k) {
+  let r = 1n;
+  for (let i = 1n; i <= BigInt(k); i++) r = (r * (BigInt(n) - BigInt(k) + i)) / i;
+  return r;
+}
+
+test('alphaBasis at t = 1/2 is exact (SPEC §2 Definition 1)', () => {
+  for (const a of [0, 0.25, 0.5, 1, -0.5]) {
+    // b0 = (1 − 2αt + αt²) s², b1 = (2 + 2α − 4αt) t s³, b2 = (4 + 6α) t² s⁴, b3 = (8 + 12α) t³ s³
+    const b0 = (1 - a + a / 4) / 4, b1 = 2 / 16, b2 = (4 + 6 * a) / 64, b3 = (8 + 12 * a) / 64;
+    assert.deepEqual(Array.from(alphaBasis(a, 0.5)), [b0, b1, b2, b3, b2, b1, b0]);
+  }
+});
+
+test('betaBasis at t = 1/2 is exact (SPEC §3 Definition 3)', () => {
+  for (const b of [0, 0.5, 1, -1.5]) {
+    const c0 = (1 - b + b / 4) / 16, c1 = (4 + 2 * b - 3 * b) / 32, c2 = (10 + 5 * b) / 64, c3 = 20 / 64;
+    assert.deepEqual(Array.from(betaBasis(b, 0.5)), [c0, c1, c2, c3, c2, c1, c0]);
+  }
+});
+
+test('classic bases at t = 1/2, degree 6 and Bernstein of every degree', () => {
+  // Said-Ball: s⁴, 4ts⁴, 10t²s⁴, 20t³s³ …; Wang-Ball: s², 2ts³, 4t²s⁴, 8t³s³ …
+  assert.deepEqual(Array.from(basis('said-ball', 6, 0.5)), [4, 8, 10, 20, 10, 8, 4].map((x) => x / 64));
+  assert.deepEqual(Array.from(basis('wang-ball', 6, 0.5)), [16, 8, 4, 8, 4, 8, 16].map((x) => x / 64));
+  for (let n = 1; n <= 24; n++) {
+    const want = Array.from({ length: n + 1 }, (_, i) => Number(binom(n, i)) / 2 ** n);
+    assert.deepEqual(Array.from(basis('bernstein', n, 0.5)), want, `n = ${n}`);
+  }
+  // the families at degree 6 are the sextic bases
+  assert.deepEqual(basis('alpha', 6, 0.3, 0.25), alphaBasis(0.25, 0.3));
+  assert.deepEqual(basis('beta', 6, 0.7, 0.5), betaBasis(0.5, 0.7));
+  // b0'(0) = −(2α + 2), c0'(0) = −(2β + 4), c1'(0) = 2β + 4 (SPEC §2, §3)
+  assert.equal(basisDeriv('alpha', 6, 0, 0.5)[0], -3);
+  const d = basisDeriv('beta', 6, 0, 0.5);
+  assert.equal(d[0], -5);
+  assert.equal(d[1], 5);
+  // Bernstein derivative of degree 2 at 1/2: B0' = −2s = −1, B1' = 2 − 4t = 0, B2' = 2t = 1
+  assert.deepEqual(Array.from(basisDeriv('bernstein', 2, 0.5)), [-1, 0, 1]);
+});
+
+/** Row i of M(α) (SPEC §2), rows 4..6 by the mirror rule row_{6−i}[6−j] = row_i[j]. */
+function specM(a) {
+  const top = [
+    [1, (4 - 2 * a) / 6, (6 - 5 * a) / 15, (4 - 4 * a) / 20, (1 - a) / 15, 0, 0],
+    [0, (2 + 2 * a) / 6, 4 / 15, (2 - 2 * a) / 20, 0, 0, 0],
+    [0, 0, (4 + 6 * a) / 15, 0, 0, 0, 0],
+    [0, 0, 0, (8 + 12 * a) / 20, 0, 0, 0],
+  ];
+  return mirror(top);
+}
+function specN(b) {
+  const top = [
+    [1, (2 - 2 * b) / 6, (1 - b) / 15, 0, 0, 0, 0],
+    [0, (4 + 2 * b) / 6, (4 - 4 * b) / 15, 0, 0, 0, 0],
+    [0, 0, (10 + 5 * b) / 15, 0, 0, 0, 0],
+    [0, 0, 0, 1, 0, 0, 0],
+  ];
+  return mirror(top);
+}
+function mirror(top) {
+  const m = new Array(49).fill(0);
+  for (let i = 0; i < 7; i++) {
+    for (let j = 0; j < 7; j++) m[7 * i + j] = i <= 3 ? top[i][j] : top[6 - i][6 - j];
+  }
+  // row 3 is its own mirror image: its entries beyond the middle are the mirror of its first half
+  return m;
+}
+
+test('alphaMatrix and betaMatrix equal M(α), N(β) of SPEC §2–3, row-major', () => {
+  for (const a of [0, 0.25, 0.5, 1, -0.6]) close(alphaMatrix(a), specM(a), 1e-15);
+  for (const b of [0, 1 / 3, 1, -1.9]) close(betaMatrix(b), specN(b), 1e-15);
+  // α = 0, 1 and β = 1 are single classic bases: entries are correctly rounded quotients
+  assert.deepEqual(Array.from(alphaMatrix(1)), specM(1));
+  assert.deepEqual(Array.from(betaMatrix(1)), specN(1));
+  assert.deepEqual(basisMatrix('alpha', 6, 0.25), alphaMatrix(0.25));
+  assert.deepEqual(Array.from(basisMatrix('bernstein', 3)), [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+});
+
+test('AlphaCurve: values, ends, Bézier polygon (SPEC §4), getters and setter', () => {
+  const c = new AlphaCurve(P(), 0.5);
+  assert.equal(c.dim, 2);
+  assert.equal(c.degree, 6);
+  assert.equal(c.alpha, 0.5);
+  assert.deepEqual(Array.from(c.points), ZIGZAG);
+  assert.deepEqual(Array.from(c.eval(0)), [0, 0]);
+  assert.deepEqual(Array.from(c.eval(1)), [6, 0]);
+  // p(1/2) = Σ Pᵢ bᵢ(1/2) with b = [5, 4, 3.5, 7, 3.5, 4, 5]/32: x = 96/32, y = 30/32
+  close(c.eval(0.5), [3, 30 / 32], 1e-15);
+  // p'(0) = (2α + 2)(P1 − P0), p'(1) = (2α + 2)(P6 − P5)
+  close(c.deriv(0), [3, 6], 1e-14);
+  close(c.deriv(1), [3, -6], 1e-14);
+  // V1 = ((4 − 2α)P0 + (2 + 2α)P1)/6, V3 = ((4 − 4α)(P0 + P6) + (2 − 2α)(P1 + P5) + (8 + 12α)P3)/20
+  const v = c.toBezier();
+  assert.equal(v.length, 14);
+  close(v.subarray(2, 4), [0.5, 1], 1e-15);
+  close(v.subarray(6, 8), [(2 * 6 + 1 * 6 + 14 * 3) / 20, (1 * 4 + 14 * 2) / 20], 1e-15);
+  c.alpha = 0;
+  assert.equal(c.alpha, 0);
+  // α = 0 is Wang-Ball: p(1/2) = Σ Pᵢ Wᵢ(1/2), W = [16, 8, 4, 8, 4, 8, 16]/64
+  close(c.eval(0.5), [(8 + 8 + 24 + 16 + 40 + 96) / 64, (16 + 16 + 16) / 64], 1e-15);
+  c.free();
+});
+
+test('BetaCurve in 3D: ends, derivative, β = 1 is Bézier', () => {
+  const q = new BetaCurve(P3(), 0.5);
+  assert.equal(q.dim, 3);
+  assert.equal(q.beta, 0.5);
+  const Q = P3();
+  assert.deepEqual(Array.from(q.eval(0)), Array.from(Q.subarray(0, 3)));
+  assert.deepEqual(Array.from(q.eval(1)), Array.from(Q.subarray(18, 21)));
+  // q'(0) = (2β + 4)(Q1 − Q0) = 5·(1, 2, 1)
+  close(q.deriv(0), [5, 10, 5], 1e-14);
+  q.beta = 1;
+  assert.deepEqual(Array.from(q.toBezier()), Array.from(Q));
+  // Bézier at 1/2: Σ C(6,i)/64 Qᵢ
+  const w = [1, 6, 15, 20, 15, 6, 1];
+  const want = [0, 1, 2].map((k) => w.reduce((acc, wi, i) => acc + (wi * Q[3 * i + k]) / 64, 0));
+  close(q.eval(0.5), want, 1e-15);
+});
+
+test('construction: 28 points, level 0 = toBezier, levels by lerp, last = eval', () => {
+  const c = new AlphaCurve(P(), 1);
+  const t = 0.5;
+  const tri = c.construction(t);
+  assert.equal(tri.length, 28 * 2);
+  assert.deepEqual(Array.from(tri.subarray(0, 14)), Array.from(c.toBezier()));
+  // level 1, point 0 = (V0 + V1)/2 exactly at t = 1/2
+  const v = c.toBezier();
+  assert.deepEqual(Array.from(tri.subarray(14, 16)), [(v[0] + v[2]) / 2, (v[1] + v[3]) / 2]);
+  close(tri.subarray(54, 56), c.eval(t), 1e-15);
+  const g = new Curve('wang-ball', 3, new Float64Array([0, 0, 1, 1, 2, 1, 3, 0]));
+  assert.equal(g.construction(0.25).length, 10 * 2);
+});
+
+test('split: same class and parameter, halves meet at p(t) and trace the curve', () => {
+  for (const c of [new AlphaCurve(P(), 0.25), new BetaCurve(P3(), -1), new Curve('said-ball', 5, new Float64Array(12).map((_, i) => i % 5))]) {
+    const [l, r] = c.split(0.3);
+    assert.equal(l.constructor, c.constructor);
+    assert.equal(l.degree, c.degree);
+    close(l.eval(1), c.eval(0.3), 1e-12);
+    close(r.eval(0), c.eval(0.3), 1e-12);
+    close(l.eval(0.5), c.eval(0.15), 1e-12);
+    close(r.eval(0.5), c.eval(0.65), 1e-12);
+  }
+  const [l] = new AlphaCurve(P(), 0.25).split(0.5);
+  assert.equal(l.alpha, 0.25);
+});
+
+test('Curve: families, parameter getter/setter, equals the sextic classes', () => {
+  const b = new Curve('bernstein', 2, new Float64Array([0, 0, 1, 2, 2, 0]));
+  assert.equal(b.family, 'bernstein');
+  assert.equal(b.parameter, undefined);
+  assert.deepEqual(Array.from(b.eval(0.5)), [1, 1]);
+  const a = new Curve('alpha', 6, P(), 0.5);
+  assert.equal(a.family, 'alpha');
+  assert.equal(a.parameter, 0.5);
+  assert.deepEqual(a.eval(0.3), new AlphaCurve(P(), 0.5).eval(0.3));
+  a.parameter = 1;
+  assert.deepEqual(a.eval(0.3), new AlphaCurve(P(), 1).eval(0.3));
+  const q = new Curve('beta', 6, P3(), 0);
+  assert.deepEqual(q.evalMany([0.1, 0.9]), new BetaCurve(P3(), 0).evalMany([0.1, 0.9]));
+  const hi = new Curve('bernstein', 24, new Float64Array(75).fill(1));
+  close(hi.eval(0.37), [1, 1, 1], 1e-14);
+});
+
+test('admissibleInterval: exact ends per family and degree', () => {
+  assert.deepEqual(admissibleInterval('alpha', 6), { lo: -2 / 3, hi: 1, loClosed: false, hiClosed: true, text: '(-2/3, 1]' });
+  assert.deepEqual(admissibleInterval('beta', 6), { lo: -2, hi: 1, loClosed: false, hiClosed: true, text: '(-2, 1]' });
+  assert.equal(admissibleInterval('alpha', 8).text, '(-8/27, 1]');
+  assert.equal(admissibleInterval('beta', 7).text, '(-10/11, 1]');
+  assert.equal(admissibleInterval('beta', 24).text, '(-663/4144, 1]');
+  const all = admissibleInterval('alpha', 3);
+  assert.equal(all.lo, -Infinity);
+  assert.equal(all.hi, Infinity);
+  assert.equal(all.text, '(-Infinity, Infinity)');
+});
+
+test('alphaGeometry and betaGeometry (paper §2.3, §3.3)', () => {
+  const g = alphaGeometry(P(), 0.5);
+  // v1 = P0 + (1 + α)/3 (P1 − P0), q1 = (P0 + P6)/2, q2 = (P1 + P5)/2, v1 = V1 of toBezier
+  close(g.v1, [0.5, 1], 1e-15);
+  assert.deepEqual(Array.from(g.q1), [3, 0]);
+  assert.deepEqual(Array.from(g.q2), [3, 2]);
+  const v = new AlphaCurve(P(), 0.5).toBezier();
+  close(g.v3, v.subarray(6, 8), 1e-15);
+  close(g.v5, v.subarray(10, 12), 1e-15);
+  assert.deepEqual(Array.from(g.ratio), [1.5, 1.5]);
+  const h = betaGeometry(P3(), 0.5);
+  const w = new BetaCurve(P3(), 0.5).toBezier();
+  for (const [k, i] of [['v1', 1], ['v2', 2], ['v4', 4], ['v5', 5]]) close(h[k], w.subarray(3 * i, 3 * i + 3), 1e-14);
+});
+
+test('evalMany / derivMany equal repeated eval / deriv, for every class and dimension', () => {
+  let seed = 12345;
+  const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
+  const ts = new Float64Array(257).map(() => rnd() * 1.4 - 0.2);
+  const curves = [
+    new AlphaCurve(P(), 0.3), new AlphaCurve(P3(), -0.5), new BetaCurve(P(), 0.7), new BetaCurve(P3(), -1.5),
+    new Curve('wang-ball', 9, new Float64Array(20).map(() => rnd())),
+    new Curve('beta', 11, new Float64Array(36).map(() => rnd()), 0.2),
+  ];
+  for (const c of curves) {
+    const many = c.evalMany(ts);
+    const dmany = c.derivMany(ts);
+    assert.equal(many.length, ts.length * c.dim);
+    for (let k = 0; k < ts.length; k++) {
+      assert.deepEqual(many.subarray(k * c.dim, (k + 1) * c.dim), c.eval(ts[k]));
+      assert.deepEqual(dmany.subarray(k * c.dim, (k + 1) * c.dim), c.deriv(ts[k]));
+    }
+    assert.deepEqual(c.evalMany(Array.from(ts.subarray(0, 3))), many.subarray(0, 3 * c.dim));
+    assert.equal(c.evalMany(new Float64Array(0)).length, 0);
+  }
+});
+
+/** [description, thunk, error class, message pattern] for every error path. */
+const c0 = () => new AlphaCurve(P(), 0.5);
+const withNaN = (i, v = NaN) => { const p = P(); p[i] = v; return p; };
+const ERRORS = [
+  ['AlphaCurve: too short', () => new AlphaCurve(new Float64Array(13), 0.5), RangeError, /points has length 13; expected 14 .* or 21/],
+  ['AlphaCurve: 4D', () => new AlphaCurve(new Float64Array(28), 0.5), RangeError, /points has length 28/],
+  ['AlphaCurve: empty', () => new AlphaCurve(new Float64Array(0), 0.5), RangeError, /points has length 0/],
+  ['AlphaCurve: NaN point', () => new AlphaCurve(withNaN(3), 0.5), RangeError, /points\[3\] is not finite/],
+  ['AlphaCurve: ∞ point', () => new AlphaCurve(withNaN(0, -Infinity), 0.5), RangeError, /points\[0\] is not finite/],
+  ['AlphaCurve: α > 1', () => new AlphaCurve(P(), 1.5), RangeError, /alpha = 1.5 is outside the admissible interval \(-2\/3 .*, 1\] for degree 6/],
+  ['AlphaCurve: α = −0.7', () => new AlphaCurve(P(), -0.7), RangeError, /alpha = -0.7/],
+  ['AlphaCurve: α NaN', () => new AlphaCurve(P(), NaN), RangeError, /alpha = NaN/],
+  ['AlphaCurve: α missing', () => new AlphaCurve(P()), RangeError, /alpha = NaN/],
+  ['BetaCurve: β = −2', () => new BetaCurve(P(), -2), RangeError, /beta = -2 is outside the admissible interval \(-2 .*, 1\] for degree 6/],
+  ['BetaCurve: β ∞', () => new BetaCurve(P3(), Infinity), RangeError, /beta = inf/],
+  ['BetaCurve: NaN point 3D', () => new BetaCurve(P3().map((x, i) => (i === 20 ? NaN : x)), 0), RangeError, /points\[20\]/],
+  ['alpha setter', () => { c0().alpha = 2; }, RangeError, /alpha = 2/],
+  ['beta setter', () => { new BetaCurve(P(), 0).beta = -3; }, RangeError, /beta = -3/],
+  ['eval(NaN)', () => c0().eval(NaN), RangeError, /t = NaN is out of range; allowed: a finite number/],
+  ['eval()', () => c0().eval(), RangeError, /t = NaN/],
+  ['deriv(∞)', () => c0().deriv(Infinity), RangeError, /t = inf/],
+  ['construction(NaN)', () => c0().construction(NaN), RangeError, /t = NaN/],
+  ['split(−∞)', () => c0().split(-Infinity), RangeError, /t = -inf/],
+  ['evalMany NaN', () => c0().evalMany(new Float64Array([0, 0.5, NaN])), RangeError, /ts\[2\] is not finite/],
+  ['derivMany ∞', () => c0().derivMany([Infinity]), RangeError, /ts\[0\] is not finite/],
+  ['evalMany strings', () => c0().evalMany(['a']), RangeError, /ts\[0\]/],
+  ['Curve: unknown family', () => new Curve('bezier', 3, new Float64Array(8)), RangeError, /family = "bezier" is not supported; allowed: "bernstein", "said-ball", "wang-ball", "alpha", "beta"/],
+  ['Curve: family not a string', () => new Curve(3, 3, new Float64Array(8)), TypeError, /family must be a string/],
+  ['Curve: family undefined', () => new Curve(undefined, 3, new Float64Array(8)), TypeError, /family must be a string/],
+  ['Curve: degree 0', () => new Curve('bernstein', 0, new Float64Array(2)), RangeError, /degree = 0 is not supported; allowed: an integer in 1..=24/],
+  ['Curve: degree 25', () => new Curve('bernstein', 25, new Float64Array(52)), RangeError, /degree = 25/],
+  ['Curve: degree 2.5', () => new Curve('bernstein', 2.5, new Float64Array(6)), RangeError, /degree = 2.5/],
+  ['Curve: degree −1', () => new Curve('bernstein', -1, new Float64Array(6)), RangeError, /degree = -1/],
+  ['Curve: degree NaN', () => new Curve('bernstein', NaN, new Float64Array(6)), RangeError, /degree = NaN/],
+  ['Curve: length', () => new Curve('wang-ball', 3, new Float64Array(7)), RangeError, /points has length 7; expected 8 \(4 points in 2D\) or 12/],
+  ['Curve: missing α', () => new Curve('alpha', 6, P()), TypeError, /parameter is required for family "alpha"; allowed: a number in \(-2\/3, 1\] for degree 6/],
+  ['Curve: superfluous parameter', () => new Curve('bernstein', 6, P(), 0.5), TypeError, /family "bernstein" has no shape parameter/],
+  ['Curve: β out of range at degree 7', () => new Curve('beta', 7, new Float64Array(16), -1), RangeError, /beta = -1 is outside the admissible interval \(-10\/11 .*, 1\] for degree 7/],
+  ['Curve: parameter setter, classic', () => { new Curve('said-ball', 2, new Float64Array(6)).parameter = 0.5; }, TypeError, /no shape parameter/],
+  ['Curve: parameter setter, range', () => { new Curve('alpha', 8, new Float64Array(18), 0).parameter = -0.5; }, RangeError, /alpha = -0.5 .*\(-8\/27/],
+  ['alphaBasis: α', () => alphaBasis(2, 0.5), RangeError, /alpha = 2/],
+  ['alphaBasis: t', () => alphaBasis(0.5, NaN), RangeError, /t = NaN/],
+  ['betaBasis: β', () => betaBasis(-5, 0.5), RangeError, /beta = -5/],
+  ['alphaMatrix', () => alphaMatrix(-1), RangeError, /alpha = -1/],
+  ['betaMatrix', () => betaMatrix(NaN), RangeError, /beta = NaN/],
+  ['basis: family', () => basis('Bernstein', 3, 0.5), RangeError, /family = "Bernstein"/],
+  ['basis: degree', () => basis('bernstein', 30, 0.5), RangeError, /degree = 30/],
+  ['basis: t', () => basis('bernstein', 3, Infinity), RangeError, /t = inf/],
+  ['basis: parameter', () => basis('beta', 6, 0.5, 2), RangeError, /beta = 2/],
+  ['basis: missing parameter', () => basis('beta', 6, 0.5), TypeError, /parameter is required/],
+  ['basisDeriv: family type', () => basisDeriv(null, 3, 0.5), TypeError, /family must be a string/],
+  ['basisMatrix: parameter', () => basisMatrix('alpha', 4, -2), RangeError, /alpha = -2 .*\(-2 .*, 1\] for degree 4/],
+  ['admissibleInterval: classic', () => admissibleInterval('wang-ball', 6), TypeError, /"wang-ball" has no shape parameter/],
+  ['admissibleInterval: degree', () => admissibleInterval('alpha', 0), RangeError, /degree = 0/],
+  ['alphaGeometry: length', () => alphaGeometry(new Float64Array(12), 0.5), RangeError, /points has length 12/],
+  ['alphaGeometry: α', () => alphaGeometry(P(), 3), RangeError, /alpha = 3/],
+  ['betaGeometry: NaN', () => betaGeometry(withNaN(5), 0), RangeError, /points\[5\]/],
+];
+
+for (const [name, thunk, cls, pattern] of ERRORS) {
+  test(`throws ${cls.name}: ${name}`, () => {
+    assert.throws(thunk, (e) => {
+      assert.ok(e instanceof cls, `${e} is not a ${cls.name}`);
+      assert.match(e.message, pattern);
+      return true;
+    });
+  });
+}
+
+test('the module stays usable after every error, and failed setters change nothing', () => {
+  const c = new AlphaCurve(P(), 0.5);
+  const before = c.evalMany([0, 0.3, 0.5, 1]);
+  for (const [, thunk] of ERRORS) assert.throws(thunk);
+  assert.throws(() => { c.alpha = 5; }, RangeError);
+  assert.equal(c.alpha, 0.5);
+  assert.deepEqual(c.evalMany([0, 0.3, 0.5, 1]), before);
+  const g = new Curve('beta', 6, P(), 0.5);
+  assert.throws(() => { g.parameter = -2; }, RangeError);
+  assert.equal(g.parameter, 0.5);
+  close(new AlphaCurve(P(), 0.5).eval(0.5), [3, 30 / 32], 1e-15);
+  assert.deepEqual(Array.from(alphaBasis(1, 0.5)), [4, 8, 10, 20, 10, 8, 4].map((x) => x / 64));
+});
+
+test('a freed curve throws a JS Error instead of trapping', () => {
+  const c = new AlphaCurve(P(), 0.5);
+  c.free();
+  assert.throws(() => c.eval(0.5), Error);
+  close(new AlphaCurve(P(), 0.5).eval(0.5), [3, 30 / 32], 1e-15);
+});
