@@ -10,7 +10,8 @@
 //      pkg/cjs/package.json, pkg/package.json, pkg/README.md
 //   5. prints the .wasm sizes, raw and gzipped
 //
-// Usage: node scripts/build.mjs   (or `npm run build` in wasm/)
+// Usage: node scripts/build.mjs   (or `npm run build` in wasm/);
+//        BALLCURVE_WASM_OPT_LEVEL=s npm run build   for a smaller, slower .wasm
 
 import { execFileSync } from 'node:child_process';
 import { copyFileSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -42,8 +43,19 @@ const crate = meta.packages.find((p) => p.name === 'ballcurve-wasm');
 const core = meta.packages.find((p) => p.name === 'ballcurve');
 if (!crate || !core) throw new Error('cargo metadata lists no ballcurve-wasm / ballcurve package');
 
+// Optional size-for-speed trade: BALLCURVE_WASM_OPT_LEVEL=s (or z) builds the wasm with that
+// opt-level (smaller, but evalMany is markedly slower); default: the release profile (3).
+const cargoEnv = { ...process.env };
+const optLevel = process.env.BALLCURVE_WASM_OPT_LEVEL;
+if (optLevel) {
+  if (!['0', '1', '2', '3', 's', 'z'].includes(optLevel)) {
+    throw new Error(`BALLCURVE_WASM_OPT_LEVEL must be one of 0 1 2 3 s z, got "${optLevel}"`);
+  }
+  cargoEnv.CARGO_PROFILE_RELEASE_OPT_LEVEL = optLevel;
+}
 run('cargo', ['build', '-p', 'ballcurve-wasm', '--target', 'wasm32-unknown-unknown', '--release'], {
   stdio: ['ignore', 'inherit', 'inherit'],
+  env: cargoEnv,
 });
 const input = join(meta.target_directory, 'wasm32-unknown-unknown', 'release', 'ballcurve_wasm.wasm');
 

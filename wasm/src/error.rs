@@ -80,7 +80,7 @@ impl fmt::Display for Error {
                 family_list(f)
             }
             Error::UnknownFamily(s) => {
-                write!(f, "family = {s:?} is not supported; allowed: ")?;
+                write!(f, "family = \"{s}\" is not supported; allowed: ")?;
                 family_list(f)
             }
             Error::MissingParameter { family, degree } => {
