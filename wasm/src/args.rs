@@ -3,7 +3,8 @@
 
 use ballcurve::basis::{MAX_DEGREE, MIN_DEGREE};
 use ballcurve::Family;
-use wasm_bindgen::JsValue;
+use js_sys::{Array, Float64Array};
+use wasm_bindgen::{JsCast, JsValue};
 
 use crate::error::Error;
 
@@ -99,4 +100,16 @@ pub(crate) fn space_of(name: &'static str, count: usize, flat: &[f64]) -> Result
     };
     check_finite(name, flat)?;
     Ok(space)
+}
+
+/// The numbers of a `Float64Array` or of a plain array (converted as by `new Float64Array(v)`,
+/// so non-numbers become NaN and are refused later as non-finite).
+pub(crate) fn numbers(name: &'static str, v: &JsValue) -> Result<Vec<f64>, Error> {
+    if let Some(a) = v.dyn_ref::<Float64Array>() {
+        Ok(a.to_vec())
+    } else if Array::is_array(v) {
+        Ok(Float64Array::new(v).to_vec())
+    } else {
+        Err(Error::ArrayType(name))
+    }
 }

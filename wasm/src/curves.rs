@@ -5,7 +5,7 @@ use ballcurve::glam::{DVec2, DVec3};
 use ballcurve::Family;
 use wasm_bindgen::prelude::*;
 
-use crate::args::{check_t, degree_arg, family_arg, space_of, Space};
+use crate::args::{check_t, degree_arg, family_arg, numbers, space_of, Space};
 use crate::error::Error;
 use crate::flat::{on_dim, read_points, read_sextic, Dim};
 
@@ -35,14 +35,20 @@ macro_rules! curve_methods {
             /// calling `eval` for each `t`, in one call. Throws `RangeError` naming the first
             /// non-finite entry of `ts`.
             #[wasm_bindgen(js_name = evalMany)]
-            pub fn eval_many(&self, ts: &[f64]) -> Result<Vec<f64>, Error> {
-                self.inner.eval_many(ts)
+            pub fn eval_many(
+                &self,
+                #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] ts: &JsValue,
+            ) -> Result<Vec<f64>, Error> {
+                self.inner.eval_many(&numbers("ts", ts)?)
             }
 
             /// The first derivatives at every parameter of `ts`, flat like `evalMany`.
             #[wasm_bindgen(js_name = derivMany)]
-            pub fn deriv_many(&self, ts: &[f64]) -> Result<Vec<f64>, Error> {
-                self.inner.deriv_many(ts)
+            pub fn deriv_many(
+                &self,
+                #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] ts: &JsValue,
+            ) -> Result<Vec<f64>, Error> {
+                self.inner.deriv_many(&numbers("ts", ts)?)
             }
 
             /// The equivalent Bézier control points `V = P·M` (paper eq. 6 and 14 for the sextic
@@ -101,7 +107,11 @@ macro_rules! sextic_class {
         impl $class {
             $(#[doc = $ctor_doc])*
             #[wasm_bindgen(constructor)]
-            pub fn new(points: &[f64], $param: f64) -> Result<$class, Error> {
+            pub fn new(
+                #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] points: &JsValue,
+                $param: f64,
+            ) -> Result<$class, Error> {
+                let points = &numbers("points", points)?;
                 let inner = match space_of("points", 7, points)? {
                     Space::D2 => Dim::Two(ballcurve::$class::new(read_sextic(points), $param)?),
                     Space::D3 => {
@@ -212,10 +222,11 @@ impl Curve {
     pub fn new(
         #[wasm_bindgen(unchecked_param_type = "Family")] family: JsValue,
         degree: f64,
-        points: &[f64],
+        #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] points: &JsValue,
         parameter: Option<f64>,
     ) -> Result<Curve, Error> {
         let n = degree_arg(degree)?;
+        let points = &numbers("points", points)?;
         let family = family_arg(&family, n, parameter)?;
         let inner = match space_of("points", n + 1, points)? {
             Space::D2 => Dim::Two(ballcurve::Curve::new(family, &read_points(points))?),

@@ -31,6 +31,8 @@ pub enum Error {
     },
     /// A degree that is not an integer in `1..=24`.
     Degree(f64),
+    /// A coordinate or parameter argument that is neither a `Float64Array` nor an array.
+    ArrayType(&'static str),
     /// A family argument that is not a string.
     FamilyType,
     /// A family name that is not one of `FAMILIES`.
@@ -75,6 +77,9 @@ impl fmt::Display for Error {
                 f,
                 "degree = {d} is not supported; allowed: an integer in {MIN_DEGREE}..={MAX_DEGREE}"
             ),
+            Error::ArrayType(name) => {
+                write!(f, "{name} must be a Float64Array or an array of numbers")
+            }
             Error::FamilyType => {
                 f.write_str("family must be a string; allowed: ")?;
                 family_list(f)
@@ -124,9 +129,10 @@ enum Kind {
 impl Error {
     fn kind(&self) -> Kind {
         match self {
-            Error::FamilyType | Error::MissingParameter { .. } | Error::NoParameter(_) => {
-                Kind::Type
-            }
+            Error::ArrayType(_)
+            | Error::FamilyType
+            | Error::MissingParameter { .. }
+            | Error::NoParameter(_) => Kind::Type,
             _ => Kind::Range,
         }
     }

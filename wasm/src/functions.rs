@@ -5,7 +5,7 @@ use ballcurve::glam::{DVec2, DVec3};
 use ballcurve::{AlphaCurve, BetaCurve};
 use wasm_bindgen::prelude::*;
 
-use crate::args::{check_t, degree_arg, family_arg, space_of, Space};
+use crate::args::{check_t, degree_arg, family_arg, numbers, space_of, Space};
 use crate::error::Error;
 use crate::flat::{read_sextic, to_flat, Flat};
 use crate::object::{f64_array, object};
@@ -128,7 +128,11 @@ fn point<P: Flat>(p: P) -> JsValue {
 /// `points` as for `new AlphaCurve`; throws `RangeError` for a bad length, a non-finite value or
 /// `alpha ∉ (−2/3, 1]`.
 #[wasm_bindgen(js_name = alphaGeometry, unchecked_return_type = "AlphaGeometry")]
-pub fn alpha_geometry(points: &[f64], alpha: f64) -> Result<JsValue, Error> {
+pub fn alpha_geometry(
+    #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] points: &JsValue,
+    alpha: f64,
+) -> Result<JsValue, Error> {
+    let points = &numbers("points", points)?;
     match space_of("points", 7, points)? {
         Space::D2 => alpha_geometry_in::<DVec2>(points, alpha),
         Space::D3 => alpha_geometry_in::<DVec3>(points, alpha),
@@ -155,7 +159,11 @@ fn alpha_geometry_in<P: Flat>(points: &[f64], alpha: f64) -> Result<JsValue, Err
 /// `points` as for `new BetaCurve`; throws `RangeError` for a bad length, a non-finite value or
 /// `beta ∉ (−2, 1]`.
 #[wasm_bindgen(js_name = betaGeometry, unchecked_return_type = "BetaGeometry")]
-pub fn beta_geometry(points: &[f64], beta: f64) -> Result<JsValue, Error> {
+pub fn beta_geometry(
+    #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] points: &JsValue,
+    beta: f64,
+) -> Result<JsValue, Error> {
+    let points = &numbers("points", points)?;
     match space_of("points", 7, points)? {
         Space::D2 => beta_geometry_in::<DVec2>(points, beta),
         Space::D3 => beta_geometry_in::<DVec3>(points, beta),

@@ -292,6 +292,13 @@ const ERRORS = [
   ['alphaGeometry: length', () => alphaGeometry(new Float64Array(12), 0.5), RangeError, /points has length 12/],
   ['alphaGeometry: α', () => alphaGeometry(P(), 3), RangeError, /alpha = 3/],
   ['betaGeometry: NaN', () => betaGeometry(withNaN(5), 0), RangeError, /points\[5\]/],
+  ['AlphaCurve: points undefined', () => new AlphaCurve(undefined, 0.5), TypeError, /points must be a Float64Array or an array of numbers/],
+  ['BetaCurve: points a number', () => new BetaCurve(14, 0.5), TypeError, /points must be a Float64Array/],
+  ['Curve: points null', () => new Curve('bernstein', 2, null), TypeError, /points must be a Float64Array/],
+  ['Curve: points Float32Array', () => new Curve('bernstein', 2, new Float32Array(6)), TypeError, /points must be a Float64Array/],
+  ['evalMany: ts a number', () => c0().evalMany(5), TypeError, /ts must be a Float64Array or an array of numbers/],
+  ['derivMany: ts a string', () => c0().derivMany('0.5'), TypeError, /ts must be a Float64Array/],
+  ['alphaGeometry: points missing', () => alphaGeometry(), TypeError, /points must be a Float64Array/],
 ];
 
 for (const [name, thunk, cls, pattern] of ERRORS) {

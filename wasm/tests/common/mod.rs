@@ -12,6 +12,11 @@ use wasm_bindgen_test::wasm_bindgen_test;
 /// A zig-zag polygon of 7 points in 2D with small integer coordinates.
 const ZIGZAG: [f64; 14] = [0., 0., 1., 2., 2., 0., 3., 2., 4., 0., 5., 2., 6., 0.];
 
+/// A `Float64Array` holding `v`.
+fn arr(v: &[f64]) -> JsValue {
+    js_sys::Float64Array::from(v).into()
+}
+
 fn fam(s: &str) -> JsValue {
     JsValue::from_str(s)
 }
@@ -123,7 +128,7 @@ fn general_basis_values() {
 
 #[wasm_bindgen_test]
 fn alpha_curve_values() {
-    let c = AlphaCurve::new(&ZIGZAG, 0.5).unwrap();
+    let c = AlphaCurve::new(&arr(&ZIGZAG), 0.5).unwrap();
     assert_eq!((c.dim(), c.degree(), c.alpha()), (2, 6, 0.5));
     assert_eq!(c.points(), ZIGZAG);
     assert_eq!(c.eval(0.0).unwrap(), [0.0, 0.0]);
@@ -151,22 +156,22 @@ fn alpha_curve_values() {
 #[wasm_bindgen_test]
 fn eval_many_equals_eval() {
     let c3: Vec<f64> = (0..21).map(|k| ((k * 7) % 5) as f64).collect();
-    let c = BetaCurve::new(&c3, 0.25).unwrap();
+    let c = BetaCurve::new(&arr(&c3), 0.25).unwrap();
     assert_eq!(c.dim(), 3);
     let ts: Vec<f64> = (0..=100).map(|k| k as f64 / 100.0 - 0.1).collect();
-    let many = c.eval_many(&ts).unwrap();
-    let dmany = c.deriv_many(&ts).unwrap();
+    let many = c.eval_many(&arr(&ts)).unwrap();
+    let dmany = c.deriv_many(&arr(&ts)).unwrap();
     assert_eq!(many.len(), ts.len() * 3);
     for (k, t) in ts.iter().enumerate() {
         assert_eq!(&many[3 * k..3 * k + 3], c.eval(*t).unwrap().as_slice());
         assert_eq!(&dmany[3 * k..3 * k + 3], c.deriv(*t).unwrap().as_slice());
     }
-    assert_eq!(c.eval_many(&[]).unwrap(), Vec::<f64>::new());
+    assert_eq!(c.eval_many(&arr(&[])).unwrap(), Vec::<f64>::new());
 }
 
 #[wasm_bindgen_test]
 fn construction_and_split() {
-    let c = AlphaCurve::new(&ZIGZAG, 1.0).unwrap();
+    let c = AlphaCurve::new(&arr(&ZIGZAG), 1.0).unwrap();
     let tri = c.construction(0.5).unwrap();
     assert_eq!(tri.len(), 28 * 2);
     assert_eq!(&tri[..14], c.to_bezier().as_slice());
@@ -184,7 +189,7 @@ fn construction_and_split() {
 #[wasm_bindgen_test]
 fn general_curve() {
     // The quadratic Bézier (0,0), (1,2), (2,0): p(1/2) = (1, 1).
-    let mut c = Curve::new(fam("bernstein"), 2.0, &[0., 0., 1., 2., 2., 0.], None).unwrap();
+    let mut c = Curve::new(fam("bernstein"), 2.0, &arr(&[0., 0., 1., 2., 2., 0.]), None).unwrap();
     assert_eq!(
         (c.family().as_str(), c.parameter(), c.degree()),
         ("bernstein", None, 2)
@@ -192,8 +197,8 @@ fn general_curve() {
     assert_eq!(c.eval(0.5).unwrap(), [1.0, 1.0]);
     assert_eq!(c.construction(0.5).unwrap().len(), 6 * 2);
     assert_type(c.set_parameter(0.5), "has no shape parameter");
-    let mut a = Curve::new(fam("alpha"), 6.0, &ZIGZAG, Some(0.5)).unwrap();
-    let sextic = AlphaCurve::new(&ZIGZAG, 0.5).unwrap();
+    let mut a = Curve::new(fam("alpha"), 6.0, &arr(&ZIGZAG), Some(0.5)).unwrap();
+    let sextic = AlphaCurve::new(&arr(&ZIGZAG), 0.5).unwrap();
     assert_eq!(a.eval(0.3).unwrap(), sextic.eval(0.3).unwrap());
     a.set_parameter(0.0).unwrap();
     assert_eq!(a.parameter(), Some(0.0));
@@ -222,7 +227,7 @@ fn intervals_and_geometry() {
         "has no shape parameter",
     );
     // α = 1/2: v1 = P0 + (1 + α)/3 (P1 − P0) = (1/2, 1)
-    let g = alpha_geometry(&ZIGZAG, 0.5).unwrap();
+    let g = alpha_geometry(&arr(&ZIGZAG), 0.5).unwrap();
     let v1: js_sys::Float64Array = get(&g, "v1").unchecked_into();
     assert_eq!(v1.to_vec(), [0.5, 1.0]);
 }
@@ -230,26 +235,35 @@ fn intervals_and_geometry() {
 #[wasm_bindgen_test]
 fn every_error_path_throws_and_module_stays_usable() {
     assert_range(
-        AlphaCurve::new(&ZIGZAG[..13], 0.5),
+        AlphaCurve::new(&arr(&ZIGZAG[..13]), 0.5),
         "points has length 13; expected 14",
     );
     let mut nan = ZIGZAG;
     nan[3] = f64::NAN;
-    assert_range(AlphaCurve::new(&nan, 0.5), "points[3] is not finite");
+    assert_range(AlphaCurve::new(&arr(&nan), 0.5), "points[3] is not finite");
     nan[3] = f64::INFINITY;
-    assert_range(BetaCurve::new(&nan, 0.5), "points[3] is not finite");
-    assert_range(AlphaCurve::new(&ZIGZAG, 1.5), "alpha = 1.5 is outside");
-    assert_range(AlphaCurve::new(&ZIGZAG, f64::NAN), "alpha = NaN");
-    assert_range(BetaCurve::new(&ZIGZAG, -2.0), "beta = -2 is outside");
-    let mut c = AlphaCurve::new(&ZIGZAG, 0.5).unwrap();
+    assert_range(BetaCurve::new(&arr(&nan), 0.5), "points[3] is not finite");
+    assert_range(
+        AlphaCurve::new(&arr(&ZIGZAG), 1.5),
+        "alpha = 1.5 is outside",
+    );
+    assert_range(AlphaCurve::new(&arr(&ZIGZAG), f64::NAN), "alpha = NaN");
+    assert_range(BetaCurve::new(&arr(&ZIGZAG), -2.0), "beta = -2 is outside");
+    let mut c = AlphaCurve::new(&arr(&ZIGZAG), 0.5).unwrap();
     assert_range(c.set_alpha(-0.7), "(-2/3");
     assert_eq!(c.alpha(), 0.5);
     assert_range(c.eval(f64::NAN), "t = NaN");
     assert_range(c.deriv(f64::INFINITY), "t = inf");
     assert_range(c.construction(f64::NAN), "t = NaN");
     assert_range(c.split(f64::NAN), "t = NaN");
-    assert_range(c.eval_many(&[0.0, 0.5, f64::NAN]), "ts[2] is not finite");
-    assert_range(c.deriv_many(&[f64::NEG_INFINITY]), "ts[0] is not finite");
+    assert_range(
+        c.eval_many(&arr(&[0.0, 0.5, f64::NAN])),
+        "ts[2] is not finite",
+    );
+    assert_range(
+        c.deriv_many(&arr(&[f64::NEG_INFINITY])),
+        "ts[0] is not finite",
+    );
     assert_range(alpha_basis(2.0, 0.5), "alpha = 2");
     assert_range(beta_basis(0.5, f64::NAN), "t = NaN");
     assert_range(alpha_matrix(-1.0), "alpha = -1");
@@ -269,14 +283,41 @@ fn every_error_path_throws_and_module_stays_usable() {
             basis(fam("bernstein"), d, 0.5, None),
             "allowed: an integer in 1..=24",
         );
-        assert_range(Curve::new(fam("bernstein"), d, &[0.0; 4], None), "degree");
+        assert_range(
+            Curve::new(fam("bernstein"), d, &arr(&[0.0; 4]), None),
+            "degree",
+        );
     }
     assert_range(basis_matrix(fam("beta"), 6.0, Some(-3.0)), "beta = -3");
     assert_range(
-        Curve::new(fam("wang-ball"), 3.0, &[0.0; 7], None),
+        Curve::new(fam("wang-ball"), 3.0, &arr(&[0.0; 7]), None),
         "expected 8",
     );
-    assert_range(alpha_geometry(&ZIGZAG[..12], 0.5), "points has length 12");
+    assert_range(
+        alpha_geometry(&arr(&ZIGZAG[..12]), 0.5),
+        "points has length 12",
+    );
+    for bad in [
+        JsValue::UNDEFINED,
+        JsValue::NULL,
+        JsValue::from_f64(14.0),
+        "abc".into(),
+    ] {
+        assert_type(
+            AlphaCurve::new(&bad, 0.5),
+            "points must be a Float64Array or an array",
+        );
+        assert_type(
+            c.eval_many(&bad),
+            "ts must be a Float64Array or an array of numbers",
+        );
+    }
+    // A plain array is accepted like a Float64Array.
+    let plain: js_sys::Array = ZIGZAG.iter().map(|x| JsValue::from_f64(*x)).collect();
+    assert_eq!(
+        BetaCurve::new(&plain, 0.5).unwrap().points(),
+        BetaCurve::new(&arr(&ZIGZAG), 0.5).unwrap().points()
+    );
     // Still usable after all of the above.
     assert_eq!(c.eval(1.0).unwrap(), [6.0, 0.0]);
     c.set_alpha(1.0).unwrap();
