@@ -5,7 +5,7 @@ use ballcurve::glam::{DVec2, DVec3};
 use ballcurve::Family;
 use wasm_bindgen::prelude::*;
 
-use crate::args::{check_t, degree_arg, family_arg, numbers, space_of, Space};
+use crate::args::{degree_arg, family_arg, numbers, space_of, Space};
 use crate::error::Error;
 use crate::flat::{on_dim, read_points, read_sextic, Dim};
 
@@ -92,7 +92,7 @@ macro_rules! curve_methods {
 /// The sextic classes of the paper, which differ only in the family and parameter name.
 macro_rules! sextic_class {
     (
-        $class:ident, $variant:ident, $param:ident, $with:ident, $set:ident,
+        $class:ident, $param:ident, $with:ident, $set:ident,
         class: [$($class_doc:literal),*], ctor: [$($ctor_doc:literal),*],
         get: $get_doc:literal, set: [$($set_doc:literal),*], split: $split_ty:literal
     ) => {
@@ -143,17 +143,7 @@ macro_rules! sextic_class {
             /// non-finite `t`.
             #[wasm_bindgen(unchecked_return_type = $split_ty)]
             pub fn split(&self, t: f64) -> Result<Vec<$class>, Error> {
-                check_t(t)?;
-                let (l, r) = match &self.inner {
-                    Dim::Two(c) => {
-                        let (l, r) = c.split(t)?;
-                        (Dim::Two(l), Dim::Two(r))
-                    }
-                    Dim::Three(c) => {
-                        let (l, r) = c.split(t)?;
-                        (Dim::Three(l), Dim::Three(r))
-                    }
-                };
+                let (l, r) = self.inner.split(t)?;
                 Ok(vec![$class { inner: l }, $class { inner: r }])
             }
         }
@@ -163,7 +153,7 @@ macro_rules! sextic_class {
 }
 
 sextic_class!(
-    AlphaCurve, Alpha, alpha, with_alpha, set_alpha,
+    AlphaCurve, alpha, with_alpha, set_alpha,
     class: [
         "The paper's sextic α-B curve `p(t) = Σᵢ₌₀⁶ Pᵢ bᵢ(t)` (Tu & Yan 2022, eq. 2), with the",
         "α-B basis `bᵢ = (1 − α) Wᵢ + α Sᵢ` (Definition 1): Wang-Ball at `α = 0`, Said-Ball",
@@ -183,7 +173,7 @@ sextic_class!(
 );
 
 sextic_class!(
-    BetaCurve, Beta, beta, with_beta, set_beta,
+    BetaCurve, beta, with_beta, set_beta,
     class: [
         "The paper's sextic β-B curve `q(t) = Σᵢ₌₀⁶ Qᵢ cᵢ(t)` (Tu & Yan 2022, eq. 10), with",
         "the β-B basis `cᵢ = (1 − β) Sᵢ + β Bᵢ` (Definition 3): Said-Ball at `β = 0`, Bézier",
@@ -272,17 +262,7 @@ impl Curve {
     /// non-finite `t`.
     #[wasm_bindgen(unchecked_return_type = "[Curve, Curve]")]
     pub fn split(&self, t: f64) -> Result<Vec<Curve>, Error> {
-        check_t(t)?;
-        let (l, r) = match &self.inner {
-            Dim::Two(c) => {
-                let (l, r) = c.split(t)?;
-                (Dim::Two(l), Dim::Two(r))
-            }
-            Dim::Three(c) => {
-                let (l, r) = c.split(t)?;
-                (Dim::Three(l), Dim::Three(r))
-            }
-        };
+        let (l, r) = self.inner.split(t)?;
         Ok(vec![Curve { inner: l }, Curve { inner: r }])
     }
 }

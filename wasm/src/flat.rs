@@ -87,6 +87,10 @@ pub(crate) trait Shape<P: Flat> {
     fn deriv_at(&self, t: f64) -> P;
     /// The de Casteljau triangle at `t`, level by level, flat.
     fn triangle(&self, t: f64) -> Vec<f64>;
+    /// The two halves of a subdivision at `t`.
+    fn halves(&self, t: f64) -> Result<(Self, Self), ballcurve::Error>
+    where
+        Self: Sized;
 }
 
 macro_rules! impl_shape {
@@ -111,6 +115,9 @@ macro_rules! impl_shape {
             }
             fn triangle(&self, t: f64) -> Vec<f64> {
                 to_flat(self.construction(t).points())
+            }
+            fn halves(&self, t: f64) -> Result<(Self, Self), ballcurve::Error> {
+                self.split(t)
             }
         }
     };
@@ -183,5 +190,20 @@ impl<A: Shape<DVec2>, B: Shape<DVec3>> Dim<A, B> {
     pub(crate) fn construction(&self, t: f64) -> Result<Vec<f64>, Error> {
         check_t(t)?;
         Ok(on_dim!(self, c => c.triangle(t)))
+    }
+
+    /// Subdivision at `t` into two curves of the same dimension.
+    pub(crate) fn split(&self, t: f64) -> Result<(Self, Self), Error> {
+        check_t(t)?;
+        Ok(match self {
+            Dim::Two(c) => {
+                let (l, r) = c.halves(t)?;
+                (Dim::Two(l), Dim::Two(r))
+            }
+            Dim::Three(c) => {
+                let (l, r) = c.halves(t)?;
+                (Dim::Three(l), Dim::Three(r))
+            }
+        })
     }
 }
