@@ -102,14 +102,28 @@ pub(crate) fn space_of(name: &'static str, count: usize, flat: &[f64]) -> Result
     Ok(space)
 }
 
-/// The numbers of a `Float64Array` or of a plain array (converted as by `new Float64Array(v)`,
-/// so non-numbers become NaN and are refused later as non-finite).
+#[wasm_bindgen::prelude::wasm_bindgen]
+extern "C" {
+    /// `Float64Array.from(v)`, with JavaScript exceptions caught. Converting a caller's array
+    /// can run code that throws (a `Symbol` or `BigInt` element, a throwing `valueOf`, a
+    /// detached buffer). Such an exception must never unwind through Rust frames: it would
+    /// skip restoring the wasm stack pointer and releasing `RefCell` borrows, and after a
+    /// few hundred of them the module traps (`RuntimeError: memory access out of bounds`).
+    #[wasm_bindgen(catch, js_namespace = Float64Array, js_name = from)]
+    fn float64_array_from(v: &JsValue) -> Result<Float64Array, JsValue>;
+}
+
+/// The numbers of a `Float64Array` or of a plain array (converted as by
+/// `Float64Array.from(v)`, so non-numbers become NaN and are refused later as non-finite;
+/// an array whose conversion throws, e.g. with a `Symbol` element or a detached buffer, is
+/// refused with the `TypeError` of a wrong argument type).
 pub(crate) fn numbers(name: &'static str, v: &JsValue) -> Result<Vec<f64>, Error> {
-    if let Some(a) = v.dyn_ref::<Float64Array>() {
-        Ok(a.to_vec())
-    } else if Array::is_array(v) {
-        Ok(Float64Array::new(v).to_vec())
-    } else {
-        Err(Error::ArrayType(name))
+    if v.dyn_ref::<Float64Array>().is_none() && !Array::is_array(v) {
+        return Err(Error::ArrayType(name));
+    }
+    match float64_array_from(v) {
+        // A fresh array of our own: copying it out cannot throw.
+        Ok(a) => Ok(a.to_vec()),
+        Err(_) => Err(Error::ArrayType(name)),
     }
 }

@@ -1,0 +1,367 @@
+// Property tests (fast-check) driving the whole package API with arbitrary arguments: wrong
+// types and lengths, NaN, ±Infinity, −0, huge numbers, strings, BigInts, Symbols, objects,
+// detached ArrayBuffers, SharedArrayBuffer-backed and other typed arrays.
+//
+// Every call must either return a result of the documented shape, or throw an `Error` (never a
+// `WebAssembly.RuntimeError`, never a non-Error value). Results must be finite whenever the
+// inputs are in range — the core's definition (ACCURACY.md, "Fuzzing"): coordinates
+// |x| ≤ 1e100, |t| ≤ 16, the shape parameter admissible (and |p| ≤ 1e6). After thousands of
+// such calls the module must still compute correct values, and replaying the same calls must
+// not grow the wasm memory.
+//
+// Deterministic: fixed seeds (FASTCHECK_RUNS overrides the number of runs per property).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import fc from 'fast-check';
+import init, * as bc from './load.mjs';
+
+const wasm = await init();
+const RUNS = Number(process.env.FASTCHECK_RUNS ?? 300);
+const SEED = 20261213;
+
+const FAMILIES = ['bernstein', 'said-ball', 'wang-ball', 'alpha', 'beta'];
+const XMAX = 1e100;
+const TMAX = 16;
+const PMAX = 1e6;
+
+// ---------------------------------------------------------------------------------------------
+// Arbitraries
+// ---------------------------------------------------------------------------------------------
+
+const specialNumber = fc.constantFrom(
+  NaN, Infinity, -Infinity, -0, 0, 1, -1, 0.5, 1e308, -1e308, Number.MAX_VALUE,
+  Number.MIN_VALUE, 2 ** 53, 1e100, -1e100, 1e-300,
+);
+const anyNumber = fc.oneof(fc.double(), specialNumber, fc.integer());
+
+/** A typed array, in every flavour a caller might pass. */
+function typedArray(len) {
+  return fc.oneof(
+    fc.array(fc.double({ min: -10, max: 10, noNaN: true }), { minLength: len, maxLength: len })
+      .map((a) => Float64Array.from(a)),
+    fc.constant(null).map(() => {
+      // A detached buffer: the view has length 0 afterwards.
+      const ab = new ArrayBuffer(8 * len);
+      const view = new Float64Array(ab);
+      structuredClone(ab, { transfer: [ab] });
+      view[fc.toStringMethod] = () => `detached Float64Array(${len})`;
+      return view;
+    }),
+    fc.array(fc.double({ min: -10, max: 10, noNaN: true }), { minLength: len, maxLength: len })
+      .map((a) => {
+        const v = new Float64Array(new SharedArrayBuffer(8 * len));
+        v.set(a);
+        return v;
+      }),
+    fc.constant(null).map(() => new Float32Array(len).fill(0.5)),
+    fc.constant(null).map(() => new Int32Array(len).fill(1)),
+    fc.constant(null).map(() => new Float64Array(new ArrayBuffer(8 * len + 16), 16, len)),
+  );
+}
+
+/** Anything at all. */
+const anything = fc.oneof(
+  anyNumber,
+  fc.string(),
+  fc.constantFrom(undefined, null, true, false, Symbol('s'), 10n, -1n, () => 1),
+  fc.object(),
+  fc.array(anyNumber, { maxLength: 30 }),
+  fc.array(fc.oneof(anyNumber, fc.string(), fc.constant(null)), { maxLength: 30 }),
+  fc.integer({ min: 0, max: 40 }).chain(typedArray),
+  fc.constant({ length: 14 }),
+);
+
+/** In-range coordinates, flat, for `count` points in 2D or 3D. */
+const goodPoints = (count) =>
+  fc.constantFrom(2, 3).chain((dim) =>
+    fc.array(
+      fc.oneof(
+        fc.double({ min: -1, max: 1, noNaN: true }),
+        fc.double({ min: -XMAX, max: XMAX, noNaN: true }),
+        fc.double({ min: 1e6 - 1, max: 1e6 + 1, noNaN: true }),
+      ),
+      { minLength: dim * count, maxLength: dim * count },
+    ).chain((a) => fc.constantFrom(Float64Array.from(a), a)),
+  );
+
+/** Points: usually valid, sometimes of the wrong length, type or content. */
+const points = (count) =>
+  fc.oneof(
+    { weight: 4, arbitrary: goodPoints(count) },
+    { weight: 1, arbitrary: fc.integer({ min: 0, max: 4 * count + 3 }).chain(typedArray) },
+    { weight: 1, arbitrary: goodPoints(count).map((a) => { const b = Array.from(a); b[b.length >> 1] = NaN; return b; }) },
+    { weight: 1, arbitrary: anything },
+  );
+
+const tArb = fc.oneof(
+  { weight: 3, arbitrary: fc.double({ min: 0, max: 1, noNaN: true }) },
+  { weight: 1, arbitrary: fc.double({ min: -TMAX, max: TMAX, noNaN: true }) },
+  { weight: 1, arbitrary: anyNumber },
+  { weight: 1, arbitrary: anything },
+);
+
+/** A shape parameter for a family and degree: at, next to or inside its interval, or anything. */
+function paramArb(family, degree) {
+  let lo = -3;
+  let hi = 1;
+  try {
+    const iv = bc.admissibleInterval(family, degree);
+    lo = Math.max(iv.lo, -3);
+    hi = Math.min(iv.hi, 3);
+  } catch {
+    // not a family with an interval: any number
+  }
+  return fc.oneof(
+    { weight: 3, arbitrary: fc.double({ min: lo, max: hi, noNaN: true }) },
+    { weight: 1, arbitrary: fc.constantFrom(lo, hi, lo + 1e-12, hi + 1e-12, 0) },
+    { weight: 1, arbitrary: anyNumber },
+    { weight: 1, arbitrary: anything },
+  );
+}
+
+const familyArb = fc.oneof(
+  { weight: 5, arbitrary: fc.constantFrom(...FAMILIES) },
+  { weight: 1, arbitrary: anything },
+);
+const degreeArb = fc.oneof(
+  { weight: 5, arbitrary: fc.integer({ min: 1, max: 24 }) },
+  { weight: 1, arbitrary: fc.integer({ min: -2, max: 30 }) },
+  { weight: 1, arbitrary: anyNumber },
+  { weight: 1, arbitrary: anything },
+);
+
+// ---------------------------------------------------------------------------------------------
+// Oracles
+// ---------------------------------------------------------------------------------------------
+
+/** Runs `f`: its value, or `undefined` if it threw an acceptable `Error`. */
+function call(what, f) {
+  try {
+    return { value: f() };
+  } catch (e) {
+    assert.ok(!(e instanceof WebAssembly.RuntimeError), `${what}: wasm trap ${e?.stack}`);
+    assert.ok(e instanceof Error, `${what}: threw a non-Error ${String(e)}`);
+    assert.ok(typeof e.message === 'string' && e.message.length > 0, `${what}: empty message`);
+    return undefined;
+  }
+}
+
+/** `+v` as the wasm boundary converts it, NaN where the conversion throws. */
+function toNumber(v) {
+  try {
+    return typeof v === 'bigint' ? NaN : Number(v);
+  } catch {
+    return NaN;
+  }
+}
+function describe(v) {
+  try {
+    return String(v);
+  } catch {
+    return typeof v;
+  }
+}
+const num = (v) => (typeof v === 'number' ? v : NaN);
+const inRangeT = (t) => Number.isFinite(num(t)) && Math.abs(t) <= TMAX;
+const inRangeP = (p) => typeof p === 'number' && Number.isFinite(p) && Math.abs(p) <= PMAX;
+function inRangePoints(p) {
+  if (!(p instanceof Float64Array) && !Array.isArray(p)) return false;
+  if (p.length === 0) return false;
+  for (let i = 0; i < p.length; i++) {
+    const x = p[i];
+    if (typeof x !== 'number' || !Number.isFinite(x) || Math.abs(x) > XMAX) return false;
+  }
+  return true;
+}
+
+function shape(what, v, len) {
+  assert.ok(v instanceof Float64Array, `${what}: not a Float64Array but ${v}`);
+  assert.equal(v.length, len, `${what}: length`);
+}
+
+function finite(what, v) {
+  for (let i = 0; i < v.length; i++) {
+    assert.ok(Number.isFinite(v[i]), `${what}: entry ${i} = ${v[i]} for in-range input`);
+  }
+}
+
+/** Every method of a live curve with arbitrary arguments; frees what it creates. */
+function exercise(c, ok, args) {
+  const n = c.degree;
+  const dim = c.dim;
+  assert.ok(dim === 2 || dim === 3);
+  assert.ok(Number.isInteger(n) && n >= 1 && n <= 24);
+  shape('points', c.points, (n + 1) * dim);
+  const v = c.toBezier();
+  shape('toBezier', v, (n + 1) * dim);
+  if (ok) finite('toBezier', v);
+  const { t, ts } = args;
+  const okT = ok && inRangeT(t);
+  for (const [name, f] of [['eval', () => c.eval(t)], ['deriv', () => c.deriv(t)]]) {
+    const r = call(name, f);
+    if (r) {
+      shape(name, r.value, dim);
+      if (okT) finite(name, r.value);
+    } else {
+      // Only a t that is not a finite number (after JavaScript's own conversion) is refused.
+      assert.ok(!Number.isFinite(toNumber(t)), `${name}(${describe(t)}) refused`);
+    }
+  }
+  const r = call('construction', () => c.construction(t));
+  if (r) {
+    shape('construction', r.value, ((n + 1) * (n + 2) / 2) * dim);
+    if (okT) finite('construction', r.value);
+  }
+  for (const [name, f] of [['evalMany', () => c.evalMany(ts)], ['derivMany', () => c.derivMany(ts)]]) {
+    const m = call(name, f);
+    if (m) {
+      shape(name, m.value, ts.length * dim);
+      if (ok && Array.from(ts).every(inRangeT)) finite(name, m.value);
+    }
+  }
+  const s = call('split', () => c.split(t));
+  if (s) {
+    assert.ok(Array.isArray(s.value) && s.value.length === 2, 'split: [left, right]');
+    for (const piece of s.value) {
+      assert.equal(piece.constructor, c.constructor, 'split: same class');
+      assert.equal(piece.degree, n);
+      finite('split pieces', piece.points);
+      piece.free();
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Properties
+// ---------------------------------------------------------------------------------------------
+
+const tsArb = fc.oneof(
+  fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { maxLength: 40 }).map((a) => Float64Array.from(a)),
+  fc.array(anyNumber, { maxLength: 40 }),
+  anything,
+);
+
+const properties = [
+  ['AlphaCurve / BetaCurve: constructors, every method, the parameter setter',
+    fc.record({
+      which: fc.constantFrom('alpha', 'beta'),
+      pts: points(7),
+      p: paramArb('alpha', 6),
+      q: paramArb('beta', 6),
+      setTo: anything,
+      t: tArb,
+      ts: tsArb,
+    }),
+    ({ which, pts, p, q, setTo, t, ts }) => {
+      const Cls = which === 'alpha' ? bc.AlphaCurve : bc.BetaCurve;
+      const param = which === 'alpha' ? p : q;
+      const r = call(`new ${Cls.name}`, () => new Cls(pts, param));
+      if (!r) return;
+      const c = r.value;
+      const iv = bc.admissibleInterval(which, 6);
+      assert.ok(param >= iv.lo && param <= iv.hi, `accepted ${which} = ${String(param)}`);
+      exercise(c, inRangePoints(pts), { t, ts });
+      const before = c[which];
+      if (!call(`set ${which}`, () => { c[which] = setTo; })) {
+        assert.equal(c[which], before, 'failed setter changed the curve');
+      }
+      c.free();
+    }],
+  ['Curve: constructor with any family, degree, points and parameter; every method',
+    fc.record({ family: familyArb, degree: degreeArb, t: tArb, ts: tsArb, setTo: anything })
+      .chain((r) => {
+        const n = Number.isInteger(r.degree) && r.degree >= 0 && r.degree <= 30 ? r.degree : 6;
+        return fc.record({
+          ...Object.fromEntries(Object.entries(r).map(([k, v]) => [k, fc.constant(v)])),
+          pts: points(n + 1),
+          param: fc.oneof(paramArb(typeof r.family === 'string' ? r.family : 'alpha', n), fc.constant(undefined)),
+        });
+      }),
+    ({ family, degree, pts, param, t, ts, setTo }) => {
+      const r = call('new Curve', () => (param === undefined ? new bc.Curve(family, degree, pts) : new bc.Curve(family, degree, pts, param)));
+      if (!r) return;
+      const c = r.value;
+      assert.equal(c.family, family);
+      assert.equal(c.degree, toNumber(degree));
+      exercise(c, inRangePoints(pts) && (param === undefined || inRangeP(param)), { t, ts });
+      const before = c.parameter;
+      if (!call('set parameter', () => { c.parameter = setTo; })) {
+        assert.equal(c.parameter, before, 'failed setter changed the curve');
+      }
+      c.free();
+    }],
+  ['basis functions, derivatives, matrices and intervals',
+    fc.record({ family: familyArb, degree: degreeArb, t: tArb, p: anything, q: paramArb('alpha', 6), r: paramArb('beta', 6) }),
+    ({ family, degree, t, p, q, r }) => {
+      const n = toNumber(degree);
+      for (const [name, f, len] of [
+        ['basis', () => bc.basis(family, degree, t, p), n + 1],
+        ['basis (no parameter)', () => bc.basis(family, degree, t), n + 1],
+        ['basisDeriv', () => bc.basisDeriv(family, degree, t, p), n + 1],
+        ['basisMatrix', () => bc.basisMatrix(family, degree, p), (n + 1) ** 2],
+        ['basisMatrix (no parameter)', () => bc.basisMatrix(family, degree), (n + 1) ** 2],
+        ['alphaBasis', () => bc.alphaBasis(q, t), 7],
+        ['betaBasis', () => bc.betaBasis(r, t), 7],
+        ['alphaMatrix', () => bc.alphaMatrix(q), 49],
+        ['betaMatrix', () => bc.betaMatrix(r), 49],
+      ]) {
+        const res = call(name, f);
+        if (res) {
+          shape(name, res.value, len);
+          const okT = name.includes('Matrix') || inRangeT(t);
+          const okP = name.startsWith('alpha') ? inRangeP(q) : name.startsWith('beta') ? inRangeP(r) : (p === undefined || inRangeP(p) || name.includes('no parameter'));
+          if (okT && okP) finite(name, res.value);
+        }
+      }
+      const iv = call('admissibleInterval', () => bc.admissibleInterval(family, degree));
+      if (iv) {
+        const { lo, hi, loClosed, hiClosed, text } = iv.value;
+        assert.ok(typeof lo === 'number' && typeof hi === 'number' && lo < hi);
+        assert.ok(typeof loClosed === 'boolean' && typeof hiClosed === 'boolean');
+        assert.ok(typeof text === 'string' && text.length > 0);
+      }
+    }],
+  ['alphaGeometry / betaGeometry',
+    fc.record({ pts: points(7), p: paramArb('alpha', 6), q: paramArb('beta', 6) }),
+    ({ pts, p, q }) => {
+      const ok = inRangePoints(pts);
+      for (const [name, f, keys, param] of [
+        ['alphaGeometry', () => bc.alphaGeometry(pts, p), ['v1', 'v3', 'v5', 'q1', 'q2'], p],
+        ['betaGeometry', () => bc.betaGeometry(pts, q), ['v1', 'v2', 'v4', 'v5'], q],
+      ]) {
+        const res = call(name, f);
+        if (!res) continue;
+        const dim = pts.length / 7;
+        for (const k of keys) {
+          shape(`${name}.${k}`, res.value[k], dim);
+          if (ok && inRangeP(param)) finite(`${name}.${k}`, res.value[k]);
+        }
+      }
+    }],
+];
+
+/** The module still computes the README's example exactly. */
+function stillUsable() {
+  const P = new Float64Array([0, 0, 1, 2, 2, 0, 3, 2, 4, 0, 5, 2, 6, 0]);
+  const c = new bc.AlphaCurve(P, 0.5);
+  assert.deepEqual(Array.from(c.eval(0.5)), [3, 0.9375]);
+  c.free();
+}
+
+const runAll = () => {
+  for (const [name, arb, prop] of properties) {
+    fc.assert(fc.property(arb, prop), { seed: SEED, numRuns: RUNS, endOnFailure: true, includeErrorInReport: true });
+    stillUsable();
+  }
+};
+
+test('every call returns a correct-shaped result or throws an Error; memory stays bounded', () => {
+  runAll();
+  const after1 = wasm.memory.buffer.byteLength;
+  // The same calls again (same seeds): a leak would grow the memory; wasm memory never shrinks.
+  runAll();
+  const after2 = wasm.memory.buffer.byteLength;
+  assert.equal(after2, after1, `wasm memory grew from ${after1} to ${after2} bytes on replay`);
+  assert.ok(after2 <= 64 * 2 ** 20, `wasm memory ${after2} bytes`);
+  stillUsable();
+});
