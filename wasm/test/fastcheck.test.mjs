@@ -16,7 +16,7 @@ import fc from 'fast-check';
 import init, * as bc from './load.mjs';
 
 const wasm = await init();
-const RUNS = Number(process.env.FASTCHECK_RUNS ?? 300);
+const RUNS = Number(process.env.FASTCHECK_RUNS ?? 1000);
 const SEED = 20261213;
 
 const FAMILIES = ['bernstein', 'said-ball', 'wang-ball', 'alpha', 'beta'];
@@ -134,11 +134,16 @@ const degreeArb = fc.oneof(
 // Oracles
 // ---------------------------------------------------------------------------------------------
 
+let calls = 0;
+let thrown = 0;
+
 /** Runs `f`: its value, or `undefined` if it threw an acceptable `Error`. */
 function call(what, f) {
+  calls++;
   try {
     return { value: f() };
   } catch (e) {
+    thrown++;
     assert.ok(!(e instanceof WebAssembly.RuntimeError), `${what}: wasm trap ${e?.stack}`);
     assert.ok(e instanceof Error, `${what}: threw a non-Error ${String(e)}`);
     assert.ok(typeof e.message === 'string' && e.message.length > 0, `${what}: empty message`);
@@ -364,4 +369,8 @@ test('every call returns a correct-shaped result or throws an Error; memory stay
   assert.equal(after2, after1, `wasm memory grew from ${after1} to ${after2} bytes on replay`);
   assert.ok(after2 <= 64 * 2 ** 20, `wasm memory ${after2} bytes`);
   stillUsable();
+  console.log(
+    `fastcheck: ${properties.length} properties × ${RUNS} runs × 2 passes, ${calls} API calls ` +
+      `(${thrown} threw an Error, none trapped), wasm memory ${after2} bytes, flat on replay`,
+  );
 });
