@@ -17,7 +17,6 @@ pub mod cli;
 pub mod cmd;
 pub mod demo;
 pub mod figures;
-pub mod fuzz;
 pub mod runner;
 pub mod serve;
 pub mod steps;
