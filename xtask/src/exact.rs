@@ -346,14 +346,29 @@ pub struct Measure {
     pub condition: f64,
 }
 
-/// Measures `computed` against `exact` (from [`reference`]) for a polygon of size `scale`.
-pub fn measure(computed: DVec2, exact: &[(Dy, Dy); 2], scale: f64) -> Measure {
-    let mut m = Measure {
+impl Measure {
+    /// No error at all.
+    pub const NONE: Measure = Measure {
         ulps_result: 0.0,
         ulps_polygon: 0.0,
         ulps_terms: 0.0,
         condition: 0.0,
     };
+
+    /// The component-wise worse of two measures of the same case.
+    pub fn worst(self, o: Measure) -> Measure {
+        Measure {
+            ulps_result: self.ulps_result.max(o.ulps_result),
+            ulps_polygon: self.ulps_polygon.max(o.ulps_polygon),
+            ulps_terms: self.ulps_terms.max(o.ulps_terms),
+            condition: self.condition.max(o.condition),
+        }
+    }
+}
+
+/// Measures `computed` against `exact` (from [`reference`]) for a polygon of size `scale`.
+pub fn measure(computed: DVec2, exact: &[(Dy, Dy); 2], scale: f64) -> Measure {
+    let mut m = Measure::NONE;
     for (k, (ex, mag)) in exact.iter().enumerate() {
         let c = if k == 0 { computed.x } else { computed.y };
         if !c.is_finite() {
@@ -676,26 +691,30 @@ impl Path {
         }
     }
 
-    /// Evaluates the case along this path. `None` if the crate refused the input (which the
-    /// study counts as a failure: every case is valid).
-    pub fn eval(self, c: &Case) -> Option<DVec2> {
+    /// Evaluates the case along this path: one result, or several where the path has
+    /// several code paths for the same input (all are measured). `None` if the crate refused
+    /// the input (which the study counts as a failure: every case is valid).
+    pub fn eval(self, c: &Case) -> Option<Vec<DVec2>> {
         let pts = &c.points[..];
         let t = c.t;
+        let one = |p: Option<DVec2>| p.map(|p| vec![p]);
         match self {
-            Path::BasisSum => eval::basis_sum(c.family, pts, t).ok(),
-            Path::DeCasteljau => eval::de_casteljau(pts, t).ok(),
-            Path::Horner => eval::horner(pts, t).ok(),
-            Path::CurveEval => Curve::new(c.family, pts).ok().map(|k| k.eval(t)),
-            Path::Construction => Curve::new(c.family, pts)
-                .ok()
-                .map(|k| k.construction(t).point()),
+            Path::BasisSum => one(eval::basis_sum(c.family, pts, t).ok()),
+            Path::DeCasteljau => one(eval::de_casteljau(pts, t).ok()),
+            Path::Horner => one(eval::horner(pts, t).ok()),
+            Path::CurveEval => one(Curve::new(c.family, pts).ok().map(|k| k.eval(t))),
+            Path::Construction => one(
+                Curve::new(c.family, pts)
+                    .ok()
+                    .map(|k| k.construction(t).point()),
+            ),
             Path::SexticEval => {
                 let p: [DVec2; 7] = pts.try_into().ok()?;
-                match c.family {
+                one(match c.family {
                     Family::Alpha(a) => AlphaCurve::new(p, a).ok().map(|k| k.eval(t)),
                     Family::Beta(b) => BetaCurve::new(p, b).ok().map(|k| k.eval(t)),
                     _ => None,
-                }
+                })
             }
         }
     }
@@ -730,6 +749,14 @@ pub fn measure_case(c: &Case) -> Vec<(Path, Option<Measure>)> {
     Path::ALL
         .iter()
         .filter(|p| p.applies(c.family, n))
-        .map(|&p| (p, p.eval(c).map(|v| measure(v, &exact, sc))))
+        .map(|&p| {
+            let m = p.eval(c).map(|vs| {
+                vs.into_iter()
+                    .map(|v| measure(v, &exact, sc))
+                    .reduce(Measure::worst)
+                    .unwrap_or(Measure::NONE)
+            });
+            (p, m)
+        })
         .collect()
 }
