@@ -76,15 +76,9 @@ pub fn all() -> Vec<Step> {
         })
         .when(has_benches),
         // ---- the wasm wrapper (issue 4) ----
-        Step::check("wasm-bindgen-test:node", |ctx| {
-            wasm_bindgen_test(ctx, false)
-        })
-        .when(has_wasm_bindgen_tests),
-        Step::check("wasm-bindgen-test:chromium", |ctx| {
-            wasm_bindgen_test(ctx, true)
-        })
-        .when(has_wasm_bindgen_tests)
-        .slow(),
+        // wasm/tests/node.rs runs in Node, wasm/tests/browser.rs (run_in_browser) in
+        // headless Chromium through chromedriver: one cargo call covers both.
+        Step::check("wasm-bindgen-test", wasm_bindgen_test).when(has_wasm_bindgen_tests),
     ]);
     // ---- npm packages: `npm run build` then `npm test` (issues 4, 5, 7) ----
     for dir in NPM_DIRS {
@@ -284,25 +278,21 @@ fn npm(ctx: &Ctx, dir: &str, args: &str) -> Result {
         .run()
 }
 
-/// `cargo test` of the wasm crate on wasm32 through `wasm-bindgen-test-runner`: in Node, or
-/// (`browser`) in headless Chromium. Test binaries that call
-/// `wasm_bindgen_test_configure!(run_in_browser)` run in Chromium in both runs.
-fn wasm_bindgen_test(ctx: &Ctx, browser: bool) -> Result {
+/// `cargo test` of the wasm crate on wasm32 through `wasm-bindgen-test-runner`. Test binaries
+/// without `wasm_bindgen_test_configure!(run_in_browser)` run in Node, those with it in headless
+/// Chromium (driven by chromedriver).
+fn wasm_bindgen_test(ctx: &Ctx) -> Result {
     let manifest = ctx.read("wasm/Cargo.toml").unwrap_or_default();
     let name = package_name(&manifest).ok_or("wasm/Cargo.toml has no [package] name")?;
-    let mut c = Cmd::cargo()
+    Cmd::cargo()
         .env(
             "CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER",
             "wasm-bindgen-test-runner",
         )
+        .env("CHROMEDRIVER", CHROMEDRIVER)
         .args(["test", "-p", &name, "--target", "wasm32-unknown-unknown"])
-        .dir(&ctx.root);
-    if browser {
-        c = c
-            .env("WASM_BINDGEN_USE_BROWSER", "1")
-            .env("CHROMEDRIVER", CHROMEDRIVER);
-    }
-    c.run()
+        .dir(&ctx.root)
+        .run()
 }
 
 /// A short fixed-seed run of every fuzz target (`cargo +nightly fuzz list`).
