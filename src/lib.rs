@@ -12,6 +12,8 @@
 //! - [`curve`]: [`AlphaCurve`], [`BetaCurve`] (sextic, paper eq. 2, 10) and the runtime-degree
 //!   [`Curve`] for every family.
 //! - [`eval`]: the evaluation algorithms (basis sum, de Casteljau, Volk–Schumaker Horner).
+//! - [`algorithms`]: Ball-native evaluation (Wang-Ball in `⌊3n/2⌋` interpolations, Said-Ball,
+//!   α/β as blends), degree elevation and reduction.
 //! - [`construction`]: the paper's geometric drawing method (the de Casteljau triangle),
 //!   splitting, and the geometric meaning of the parameters (paper §2.3, §3.3).
 //!
@@ -39,6 +41,7 @@ compile_error!(
 
 pub use glam;
 
+pub mod algorithms;
 pub mod basis;
 pub mod construction;
 pub mod convert;
