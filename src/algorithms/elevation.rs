@@ -136,6 +136,7 @@ pub fn elevate<P: Point>(
     let n = check_elevation(points, out)?;
     family.validate(n)?;
     target.validate(n + 1)?;
+    check_finite("points", points)?;
     match (family, target) {
         (Family::Bernstein, Family::Bernstein) => elevate_bezier_unchecked(points, out),
         (Family::WangBall, Family::WangBall) => elevate_wang_ball_unchecked(points, out),
