@@ -138,8 +138,8 @@ fn wang_and_said_closed_forms_are_exact() {
                     );
                 } else {
                     // through Bernstein: rounding only
-                    let d = (exact(Family::SaidBall, &p, &t) - exact(Family::SaidBall, &s, &t))
-                        .abs();
+                    let d =
+                        (exact(Family::SaidBall, &p, &t) - exact(Family::SaidBall, &s, &t)).abs();
                     assert!(d.to_f64().unwrap() <= 1e-13 * 11.0, "said n={n}");
                 }
             }
@@ -181,7 +181,11 @@ fn param_in(interval: domain::Interval, u: f64) -> f64 {
 fn family(k: usize, n: usize, u: f64) -> Family {
     let both = |f: fn(usize) -> domain::Interval| {
         let x = param_in(f(n + 1), u).max(param_in(f(n), u));
-        let x = if n > 1 { x.max(param_in(f(n - 1), u)) } else { x };
+        let x = if n > 1 {
+            x.max(param_in(f(n - 1), u))
+        } else {
+            x
+        };
         assert!(f(n).contains(x) && f(n + 1).contains(x));
         x
     };
@@ -192,6 +196,22 @@ fn family(k: usize, n: usize, u: f64) -> Family {
         3 => Family::Alpha(both(domain::alpha)),
         _ => Family::Beta(both(domain::beta)),
     }
+}
+
+/// Error amplification of `P = V·M⁻¹` at degree `n`: `max_i Σ_j |(M⁻¹)_ji|`, from the
+/// images of the unit vectors under `convert::from_bezier`.
+fn kappa(f: Family, n: usize) -> f64 {
+    let mut rows = vec![0.0f64; n + 1];
+    for j in 0..=n {
+        let mut v = vec![0.0; n + 1];
+        v[j] = 1.0;
+        let mut o = vec![0.0; n + 1];
+        ballcurve::convert::from_bezier(f, &v, &mut o).unwrap();
+        for (r, x) in rows.iter_mut().zip(&o) {
+            *r += x.abs();
+        }
+    }
+    rows.into_iter().fold(1.0, f64::max)
 }
 
 fn size(p: &[DVec2]) -> f64 {
@@ -235,15 +255,20 @@ proptest! {
         let mut e = vec![DVec2::ZERO; n + 2];
         elevate(f, &p, f, &mut e).unwrap();
         let mut back = vec![DVec2::ZERO; n + 1];
-        prop_assert!(reduce_exact(f, &e, f, 1e-11, &mut back).unwrap(), "{f:?} n={n}");
+        // tol 1e−9: the elevated points carry the rounding of the conversion through
+        // Bernstein form, amplified by the conditioning of M (large for α near the end of its
+        // short negative range at high degree); a genuine degree-n curve of random points has
+        // |lead| / scale of order 0.1.
+        prop_assert!(reduce_exact(f, &e, f, 1e-9, &mut back).unwrap(), "{f:?} n={n}");
         let exact_form = matches!(f, Family::WangBall) || (f == Family::SaidBall && n % 2 == 0);
         if exact_form {
             prop_assert_eq!(&back, &p);
         } else {
-            let scale = size(&p);
+            // through Bernstein form: rounding amplified by κ (see `kappa`) of the family at
+            // degree n (up to ~6e3 for α near its lower end at n = 20)
+            let tol = 1e-13 * size(&p).max(size(&e)) * kappa(f, n);
             for (a, b) in back.iter().zip(&p) {
-                prop_assert!((*a - *b).abs().max_element() <= 1e-13 * scale.max(size(&e)),
-                    "{f:?} n={n}: {a} vs {b}");
+                prop_assert!((*a - *b).abs().max_element() <= tol, "{f:?} n={n}: {a} vs {b}");
             }
         }
     }
@@ -386,8 +411,16 @@ fn best_reduction_is_the_constrained_l2_optimum() {
             let rq: Vec<Q> = r.iter().map(|x| qf(*x)).collect();
             let e: Vec<Q> = (0..=n)
                 .map(|i| {
-                    let up = if i < n { rq[i].clone() * q((n - i) as i64, n as i64) } else { Q::zero() };
-                    let lo = if i > 0 { rq[i - 1].clone() * q(i as i64, n as i64) } else { Q::zero() };
+                    let up = if i < n {
+                        rq[i].clone() * q((n - i) as i64, n as i64)
+                    } else {
+                        Q::zero()
+                    };
+                    let lo = if i > 0 {
+                        rq[i - 1].clone() * q(i as i64, n as i64)
+                    } else {
+                        Q::zero()
+                    };
                     qf(p[i]) - up - lo
                 })
                 .collect();
@@ -398,7 +431,9 @@ fn best_reduction_is_the_constrained_l2_optimum() {
             // orthogonal to t(1−t) B^(n−3)_j = C(n−3, j)/C(n−1, j+1) · B^(n−1)_(j+1)
             let e_norm2: Q = (0..=n)
                 .flat_map(|i| (0..=n).map(move |j| (i, j)))
-                .fold(Q::zero(), |acc, (i, j)| acc + &e[i] * &e[j] * ip(n, i, n, j));
+                .fold(Q::zero(), |acc, (i, j)| {
+                    acc + &e[i] * &e[j] * ip(n, i, n, j)
+                });
             for j in 0..n.saturating_sub(2) {
                 let mut dot = Q::zero();
                 let mut mag = Q::zero();
@@ -410,7 +445,10 @@ fn best_reduction_is_the_constrained_l2_optimum() {
                 let (dot, mag) = (dot.to_f64().unwrap(), mag.to_f64().unwrap());
                 // relative to the terms, or at rounding level when e itself is (a curve that
                 // is nearly of degree n − 1 already)
-                assert!(dot.abs() <= 1e-9 * mag + 1e-15, "n={n} j={j}: {dot} vs {mag}");
+                assert!(
+                    dot.abs() <= 1e-9 * mag + 1e-15,
+                    "n={n} j={j}: {dot} vs {mag}"
+                );
             }
             let want = e_norm2.to_f64().unwrap();
             assert!(
@@ -421,8 +459,8 @@ fn best_reduction_is_the_constrained_l2_optimum() {
             // the bound bounds the sampled error
             for k in 0..=200 {
                 let t = k as f64 / 200.0;
-                let d = (eval::de_casteljau(&p, t).unwrap() - eval::de_casteljau(&r, t).unwrap())
-                    .abs();
+                let d =
+                    (eval::de_casteljau(&p, t).unwrap() - eval::de_casteljau(&r, t).unwrap()).abs();
                 assert!(d <= err.bound * (1.0 + 1e-9) + 1e-12);
             }
         }
@@ -475,7 +513,12 @@ fn best_reduction_of_a_lower_degree_curve_is_exact() {
 fn reduction_into_other_families_is_the_same_curve() {
     let c = Curve::new(Family::Alpha(0.5), &int_points(6, 5)).unwrap();
     let (rb, eb) = reduce_best_curve(&c, Family::Bernstein).unwrap();
-    for target in [Family::WangBall, Family::SaidBall, Family::Alpha(0.25), Family::Beta(0.5)] {
+    for target in [
+        Family::WangBall,
+        Family::SaidBall,
+        Family::Alpha(0.25),
+        Family::Beta(0.5),
+    ] {
         let (r, e) = reduce_best_curve(&c, target).unwrap();
         assert_eq!(r.degree(), 5);
         assert_eq!(e, eb);
@@ -486,18 +529,25 @@ fn reduction_into_other_families_is_the_same_curve() {
     }
     // an elevated curve reduces exactly, in any target
     let up = elevate_curve(&c, Family::Beta(0.5)).unwrap();
-    let down = reduce_exact_curve(&up, Family::Alpha(0.5), 1e-12).unwrap().unwrap();
+    let down = reduce_exact_curve(&up, Family::Alpha(0.5), 1e-12)
+        .unwrap()
+        .unwrap();
     for (a, b) in down.points().iter().zip(c.points()) {
         assert!((a - b).abs() <= 1e-12);
     }
-    assert!(reduce_exact_curve(&c, Family::Bernstein, 1e-12).unwrap().is_none());
+    assert!(reduce_exact_curve(&c, Family::Bernstein, 1e-12)
+        .unwrap()
+        .is_none());
 }
 
 #[test]
 fn bad_input_is_an_error() {
     let p = [0.0; 25];
     let mut out = [0.0; 26];
-    assert!(matches!(elevate_bezier(&p, &mut out), Err(Error::Degree { .. })));
+    assert!(matches!(
+        elevate_bezier(&p, &mut out),
+        Err(Error::Degree { .. })
+    ));
     let mut short = [0.0; 7];
     assert!(matches!(
         elevate_wang_ball(&[0.0; 7], &mut short),
@@ -509,7 +559,12 @@ fn bad_input_is_an_error() {
         Err(Error::Parameter { .. })
     ));
     assert!(matches!(
-        elevate(Family::Bernstein, &[0.0, f64::NAN, 1.0], Family::WangBall, &mut [0.0; 4]),
+        elevate(
+            Family::Bernstein,
+            &[0.0, f64::NAN, 1.0],
+            Family::WangBall,
+            &mut [0.0; 4]
+        ),
         Err(Error::NonFinite { .. })
     ));
     let mut o1 = [0.0; 1];
@@ -518,13 +573,28 @@ fn bad_input_is_an_error() {
         Err(Error::Degree { .. })
     ));
     assert!(matches!(
-        reduce_exact(Family::Bernstein, &[0.0; 7], Family::Bernstein, 0.0, &mut [0.0; 7]),
+        reduce_exact(
+            Family::Bernstein,
+            &[0.0; 7],
+            Family::Bernstein,
+            0.0,
+            &mut [0.0; 7]
+        ),
         Err(Error::Length { .. })
     ));
     assert!(matches!(
-        reduce_exact(Family::Bernstein, &[0.0, f64::INFINITY, 0.0], Family::Bernstein, 0.0, &mut [0.0; 2]),
+        reduce_exact(
+            Family::Bernstein,
+            &[0.0, f64::INFINITY, 0.0],
+            Family::Bernstein,
+            0.0,
+            &mut [0.0; 2]
+        ),
         Err(Error::NonFinite { .. })
     ));
     let c = Curve::bezier(&[0.0; 25]).unwrap();
-    assert!(matches!(elevate_curve(&c, Family::Bernstein), Err(Error::Degree { .. })));
+    assert!(matches!(
+        elevate_curve(&c, Family::Bernstein),
+        Err(Error::Degree { .. })
+    ));
 }

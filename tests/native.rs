@@ -202,7 +202,11 @@ fn operation_counts() {
         );
         // Horner: n steps of acc·u + V_i·C(n,i), then ·sⁿ; scalars: s = 1 − t, u = t/s, n powers.
         let h = count(|| eval::horner(&p, t));
-        assert_eq!((h.lerp, h.add, h.sub, h.mul), (0, n, 0, 2 * n + 1), "n = {n}");
+        assert_eq!(
+            (h.lerp, h.add, h.sub, h.mul),
+            (0, n, 0, 2 * n + 1),
+            "n = {n}"
+        );
         assert_eq!(h.scalar, n + 2, "n = {n}");
         // α native: Wang-Ball + Said-Ball + (1−α)·W + α·S
         let a = count(|| eval_native(Family::Alpha(0.5), &p, t));
@@ -454,8 +458,16 @@ fn sextic_exact_references() {
                 let e = to_f64(exact);
                 assert!((got - e).abs() <= tol, "{what} t={t}: {got} vs {e}");
             };
-            close(eval_wang_ball(&pf, t).unwrap(), &dot(&wang6(&tq), p), "wang");
-            close(eval_said_ball(&pf, t).unwrap(), &dot(&said6(&tq), p), "said");
+            close(
+                eval_wang_ball(&pf, t).unwrap(),
+                &dot(&wang6(&tq), p),
+                "wang",
+            );
+            close(
+                eval_said_ball(&pf, t).unwrap(),
+                &dot(&said6(&tq), p),
+                "said",
+            );
             close(
                 eval_classic(Classic::Bernstein, &pf, t).unwrap(),
                 &dot(&bern6(&tq), p),
@@ -464,12 +476,20 @@ fn sextic_exact_references() {
             for &(an, ad) in &alphas {
                 let a = an as f64 / ad as f64;
                 let exact = dot(&alpha6(&q(an, ad), &tq), p);
-                close(eval_native(Family::Alpha(a), &pf, t).unwrap(), &exact, "alpha");
+                close(
+                    eval_native(Family::Alpha(a), &pf, t).unwrap(),
+                    &exact,
+                    "alpha",
+                );
             }
             for &(bn, bd) in &betas {
                 let b = bn as f64 / bd as f64;
                 let exact = dot(&beta6(&q(bn, bd), &tq), p);
-                close(eval_native(Family::Beta(b), &pf, t).unwrap(), &exact, "beta");
+                close(
+                    eval_native(Family::Beta(b), &pf, t).unwrap(),
+                    &exact,
+                    "beta",
+                );
             }
         }
     }
@@ -491,14 +511,17 @@ fn sextic_exact_derivatives() {
             // g(h) = Σ P_i f_i(t0 + h) is a degree-6 polynomial in h; g'(0) from its values
             // at h = 0, ±1, ±2, ±3 by the exact 7-point central-difference formula.
             let g = |h: i64| dot(&basis(&(&t0 + q(h, 1))), &p);
-            let d = (q(45, 1) * (g(1) - g(-1)) - q(9, 1) * (g(2) - g(-2)) + (g(3) - g(-3)))
-                / q(60, 1);
+            let d =
+                (q(45, 1) * (g(1) - g(-1)) - q(9, 1) * (g(2) - g(-2)) + (g(3) - g(-3))) / q(60, 1);
             let got = match family {
                 Family::WangBall => deriv_wang_ball(&pf, t).unwrap().1,
                 _ => deriv_said_ball(&pf, t).unwrap().1,
             };
             let e = to_f64(&d);
-            assert!((got - e).abs() <= 1e-13 * 40.0 * 12.0, "{family:?} t={t}: {got} vs {e}");
+            assert!(
+                (got - e).abs() <= 1e-13 * 40.0 * 12.0,
+                "{family:?} t={t}: {got} vs {e}"
+            );
         }
     }
 }
@@ -506,10 +529,22 @@ fn sextic_exact_derivatives() {
 #[test]
 fn bad_input_is_an_error() {
     let empty: [f64; 0] = [];
-    assert!(matches!(eval_wang_ball(&empty, 0.5), Err(Error::Length { .. })));
-    assert!(matches!(eval_said_ball(&[1.0], 0.5), Err(Error::Degree { .. })));
-    assert!(matches!(deriv_wang_ball(&[1.0; 26], 0.5), Err(Error::Degree { .. })));
-    assert!(matches!(deriv_said_ball(&empty, 0.5), Err(Error::Length { .. })));
+    assert!(matches!(
+        eval_wang_ball(&empty, 0.5),
+        Err(Error::Length { .. })
+    ));
+    assert!(matches!(
+        eval_said_ball(&[1.0], 0.5),
+        Err(Error::Degree { .. })
+    ));
+    assert!(matches!(
+        deriv_wang_ball(&[1.0; 26], 0.5),
+        Err(Error::Degree { .. })
+    ));
+    assert!(matches!(
+        deriv_said_ball(&empty, 0.5),
+        Err(Error::Length { .. })
+    ));
     assert!(matches!(
         eval_native(Family::Alpha(2.0), &[0.0; 7], 0.5),
         Err(Error::Parameter { .. })

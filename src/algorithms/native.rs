@@ -94,7 +94,9 @@ pub(crate) fn native_unchecked<P: Point>(family: Family, points: &[P], t: P::Sca
 pub fn deriv_native<P: Point>(family: Family, points: &[P], t: P::Scalar) -> Result<P, Error> {
     let n = check_points("points", points)?;
     family.validate(n)?;
-    Ok(blend_parts(family, |k| classic_deriv_unchecked(k, points, t)))
+    Ok(blend_parts(family, |k| {
+        classic_deriv_unchecked(k, points, t)
+    }))
 }
 
 /// `w₀·part(K₀) + w₁·part(K₁)` over `family.blend()`; a part of weight 0 is skipped and a

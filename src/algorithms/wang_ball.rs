@@ -34,7 +34,11 @@ use crate::point::Point;
 #[inline(always)]
 pub(crate) fn scheme<I: Interp>(n: usize, p: impl Fn(usize) -> I, t: I::S) -> I {
     let m = n / 2;
-    let mut c = if n % 2 == 1 { p(m).lerp(p(m + 1), t) } else { p(m) };
+    let mut c = if n % 2 == 1 {
+        p(m).lerp(p(m + 1), t)
+    } else {
+        p(m)
+    };
     for j in (0..m).rev() {
         let a = p(j).lerp(c, t);
         let b = c.lerp(p(n - j), t);
