@@ -14,8 +14,8 @@
 //! failures obeys `V(a, b) = s·V(a, b+1) + t·V(a+1, b)` — one interpolation per state — with
 //! `V(a, m+1) = P_a`, `V(m+1, b) = P_(n−b)`, and the curve point is `V(0, 0)`.
 //!
-//! Sweeping the square of states from the corner `(m, m)` inwards gives a degree-lowering
-//! recursion: a Said-Ball curve of degree `2k + 1` with lower points `L_0..L_k` and upper
+//! **Degree lowering.** Removing the last row and column of the square of states lowers the
+//! degree by two: a Said-Ball curve of degree `2k + 1` with lower points `L_0..L_k` and upper
 //! points `R_0..R_k` (`R_j = P_(n−j)`) equals the one of degree `2k − 1` with
 //!
 //! ```text
@@ -24,10 +24,27 @@
 //! R'_b = lerp(R'_(b+1), R_b, t),  b = k−1 … 0  (V(k, b)),   R'_k = c
 //! ```
 //!
-//! (`2k + 1` interpolations), down to degree 1 (`k = 0`: the point is `c`). For even
-//! `n = 2m` the first corner is `c = P_m` itself. Total interpolations:
-//! `(m + 1)²` for `n = 2m + 1` and `m(m + 2)` for `n = 2m` — 15 for the sextic, between
-//! Wang-Ball (`⌊3n/2⌋ = 9`) and de Casteljau (`n(n+1)/2 = 21`).
+//! (`2k + 1` interpolations; for even `n = 2m` the first corner is `c = P_m` itself).
+//!
+//! **Implementation.** The same states, swept row by row (`b = m … 0`, inside a row
+//! `a = m … 0`) with one array `row[a] = V(a, b + 1)` and a carry `V(a + 1, b)`:
+//!
+//! ```text
+//! row[a] = P_a                                   (a ≤ m; V(a, m+1))
+//! for b = m … 0:
+//!     carry = P_(n−b)                            (V(m+1, b))
+//!     for a = m … 0:
+//!         row[a] = lerp(row[a], carry, t);  carry = row[a]      (V(a, b))
+//! c(t) = row[0]
+//! ```
+//!
+//! except that for even `n` the state `(m, m)` is terminal (`row[m] = P_m` stays). Row `b`
+//! needs only `row[a]` of row `b + 1`, so consecutive rows overlap in the processor and the
+//! dependency chain is `2m + 1` interpolations long.
+//!
+//! **Cost.** One interpolation per non-terminal state: `(m + 1)²` for `n = 2m + 1` and
+//! `(m + 1)² − 1 = m(m + 2)` for `n = 2m` — 15 for the sextic, between Wang-Ball
+//! (`⌊3n/2⌋ = 9`) and de Casteljau (`n(n+1)/2 = 21`).
 
 use super::{check_points, Interp, Jet, Val};
 use crate::basis::MAX_POINTS;
@@ -41,27 +58,36 @@ const HALF: usize = MAX_POINTS / 2 + 1;
 #[inline(always)]
 pub(crate) fn scheme<I: Interp>(n: usize, p: impl Fn(usize) -> I, t: I::S) -> I {
     let m = n / 2;
-    let lower = n.div_ceil(2); // points in each half
-    let zero = p(0);
-    let mut l = [zero; HALF];
-    let mut r = [zero; HALF];
-    for a in 0..lower {
-        l[a] = p(a);
-        r[a] = p(n - a);
+    // row[a] = V(a, m + 1) = P_a; for even n, row[m] = P_m is the terminal state V(m, m)
+    let mut row = [p(0); HALF];
+    for (a, r) in row.iter_mut().enumerate().take(m + 1).skip(1) {
+        *r = p(a);
     }
-    let mut c = if n % 2 == 1 { l[m].lerp(r[m], t) } else { p(m) };
-    let mut k = m;
-    while k > 0 {
-        l[k] = c;
-        r[k] = c;
-        for a in (0..k).rev() {
-            l[a] = l[a].lerp(l[a + 1], t);
-            r[a] = r[a + 1].lerp(r[a], t);
+    let row = &mut row[..=m];
+    let mut b = m;
+    if n % 2 == 0 {
+        // row b = m: V(m, m) = P_m is terminal, the rest interpolates towards it
+        let mut carry = row[m];
+        for r in row[..m].iter_mut().rev() {
+            *r = r.lerp(carry, t);
+            carry = *r;
         }
-        k -= 1;
-        c = l[k].lerp(r[k], t);
+        if m == 0 {
+            return row[0];
+        }
+        b = m - 1;
     }
-    c
+    loop {
+        let mut carry = p(n - b); // V(m + 1, b)
+        for r in row.iter_mut().rev() {
+            *r = r.lerp(carry, t); // V(a, b) = (1 − t) V(a, b + 1) + t V(a + 1, b)
+            carry = *r;
+        }
+        if b == 0 {
+            return row[0];
+        }
+        b -= 1;
+    }
 }
 
 /// The point at `t` of the Said-Ball curve with control points `points`
