@@ -43,6 +43,15 @@ fn bench(c: &mut Criterion) {
         g.bench_with_input(BenchmarkId::new("said_ball_native", n), &p, |b, p| {
             b.iter(|| eval_said_ball(black_box(p), black_box(t)).unwrap())
         });
+        // the curve type of the classic Ball families: what Curve::eval does by default
+        let cw = Curve::wang_ball(&p).unwrap();
+        let cs = Curve::said_ball(&p).unwrap();
+        g.bench_with_input(BenchmarkId::new("wang_ball_curve_eval", n), &cw, |b, c| {
+            b.iter(|| black_box(c).eval(black_box(t)))
+        });
+        g.bench_with_input(BenchmarkId::new("said_ball_curve_eval", n), &cs, |b, c| {
+            b.iter(|| black_box(c).eval(black_box(t)))
+        });
         // α-B: native (validates α on each call) and its two schemes alone, against
         // convert-once (Curve caches V = P·M and runs Horner) and convert-each-time
         g.bench_with_input(BenchmarkId::new("alpha_native", n), &p, |b, p| {

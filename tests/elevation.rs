@@ -284,7 +284,7 @@ proptest! {
         let mut d = Q::zero();
         for j in 0..=n {
             let sign = if (n - j) % 2 == 0 { Q::one() } else { -Q::one() };
-            d = d + sign * binom(n, j) * exact(f, &p, &q(j as i64, 1));
+            d += sign * binom(n, j) * exact(f, &p, &q(j as i64, 1));
         }
         let fact = (1..=n).fold(Q::one(), |a, j| a * q(j as i64, 1));
         let want = (d / fact).to_f64().unwrap();
@@ -439,8 +439,8 @@ fn best_reduction_is_the_constrained_l2_optimum() {
                 let mut mag = Q::zero();
                 for (i, ei) in e.iter().enumerate() {
                     let w = ip(n, i, n - 1, j + 1) * binom(n - 3, j) / binom(n - 1, j + 1);
-                    mag = mag + (ei * &w).abs();
-                    dot = dot + ei * w;
+                    mag += (ei * &w).abs();
+                    dot += ei * w;
                 }
                 let (dot, mag) = (dot.to_f64().unwrap(), mag.to_f64().unwrap());
                 // relative to the terms, or at rounding level when e itself is (a curve that
