@@ -10,7 +10,7 @@ use ballcurve::algorithms::{
 };
 use ballcurve::basis::{Classic, MAX_DEGREE};
 use ballcurve::glam::DVec2;
-use ballcurve::{convert, domain, eval, Error, Family, Point, Scalar};
+use ballcurve::{convert, domain, eval, Curve, Error, Family, Point, Scalar};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, ToPrimitive, Zero};
@@ -319,6 +319,8 @@ proptest! {
         let s = eval_said_ball(&p, t).unwrap();
         check_close(s, eval::basis_sum(Family::SaidBall, &p, t).unwrap(), sz, "said")?;
         prop_assert_eq!(eval_classic(Classic::WangBall, &p, t).unwrap(), w);
+        // Curve::eval of a Wang-Ball curve takes the native path
+        prop_assert_eq!(Curve::wang_ball(&p).unwrap().eval(t), w);
         prop_assert_eq!(eval_classic(Classic::SaidBall, &p, t).unwrap(), s);
     }
 

@@ -16,11 +16,14 @@
 //! point type. The Bézier part of a β curve uses the `O(n)` Volk–Schumaker scheme
 //! ([`eval::horner`](crate::eval::horner): `2n + 1` point products, `n` point sums).
 //!
-//! The curve types ([`crate::Curve`], [`crate::AlphaCurve`], [`crate::BetaCurve`]) keep
-//! evaluating on their cached Bézier polygon with [`eval::horner`](crate::eval::horner): that is
-//! faster per point than the native schemes at every measured degree (BENCHMARKS.md, section
-//! "Ball-native evaluation"). The native schemes win when the control points change between
-//! evaluations (no conversion `V = P·M` to pay for) and they need no conversion matrix.
+//! Which path the curve types take, by measurement (BENCHMARKS.md, "Ball-native evaluation"):
+//! a [`Curve`](crate::Curve) of the Wang-Ball family evaluates with [`eval_wang_ball`] (about
+//! 3× faster than Horner on its Bézier polygon at every measured degree); all other curves,
+//! and the sextic [`AlphaCurve`](crate::AlphaCurve) and [`BetaCurve`](crate::BetaCurve), keep
+//! Horner on the Bézier polygon cached at construction, which is faster than the native α/β
+//! blend (two schemes per point). The native α/β path wins when the control points change
+//! between evaluations: it needs no conversion `V = P·M` (which costs more than a hundred
+//! evaluations).
 //!
 //! # Degree elevation and reduction
 //!
@@ -44,11 +47,38 @@ pub use reduction::{
     ReductionError,
 };
 pub use said_ball::{deriv_said_ball, eval_said_ball};
+pub(crate) use wang_ball::eval_unchecked as wang_ball_eval_unchecked;
 pub use wang_ball::{deriv_wang_ball, eval_wang_ball};
 
-use crate::basis::check_degree;
+use crate::basis::{check_degree, Family, MAX_POINTS};
+use crate::domain::{self, Interval};
 use crate::error::Error;
 use crate::point::{Point, Scalar};
+
+/// `domain::alpha(n)` and `domain::beta(n)` for `n ≤ 24`, evaluated at compile time (the
+/// intervals are `const fn`s of `n`), so that validating a parameter on every native
+/// evaluation costs two exact comparisons instead of the binomial sums of the interval.
+static DOMAINS: [(Interval, Interval); MAX_POINTS] = {
+    let mut table = [(Interval::ALL, Interval::ALL); MAX_POINTS];
+    let mut n = 0;
+    while n < MAX_POINTS {
+        table[n] = (domain::alpha(n), domain::beta(n));
+        n += 1;
+    }
+    table
+};
+
+/// [`Family::validate`] with the tabulated intervals (same checks, same errors).
+#[inline]
+pub(crate) fn validate(family: Family, n: usize) -> Result<(), Error> {
+    check_degree(n)?;
+    let (a, b) = DOMAINS[n];
+    match family {
+        Family::Alpha(x) => domain::check("alpha", x, n, a),
+        Family::Beta(x) => domain::check("beta", x, n, b),
+        _ => Ok(()),
+    }
+}
 
 /// Checks that `points` holds a curve of degree `1..=24`.
 pub(crate) fn check_points<P>(name: &'static str, points: &[P]) -> Result<usize, Error> {
@@ -111,6 +141,37 @@ impl<P: Point> Interp for Jet<P> {
         Jet {
             v: self.v + diff * t,
             d: diff + self.d.lerp_to(other.d, t),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tabulated_validation_is_family_validate() {
+        for n in 0..=MAX_POINTS + 1 {
+            for x in [
+                -3.0,
+                -1.5,
+                -0.7,
+                -0.6,
+                -0.2,
+                -0.05,
+                0.0,
+                0.5,
+                1.0,
+                1.0001,
+                f64::NAN,
+            ] {
+                for f in [Family::Alpha(x), Family::Beta(x), Family::WangBall] {
+                    assert_eq!(
+                        format!("{:?}", validate(f, n)),
+                        format!("{:?}", f.validate(n))
+                    );
+                }
+            }
         }
     }
 }

@@ -68,14 +68,21 @@ fn classic_deriv_unchecked<P: Point>(basis: Classic, points: &[P], t: P::Scalar)
 /// ```
 pub fn eval_native<P: Point>(family: Family, points: &[P], t: P::Scalar) -> Result<P, Error> {
     let n = check_points("points", points)?;
-    family.validate(n)?;
+    super::validate(family, n)?;
     Ok(native_unchecked(family, points, t))
 }
 
 /// [`eval_native`] without validation (`points.len()` in `2..=25`).
 #[inline]
 pub(crate) fn native_unchecked<P: Point>(family: Family, points: &[P], t: P::Scalar) -> P {
-    blend_parts(family, |k| classic_unchecked(k, points, t))
+    match family {
+        Family::WangBall => wang_ball::eval_unchecked(points, t),
+        Family::SaidBall => said_ball::eval_unchecked(points, t),
+        Family::Bernstein => horner_unchecked(points, t),
+        Family::Alpha(_) | Family::Beta(_) => {
+            blend_parts(family, |k| classic_unchecked(k, points, t))
+        }
+    }
 }
 
 /// The first derivative at `t` of the curve with control points `points` in `family`,
@@ -93,7 +100,7 @@ pub(crate) fn native_unchecked<P: Point>(family: Family, points: &[P], t: P::Sca
 /// ```
 pub fn deriv_native<P: Point>(family: Family, points: &[P], t: P::Scalar) -> Result<P, Error> {
     let n = check_points("points", points)?;
-    family.validate(n)?;
+    super::validate(family, n)?;
     Ok(blend_parts(family, |k| {
         classic_deriv_unchecked(k, points, t)
     }))

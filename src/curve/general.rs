@@ -109,9 +109,15 @@ impl<P: Point> Curve<P> {
         &self.bezier[..=self.degree]
     }
 
-    /// The point at `t` (Volk–Schumaker on the Bézier polygon).
+    /// The point at `t`: for a Wang-Ball curve the native scheme on the control points
+    /// ([`algorithms::eval_wang_ball`](crate::algorithms::eval_wang_ball), `⌊3n/2⌋`
+    /// interpolations; measured ~3× faster than Horner at every degree, BENCHMARKS.md), for
+    /// every other family Volk–Schumaker on the cached Bézier polygon.
     #[inline]
     pub fn eval(&self, t: P::Scalar) -> P {
+        if self.family == Family::WangBall {
+            return crate::algorithms::wang_ball_eval_unchecked(self.points(), t);
+        }
         horner_unchecked(self.bezier_points(), t)
     }
 

@@ -9,6 +9,9 @@
 //! Every curve keeps its equivalent Bézier polygon `V = P·M` (paper eq. 6, 14), computed once
 //! at construction, and evaluates with the Volk–Schumaker scheme on it
 //! ([`crate::eval::horner`]): `O(n)` per point, and accurate to a few ulps of the polygon size.
+//! Exception, by measurement: a [`Curve`] of the Wang-Ball family evaluates natively on its
+//! control points ([`crate::algorithms::eval_wang_ball`], `⌊3n/2⌋` interpolations), which is
+//! faster.
 //! `eval` takes any `t`: outside `[0, 1]` the polynomial is extrapolated; NaN gives NaN.
 
 mod general;
