@@ -65,6 +65,14 @@ fn main() {
         let cells: Vec<String> = row.iter().map(|x| format!("{x:.1}")).collect();
         println!("| {n} | {} |", cells.join(" | "));
     }
+    for n in [6usize, 20] {
+        let f = Family::Alpha(black_box(alpha));
+        let ns = min_ns(|| {
+            black_box(f).validate(black_box(n)).unwrap();
+            DVec2::ZERO
+        });
+        println!("Family::Alpha(0.5).validate({n}): {ns:.1} ns");
+    }
     let p: [DVec2; 7] = polygon(6).try_into().unwrap();
     let (sa, sb) = (
         AlphaCurve::new(p, alpha).unwrap(),
