@@ -53,7 +53,7 @@ pub(crate) fn elevate_bezier_unchecked<P: Point>(points: &[P], out: &mut [P]) {
 }
 
 /// Wang-Ball degree elevation, exact and without arithmetic except one midpoint
-/// (`m = ⌊n/2⌋`, functions as in [`basis::wang_ball`](crate::basis::wang_ball)):
+/// (`m = ⌊n/2⌋`, functions as in [`basis::wang_ball`](mod@crate::basis::wang_ball)):
 ///
 /// - `n = 2m`: duplicate the middle, `(…, P_m, P_m, …)`, because the new middle pair sums to
 ///   the old middle function, `(2t)^m s^(m+1) + (2s)^m t^(m+1) = 2^m t^m s^m (s + t)

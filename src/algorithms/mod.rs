@@ -9,7 +9,7 @@
 //! | [`eval::de_casteljau`](crate::eval::de_casteljau) | Bézier | `n(n+1)/2` | 21 |
 //! | [`eval_wang_ball`] | Wang-Ball | `⌊3n/2⌋` | 9 |
 //! | [`eval_said_ball`] | Said-Ball | `m(m+2)` (`n = 2m`), `(m+1)²` (`n = 2m+1`) | 15 |
-//! | [`eval_native`] | any [`Family`](crate::Family) | sum of its two classic parts + 2 products + 1 sum | α: 24 + 3 |
+//! | [`eval_native`] | any [`Family`] | sum of its two classic parts + 2 products + 1 sum | α: 24 + 3 |
 //!
 //! One interpolation is `a + (b − a)·t`: one subtraction, one multiplication by a scalar and
 //! one addition per coordinate. The counts are asserted in `tests/native.rs` with a counting

@@ -1,5 +1,5 @@
 //! Said-Ball evaluation by its own recursive algorithm (after Said 1989; Hu, Wang & Jin 1996),
-//! derived here from the closed forms of [`basis::said_ball`](crate::basis::said_ball).
+//! derived here from the closed forms of [`basis::said_ball`](mod@crate::basis::said_ball).
 //!
 //! # Derivation
 //!
