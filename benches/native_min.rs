@@ -2,7 +2,8 @@
 //! timed as the minimum over 300 batches of 2000 calls (the least-disturbed batch), which is
 //! stable when other processes compete for the cores. Prints one table row per degree.
 //!
-//! `cargo bench --bench native_min`
+//! `cargo bench --bench native_min` (with `-- --test`, as criterion's smoke mode: one call
+//! per measurement, for CI).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -12,13 +13,15 @@ use ballcurve::glam::DVec2;
 use ballcurve::{eval, AlphaCurve, BetaCurve, Curve, Family};
 
 fn min_ns(mut f: impl FnMut() -> DVec2) -> f64 {
+    let smoke = std::env::args().any(|a| a == "--test");
+    let (batches, calls) = if smoke { (1, 1) } else { (300, 2000) };
     let mut best = f64::INFINITY;
-    for _ in 0..300 {
+    for _ in 0..batches {
         let start = Instant::now();
-        for _ in 0..2000 {
+        for _ in 0..calls {
             black_box(f());
         }
-        best = best.min(start.elapsed().as_nanos() as f64 / 2000.0);
+        best = best.min(start.elapsed().as_nanos() as f64 / calls as f64);
     }
     best
 }

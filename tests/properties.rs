@@ -288,7 +288,8 @@ proptest! {
 // ---------------------------------------------------------------------------------------------
 
 /// The three evaluation algorithms agree within `1e−13 · size` (f64) / `2e−5 · size` (f32,
-/// about 170 ε₃₂), and `Curve::eval`, `eval_basis_sum` are the same numbers.
+/// about 170 ε₃₂), and `Curve::eval` (Horner, or the native Wang-Ball scheme for Wang-Ball
+/// curves), `eval_basis_sum` are the same numbers.
 fn check_algorithms<P: Point>(
     f: Family,
     pts: &[P],
@@ -317,7 +318,9 @@ fn check_algorithms<P: Point>(
         dist(a, c) / s
     );
     let curve = Curve::new(f, pts).expect("valid");
-    prop_assert_eq!(curve.eval(t), c);
+    // Curve::eval: Horner on V, except the native scheme for Wang-Ball curves (algorithms)
+    let native = ballcurve::algorithms::eval_wang_ball(pts, t).expect("valid");
+    prop_assert_eq!(curve.eval(t), if f == Family::WangBall { native } else { c });
     prop_assert_eq!(curve.eval_basis_sum(t), a);
     prop_assert_eq!(curve.bezier_points(), &bez[..]);
     Ok(())
