@@ -320,7 +320,10 @@ fn check_algorithms<P: Point>(
     let curve = Curve::new(f, pts).expect("valid");
     // Curve::eval: Horner on V, except the native scheme for Wang-Ball curves (algorithms)
     let native = ballcurve::algorithms::eval_wang_ball(pts, t).expect("valid");
-    prop_assert_eq!(curve.eval(t), if f == Family::WangBall { native } else { c });
+    prop_assert_eq!(
+        curve.eval(t),
+        if f == Family::WangBall { native } else { c }
+    );
     prop_assert_eq!(curve.eval_basis_sum(t), a);
     prop_assert_eq!(curve.bezier_points(), &bez[..]);
     Ok(())

@@ -113,9 +113,10 @@ pub(crate) fn eval_unchecked<P: Point>(points: &[P], t: P::Scalar) -> P {
 }
 
 /// The point and first derivative `(c(t), c'(t))` of a Said-Ball curve: the same recursion on
-/// (point, derivative) pairs (each interpolation also interpolates the derivatives and adds
-/// the difference of the values), so three times the point operations of
-/// [`eval_said_ball`] plus as many additions.
+/// (point, derivative) pairs. Each interpolation `(1 − t)a + t b` also yields
+/// `(b − a) + (1 − t)a' + t b'`: one interpolation of the derivatives, one subtraction, one
+/// product and two sums (7 point operations instead of 3), as many times as
+/// [`eval_said_ball`] interpolates.
 ///
 /// ```
 /// use ballcurve::algorithms;
