@@ -14,7 +14,7 @@
 //! - The evaluation paths of the crate, each with its documented error bound.
 
 use ballcurve::glam::DVec2;
-use ballcurve::{domain, eval, AlphaCurve, BetaCurve, Curve, Family};
+use ballcurve::{algorithms, domain, eval, AlphaCurve, BetaCurve, Curve, Family};
 use num_bigint::BigInt;
 use num_traits::{Signed, ToPrimitive, Zero};
 
@@ -653,17 +653,26 @@ pub enum Path {
     Construction,
     /// `AlphaCurve::eval` / `BetaCurve::eval` (degree 6).
     SexticEval,
+    /// `algorithms::eval_wang_ball(P, t)`: the Wang-Ball recursion, `⌊3n/2⌋` interpolations.
+    WangBallNative,
+    /// `algorithms::eval_said_ball(P, t)`: the Said-Ball recursion.
+    SaidBallNative,
+    /// `algorithms::eval_native(family, P, t)`: the blend of the classic native evaluations.
+    EvalNative,
 }
 
 impl Path {
     /// Every path.
-    pub const ALL: [Path; 6] = [
+    pub const ALL: [Path; 9] = [
         Path::BasisSum,
         Path::DeCasteljau,
         Path::Horner,
         Path::CurveEval,
         Path::Construction,
         Path::SexticEval,
+        Path::WangBallNative,
+        Path::SaidBallNative,
+        Path::EvalNative,
     ];
 
     /// The path's name in the tables.
@@ -675,6 +684,9 @@ impl Path {
             Path::CurveEval => "Curve::eval",
             Path::Construction => "Curve::construction",
             Path::SexticEval => "AlphaCurve/BetaCurve::eval",
+            Path::WangBallNative => "algorithms::eval_wang_ball",
+            Path::SaidBallNative => "algorithms::eval_said_ball",
+            Path::EvalNative => "algorithms::eval_native",
         }
     }
 
@@ -688,6 +700,12 @@ impl Path {
             Path::DeCasteljau | Path::Horner => bern,
             Path::Construction => !bern,
             Path::SexticEval => n == 6 && matches!(family, Family::Alpha(_) | Family::Beta(_)),
+            Path::WangBallNative => family == Family::WangBall,
+            Path::SaidBallNative => family == Family::SaidBall,
+            // Not for |p| > 3 (only admissible where the blended bases coincide, α at n ≤ 3):
+            // the blend of two separate evaluations loses everything there (ACCURACY.md,
+            // finding 7).
+            Path::EvalNative => !bern && family.parameter().is_none_or(|p| p.abs() <= 3.0),
         }
     }
 
@@ -703,11 +721,9 @@ impl Path {
             Path::DeCasteljau => one(eval::de_casteljau(pts, t).ok()),
             Path::Horner => one(eval::horner(pts, t).ok()),
             Path::CurveEval => one(Curve::new(c.family, pts).ok().map(|k| k.eval(t))),
-            Path::Construction => one(
-                Curve::new(c.family, pts)
-                    .ok()
-                    .map(|k| k.construction(t).point()),
-            ),
+            Path::Construction => one(Curve::new(c.family, pts)
+                .ok()
+                .map(|k| k.construction(t).point())),
             Path::SexticEval => {
                 let p: [DVec2; 7] = pts.try_into().ok()?;
                 one(match c.family {
@@ -716,6 +732,9 @@ impl Path {
                     _ => None,
                 })
             }
+            Path::WangBallNative => one(algorithms::eval_wang_ball(pts, t).ok()),
+            Path::SaidBallNative => one(algorithms::eval_said_ball(pts, t).ok()),
+            Path::EvalNative => one(algorithms::eval_native(c.family, pts, t).ok()),
         }
     }
 
@@ -729,6 +748,9 @@ impl Path {
             Path::CurveEval | Path::SexticEval => n + 6.0,
             Path::DeCasteljau => 2.0 * n + 2.0,
             Path::Construction => 2.0 * n + 4.0,
+            Path::WangBallNative => n / 2.0 + 4.0,
+            Path::SaidBallNative => n + 6.0,
+            Path::EvalNative => 2.0 * n + 8.0,
         }
     }
 }
