@@ -6,6 +6,7 @@
 //! `|x| ≤ 1e100`, `|t| ≤ 16`, the shape parameter admissible and `|α|, |β| ≤ 10⁶`, degree
 //! `1..=24`.
 
+use ballcurve::algorithms;
 use ballcurve::basis::{self, Classic, MAX_DEGREE};
 use ballcurve::construction::{alpha_geometry, beta_geometry};
 use ballcurve::glam::{DVec2, DVec3};
@@ -542,6 +543,26 @@ fn random_and_extreme_inputs() {
         if basis::bernstein_matrix(family, n, &mut m).is_ok() {
             assert!(m.iter().all(|x| x.is_finite()));
         }
+
+        // The native algorithms: evaluation, elevation, reduction.
+        for r in [
+            algorithms::eval_wang_ball(&pts, t),
+            algorithms::eval_said_ball(&pts, t),
+            algorithms::eval_native(family, &pts, t),
+            algorithms::deriv_native(family, &pts, t),
+        ] {
+            match r {
+                Ok(p) if ok => finite("algorithms::*", &[p]),
+                Ok(_) => {}
+                Err(e) => assert!(matches!(kind(&e), "length" | "degree" | "parameter"), "{e}"),
+            }
+        }
+        let mut up = vec![DVec2::ZERO; len + 1];
+        if algorithms::elevate(family, &pts, Family::Bernstein, &mut up).is_ok() && ok {
+            finite("elevate", &up);
+        }
+        let mut down = vec![DVec2::ZERO; len.saturating_sub(1)];
+        let _ = algorithms::reduce_best(family, &pts, Family::Bernstein, &mut down);
 
         // Sextic curves and their geometry.
         if len == 7 {
