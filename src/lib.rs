@@ -40,6 +40,7 @@ compile_error!(
 pub use glam;
 
 pub mod basis;
+pub mod batch;
 pub mod construction;
 pub mod convert;
 pub mod curve;

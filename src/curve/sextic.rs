@@ -95,6 +95,37 @@ macro_rules! sextic_curve {
                 horner_deriv_unchecked(&self.bezier, t)
             }
 
+            /// `out[j] = eval(ts[j])` for every parameter, vectorized and allocation-free
+            /// ([`crate::batch`]). Errors with [`Error::Length`] if `out.len() != ts.len()`.
+            #[inline]
+            pub fn eval_many(&self, ts: &[P::Scalar], out: &mut [P]) -> Result<(), Error> {
+                crate::batch::check_batch(ts, out)?;
+                crate::batch::eval_many_unchecked::<P, { crate::batch::SEXTIC }>(
+                    &self.bezier, ts, out,
+                );
+                Ok(())
+            }
+
+            /// `out[j] = deriv(ts[j])` for every parameter ([`crate::batch`]). Errors with
+            /// [`Error::Length`] if `out.len() != ts.len()`.
+            #[inline]
+            pub fn deriv_many(&self, ts: &[P::Scalar], out: &mut [P]) -> Result<(), Error> {
+                crate::batch::check_batch(ts, out)?;
+                crate::batch::deriv_many_unchecked::<P, { crate::batch::QUINTIC }>(
+                    &self.bezier, ts, out,
+                );
+                Ok(())
+            }
+
+            /// `out[i] = eval(i / (len − 1))` with `len = out.len()`; `len = 1` samples
+            /// `t = 0` ([`crate::batch::sample_uniform`]).
+            #[inline]
+            pub fn sample_uniform(&self, out: &mut [P]) {
+                crate::batch::sample_uniform_unchecked::<P, { crate::batch::SEXTIC }>(
+                    &self.bezier, out,
+                );
+            }
+
             /// The derivative curve (hodograph) as a quintic Bézier curve.
             pub fn hodograph(&self) -> Curve<P> {
                 Curve::new_unchecked(Family::Bernstein, &self.bezier).hodograph()

@@ -1,0 +1,486 @@
+//! Batch evaluation: many parameters at once, vectorized, allocation-free.
+//!
+//! [`eval_many`], [`deriv_many`] and [`sample_uniform`] take a Bézier polygon `V₀ … Vₙ` (what
+//! every curve caches) and fill a caller-provided buffer. The curve types expose the same
+//! operations as methods (`AlphaCurve::eval_many`, …).
+//!
+//! # Schemes
+//!
+//! All coefficients are taken relative to a reference point `r`, the centre of the polygon's
+//! bounding box, so that the rounding errors scale with the polygon's extent `D = maxᵢ |Vᵢ − r|`
+//! and not with its distance from the origin (control points near `10⁶` with a small polygon
+//! lose nothing but the final rounding of `r + …`).
+//!
+//! **Centred power form** (degree `n ≤ POWER_MAX_DEGREE`). With `y = 2t − 1`,
+//! `tⁱ sⁿ⁻ⁱ = 2⁻ⁿ (1 + y)ⁱ (1 − y)ⁿ⁻ⁱ`, so
+//!
+//! ```text
+//! c(t) = r + Σₖ aₖ yᵏ,   Σₖ aₖ yᵏ = 2⁻ⁿ Σᵢ C(n,i) (Vᵢ − r) (1 + y)ⁱ (1 − y)ⁿ⁻ⁱ.
+//! ```
+//!
+//! The coefficients `aₖ` are computed (in `f64`) by de Casteljau's algorithm run on
+//! polynomials in `y` with the homogeneous weights `1 − y` and `1 + y`, i.e. only additions
+//! and subtractions, then one exact scaling by `2⁻ⁿ`. Evaluation is a Horner loop in `y`
+//! (`n` multiply-adds per coordinate, no division, no branch). On `[0, 1]`, `|y| ≤ 1`, and
+//! `Σₖ |aₖ|` is at most `2^⌈n/2⌉·D`-ish (exactly: 2.5 D for n = 3, 8 D for n = 6, 16 D for
+//! n = 8, by maximizing over polygons with `|Vᵢ − r| ≤ D`), so the a-priori Horner error
+//! bound is `≈ 2n·ε·Σₖ|aₖ|` — a few `10⁻¹⁵·D` for the degrees it is used for. The tests
+//! measure it against exact rational evaluation.
+//!
+//! **Volk–Schumaker** (degree `n > POWER_MAX_DEGREE`, where the power form's conditioning
+//! `Σ|aₖ|/D` grows like `2^(n/2)`): the scheme of [`crate::eval::horner`],
+//! `sⁿ Σ C(n,i)(Vᵢ − r)(t/s)ⁱ` for `t ≤ 1/2` and `tⁿ Σ C(n,i)(Vᵢ − r)(s/t)ⁿ⁻ⁱ` otherwise, with
+//! the choice of direction made per lane by selects (no branch).
+//!
+//! # Vectorization
+//!
+//! Parameters are processed in chunks of [`LANES`] values held in arrays; each coordinate
+//! is evaluated for the whole chunk (structure of arrays), so the inner loops are
+//! straight-line lane-wise arithmetic that LLVM turns into packed SSE2 (`mulpd`/`addpd`) on
+//! the default x86-64 target and into `f64x2` operations on wasm `simd128`. The tail
+//! (`len % LANES` parameters) is run through the same chunk code on a zero-padded copy, so a
+//! parameter's result does not depend on its position in the slice. Nothing is allocated.
+//!
+//! Outside `[0, 1]` the polynomial is extrapolated; a NaN parameter gives a NaN point.
+
+use crate::basis::{check_degree, MAX_DEGREE, MAX_POINTS};
+use crate::error::{check_len, Error};
+use crate::math::binomial;
+use crate::point::{Point, Scalar};
+
+/// Number of parameters evaluated together in one chunk.
+pub const LANES: usize = 8;
+
+/// Largest degree evaluated with the centred power form; higher degrees use the
+/// Volk–Schumaker scheme (module docs).
+pub const POWER_MAX_DEGREE: usize = 8;
+
+/// Largest point dimension handled by the lane kernels; points with more coordinates are
+/// evaluated one at a time with [`crate::eval::horner`].
+const MAX_DIM: usize = 4;
+
+/// Marker for "degree known only at run time" in the kernel drivers.
+const RUNTIME: usize = usize::MAX;
+
+/// Which evaluation scheme a [`Kernel`] holds coefficients for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Scheme {
+    /// `r + Σ aₖ yᵏ`, `y = 2t − 1`.
+    Power,
+    /// `r + Σ C(n,i)(Vᵢ − r) tⁱ sⁿ⁻ⁱ` by Volk–Schumaker.
+    VolkSchumaker,
+}
+
+/// Prepared coefficients, structure of arrays: `a[k][j]` is coefficient `j` of coordinate `k`.
+#[derive(Clone, Copy, Debug)]
+struct Kernel<S> {
+    scheme: Scheme,
+    n: usize,
+    r: [S; MAX_DIM],
+    a: [[S; MAX_POINTS]; MAX_DIM],
+}
+
+/// The coordinates of `pts` as `f64`, structure of arrays (`dim ≤ MAX_DIM` coordinates).
+fn coords_f64<P: Point>(pts: &[P]) -> [[f64; MAX_POINTS]; MAX_DIM] {
+    let mut c = [[0.0; MAX_POINTS]; MAX_DIM];
+    for (k, ck) in c.iter_mut().enumerate().take(P::DIM) {
+        for (x, p) in ck.iter_mut().zip(pts) {
+            *x = p.coord(k).to_f64();
+        }
+    }
+    c
+}
+
+/// The hodograph `n (Vᵢ₊₁ − Vᵢ)`, `i < n`, coordinate-wise in `f64`.
+fn hodograph_f64(v: &[[f64; MAX_POINTS]; MAX_DIM], n: usize) -> [[f64; MAX_POINTS]; MAX_DIM] {
+    let mut h = [[0.0; MAX_POINTS]; MAX_DIM];
+    let k = n as f64;
+    for (hk, vk) in h.iter_mut().zip(v) {
+        for (x, w) in hk.iter_mut().zip(vk.windows(2)).take(n) {
+            if let [a, b] = *w {
+                *x = (b - a) * k;
+            }
+        }
+    }
+    h
+}
+
+/// Centred power coefficients `aₖ` of `Σᵢ dᵢ Bᵢⁿ(t)` in `y = 2t − 1` (module docs):
+/// de Casteljau on polynomials, `Tᵢ ← (1 − y)·Tᵢ + (1 + y)·Tᵢ₊₁`, then `aₖ = 2⁻ⁿ T₀[k]`.
+fn centred_power(d: &[f64; MAX_POINTS], n: usize) -> [f64; MAX_POINTS] {
+    // t[i][k]: coefficient of yᵏ of the level-r polynomial Tᵢ (degree r).
+    let mut t = [[0.0; MAX_POINTS]; MAX_POINTS];
+    for (ti, di) in t.iter_mut().zip(d).take(n + 1) {
+        ti[0] = *di;
+    }
+    for r in 0..n {
+        for i in 0..n - r {
+            let (lo, hi) = t.split_at_mut(i + 1);
+            if let (Some(ti), Some(tj)) = (lo.last_mut(), hi.first()) {
+                // New Tᵢ[k] = Tᵢ[k] + Tᵢ₊₁[k] + (Tᵢ₊₁[k−1] − Tᵢ[k−1]), k descending so the
+                // old Tᵢ[k−1] is still in place.
+                for k in (1..=r + 1).rev() {
+                    ti[k] = ti[k] + tj[k] + (tj[k - 1] - ti[k - 1]);
+                }
+                ti[0] += tj[0];
+            }
+        }
+    }
+    let scale = 0.5_f64.powi(n as i32); // exact: a power of two
+    let mut a = [0.0; MAX_POINTS];
+    for (ak, tk) in a.iter_mut().zip(t[0].iter()).take(n + 1) {
+        *ak = *tk * scale;
+    }
+    a
+}
+
+impl<S: Scalar> Kernel<S> {
+    /// Coefficients for the degree-`n` Bézier polygon with coordinates `v` (`dim` of them).
+    fn new(v: &[[f64; MAX_POINTS]; MAX_DIM], n: usize, dim: usize) -> Self {
+        let scheme = if n <= POWER_MAX_DEGREE {
+            Scheme::Power
+        } else {
+            Scheme::VolkSchumaker
+        };
+        let mut kern = Kernel {
+            scheme,
+            n,
+            r: [S::ZERO; MAX_DIM],
+            a: [[S::ZERO; MAX_POINTS]; MAX_DIM],
+        };
+        for ((vk, rk), ak) in v.iter().zip(&mut kern.r).zip(&mut kern.a).take(dim) {
+            let pts = &vk[..=n];
+            let lo = pts.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = pts.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            // The reference point, representable in S, and the differences to it in f64.
+            *rk = S::from_f64(0.5 * lo + 0.5 * hi);
+            let r = rk.to_f64();
+            let mut d = [0.0; MAX_POINTS];
+            for (di, x) in d.iter_mut().zip(pts) {
+                *di = x - r;
+            }
+            match scheme {
+                Scheme::Power => {
+                    let c = centred_power(&d, n);
+                    for (a, c) in ak.iter_mut().zip(c) {
+                        *a = S::from_f64(c);
+                    }
+                }
+                Scheme::VolkSchumaker => {
+                    for (i, (a, di)) in ak.iter_mut().zip(d).enumerate().take(n + 1) {
+                        *a = S::from_f64(binomial(n, i) as f64 * di);
+                    }
+                }
+            }
+        }
+        kern
+    }
+
+    /// One chunk, power form: coordinate `k` of `out[l]` is `r[k] + Σⱼ a[k][j] y_lʲ` with
+    /// `y_l = 2t_l − 1`. Writes `out.len() ≤ LANES` points.
+    #[inline(always)]
+    fn power_chunk<P: Point<Scalar = S>, const DEG: usize>(&self, t: &[S; LANES], out: &mut [P]) {
+        debug_assert!(DEG == RUNTIME || DEG == self.n);
+        let n = if DEG == RUNTIME { self.n } else { DEG };
+        let mut y = [S::ZERO; LANES];
+        for (y, &t) in y.iter_mut().zip(t) {
+            *y = (t + t) - S::ONE;
+        }
+        for (k, (a, &r)) in self.a.iter().zip(&self.r).enumerate().take(P::DIM) {
+            let coeffs = &a[..=n.min(MAX_DEGREE)];
+            if let Some((&last, rest)) = coeffs.split_last() {
+                let mut acc = [last; LANES];
+                for &c in rest.iter().rev() {
+                    for (acc, &y) in acc.iter_mut().zip(&y) {
+                        *acc = *acc * y + c;
+                    }
+                }
+                for (o, &acc) in out.iter_mut().zip(&acc) {
+                    o.set_coord(k, r + acc);
+                }
+            }
+        }
+    }
+
+    /// One chunk, Volk–Schumaker with the direction chosen per lane by selects.
+    #[inline(always)]
+    fn vs_chunk<P: Point<Scalar = S>>(&self, t: &[S; LANES], out: &mut [P]) {
+        let n = self.n.min(MAX_DEGREE);
+        let mut lower = [false; LANES];
+        let mut u = [S::ZERO; LANES];
+        let mut zn = [S::ONE; LANES];
+        for (((lo, u), zn), &t) in lower.iter_mut().zip(&mut u).zip(&mut zn).zip(t) {
+            let s = S::ONE - t;
+            *lo = t <= S::HALF;
+            let (w, z) = if *lo { (t, s) } else { (s, t) };
+            *u = w / z;
+            for _ in 0..n {
+                *zn = *zn * z;
+            }
+        }
+        for (k, (a, &r)) in self.a.iter().zip(&self.r).enumerate().take(P::DIM) {
+            let a = &a[..=n];
+            // Horner order: aₙ, aₙ₋₁, … for lower lanes; a₀, a₁, … for upper lanes.
+            let mut acc = [S::ZERO; LANES];
+            if let (Some(&first), Some(&last)) = (a.first(), a.last()) {
+                for (acc, &lo) in acc.iter_mut().zip(&lower) {
+                    *acc = if lo { last } else { first };
+                }
+            }
+            for (&fwd, &bwd) in a.iter().zip(a.iter().rev()).skip(1) {
+                for ((acc, &lo), &u) in acc.iter_mut().zip(&lower).zip(&u) {
+                    let c = if lo { bwd } else { fwd };
+                    *acc = *acc * u + c;
+                }
+            }
+            for ((o, &acc), &zn) in out.iter_mut().zip(&acc).zip(&zn) {
+                o.set_coord(k, r + acc * zn);
+            }
+        }
+    }
+
+    /// One chunk of `LANES` parameters into `out[..LANES.min(out.len())]`.
+    #[inline(always)]
+    fn chunk<P: Point<Scalar = S>, const POWER: bool, const DEG: usize>(
+        &self,
+        t: &[S; LANES],
+        out: &mut [P],
+    ) {
+        if POWER {
+            self.power_chunk::<P, DEG>(t, out);
+        } else {
+            self.vs_chunk(t, out);
+        }
+    }
+
+    /// A full chunk written through a fixed-size array (no per-lane length checks), or a
+    /// short tail written through a scratch chunk.
+    #[inline(always)]
+    fn chunk_into<P: Point<Scalar = S>, const POWER: bool, const DEG: usize>(
+        &self,
+        t: &[S; LANES],
+        out: &mut [P],
+    ) {
+        match <&mut [P; LANES]>::try_from(&mut *out) {
+            Ok(full) => self.chunk::<P, POWER, DEG>(t, full),
+            Err(_) => {
+                let mut tmp = [P::ORIGIN; LANES];
+                self.chunk::<P, POWER, DEG>(t, &mut tmp);
+                for (o, p) in out.iter_mut().zip(tmp) {
+                    *o = p;
+                }
+            }
+        }
+    }
+
+    /// Evaluates at every parameter of `ts` into `out` (equal lengths), in chunks of
+    /// `LANES` (the tail zero-padded).
+    #[inline(always)]
+    fn over_slice<P: Point<Scalar = S>, const POWER: bool, const DEG: usize>(
+        &self,
+        ts: &[S],
+        out: &mut [P],
+    ) {
+        let mut tc = ts.chunks_exact(LANES);
+        let mut oc = out.chunks_exact_mut(LANES);
+        for (tch, och) in (&mut tc).zip(&mut oc) {
+            if let (Ok(t), Ok(o)) = (<&[S; LANES]>::try_from(tch), <&mut [P; LANES]>::try_from(och)) {
+                self.chunk::<P, POWER, DEG>(t, o);
+            }
+        }
+        let mut t = [S::ZERO; LANES];
+        for (d, s) in t.iter_mut().zip(tc.remainder()) {
+            *d = *s;
+        }
+        let tail = oc.into_remainder();
+        if !tail.is_empty() {
+            self.chunk_into::<P, POWER, DEG>(&t, tail);
+        }
+    }
+
+    /// Evaluates at `tᵢ = i / (len − 1)` (correctly rounded; `len = 1`: `t = 0`) into `out`.
+    #[inline(always)]
+    fn over_uniform<P: Point<Scalar = S>, const POWER: bool, const DEG: usize>(
+        &self,
+        out: &mut [P],
+    ) {
+        for_uniform_chunks(out, |t, och| self.chunk_into::<P, POWER, DEG>(t, och));
+    }
+
+    /// Evaluates at every parameter of `ts` into `out` (equal lengths).
+    #[inline(always)]
+    fn eval_slice<P: Point<Scalar = S>, const DEG: usize>(&self, ts: &[S], out: &mut [P]) {
+        match self.scheme {
+            Scheme::Power => self.over_slice::<P, true, DEG>(ts, out),
+            Scheme::VolkSchumaker => self.over_slice::<P, false, DEG>(ts, out),
+        }
+    }
+
+    /// Evaluates at `tᵢ = i / (len − 1)` into `out`.
+    #[inline(always)]
+    fn eval_uniform<P: Point<Scalar = S>, const DEG: usize>(&self, out: &mut [P]) {
+        match self.scheme {
+            Scheme::Power => self.over_uniform::<P, true, DEG>(out),
+            Scheme::VolkSchumaker => self.over_uniform::<P, false, DEG>(out),
+        }
+    }
+}
+
+/// Calls `f(t, chunk)` for the chunks of `LANES` points of `out` with `tᵢ = i / (len − 1)`
+/// (correctly rounded; `len = 1` gives `t = 0`).
+#[inline(always)]
+fn for_uniform_chunks<S: Scalar, P, F: FnMut(&[S; LANES], &mut [P])>(out: &mut [P], mut f: F) {
+    let m = out.len().saturating_sub(1);
+    let single = m == 0;
+    let mf = S::from_f64(m.max(1) as f64);
+    let mut lanes = [S::ZERO; LANES];
+    let mut x = S::ZERO;
+    for l in lanes.iter_mut() {
+        *l = x;
+        x = x + S::ONE;
+    }
+    for (c, och) in out.chunks_mut(LANES).enumerate() {
+        let base = S::from_f64((c * LANES) as f64);
+        let mut t = [S::ZERO; LANES];
+        for (t, &l) in t.iter_mut().zip(&lanes) {
+            *t = (base + l) / mf;
+        }
+        if single {
+            t = [S::ZERO; LANES];
+        }
+        f(&t, och);
+    }
+}
+
+fn check_bezier<P>(bezier: &[P]) -> Result<(), Error> {
+    if bezier.is_empty() {
+        return Err(Error::Length {
+            name: "bezier",
+            expected: 2,
+            actual: 0,
+        });
+    }
+    check_degree(bezier.len() - 1)
+}
+
+/// Points `c(tⱼ)` for every `tⱼ` of `ts` of the Bézier curve `bezier`, into `out`.
+#[inline(always)]
+pub(crate) fn eval_many_unchecked<P: Point, const DEG: usize>(
+    bezier: &[P],
+    ts: &[P::Scalar],
+    out: &mut [P],
+) {
+    let n = bezier.len() - 1;
+    if P::DIM > MAX_DIM {
+        for (o, &t) in out.iter_mut().zip(ts) {
+            *o = crate::eval::horner_unchecked(bezier, t);
+        }
+        return;
+    }
+    let k = Kernel::<P::Scalar>::new(&coords_f64(bezier), n, P::DIM);
+    k.eval_slice::<P, DEG>(ts, out);
+}
+
+/// Derivatives `c'(tⱼ)` of the Bézier curve `bezier`, into `out`.
+#[inline(always)]
+pub(crate) fn deriv_many_unchecked<P: Point, const DEG: usize>(
+    bezier: &[P],
+    ts: &[P::Scalar],
+    out: &mut [P],
+) {
+    let n = bezier.len() - 1;
+    if P::DIM > MAX_DIM {
+        for (o, &t) in out.iter_mut().zip(ts) {
+            *o = crate::eval::horner_deriv_unchecked(bezier, t);
+        }
+        return;
+    }
+    let h = hodograph_f64(&coords_f64(bezier), n);
+    let k = Kernel::<P::Scalar>::new(&h, n.saturating_sub(1), P::DIM);
+    k.eval_slice::<P, DEG>(ts, out);
+}
+
+/// `out[i] = c(i / (len − 1))` of the Bézier curve `bezier`.
+#[inline(always)]
+pub(crate) fn sample_uniform_unchecked<P: Point, const DEG: usize>(bezier: &[P], out: &mut [P]) {
+    let n = bezier.len() - 1;
+    if P::DIM > MAX_DIM {
+        for_uniform_chunks(out, |t, och: &mut [P]| {
+            for (o, &t) in och.iter_mut().zip(t) {
+                *o = crate::eval::horner_unchecked(bezier, t);
+            }
+        });
+        return;
+    }
+    let k = Kernel::<P::Scalar>::new(&coords_f64(bezier), n, P::DIM);
+    k.eval_uniform::<P, DEG>(out);
+}
+
+/// Checks the lengths of a batch call.
+#[inline]
+pub(crate) fn check_batch<S, P>(ts: &[S], out: &[P]) -> Result<(), Error> {
+    check_len("out", ts.len(), out.len())
+}
+
+/// `out[j] = c(ts[j])` for the Bézier curve with control points `bezier` (degree
+/// `bezier.len() − 1`, `1..=24`): `c(t) = Σᵢ Vᵢ C(n,i) tⁱ (1 − t)ⁿ⁻ⁱ`.
+///
+/// Errors: [`Error::Length`] if `out.len() != ts.len()`, [`Error::Degree`] for an empty or
+/// too long polygon. Allocates nothing; see the module docs for the scheme and its accuracy.
+///
+/// ```
+/// use ballcurve::batch;
+/// let mut out = [0.0_f64; 3];
+/// batch::eval_many(&[0.0, 1.0, 1.0, 0.0], &[0.0, 0.5, 1.0], &mut out)?;
+/// assert_eq!(out, [0.0, 0.75, 0.0]);
+/// # Ok::<(), ballcurve::Error>(())
+/// ```
+pub fn eval_many<P: Point>(bezier: &[P], ts: &[P::Scalar], out: &mut [P]) -> Result<(), Error> {
+    check_bezier(bezier)?;
+    check_batch(ts, out)?;
+    eval_many_unchecked::<P, RUNTIME>(bezier, ts, out);
+    Ok(())
+}
+
+/// `out[j] = c'(ts[j])`, the derivative `c'(t) = n Σᵢ (Vᵢ₊₁ − Vᵢ) Bᵢⁿ⁻¹(t)` of the Bézier
+/// curve `bezier` (constant for degree 1). Errors as [`eval_many`].
+///
+/// ```
+/// use ballcurve::batch;
+/// let mut out = [0.0_f64; 2];
+/// batch::deriv_many(&[0.0, 1.0, 1.0, 0.0], &[0.0, 1.0], &mut out)?;
+/// assert_eq!(out, [3.0, -3.0]);
+/// # Ok::<(), ballcurve::Error>(())
+/// ```
+pub fn deriv_many<P: Point>(bezier: &[P], ts: &[P::Scalar], out: &mut [P]) -> Result<(), Error> {
+    check_bezier(bezier)?;
+    check_batch(ts, out)?;
+    deriv_many_unchecked::<P, RUNTIME>(bezier, ts, out);
+    Ok(())
+}
+
+/// Uniform sampling: `out[i] = c(i / (len − 1))` for `len = out.len() ≥ 2`, with
+/// `tᵢ = i / (len − 1)` correctly rounded in the point's scalar type (so the first and last
+/// samples are exactly `V₀` and `Vₙ` up to the final rounding). `len = 1` samples `t = 0`;
+/// `len = 0` does nothing. Errors only for an empty or too long polygon.
+///
+/// ```
+/// use ballcurve::batch;
+/// let mut out = [0.0_f64; 5];
+/// batch::sample_uniform(&[0.0, 1.0, 1.0, 0.0], &mut out)?;
+/// assert_eq!(out, [0.0, 0.5625, 0.75, 0.5625, 0.0]);
+/// # Ok::<(), ballcurve::Error>(())
+/// ```
+pub fn sample_uniform<P: Point>(bezier: &[P], out: &mut [P]) -> Result<(), Error> {
+    check_bezier(bezier)?;
+    sample_uniform_unchecked::<P, RUNTIME>(bezier, out);
+    Ok(())
+}
+
+/// Degree marker for the sextic curves' batch methods: lets the compiler unroll the
+/// degree-6 Horner loop.
+pub(crate) const SEXTIC: usize = 6;
+/// Degree marker for their derivatives (degree 5).
+pub(crate) const QUINTIC: usize = 5;
+/// Degree marker for a degree known only at run time.
+pub(crate) const DYNAMIC: usize = RUNTIME;
