@@ -3,10 +3,15 @@
 //! the cheapest pass over the same buffers (read `t`, write a point).
 //!
 //! ```text
-//! bench_batch curve                     # the curve: control points, α, Bézier polygon (JSON)
-//! bench_batch time N [REPS]             # one JSON line of ns/point per method
-//! bench_batch dump N FILE               # eval_many points at tᵢ = i/(N−1), f64 LE x,y pairs
+//! bench_batch curve        # POINTS x0,y0,…  ALPHA a  BEZIER x0,y0,… (one line each)
+//! bench_batch time N REPS  # RESULT method N median min max (ns/point), then MEM N bytes
+//! bench_batch dump N PREFIX  # PREFIX.eval_many.bin, PREFIX.eval_loop.bin: points at
+//!                            # tᵢ = i/(N−1), f64 little-endian x,y pairs
 //! ```
+//!
+//! `MEM N bytes` is the growth of the process's peak resident set (`VmHWM`) across three
+//! `eval_many` calls made after the buffers were allocated and touched: 0 when `eval_many`
+//! allocates nothing (any heap or stack growth of a page or more would show).
 //!
 //! Ratios are only meaningful between methods of the same run: the methods are interleaved
 //! rep by rep, and the median of the reps is reported, with the min and max.
@@ -66,6 +71,16 @@ fn stats(mut v: Vec<f64>) -> (f64, f64, f64) {
     (v[v.len() / 2], v[0], v[v.len() - 1])
 }
 
+/// Peak resident set size in bytes (`VmHWM` of /proc/self/status; 0 where unavailable).
+fn peak_rss() -> u64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmHWM:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<u64>().ok())
+        .map_or(0, |kb| kb * 1024)
+}
+
 fn time(n: usize, reps: usize) {
     let c = curve();
     let ts = params(n);
@@ -77,10 +92,16 @@ fn time(n: usize, reps: usize) {
         ("eval_many", &|t, o| eval_many(&c, t, o)),
         ("eval_loop", &|t, o| eval_loop(&c, t, o)),
     ];
-    let mut samples = vec![Vec::new(); methods.len()];
+    let mut samples = vec![Vec::with_capacity(reps); methods.len()];
     for (_, f) in &methods {
         f(&ts, &mut out); // warm-up: page in the buffers
     }
+    // Peak-RSS growth over eval_many calls alone, buffers already touched.
+    let rss_before = peak_rss();
+    for _ in 0..3 {
+        eval_many(&c, black_box(&ts), black_box(&mut out));
+    }
+    let rss_growth = peak_rss().saturating_sub(rss_before);
     for _ in 0..reps {
         for ((_, f), s) in methods.iter().zip(&mut samples) {
             let t0 = Instant::now();
@@ -90,23 +111,15 @@ fn time(n: usize, reps: usize) {
             s.push(t0.elapsed().as_secs_f64() * 1e9 / (inner * n) as f64);
         }
     }
-    let fields: Vec<String> = methods
-        .iter()
-        .zip(samples)
-        .map(|((name, _), s)| {
-            let (med, lo, hi) = stats(s);
-            format!("\"{name}\":[{med:.4},{lo:.4},{hi:.4}]")
-        })
-        .collect();
-    println!("{{\"n\":{n},{}}}", fields.join(","));
+    for ((name, _), s) in methods.iter().zip(samples) {
+        let (med, lo, hi) = stats(s);
+        println!("RESULT {name} {n} {med:.4} {lo:.4} {hi:.4}");
+    }
+    println!("MEM {n} {rss_growth}");
 }
 
-fn dump(n: usize, file: &str) {
-    let c = curve();
-    let ts = params(n);
-    let mut out = vec![DVec2::ZERO; n];
-    eval_many(&c, &ts, &mut out);
-    let bytes: Vec<u8> = out
+fn write_points(file: &str, pts: &[DVec2]) {
+    let bytes: Vec<u8> = pts
         .iter()
         .flat_map(|p| [p.x, p.y])
         .flat_map(f64::to_le_bytes)
@@ -116,6 +129,16 @@ fn dump(n: usize, file: &str) {
     }
 }
 
+fn dump(n: usize, prefix: &str) {
+    let c = curve();
+    let ts = params(n);
+    let mut out = vec![DVec2::ZERO; n];
+    eval_many(&c, &ts, &mut out);
+    write_points(&format!("{prefix}.eval_many.bin"), &out);
+    eval_loop(&c, &ts, &mut out);
+    write_points(&format!("{prefix}.eval_loop.bin"), &out);
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let num = |i: usize, d: usize| -> usize {
@@ -123,24 +146,21 @@ fn main() {
             .map(|s| s.parse().unwrap_or_else(|_| panic!("bad number {s}")))
             .unwrap_or(d)
     };
+    let csv = |p: &[DVec2]| {
+        p.iter()
+            .map(|p| format!("{:?},{:?}", p.x, p.y))
+            .collect::<Vec<_>>()
+            .join(",")
+    };
     match args.first().map(String::as_str) {
         Some("curve") => {
             let c = curve();
-            let list = |p: &[DVec2]| {
-                p.iter()
-                    .map(|p| format!("[{:?},{:?}]", p.x, p.y))
-                    .collect::<Vec<_>>()
-                    .join(",")
-            };
-            println!(
-                "{{\"alpha\":{:?},\"points\":[{}],\"bezier\":[{}]}}",
-                c.alpha(),
-                list(c.points()),
-                list(&c.to_bezier())
-            );
+            println!("POINTS {}", csv(c.points()));
+            println!("ALPHA {:?}", c.alpha());
+            println!("BEZIER {}", csv(&c.to_bezier()));
         }
         Some("time") => time(num(1, 1_000_000), num(2, 11)),
-        Some("dump") => dump(num(1, 10_000), args.get(2).map_or("points.bin", |s| s)),
-        _ => eprintln!("usage: bench_batch curve | time N [REPS] | dump N FILE"),
+        Some("dump") => dump(num(1, 1001), args.get(2).map_or("points", |s| s)),
+        _ => eprintln!("usage: bench_batch curve | time N REPS | dump N PREFIX"),
     }
 }

@@ -1,0 +1,664 @@
+//! `cargo xtask bench-compare`: ballcurve's batch evaluation against its peers, in one run.
+//!
+//! The same sextic α-B curve (its Bézier polygon for the Bézier-only peers) is evaluated at
+//! `tᵢ = i/(N−1)` for N from 10² to 10⁷ by:
+//!
+//! | method | where | what |
+//! |---|---|---|
+//! | `buffer_pass` | Rust (`examples/bench_batch.rs`) | read `t`, write a point: the floor |
+//! | `eval_many` | Rust | `AlphaCurve::eval_many` (the batch kernels, `src/batch.rs`) |
+//! | `eval_loop` | Rust | `AlphaCurve::eval` in a loop |
+//! | `python_bezier` | Python (`bench/compare_python.py`) | `bezier.Curve.evaluate_multi` |
+//! | `bezier_js` | Node (`bench/compare_node.mjs`) | bezier-js `compute` per point (N ≤ 10⁵) |
+//! | `js_horner` | Node | a hand-written Horner loop on `Float64Array` |
+//! | `wasm_scalar`, `wasm_simd128` | Node | ballcurve's wasm `AlphaCurve.evalMany` |
+//!
+//! Each tool interleaves its methods rep by rep and reports the median, min and max ns/point
+//! of `--reps` samples; ratios are formed between methods measured in the same invocation.
+//! Python `bezier` (with its compiled extension) is installed into `target/bench-venv`,
+//! bezier-js into `target/bench-node`, the wasm builds go to `target/bench-wasm/`. Before
+//! timing, every method's points at N = 1001 are cross-checked against `eval_many`
+//! (`≤ 1e−12 ×` polygon size). Output: a table on stdout, `target/bench-compare/results.md`,
+//! and the scaling plot `target/bench-compare/bench_scaling.svg` (or `--svg PATH`).
+//!
+//! Options: `--quick` (N ∈ {10³, 10⁶}, 3 reps), `--reps R`, `--sizes N,N,…`, `--no-python`,
+//! `--no-node`, `--no-wasm`, `--svg PATH`, `--strict` (fail when a target is missed).
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The issue-6 targets checked at N = 10⁶: `(description, numerator, denominator, bound,
+/// at_most)`: `numerator / denominator ≤ bound` when `at_most`, else `≥ bound`.
+const TARGETS: [(&str, &str, &str, f64, bool); 4] = [
+    ("eval_many ≤ 2.0 × buffer pass", "eval_many", "buffer_pass", 2.0, true),
+    ("eval_many ≥ 10 × faster than Python bezier", "python_bezier", "eval_many", 10.0, false),
+    ("wasm simd128 evalMany ≥ 5 × the JS Horner loop", "js_horner", "wasm_simd128", 5.0, false),
+    ("wasm simd128 evalMany ≥ 200 × bezier-js", "bezier_js", "wasm_simd128", 200.0, false),
+];
+
+/// N of the cross-check (includes t = 1/2 exactly).
+const CHECK_N: usize = 1001;
+/// Largest N timed for bezier-js (≈ 1 µs/point).
+const BEZIER_JS_MAX_N: usize = 100_000;
+
+struct Options {
+    sizes: Vec<usize>,
+    reps: usize,
+    python: bool,
+    node: bool,
+    wasm: bool,
+    svg: Option<PathBuf>,
+    strict: bool,
+}
+
+fn parse(args: &[String]) -> Result<Options, String> {
+    let mut o = Options {
+        sizes: vec![100, 1_000, 10_000, 100_000, 1_000_000, 10_000_000],
+        reps: 7,
+        python: true,
+        node: true,
+        wasm: true,
+        svg: None,
+        strict: false,
+    };
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let mut value = |name: &str| {
+            it.next()
+                .cloned()
+                .ok_or_else(|| format!("{name} needs a value"))
+        };
+        match a.as_str() {
+            "--quick" => {
+                o.sizes = vec![1_000, 1_000_000];
+                o.reps = 3;
+            }
+            "--reps" => {
+                o.reps = value("--reps")?
+                    .parse()
+                    .map_err(|e| format!("--reps: {e}"))?;
+            }
+            "--sizes" => {
+                o.sizes = value("--sizes")?
+                    .split(',')
+                    .map(|s| s.trim().parse::<usize>())
+                    .collect::<Result<_, _>>()
+                    .map_err(|e| format!("--sizes: {e}"))?;
+            }
+            "--no-python" => o.python = false,
+            "--no-node" => o.node = false,
+            "--no-wasm" => o.wasm = false,
+            "--svg" => o.svg = Some(PathBuf::from(value("--svg")?)),
+            "--strict" => o.strict = true,
+            other => return Err(format!("bench-compare: unknown option {other}")),
+        }
+    }
+    if o.reps == 0 || o.sizes.iter().any(|&n| n < 2) {
+        return Err("bench-compare: --reps ≥ 1 and every size ≥ 2".into());
+    }
+    Ok(o)
+}
+
+/// Runs `cmd`, returns its stdout; an error with its stderr when it fails.
+fn output(cmd: &mut Command) -> Result<String, String> {
+    let shown = format!("{cmd:?}");
+    let out = cmd.output().map_err(|e| format!("{shown}: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "{shown} failed ({}):\n{}{}",
+            out.status,
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// Runs `cmd` with inherited output (builds, installs).
+fn status(cmd: &mut Command) -> Result<(), String> {
+    let shown = format!("{cmd:?}");
+    let st = cmd.status().map_err(|e| format!("{shown}: {e}"))?;
+    if st.success() {
+        Ok(())
+    } else {
+        Err(format!("{shown} failed ({st})"))
+    }
+}
+
+/// The repository root (parent of the xtask crate).
+fn root() -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    dir.parent().map(PathBuf::from).unwrap_or(dir)
+}
+
+/// The comparison curve as printed by `bench_batch curve`.
+struct CurveData {
+    points: String,
+    alpha: String,
+    bezier: String,
+    bezier_vals: Vec<f64>,
+}
+
+fn curve_data(native: &Path) -> Result<CurveData, String> {
+    let text = output(Command::new(native).arg("curve"))?;
+    let field = |key: &str| {
+        text.lines()
+            .find_map(|l| l.strip_prefix(key))
+            .map(|v| v.trim().to_string())
+            .ok_or_else(|| format!("bench_batch curve: no {key}"))
+    };
+    let bezier = field("BEZIER ")?;
+    let bezier_vals = bezier
+        .split(',')
+        .map(|v| v.parse::<f64>().map_err(|e| format!("bezier value {v}: {e}")))
+        .collect::<Result<_, _>>()?;
+    Ok(CurveData {
+        points: field("POINTS ")?,
+        alpha: field("ALPHA ")?,
+        bezier,
+        bezier_vals,
+    })
+}
+
+/// Python with `bezier` (compiled extension) and numpy in `target/bench-venv`.
+fn python_env(root: &Path) -> Result<(PathBuf, String), String> {
+    let venv = root.join("target").join("bench-venv");
+    let py = venv.join("bin").join("python");
+    if !py.exists() {
+        status(Command::new("python3").arg("-m").arg("venv").arg(&venv))?;
+    }
+    // bezier's compiled extension is `bezier._speedup`; without it bezier is pure Python.
+    let probe = "import bezier, numpy, bezier._speedup; print(bezier.__version__, numpy.__version__)";
+    let versions = match output(Command::new(&py).arg("-c").arg(probe)) {
+        Ok(v) => v,
+        Err(_) => {
+            status(
+                Command::new(&py)
+                    .args(["-m", "pip", "install", "--quiet", "bezier", "numpy"]),
+            )?;
+            output(Command::new(&py).arg("-c").arg(probe))
+                .map_err(|e| format!("bezier installed without its compiled extension? {e}"))?
+        }
+    };
+    Ok((py, versions.trim().to_string()))
+}
+
+/// `target/bench-node/node_modules` with bezier-js.
+fn node_env(root: &Path) -> Result<(PathBuf, String), String> {
+    let dir = root.join("target").join("bench-node");
+    let modules = dir.join("node_modules");
+    let pkg = modules.join("bezier-js").join("package.json");
+    if !pkg.exists() {
+        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        status(
+            Command::new("npm")
+                .arg("install")
+                .arg("--prefix")
+                .arg(&dir)
+                .args(["--no-audit", "--no-fund", "--silent", "bezier-js"]),
+        )?;
+    }
+    let text = std::fs::read_to_string(&pkg).map_err(|e| format!("{}: {e}", pkg.display()))?;
+    let version = text
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("\"version\":"))
+        .map(|v| v.trim().trim_matches(|c| c == '"' || c == ',').to_string())
+        .unwrap_or_else(|| "?".into());
+    Ok((modules, version))
+}
+
+/// Builds the wasm crate (scalar and simd128, separate target dirs) and runs wasm-bindgen
+/// `--target nodejs`; the package directories with their labels.
+fn wasm_builds(root: &Path) -> Result<Vec<(PathBuf, &'static str)>, String> {
+    let src = root.join("wasm").join("src");
+    let has_eval_many = std::fs::read_dir(&src)
+        .map_err(|e| format!("{}: {e}", src.display()))?
+        .filter_map(|e| e.ok())
+        .any(|e| {
+            std::fs::read_to_string(e.path()).is_ok_and(|s| s.contains("evalMany"))
+        });
+    if !has_eval_many {
+        return Err("the wasm crate has no `evalMany` yet (branch `wasm` not merged)".into());
+    }
+    let base = root.join("target").join("bench-wasm");
+    let mut pkgs = Vec::new();
+    for (label, flags) in [("scalar", ""), ("simd128", "-C target-feature=+simd128")] {
+        let target_dir = base.join(format!("{label}-target"));
+        let mut build = Command::new("cargo");
+        build
+            .current_dir(root)
+            .args(["build", "-p", "ballcurve-wasm", "--target", "wasm32-unknown-unknown"])
+            .args(["--release", "--quiet", "--target-dir"])
+            .arg(&target_dir)
+            .env("RUSTFLAGS", flags);
+        status(&mut build)?;
+        let wasm = target_dir
+            .join("wasm32-unknown-unknown")
+            .join("release")
+            .join("ballcurve_wasm.wasm");
+        let pkg = base.join(label);
+        status(
+            Command::new("wasm-bindgen")
+                .args(["--target", "nodejs", "--out-dir"])
+                .arg(&pkg)
+                .arg(&wasm),
+        )?;
+        pkgs.push((pkg, label));
+    }
+    Ok(pkgs)
+}
+
+/// `RESULT method n median min max` lines into `table[(method, n)]`.
+fn collect(text: &str, table: &mut BTreeMap<(String, usize), [f64; 3]>) {
+    for line in text.lines() {
+        let f: Vec<&str> = line.split_whitespace().collect();
+        if let ["RESULT", name, n, med, lo, hi] = f[..] {
+            if let (Ok(n), Ok(med), Ok(lo), Ok(hi)) =
+                (n.parse(), med.parse(), lo.parse(), hi.parse())
+            {
+                table.insert((name.to_string(), n), [med, lo, hi]);
+            }
+        }
+    }
+}
+
+fn read_points(file: &Path) -> Result<Vec<f64>, String> {
+    let bytes = std::fs::read(file).map_err(|e| format!("{}: {e}", file.display()))?;
+    Ok(bytes
+        .chunks_exact(8)
+        .map(|b| {
+            let mut a = [0u8; 8];
+            a.copy_from_slice(b);
+            f64::from_le_bytes(a)
+        })
+        .collect())
+}
+
+/// Runs the whole comparison (see the module docs). Entry point of `cargo xtask
+/// bench-compare ARGS…`.
+pub fn run(args: &[String]) -> Result<(), String> {
+    let opts = parse(args)?;
+    let root = root();
+    let work = root.join("target").join("bench-compare");
+    std::fs::create_dir_all(&work).map_err(|e| format!("{}: {e}", work.display()))?;
+
+    println!("== building the native timing harness (examples/bench_batch.rs, release)");
+    status(
+        Command::new("cargo")
+            .current_dir(&root)
+            .args(["build", "--release", "--quiet", "--example", "bench_batch"]),
+    )?;
+    let native = root
+        .join("target")
+        .join("release")
+        .join("examples")
+        .join("bench_batch");
+    let curve = curve_data(&native)?;
+    let size = curve
+        .bezier_vals
+        .iter()
+        .fold(0.0_f64, |m, v| m.max(v.abs()));
+
+    let mut notes: Vec<String> = Vec::new();
+    let python = if opts.python {
+        println!("== Python bezier (target/bench-venv)");
+        match python_env(&root) {
+            Ok((py, v)) => {
+                notes.push(format!("Python bezier {v} (bezier, numpy), compiled extension loaded"));
+                Some(py)
+            }
+            Err(e) => {
+                notes.push(format!("Python bezier not measured: {e}"));
+                None
+            }
+        }
+    } else {
+        None
+    };
+    let node = if opts.node {
+        println!("== bezier-js (target/bench-node)");
+        match node_env(&root) {
+            Ok((m, v)) => {
+                notes.push(format!("bezier-js {v}"));
+                Some(m)
+            }
+            Err(e) => {
+                notes.push(format!("Node peers not measured: {e}"));
+                None
+            }
+        }
+    } else {
+        None
+    };
+    let wasm = if opts.wasm && node.is_some() {
+        println!("== ballcurve wasm (scalar and simd128 builds)");
+        match wasm_builds(&root) {
+            Ok(p) => p,
+            Err(e) => {
+                notes.push(format!("wasm not measured: {e}"));
+                Vec::new()
+            }
+        }
+    } else {
+        Vec::new()
+    };
+    let node_script = root.join("bench").join("compare_node.mjs");
+    let py_script = root.join("bench").join("compare_python.py");
+    let node_cmd = |modules: &Path, mode: &str, n: usize, third: &str| {
+        let mut c = Command::new("node");
+        c.env("NODE_PATH", modules)
+            .arg(&node_script)
+            .arg(mode)
+            .arg(n.to_string())
+            .arg(third)
+            .arg(&curve.bezier)
+            .arg(&curve.points)
+            .arg(&curve.alpha);
+        for (dir, label) in &wasm {
+            c.arg(format!("{}={label}", dir.display()));
+        }
+        c
+    };
+    let bez_args: Vec<String> = curve.bezier.split(',').map(String::from).collect();
+
+    // Cross-check: every method's points against eval_many.
+    println!("== cross-check at N = {CHECK_N} (≤ 1e-12 × polygon size {size})");
+    let prefix = work.join("check");
+    let p = prefix.display().to_string();
+    output(
+        Command::new(&native)
+            .arg("dump")
+            .arg(CHECK_N.to_string())
+            .arg(&p),
+    )?;
+    if let Some(py) = &python {
+        output(
+            Command::new(py)
+                .arg(&py_script)
+                .arg("dump")
+                .arg(CHECK_N.to_string())
+                .arg(format!("{p}.python_bezier.bin"))
+                .args(&bez_args),
+        )?;
+    }
+    if let Some(m) = &node {
+        output(&mut node_cmd(m, "dump", CHECK_N, &p))?;
+    }
+    let reference = read_points(&PathBuf::from(format!("{p}.eval_many.bin")))?;
+    let mut methods = vec!["eval_loop".to_string()];
+    if python.is_some() {
+        methods.push("python_bezier".into());
+    }
+    if node.is_some() {
+        methods.push("bezier_js".into());
+        methods.push("js_horner".into());
+    }
+    for (_, label) in &wasm {
+        methods.push(format!("wasm_{label}"));
+    }
+    let mut check_lines = Vec::new();
+    for m in &methods {
+        let pts = read_points(&PathBuf::from(format!("{p}.{m}.bin")))?;
+        if pts.len() != reference.len() {
+            return Err(format!("{m}: {} values, expected {}", pts.len(), reference.len()));
+        }
+        let worst = pts
+            .iter()
+            .zip(&reference)
+            .map(|(a, b)| (a - b).abs() / size)
+            .fold(0.0_f64, |w, e| if e.is_nan() { f64::INFINITY } else { w.max(e) });
+        let ok = worst <= 1e-12;
+        let line = format!(
+            "{m:>14}: max |Δ| / size = {worst:.2e} {}",
+            if ok { "ok" } else { "MISMATCH" }
+        );
+        println!("{line}");
+        check_lines.push(line);
+        if !ok {
+            return Err(format!("cross-check failed for {m}: {worst:e} > 1e-12"));
+        }
+    }
+
+    // Timings.
+    let mut table: BTreeMap<(String, usize), [f64; 3]> = BTreeMap::new();
+    let mut mem: BTreeMap<usize, u64> = BTreeMap::new();
+    let load_before = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    for &n in &opts.sizes {
+        println!("== N = {n}");
+        let text = output(
+            Command::new(&native)
+                .arg("time")
+                .arg(n.to_string())
+                .arg(opts.reps.to_string()),
+        )?;
+        collect(&text, &mut table);
+        for line in text.lines() {
+            if let Some(rest) = line.strip_prefix("MEM ") {
+                let f: Vec<&str> = rest.split_whitespace().collect();
+                if let [n, b] = f[..] {
+                    if let (Ok(n), Ok(b)) = (n.parse(), b.parse()) {
+                        mem.insert(n, b);
+                    }
+                }
+            }
+        }
+        if let Some(py) = &python {
+            let text = output(
+                Command::new(py)
+                    .arg(&py_script)
+                    .arg("time")
+                    .arg(n.to_string())
+                    .arg(opts.reps.to_string())
+                    .args(&bez_args),
+            )?;
+            collect(&text, &mut table);
+        }
+        if let Some(m) = &node {
+            let mut c = node_cmd(m, "time", n, &opts.reps.to_string());
+            c.env("BENCH_BEZIER_JS_MAX_N", BEZIER_JS_MAX_N.to_string());
+            collect(&output(&mut c)?, &mut table);
+        }
+    }
+    let load_after = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+
+    let report = report(&opts, &table, &mem, &notes, &check_lines, &load_before, &load_after);
+    print!("{report}");
+    let md = work.join("results.md");
+    std::fs::write(&md, &report).map_err(|e| format!("{}: {e}", md.display()))?;
+    let svg_path = opts.svg.clone().unwrap_or_else(|| work.join("bench_scaling.svg"));
+    std::fs::write(&svg_path, svg(&table)).map_err(|e| format!("{}: {e}", svg_path.display()))?;
+    println!("wrote {} and {}", md.display(), svg_path.display());
+
+    let missed = target_lines(&table)
+        .iter()
+        .filter(|(_, ok)| *ok == Some(false))
+        .count();
+    if opts.strict && missed > 0 {
+        return Err(format!("{missed} target(s) missed"));
+    }
+    Ok(())
+}
+
+/// The order and labels of the methods in tables and plots.
+const METHODS: [(&str, &str); 8] = [
+    ("buffer_pass", "buffer pass (Rust)"),
+    ("eval_many", "ballcurve eval_many"),
+    ("eval_loop", "ballcurve eval loop"),
+    ("wasm_simd128", "ballcurve wasm simd128"),
+    ("wasm_scalar", "ballcurve wasm scalar"),
+    ("js_horner", "JS Horner loop"),
+    ("python_bezier", "Python bezier"),
+    ("bezier_js", "bezier-js"),
+];
+
+fn get(table: &BTreeMap<(String, usize), [f64; 3]>, m: &str, n: usize) -> Option<[f64; 3]> {
+    table.get(&(m.to_string(), n)).copied()
+}
+
+/// Each target with its measured ratio at N = 10⁶ (`None` when not measured).
+fn target_lines(table: &BTreeMap<(String, usize), [f64; 3]>) -> Vec<(String, Option<bool>)> {
+    const N: usize = 1_000_000;
+    TARGETS
+        .iter()
+        .map(|&(what, num, den, bound, at_most)| {
+            match (get(table, num, N), get(table, den, N)) {
+                (Some(a), Some(b)) => {
+                    let r = a[0] / b[0];
+                    // Spread: the ratio's range from the extreme samples.
+                    let (rlo, rhi) = (a[1] / b[2], a[2] / b[1]);
+                    let ok = if at_most { r <= bound } else { r >= bound };
+                    (
+                        format!(
+                            "{what}: {num}/{den} = {r:.2} (from extremes {rlo:.2}–{rhi:.2}) {}",
+                            if ok { "MET" } else { "MISSED" }
+                        ),
+                        Some(ok),
+                    )
+                }
+                _ => (format!("{what}: not measured"), None),
+            }
+        })
+        .collect()
+}
+
+fn report(
+    opts: &Options,
+    table: &BTreeMap<(String, usize), [f64; 3]>,
+    mem: &BTreeMap<usize, u64>,
+    notes: &[String],
+    check: &[String],
+    load_before: &str,
+    load_after: &str,
+) -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find_map(|l| l.strip_prefix("model name"))
+                .map(|v| v.trim_start_matches([' ', '\t', ':']).to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".into());
+    let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
+    let mut s = String::new();
+    let _ = writeln!(s, "\n## bench-compare results\n");
+    let _ = writeln!(
+        s,
+        "Machine: {cpu}, {cores} cores; load average before {} / after {}; {} reps per size \
+         (median, [min–max]).",
+        load_before.split_whitespace().take(3).collect::<Vec<_>>().join(" "),
+        load_after.split_whitespace().take(3).collect::<Vec<_>>().join(" "),
+        opts.reps
+    );
+    for n in notes {
+        let _ = writeln!(s, "- {n}");
+    }
+    let _ = writeln!(s, "\nCross-check at N = {CHECK_N} against eval_many:\n");
+    for c in check {
+        let _ = writeln!(s, "    {c}");
+    }
+    let _ = writeln!(s, "\nns/point (sextic α-B curve, 2D f64, tᵢ = i/(N−1)):\n");
+    let mut head = "| method |".to_string();
+    let mut rule = "|---|".to_string();
+    for n in &opts.sizes {
+        let _ = write!(head, " N = {n:.0e} |", n = *n as f64);
+        rule.push_str("---|");
+    }
+    let _ = writeln!(s, "{head}\n{rule}");
+    for (m, label) in METHODS {
+        if !opts.sizes.iter().any(|&n| get(table, m, n).is_some()) {
+            continue;
+        }
+        let mut row = format!("| {label} |");
+        for &n in &opts.sizes {
+            match get(table, m, n) {
+                Some([med, lo, hi]) => {
+                    let _ = write!(row, " {med:.2} [{lo:.2}–{hi:.2}] |");
+                }
+                None => row.push_str(" — |"),
+            }
+        }
+        let _ = writeln!(s, "{row}");
+    }
+    let _ = writeln!(s, "\nRatios (median / median, same run):\n");
+    let _ = writeln!(s, "| N | eval_many / buffer pass | Python bezier / eval_many | eval loop / eval_many | JS Horner / wasm simd128 | bezier-js / wasm simd128 | wasm scalar / wasm simd128 |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|");
+    let ratio = |a: &str, b: &str, n: usize| match (get(table, a, n), get(table, b, n)) {
+        (Some(x), Some(y)) => format!("{:.2}", x[0] / y[0]),
+        _ => "—".into(),
+    };
+    for &n in &opts.sizes {
+        let _ = writeln!(
+            s,
+            "| {n} | {} | {} | {} | {} | {} | {} |",
+            ratio("eval_many", "buffer_pass", n),
+            ratio("python_bezier", "eval_many", n),
+            ratio("eval_loop", "eval_many", n),
+            ratio("js_horner", "wasm_simd128", n),
+            ratio("bezier_js", "wasm_simd128", n),
+            ratio("wasm_scalar", "wasm_simd128", n),
+        );
+    }
+    let _ = writeln!(s, "\nPeak-RSS (VmHWM) growth over three eval_many calls, buffers already touched (native):\n");
+    for (n, b) in mem {
+        let _ = writeln!(s, "- N = {n}: {b} bytes (buffers: {} bytes)", n * 24);
+    }
+    let _ = writeln!(s, "\nTargets at N = 10⁶:\n");
+    for (line, _) in target_lines(table) {
+        let _ = writeln!(s, "- {line}");
+    }
+    s
+}
+
+/// Log-log plot of ns/point against N, one polyline per method.
+fn svg(table: &BTreeMap<(String, usize), [f64; 3]>) -> String {
+    const W: f64 = 720.0;
+    const H: f64 = 440.0;
+    const L: f64 = 70.0;
+    const R: f64 = 210.0;
+    const T: f64 = 30.0;
+    const B: f64 = 50.0;
+    let colors = ["#555555", "#d62728", "#ff7f0e", "#1f77b4", "#17becf", "#2ca02c", "#9467bd", "#8c564b"];
+    let (x0, x1) = (2.0_f64, 7.0_f64); // log10 N
+    let vals: Vec<f64> = table.values().map(|v| v[0]).filter(|v| *v > 0.0).collect();
+    let ymin = vals.iter().fold(f64::INFINITY, |a, &b| a.min(b)).log10().floor().min(0.0);
+    let ymax = vals.iter().fold(0.0_f64, |a, &b| a.max(b)).log10().ceil().max(ymin + 1.0);
+    let px = |n: f64| L + (n.log10() - x0) / (x1 - x0) * (W - L - R);
+    let py = |v: f64| T + (ymax - v.log10()) / (ymax - ymin) * (H - T - B);
+    let mut s = String::new();
+    let _ = writeln!(s, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{W}\" height=\"{H}\" viewBox=\"0 0 {W} {H}\" font-family=\"sans-serif\" font-size=\"12\">");
+    let _ = writeln!(s, "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>");
+    let _ = writeln!(s, "<text x=\"{}\" y=\"18\" text-anchor=\"middle\" font-size=\"14\">Sextic α-B curve, 2D f64: cost per point against N</text>", (W - R + L) / 2.0);
+    for e in (x0 as i32)..=(x1 as i32) {
+        let x = px(10f64.powi(e));
+        let _ = writeln!(s, "<line x1=\"{x:.1}\" y1=\"{T}\" x2=\"{x:.1}\" y2=\"{:.1}\" stroke=\"#ddd\"/><text x=\"{x:.1}\" y=\"{:.1}\" text-anchor=\"middle\">10<tspan dy=\"-5\" font-size=\"9\">{e}</tspan></text>", H - B, H - B + 18.0);
+    }
+    for e in (ymin as i32)..=(ymax as i32) {
+        let y = py(10f64.powi(e));
+        let _ = writeln!(s, "<line x1=\"{L}\" y1=\"{y:.1}\" x2=\"{:.1}\" y2=\"{y:.1}\" stroke=\"#ddd\"/><text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\">10<tspan dy=\"-5\" font-size=\"9\">{e}</tspan></text>", W - R, L - 6.0, y + 4.0);
+    }
+    let _ = writeln!(s, "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">N (parameters per call)</text>", (W - R + L) / 2.0, H - 12.0);
+    let _ = writeln!(s, "<text transform=\"translate(18 {:.1}) rotate(-90)\" text-anchor=\"middle\">ns per point (median)</text>", (H - B + T) / 2.0);
+    let mut legend_y = T + 10.0;
+    for ((m, label), color) in METHODS.iter().zip(colors) {
+        let pts: Vec<(f64, f64)> = table
+            .iter()
+            .filter(|((name, _), _)| name == m)
+            .map(|((_, n), v)| (px(*n as f64), py(v[0].max(1e-3))))
+            .collect();
+        if pts.is_empty() {
+            continue;
+        }
+        let path: Vec<String> = pts.iter().map(|(x, y)| format!("{x:.1},{y:.1}")).collect();
+        let _ = writeln!(s, "<polyline fill=\"none\" stroke=\"{color}\" stroke-width=\"2\" points=\"{}\"/>", path.join(" "));
+        for (x, y) in &pts {
+            let _ = writeln!(s, "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"3\" fill=\"{color}\"/>");
+        }
+        let lx = W - R + 15.0;
+        let _ = writeln!(s, "<line x1=\"{lx}\" y1=\"{legend_y}\" x2=\"{}\" y2=\"{legend_y}\" stroke=\"{color}\" stroke-width=\"2\"/><text x=\"{}\" y=\"{}\">{label}</text>", lx + 20.0, lx + 26.0, legend_y + 4.0);
+        legend_y += 20.0;
+    }
+    let _ = writeln!(s, "</svg>");
+    s
+}
