@@ -16,7 +16,7 @@ use std::time::Duration;
 
 use ballcurve::glam::{DVec2, Vec2};
 use ballcurve::{basis, convert, eval, AlphaCurve, Curve, Family, Point};
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::{criterion_main, BenchmarkId, Criterion, Throughput};
 
 const DEGREES: [usize; 4] = [3, 6, 12, 20];
 const T: f64 = 0.3;
@@ -245,5 +245,8 @@ fn all(c: &mut Criterion) {
     bench_sextic(c);
 }
 
-criterion_group!(benches, all);
-criterion_main!(benches);
+// In a private module: the generated `pub fn benches` needs no docs there.
+mod group {
+    criterion::criterion_group!(benches, super::all);
+}
+criterion_main!(group::benches);

@@ -81,13 +81,16 @@ fn peak_rss() -> u64 {
         .map_or(0, |kb| kb * 1024)
 }
 
+/// A timed method: fills `out` from `ts`.
+type Method<'a> = dyn Fn(&[f64], &mut [DVec2]) + 'a;
+
 fn time(n: usize, reps: usize) {
     let c = curve();
     let ts = params(n);
     let mut out = vec![DVec2::ZERO; n];
     // Calls per timed sample so that one sample takes ~10 ms at 3 ns/point.
     let inner = (3_000_000 / n).max(1);
-    let methods: [(&str, &dyn Fn(&[f64], &mut [DVec2])); 3] = [
+    let methods: [(&str, &Method); 3] = [
         ("buffer_pass", &buffer_pass),
         ("eval_many", &|t, o| eval_many(&c, t, o)),
         ("eval_loop", &|t, o| eval_loop(&c, t, o)),
@@ -97,6 +100,7 @@ fn time(n: usize, reps: usize) {
         f(&ts, &mut out); // warm-up: page in the buffers
     }
     // Peak-RSS growth over eval_many calls alone, buffers already touched.
+    let _ = peak_rss(); // the reader itself allocates: warm it up first
     let rss_before = peak_rss();
     for _ in 0..3 {
         eval_many(&c, black_box(&ts), black_box(&mut out));

@@ -284,7 +284,10 @@ impl<S: Scalar> Kernel<S> {
         let mut tc = ts.chunks_exact(LANES);
         let mut oc = out.chunks_exact_mut(LANES);
         for (tch, och) in (&mut tc).zip(&mut oc) {
-            if let (Ok(t), Ok(o)) = (<&[S; LANES]>::try_from(tch), <&mut [P; LANES]>::try_from(och)) {
+            if let (Ok(t), Ok(o)) = (
+                <&[S; LANES]>::try_from(tch),
+                <&mut [P; LANES]>::try_from(och),
+            ) {
                 self.chunk::<P, POWER, DEG>(t, o);
             }
         }

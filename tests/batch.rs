@@ -23,20 +23,35 @@ struct Dy {
 
 impl Dy {
     fn zero() -> Dy {
-        Dy { m: BigInt::zero(), e: 0 }
+        Dy {
+            m: BigInt::zero(),
+            e: 0,
+        }
     }
     fn int(k: u64) -> Dy {
-        Dy { m: BigInt::from(k), e: 0 }
+        Dy {
+            m: BigInt::from(k),
+            e: 0,
+        }
     }
     fn add(&self, o: &Dy) -> Dy {
         let e = self.e.min(o.e);
-        Dy { m: (&self.m << (self.e - e) as usize) + (&o.m << (o.e - e) as usize), e }
+        Dy {
+            m: (&self.m << (self.e - e) as usize) + (&o.m << (o.e - e) as usize),
+            e,
+        }
     }
     fn neg(&self) -> Dy {
-        Dy { m: -&self.m, e: self.e }
+        Dy {
+            m: -&self.m,
+            e: self.e,
+        }
     }
     fn mul(&self, o: &Dy) -> Dy {
-        Dy { m: &self.m * &o.m, e: self.e + o.e }
+        Dy {
+            m: &self.m * &o.m,
+            e: self.e + o.e,
+        }
     }
     /// Nearest `f64` (to within a relative 2⁻⁶⁰, enough for error ratios).
     fn to_f64(&self) -> f64 {
@@ -53,9 +68,16 @@ fn q(x: f64) -> Dy {
     let bits = x.to_bits();
     let exp = ((bits >> 52) & 0x7ff) as i64;
     let frac = (bits & ((1 << 52) - 1)) as i64;
-    let (m, e) = if exp == 0 { (frac, -1074) } else { (frac | 1 << 52, exp - 1075) };
+    let (m, e) = if exp == 0 {
+        (frac, -1074)
+    } else {
+        (frac | 1 << 52, exp - 1075)
+    };
     let m = if x.is_sign_negative() { -m } else { m };
-    Dy { m: BigInt::from(m), e }
+    Dy {
+        m: BigInt::from(m),
+        e,
+    }
 }
 
 fn binom(n: usize, k: usize) -> Dy {
@@ -98,7 +120,10 @@ fn bezier_exact(v: &[f64], t: f64) -> Dy {
 /// Exact derivative `n Σᵢ (vᵢ₊₁ − vᵢ) C(n−1,i) tⁱ (1 − t)ⁿ⁻¹⁻ⁱ` for one coordinate.
 fn bezier_deriv_exact(v: &[f64], t: f64) -> Dy {
     let n = Dy::int((v.len() - 1) as u64);
-    let w: Vec<Dy> = v.windows(2).map(|p| q(p[1]).add(&q(p[0]).neg()).mul(&n)).collect();
+    let w: Vec<Dy> = v
+        .windows(2)
+        .map(|p| q(p[1]).add(&q(p[0]).neg()).mul(&n))
+        .collect();
     bernstein_sum(&w, t)
 }
 
@@ -259,8 +284,16 @@ fn power_form_worst_sign_polygons() {
 #[test]
 fn sextic_far_from_origin() {
     let base = DVec2::new(1.0e6 + 0.375, 2.0e6 - 0.625);
-    let p = [(0.0, 0.0), (0.2, 1.0), (0.5, -0.4), (0.9, 0.8), (1.1, -0.3), (1.4, 0.6), (1.7, 0.1)]
-        .map(|(x, y)| base + DVec2::new(x, y));
+    let p = [
+        (0.0, 0.0),
+        (0.2, 1.0),
+        (0.5, -0.4),
+        (0.9, 0.8),
+        (1.1, -0.3),
+        (1.4, 0.6),
+        (1.7, 0.1),
+    ]
+    .map(|(x, y)| base + DVec2::new(x, y));
     let c = AlphaCurve::new(p, 0.3).unwrap_or_else(|e| panic!("{e}"));
     let ts = params(101);
     let mut out = vec![DVec2::ZERO; ts.len()];
@@ -268,7 +301,10 @@ fn sextic_far_from_origin() {
     let v = c.to_bezier();
     let s = size(&v);
     let err = rel_error(&v, &ts, &out, bezier_exact, s);
-    eprintln!("sextic at 1e6: error {err:e} × size ({:e} absolute)", err * s);
+    eprintln!(
+        "sextic at 1e6: error {err:e} × size ({:e} absolute)",
+        err * s
+    );
     assert!(err <= CONTRACT);
 }
 
@@ -280,16 +316,24 @@ fn chunking_is_invisible() {
         .map(|i| DVec3::new(i as f64, (i * i) as f64 * 0.1, 1.0 - i as f64))
         .collect();
     let c = Curve::new(Family::Alpha(0.25), &poly).unwrap_or_else(|e| panic!("{e}"));
-    let big = Curve::bezier(&(0..20).map(|i| DVec3::splat(i as f64).with_y((i % 3) as f64)).collect::<Vec<_>>())
-        .unwrap_or_else(|e| panic!("{e}"));
+    let big = Curve::bezier(
+        &(0..20)
+            .map(|i| DVec3::splat(i as f64).with_y((i % 3) as f64))
+            .collect::<Vec<_>>(),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
     for curve in [c, big] {
         for len in 0..=3 * batch::LANES + 1 {
             let ts: Vec<f64> = (0..len).map(|i| (i as f64 * 0.137).fract()).collect();
             let mut out = vec![DVec3::ZERO; len];
-            curve.eval_many(&ts, &mut out).unwrap_or_else(|e| panic!("{e}"));
+            curve
+                .eval_many(&ts, &mut out)
+                .unwrap_or_else(|e| panic!("{e}"));
             for (&t, o) in ts.iter().zip(&out) {
                 let mut one = [DVec3::ZERO];
-                curve.eval_many(&[t], &mut one).unwrap_or_else(|e| panic!("{e}"));
+                curve
+                    .eval_many(&[t], &mut one)
+                    .unwrap_or_else(|e| panic!("{e}"));
                 assert_eq!(*o, one[0], "len {len}, t = {t}");
             }
         }
@@ -304,9 +348,12 @@ fn sample_uniform_is_eval_many_at_i_over_m() {
         let mut got = vec![Vec2::ZERO; len];
         c.sample_uniform(&mut got);
         let m = len.saturating_sub(1).max(1) as f32;
-        let ts: Vec<f32> = (0..len).map(|i| if len == 1 { 0.0 } else { i as f32 / m }).collect();
+        let ts: Vec<f32> = (0..len)
+            .map(|i| if len == 1 { 0.0 } else { i as f32 / m })
+            .collect();
         let mut want = vec![Vec2::ZERO; len];
-        c.eval_many(&ts, &mut want).unwrap_or_else(|e| panic!("{e}"));
+        c.eval_many(&ts, &mut want)
+            .unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(got, want, "len {len}");
         if len >= 2 {
             assert_eq!(ts[len - 1], 1.0);
@@ -317,7 +364,9 @@ fn sample_uniform_is_eval_many_at_i_over_m() {
     let mut a = [Vec2::ZERO; 13];
     let mut b = [Vec2::ZERO; 13];
     batch::sample_uniform(&v, &mut a).unwrap_or_else(|e| panic!("{e}"));
-    Curve::bezier(&v).unwrap_or_else(|e| panic!("{e}")).sample_uniform(&mut b);
+    Curve::bezier(&v)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .sample_uniform(&mut b);
     assert_eq!(a, b);
 }
 
@@ -327,21 +376,47 @@ fn errors_not_panics() {
     let mut out = [DVec2::ZERO; 3];
     assert_eq!(
         c.eval_many(&[0.0, 1.0], &mut out),
-        Err(Error::Length { name: "out", expected: 2, actual: 3 })
+        Err(Error::Length {
+            name: "out",
+            expected: 2,
+            actual: 3
+        })
     );
-    assert!(matches!(c.deriv_many(&[0.0; 4], &mut out), Err(Error::Length { .. })));
+    assert!(matches!(
+        c.deriv_many(&[0.0; 4], &mut out),
+        Err(Error::Length { .. })
+    ));
     let g = c.to_curve();
-    assert!(matches!(g.eval_many(&[0.0; 4], &mut out), Err(Error::Length { .. })));
-    assert!(matches!(g.deriv_many(&[0.0; 2], &mut out), Err(Error::Length { .. })));
+    assert!(matches!(
+        g.eval_many(&[0.0; 4], &mut out),
+        Err(Error::Length { .. })
+    ));
+    assert!(matches!(
+        g.deriv_many(&[0.0; 2], &mut out),
+        Err(Error::Length { .. })
+    ));
     let none: [f64; 0] = [];
-    assert!(matches!(batch::eval_many(&none, &[0.5], &mut [0.0]), Err(Error::Length { .. })));
-    assert!(matches!(batch::eval_many(&[1.0; 26], &[0.5], &mut [0.0]), Err(Error::Degree { .. })));
-    assert!(matches!(batch::deriv_many(&[1.0; 1], &[0.5], &mut [0.0]), Err(Error::Degree { .. })));
-    assert!(matches!(batch::sample_uniform(&none, &mut [0.0]), Err(Error::Degree { .. } | Error::Length { .. })));
+    assert!(matches!(
+        batch::eval_many(&none, &[0.5], &mut [0.0]),
+        Err(Error::Length { .. })
+    ));
+    assert!(matches!(
+        batch::eval_many(&[1.0; 26], &[0.5], &mut [0.0]),
+        Err(Error::Degree { .. })
+    ));
+    assert!(matches!(
+        batch::deriv_many(&[1.0; 1], &[0.5], &mut [0.0]),
+        Err(Error::Degree { .. })
+    ));
+    assert!(matches!(
+        batch::sample_uniform(&none, &mut [0.0]),
+        Err(Error::Degree { .. } | Error::Length { .. })
+    ));
     // Empty batches are fine; NaN parameters give NaN points.
     assert_eq!(c.eval_many(&[], &mut []), Ok(()));
     let mut o = [DVec2::ZERO; 1];
-    c.eval_many(&[f64::NAN], &mut o).unwrap_or_else(|e| panic!("{e}"));
+    c.eval_many(&[f64::NAN], &mut o)
+        .unwrap_or_else(|e| panic!("{e}"));
     assert!(o[0].is_nan());
 }
 
@@ -350,7 +425,11 @@ fn errors_not_panics() {
 fn degree_one_derivative() {
     let mut out = [DVec2::ZERO; 10];
     let ts: Vec<f64> = (0..10).map(|i| i as f64 / 9.0).collect();
-    batch::deriv_many(&[DVec2::new(1.0, 2.0), DVec2::new(4.0, -2.0)], &ts, &mut out)
-        .unwrap_or_else(|e| panic!("{e}"));
+    batch::deriv_many(
+        &[DVec2::new(1.0, 2.0), DVec2::new(4.0, -2.0)],
+        &ts,
+        &mut out,
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
     assert!(out.iter().all(|d| *d == DVec2::new(3.0, -4.0)));
 }

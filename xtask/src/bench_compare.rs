@@ -32,10 +32,34 @@ use std::process::Command;
 /// The issue-6 targets checked at N = 10⁶: `(description, numerator, denominator, bound,
 /// at_most)`: `numerator / denominator ≤ bound` when `at_most`, else `≥ bound`.
 const TARGETS: [(&str, &str, &str, f64, bool); 4] = [
-    ("eval_many ≤ 2.0 × buffer pass", "eval_many", "buffer_pass", 2.0, true),
-    ("eval_many ≥ 10 × faster than Python bezier", "python_bezier", "eval_many", 10.0, false),
-    ("wasm simd128 evalMany ≥ 5 × the JS Horner loop", "js_horner", "wasm_simd128", 5.0, false),
-    ("wasm simd128 evalMany ≥ 200 × bezier-js", "bezier_js", "wasm_simd128", 200.0, false),
+    (
+        "eval_many ≤ 2.0 × buffer pass",
+        "eval_many",
+        "buffer_pass",
+        2.0,
+        true,
+    ),
+    (
+        "eval_many ≥ 10 × faster than Python bezier",
+        "python_bezier",
+        "eval_many",
+        10.0,
+        false,
+    ),
+    (
+        "wasm simd128 evalMany ≥ 5 × the JS Horner loop",
+        "js_horner",
+        "wasm_simd128",
+        5.0,
+        false,
+    ),
+    (
+        "wasm simd128 evalMany ≥ 200 × bezier-js",
+        "bezier_js",
+        "wasm_simd128",
+        200.0,
+        false,
+    ),
 ];
 
 /// N of the cross-check (includes t = 1/2 exactly).
@@ -152,7 +176,10 @@ fn curve_data(native: &Path) -> Result<CurveData, String> {
     let bezier = field("BEZIER ")?;
     let bezier_vals = bezier
         .split(',')
-        .map(|v| v.parse::<f64>().map_err(|e| format!("bezier value {v}: {e}")))
+        .map(|v| {
+            v.parse::<f64>()
+                .map_err(|e| format!("bezier value {v}: {e}"))
+        })
         .collect::<Result<_, _>>()?;
     Ok(CurveData {
         points: field("POINTS ")?,
@@ -170,14 +197,12 @@ fn python_env(root: &Path) -> Result<(PathBuf, String), String> {
         status(Command::new("python3").arg("-m").arg("venv").arg(&venv))?;
     }
     // bezier's compiled extension is `bezier._speedup`; without it bezier is pure Python.
-    let probe = "import bezier, numpy, bezier._speedup; print(bezier.__version__, numpy.__version__)";
+    let probe =
+        "import bezier, numpy, bezier._speedup; print(bezier.__version__, numpy.__version__)";
     let versions = match output(Command::new(&py).arg("-c").arg(probe)) {
         Ok(v) => v,
         Err(_) => {
-            status(
-                Command::new(&py)
-                    .args(["-m", "pip", "install", "--quiet", "bezier", "numpy"]),
-            )?;
+            status(Command::new(&py).args(["-m", "pip", "install", "--quiet", "bezier", "numpy"]))?;
             output(Command::new(&py).arg("-c").arg(probe))
                 .map_err(|e| format!("bezier installed without its compiled extension? {e}"))?
         }
@@ -216,9 +241,7 @@ fn wasm_builds(root: &Path) -> Result<Vec<(PathBuf, &'static str)>, String> {
     let has_eval_many = std::fs::read_dir(&src)
         .map_err(|e| format!("{}: {e}", src.display()))?
         .filter_map(|e| e.ok())
-        .any(|e| {
-            std::fs::read_to_string(e.path()).is_ok_and(|s| s.contains("evalMany"))
-        });
+        .any(|e| std::fs::read_to_string(e.path()).is_ok_and(|s| s.contains("evalMany")));
     if !has_eval_many {
         return Err("the wasm crate has no `evalMany` yet (branch `wasm` not merged)".into());
     }
@@ -229,7 +252,13 @@ fn wasm_builds(root: &Path) -> Result<Vec<(PathBuf, &'static str)>, String> {
         let mut build = Command::new("cargo");
         build
             .current_dir(root)
-            .args(["build", "-p", "ballcurve-wasm", "--target", "wasm32-unknown-unknown"])
+            .args([
+                "build",
+                "-p",
+                "ballcurve-wasm",
+                "--target",
+                "wasm32-unknown-unknown",
+            ])
             .args(["--release", "--quiet", "--target-dir"])
             .arg(&target_dir)
             .env("RUSTFLAGS", flags);
@@ -285,11 +314,13 @@ pub fn run(args: &[String]) -> Result<(), String> {
     std::fs::create_dir_all(&work).map_err(|e| format!("{}: {e}", work.display()))?;
 
     println!("== building the native timing harness (examples/bench_batch.rs, release)");
-    status(
-        Command::new("cargo")
-            .current_dir(&root)
-            .args(["build", "--release", "--quiet", "--example", "bench_batch"]),
-    )?;
+    status(Command::new("cargo").current_dir(&root).args([
+        "build",
+        "--release",
+        "--quiet",
+        "--example",
+        "bench_batch",
+    ]))?;
     let native = root
         .join("target")
         .join("release")
@@ -306,7 +337,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
         println!("== Python bezier (target/bench-venv)");
         match python_env(&root) {
             Ok((py, v)) => {
-                notes.push(format!("Python bezier {v} (bezier, numpy), compiled extension loaded"));
+                notes.push(format!(
+                    "Python bezier {v} (bezier, numpy), compiled extension loaded"
+                ));
                 Some(py)
             }
             Err(e) => {
@@ -402,13 +435,20 @@ pub fn run(args: &[String]) -> Result<(), String> {
     for m in &methods {
         let pts = read_points(&PathBuf::from(format!("{p}.{m}.bin")))?;
         if pts.len() != reference.len() {
-            return Err(format!("{m}: {} values, expected {}", pts.len(), reference.len()));
+            return Err(format!(
+                "{m}: {} values, expected {}",
+                pts.len(),
+                reference.len()
+            ));
         }
         let worst = pts
             .iter()
             .zip(&reference)
             .map(|(a, b)| (a - b).abs() / size)
-            .fold(0.0_f64, |w, e| if e.is_nan() { f64::INFINITY } else { w.max(e) });
+            .fold(
+                0.0_f64,
+                |w, e| if e.is_nan() { f64::INFINITY } else { w.max(e) },
+            );
         let ok = worst <= 1e-12;
         let line = format!(
             "{m:>14}: max |Δ| / size = {worst:.2e} {}",
@@ -463,11 +503,22 @@ pub fn run(args: &[String]) -> Result<(), String> {
     }
     let load_after = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
 
-    let report = report(&opts, &table, &mem, &notes, &check_lines, &load_before, &load_after);
+    let report = report(
+        &opts,
+        &table,
+        &mem,
+        &notes,
+        &check_lines,
+        &load_before,
+        &load_after,
+    );
     print!("{report}");
     let md = work.join("results.md");
     std::fs::write(&md, &report).map_err(|e| format!("{}: {e}", md.display()))?;
-    let svg_path = opts.svg.clone().unwrap_or_else(|| work.join("bench_scaling.svg"));
+    let svg_path = opts
+        .svg
+        .clone()
+        .unwrap_or_else(|| work.join("bench_scaling.svg"));
     std::fs::write(&svg_path, svg(&table)).map_err(|e| format!("{}: {e}", svg_path.display()))?;
     println!("wrote {} and {}", md.display(), svg_path.display());
 
@@ -547,8 +598,16 @@ fn report(
         s,
         "Machine: {cpu}, {cores} cores; load average before {} / after {}; {} reps per size \
          (median, [min–max]).",
-        load_before.split_whitespace().take(3).collect::<Vec<_>>().join(" "),
-        load_after.split_whitespace().take(3).collect::<Vec<_>>().join(" "),
+        load_before
+            .split_whitespace()
+            .take(3)
+            .collect::<Vec<_>>()
+            .join(" "),
+        load_after
+            .split_whitespace()
+            .take(3)
+            .collect::<Vec<_>>()
+            .join(" "),
         opts.reps
     );
     for n in notes {
@@ -600,7 +659,10 @@ fn report(
             ratio("wasm_scalar", "wasm_simd128", n),
         );
     }
-    let _ = writeln!(s, "\nPeak-RSS (VmHWM) growth over three eval_many calls, buffers already touched (native):\n");
+    let _ = writeln!(
+        s,
+        "\nPeak-RSS (VmHWM) growth over three eval_many calls, buffers already touched (native):\n"
+    );
     for (n, b) in mem {
         let _ = writeln!(s, "- N = {n}: {b} bytes (buffers: {} bytes)", n * 24);
     }
@@ -619,11 +681,23 @@ fn svg(table: &BTreeMap<(String, usize), [f64; 3]>) -> String {
     const R: f64 = 210.0;
     const T: f64 = 30.0;
     const B: f64 = 50.0;
-    let colors = ["#555555", "#d62728", "#ff7f0e", "#1f77b4", "#17becf", "#2ca02c", "#9467bd", "#8c564b"];
+    let colors = [
+        "#555555", "#d62728", "#ff7f0e", "#1f77b4", "#17becf", "#2ca02c", "#9467bd", "#8c564b",
+    ];
     let (x0, x1) = (2.0_f64, 7.0_f64); // log10 N
     let vals: Vec<f64> = table.values().map(|v| v[0]).filter(|v| *v > 0.0).collect();
-    let ymin = vals.iter().fold(f64::INFINITY, |a, &b| a.min(b)).log10().floor().min(0.0);
-    let ymax = vals.iter().fold(0.0_f64, |a, &b| a.max(b)).log10().ceil().max(ymin + 1.0);
+    let ymin = vals
+        .iter()
+        .fold(f64::INFINITY, |a, &b| a.min(b))
+        .log10()
+        .floor()
+        .min(0.0);
+    let ymax = vals
+        .iter()
+        .fold(0.0_f64, |a, &b| a.max(b))
+        .log10()
+        .ceil()
+        .max(ymin + 1.0);
     let px = |n: f64| L + (n.log10() - x0) / (x1 - x0) * (W - L - R);
     let py = |v: f64| T + (ymax - v.log10()) / (ymax - ymin) * (H - T - B);
     let mut s = String::new();
@@ -638,7 +712,12 @@ fn svg(table: &BTreeMap<(String, usize), [f64; 3]>) -> String {
         let y = py(10f64.powi(e));
         let _ = writeln!(s, "<line x1=\"{L}\" y1=\"{y:.1}\" x2=\"{:.1}\" y2=\"{y:.1}\" stroke=\"#ddd\"/><text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\">10<tspan dy=\"-5\" font-size=\"9\">{e}</tspan></text>", W - R, L - 6.0, y + 4.0);
     }
-    let _ = writeln!(s, "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">N (parameters per call)</text>", (W - R + L) / 2.0, H - 12.0);
+    let _ = writeln!(
+        s,
+        "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">N (parameters per call)</text>",
+        (W - R + L) / 2.0,
+        H - 12.0
+    );
     let _ = writeln!(s, "<text transform=\"translate(18 {:.1}) rotate(-90)\" text-anchor=\"middle\">ns per point (median)</text>", (H - B + T) / 2.0);
     let mut legend_y = T + 10.0;
     for ((m, label), color) in METHODS.iter().zip(colors) {
@@ -651,9 +730,16 @@ fn svg(table: &BTreeMap<(String, usize), [f64; 3]>) -> String {
             continue;
         }
         let path: Vec<String> = pts.iter().map(|(x, y)| format!("{x:.1},{y:.1}")).collect();
-        let _ = writeln!(s, "<polyline fill=\"none\" stroke=\"{color}\" stroke-width=\"2\" points=\"{}\"/>", path.join(" "));
+        let _ = writeln!(
+            s,
+            "<polyline fill=\"none\" stroke=\"{color}\" stroke-width=\"2\" points=\"{}\"/>",
+            path.join(" ")
+        );
         for (x, y) in &pts {
-            let _ = writeln!(s, "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"3\" fill=\"{color}\"/>");
+            let _ = writeln!(
+                s,
+                "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"3\" fill=\"{color}\"/>"
+            );
         }
         let lx = W - R + 15.0;
         let _ = writeln!(s, "<line x1=\"{lx}\" y1=\"{legend_y}\" x2=\"{}\" y2=\"{legend_y}\" stroke=\"{color}\" stroke-width=\"2\"/><text x=\"{}\" y=\"{}\">{label}</text>", lx + 20.0, lx + 26.0, legend_y + 4.0);
