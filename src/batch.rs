@@ -208,13 +208,18 @@ impl<S: Scalar> Kernel<S> {
         let n = self.n.min(MAX_DEGREE);
         let mut lower = [false; LANES];
         let mut u = [S::ZERO; LANES];
-        let mut zn = [S::ONE; LANES];
-        for (((lo, u), zn), &t) in lower.iter_mut().zip(&mut u).zip(&mut zn).zip(t) {
+        let mut z = [S::ZERO; LANES];
+        for (((lo, u), z), &t) in lower.iter_mut().zip(&mut u).zip(&mut z).zip(t) {
             let s = S::ONE - t;
             *lo = t <= S::HALF;
-            let (w, z) = if *lo { (t, s) } else { (s, t) };
-            *u = w / z;
-            for _ in 0..n {
+            let w;
+            (w, *z) = if *lo { (t, s) } else { (s, t) };
+            *u = w / *z;
+        }
+        // zⁿ, lane-wise (n multiplications, like eval::horner).
+        let mut zn = [S::ONE; LANES];
+        for _ in 0..n {
+            for (zn, &z) in zn.iter_mut().zip(&z) {
                 *zn = *zn * z;
             }
         }
@@ -313,6 +318,10 @@ impl<S: Scalar> Kernel<S> {
     /// Evaluates at every parameter of `ts` into `out` (equal lengths).
     #[inline(always)]
     fn eval_slice<P: Point<Scalar = S>, const DEG: usize>(&self, ts: &[S], out: &mut [P]) {
+        if DEG != RUNTIME && DEG <= POWER_MAX_DEGREE {
+            // A fixed low degree always uses the power form (see `Kernel::new`).
+            return self.over_slice::<P, true, DEG>(ts, out);
+        }
         match self.scheme {
             Scheme::Power => self.over_slice::<P, true, DEG>(ts, out),
             Scheme::VolkSchumaker => self.over_slice::<P, false, DEG>(ts, out),
@@ -322,6 +331,9 @@ impl<S: Scalar> Kernel<S> {
     /// Evaluates at `tᵢ = i / (len − 1)` into `out`.
     #[inline(always)]
     fn eval_uniform<P: Point<Scalar = S>, const DEG: usize>(&self, out: &mut [P]) {
+        if DEG != RUNTIME && DEG <= POWER_MAX_DEGREE {
+            return self.over_uniform::<P, true, DEG>(out);
+        }
         match self.scheme {
             Scheme::Power => self.over_uniform::<P, true, DEG>(out),
             Scheme::VolkSchumaker => self.over_uniform::<P, false, DEG>(out),
