@@ -101,8 +101,8 @@ if (mode === 'dump') {
   for (const [, f] of methods) for (let w = 0; w < 3; w++) f(ts, out); // warm-up / JIT
   for (let r = 0; r < reps; r++) {
     methods.forEach(([name, f], k) => {
-      // bezier-js is ~100× slower: fewer calls so one sample stays ~10–50 ms.
-      const budget = name === 'bezier_js' ? 50_000 : 3_000_000;
+      // ~1 ms samples (bezier-js is ~100× slower: fewer calls).
+      const budget = name === 'bezier_js' ? 1_000 : 50_000;
       const inner = Math.max(1, Math.floor(budget / n));
       const t0 = process.hrtime.bigint();
       for (let i = 0; i < inner; i++) f(ts, out);

@@ -38,7 +38,7 @@ def main():
     reps = int(sys.argv[3])
     c = curve([float(x) for x in sys.argv[4:]])
     ts = params(n)
-    inner = max(1, 3_000_000 // n // 8)
+    inner = max(1, 30_000 // n)  # ~1 ms samples at 30 ns/point
     samples = []
     c.evaluate_multi(ts)  # warm-up
     for _ in range(reps):

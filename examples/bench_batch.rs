@@ -14,7 +14,8 @@
 //! allocates nothing (any heap or stack growth of a page or more would show).
 //!
 //! Ratios are only meaningful between methods of the same run: the methods are interleaved
-//! rep by rep, and the median of the reps is reported, with the min and max.
+//! rep by rep, and the median of the reps is reported, with the min and max (samples are
+//! short, ~1 ms, so that on a loaded machine the min is an unpreempted sample).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -88,8 +89,10 @@ fn time(n: usize, reps: usize) {
     let c = curve();
     let ts = params(n);
     let mut out = vec![DVec2::ZERO; n];
-    // Calls per timed sample so that one sample takes ~10 ms at 3 ns/point.
-    let inner = (3_000_000 / n).max(1);
+    // Calls per timed sample so that one sample takes ~1 ms at 3 ns/point: short samples
+    // are often not preempted on a shared machine, so the minimum estimates the
+    // uncontended cost.
+    let inner = (300_000 / n).max(1);
     let methods: [(&str, &Method); 3] = [
         ("buffer_pass", &buffer_pass),
         ("eval_many", &|t, o| eval_many(&c, t, o)),

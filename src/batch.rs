@@ -186,18 +186,24 @@ impl<S: Scalar> Kernel<S> {
         for (y, &t) in y.iter_mut().zip(t) {
             *y = (t + t) - S::ONE;
         }
-        for (k, (a, &r)) in self.a.iter().zip(&self.r).enumerate().take(P::DIM) {
-            let coeffs = &a[..=n.min(MAX_DEGREE)];
-            if let Some((&last, rest)) = coeffs.split_last() {
-                let mut acc = [last; LANES];
-                for &c in rest.iter().rev() {
-                    for (acc, &y) in acc.iter_mut().zip(&y) {
-                        *acc = *acc * y + c;
-                    }
+        let n = n.min(MAX_DEGREE);
+        // acc[k][l]: Horner accumulator of coordinate k at lane l; the step j is the outer
+        // loop, so the DIM·LANES independent chains are interleaved.
+        let mut acc = [[S::ZERO; LANES]; MAX_DIM];
+        for (acc, a) in acc.iter_mut().zip(&self.a).take(P::DIM) {
+            *acc = [a[n]; LANES];
+        }
+        for j in (0..n).rev() {
+            for (acc, a) in acc.iter_mut().zip(&self.a).take(P::DIM) {
+                let c = a[j];
+                for (acc, &y) in acc.iter_mut().zip(&y) {
+                    *acc = *acc * y + c;
                 }
-                for (o, &acc) in out.iter_mut().zip(&acc) {
-                    o.set_coord(k, r + acc);
-                }
+            }
+        }
+        for (k, (acc, &r)) in acc.iter().zip(&self.r).enumerate().take(P::DIM) {
+            for (o, &acc) in out.iter_mut().zip(acc) {
+                o.set_coord(k, r + acc);
             }
         }
     }

@@ -14,14 +14,16 @@
 //! | `wasm_scalar`, `wasm_simd128` | Node | ballcurve's wasm `AlphaCurve.evalMany` |
 //!
 //! Each tool interleaves its methods rep by rep and reports the median, min and max ns/point
-//! of `--reps` samples; ratios are formed between methods measured in the same invocation.
+//! of `--reps` samples of ~1 ms; ratios are formed between methods measured in the same
+//! invocation. The targets are judged on best-sample ratios (on a shared machine the slow
+//! samples are the preempted ones); median ratios are printed next to them.
 //! Python `bezier` (with its compiled extension) is installed into `target/bench-venv`,
 //! bezier-js into `target/bench-node`, the wasm builds go to `target/bench-wasm/`. Before
 //! timing, every method's points at N = 1001 are cross-checked against `eval_many`
 //! (`≤ 1e−12 ×` polygon size). Output: a table on stdout, `target/bench-compare/results.md`,
 //! and the scaling plot `target/bench-compare/bench_scaling.svg` (or `--svg PATH`).
 //!
-//! Options: `--quick` (N ∈ {10³, 10⁶}, 3 reps), `--reps R`, `--sizes N,N,…`, `--no-python`,
+//! Options: `--quick` (N ∈ {10³, 10⁶}, 7 reps; default 15), `--reps R`, `--sizes N,N,…`, `--no-python`,
 //! `--no-node`, `--no-wasm`, `--svg PATH`, `--strict` (fail when a target is missed).
 
 use std::collections::BTreeMap;
@@ -80,7 +82,7 @@ struct Options {
 fn parse(args: &[String]) -> Result<Options, String> {
     let mut o = Options {
         sizes: vec![100, 1_000, 10_000, 100_000, 1_000_000, 10_000_000],
-        reps: 7,
+        reps: 15,
         python: true,
         node: true,
         wasm: true,
@@ -97,7 +99,7 @@ fn parse(args: &[String]) -> Result<Options, String> {
         match a.as_str() {
             "--quick" => {
                 o.sizes = vec![1_000, 1_000_000];
-                o.reps = 3;
+                o.reps = 7;
             }
             "--reps" => {
                 o.reps = value("--reps")?
@@ -548,7 +550,9 @@ fn get(table: &BTreeMap<(String, usize), [f64; 3]>, m: &str, n: usize) -> Option
     table.get(&(m.to_string(), n)).copied()
 }
 
-/// Each target with its measured ratio at N = 10⁶ (`None` when not measured).
+/// Each target with its measured ratios at N = 10⁶ (`None` when not measured). Judged on
+/// the ratio of the best samples (min/min): on a shared machine the slower samples are
+/// preempted ones; the ratio of the medians is shown too.
 fn target_lines(table: &BTreeMap<(String, usize), [f64; 3]>) -> Vec<(String, Option<bool>)> {
     const N: usize = 1_000_000;
     TARGETS
@@ -556,13 +560,12 @@ fn target_lines(table: &BTreeMap<(String, usize), [f64; 3]>) -> Vec<(String, Opt
         .map(|&(what, num, den, bound, at_most)| {
             match (get(table, num, N), get(table, den, N)) {
                 (Some(a), Some(b)) => {
-                    let r = a[0] / b[0];
-                    // Spread: the ratio's range from the extreme samples.
-                    let (rlo, rhi) = (a[1] / b[2], a[2] / b[1]);
-                    let ok = if at_most { r <= bound } else { r >= bound };
+                    let best = a[1] / b[1];
+                    let median = a[0] / b[0];
+                    let ok = if at_most { best <= bound } else { best >= bound };
                     (
                         format!(
-                            "{what}: {num}/{den} = {r:.2} (from extremes {rlo:.2}–{rhi:.2}) {}",
+                            "{what}: {num}/{den} = {best:.2} best/best, {median:.2} median/median {}",
                             if ok { "MET" } else { "MISSED" }
                         ),
                         Some(ok),
@@ -640,11 +643,11 @@ fn report(
         }
         let _ = writeln!(s, "{row}");
     }
-    let _ = writeln!(s, "\nRatios (median / median, same run):\n");
+    let _ = writeln!(s, "\nRatios, best sample / best sample (median / median in parentheses):\n");
     let _ = writeln!(s, "| N | eval_many / buffer pass | Python bezier / eval_many | eval loop / eval_many | JS Horner / wasm simd128 | bezier-js / wasm simd128 | wasm scalar / wasm simd128 |");
     let _ = writeln!(s, "|---|---|---|---|---|---|---|");
     let ratio = |a: &str, b: &str, n: usize| match (get(table, a, n), get(table, b, n)) {
-        (Some(x), Some(y)) => format!("{:.2}", x[0] / y[0]),
+        (Some(x), Some(y)) => format!("{:.2} ({:.2})", x[1] / y[1], x[0] / y[0]),
         _ => "—".into(),
     };
     for &n in &opts.sizes {
