@@ -126,7 +126,10 @@ fn centred_power(d: &[f64; MAX_POINTS], n: usize) -> [f64; MAX_POINTS] {
             }
         }
     }
-    let scale = 0.5_f64.powi(n as i32); // exact: a power of two
+    let mut scale = 1.0_f64; // 2⁻ⁿ, exact
+    for _ in 0..n {
+        scale *= 0.5;
+    }
     let mut a = [0.0; MAX_POINTS];
     for (ak, tk) in a.iter_mut().zip(t[0].iter()).take(n + 1) {
         *ak = *tk * scale;
