@@ -31,8 +31,9 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The issue-6 targets checked at N = 10⁶: `(description, numerator, denominator, bound,
-/// at_most)`: `numerator / denominator ≤ bound` when `at_most`, else `≥ bound`.
+/// The issue-6 targets, checked at N = 10⁶ (bezier-js: at its largest N, 10⁵; its cost per
+/// point is flat): `(description, numerator, denominator, bound, at_most)`:
+/// `numerator / denominator ≤ bound` when `at_most`, else `≥ bound`.
 const TARGETS: [(&str, &str, &str, f64, bool); 4] = [
     (
         "eval_many ≤ 2.0 × buffer pass",
@@ -558,14 +559,15 @@ fn target_lines(table: &BTreeMap<(String, usize), [f64; 3]>) -> Vec<(String, Opt
     TARGETS
         .iter()
         .map(|&(what, num, den, bound, at_most)| {
-            match (get(table, num, N), get(table, den, N)) {
+            let n = if num == "bezier_js" { BEZIER_JS_MAX_N } else { N };
+            match (get(table, num, n), get(table, den, n)) {
                 (Some(a), Some(b)) => {
                     let best = a[1] / b[1];
                     let median = a[0] / b[0];
                     let ok = if at_most { best <= bound } else { best >= bound };
                     (
                         format!(
-                            "{what}: {num}/{den} = {best:.2} best/best, {median:.2} median/median {}",
+                            "{what}: {num}/{den} = {best:.2} best/best, {median:.2} median/median at N = {n} {}",
                             if ok { "MET" } else { "MISSED" }
                         ),
                         Some(ok),
@@ -643,7 +645,10 @@ fn report(
         }
         let _ = writeln!(s, "{row}");
     }
-    let _ = writeln!(s, "\nRatios, best sample / best sample (median / median in parentheses):\n");
+    let _ = writeln!(
+        s,
+        "\nRatios, best sample / best sample (median / median in parentheses):\n"
+    );
     let _ = writeln!(s, "| N | eval_many / buffer pass | Python bezier / eval_many | eval loop / eval_many | JS Horner / wasm simd128 | bezier-js / wasm simd128 | wasm scalar / wasm simd128 |");
     let _ = writeln!(s, "|---|---|---|---|---|---|---|");
     let ratio = |a: &str, b: &str, n: usize| match (get(table, a, n), get(table, b, n)) {
@@ -669,7 +674,10 @@ fn report(
     for (n, b) in mem {
         let _ = writeln!(s, "- N = {n}: {b} bytes (buffers: {} bytes)", n * 24);
     }
-    let _ = writeln!(s, "\nTargets at N = 10⁶:\n");
+    let _ = writeln!(
+        s,
+        "\nTargets (N = 10⁶; bezier-js at N = {BEZIER_JS_MAX_N}):\n"
+    );
     for (line, _) in target_lines(table) {
         let _ = writeln!(s, "- {line}");
     }
