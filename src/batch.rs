@@ -18,9 +18,9 @@
 //! c(t) = r + Σₖ aₖ yᵏ,   Σₖ aₖ yᵏ = 2⁻ⁿ Σᵢ C(n,i) (Vᵢ − r) (1 + y)ⁱ (1 − y)ⁿ⁻ⁱ.
 //! ```
 //!
-//! The coefficients `aₖ` are computed (in `f64`) by de Casteljau's algorithm run on
-//! polynomials in `y` with the homogeneous weights `1 − y` and `1 + y`, i.e. only additions
-//! and subtractions, then one exact scaling by `2⁻ⁿ`. Evaluation is a Horner loop in `y`
+//! The coefficients `aₖ` are computed (in `f64`, `O(n²)`) by Horner's rule in homogeneous
+//! form on polynomials in `y` (products by `1 ± y` are shifted sums), then one exact scaling
+//! by `2⁻ⁿ`. Evaluation is a Horner loop in `y`
 //! (`n` multiply-adds per coordinate, no division, no branch). On `[0, 1]`, `|y| ≤ 1`, and
 //! `Σₖ |aₖ|` is at most `2^⌈n/2⌉·D`-ish (exactly: 2.5 D for n = 3, 8 D for n = 6, 16 D for
 //! n = 8, by maximizing over polygons with `|Vᵢ − r| ≤ D`), so the a-priori Horner error
@@ -106,35 +106,34 @@ fn hodograph_f64(v: &[[f64; MAX_POINTS]; MAX_DIM], n: usize) -> [[f64; MAX_POINT
 }
 
 /// Centred power coefficients `aₖ` of `Σᵢ dᵢ Bᵢⁿ(t)` in `y = 2t − 1` (module docs):
-/// de Casteljau on polynomials, `Tᵢ ← (1 − y)·Tᵢ + (1 + y)·Tᵢ₊₁`, then `aₖ = 2⁻ⁿ T₀[k]`.
+/// `2ⁿ Σ aₖ yᵏ = Σᵢ C(n,i) dᵢ uⁱ wⁿ⁻ⁱ` with `u = 1 + y`, `w = 1 − y`, by Horner in homogeneous
+/// form, `S ← S·u + C(n,i) dᵢ·wⁿ⁻ⁱ` for `i = n−1, …, 0` (polynomial products by `1 ± y` are
+/// shifted sums; `wᵐ` has exact integer coefficients), then the exact scaling by `2⁻ⁿ`.
 fn centred_power(d: &[f64; MAX_POINTS], n: usize) -> [f64; MAX_POINTS] {
-    // t[i][k]: coefficient of yᵏ of the level-r polynomial Tᵢ (degree r).
-    let mut t = [[0.0; MAX_POINTS]; MAX_POINTS];
-    for (ti, di) in t.iter_mut().zip(d).take(n + 1) {
-        ti[0] = *di;
-    }
-    for r in 0..n {
-        for i in 0..n - r {
-            let (lo, hi) = t.split_at_mut(i + 1);
-            if let (Some(ti), Some(tj)) = (lo.last_mut(), hi.first()) {
-                // New Tᵢ[k] = Tᵢ[k] + Tᵢ₊₁[k] + (Tᵢ₊₁[k−1] − Tᵢ[k−1]), k descending so the
-                // old Tᵢ[k−1] is still in place.
-                for k in (1..=r + 1).rev() {
-                    ti[k] = ti[k] + tj[k] + (tj[k - 1] - ti[k - 1]);
-                }
-                ti[0] += tj[0];
-            }
+    let n = n.min(MAX_DEGREE);
+    let mut s = [0.0; MAX_POINTS]; // S, degree n − 1 − i after step i
+    let mut w = [0.0; MAX_POINTS]; // wⁿ⁻ⁱ
+    s[0] = d[n];
+    w[0] = 1.0;
+    for i in (0..n).rev() {
+        let m = n - i; // degree of S and w after this step
+        for k in (1..=m).rev() {
+            s[k] += s[k - 1];
+            w[k] -= w[k - 1];
+        }
+        let c = binomial(n, i) as f64 * d[i];
+        for (sk, wk) in s.iter_mut().zip(&w).take(m + 1) {
+            *sk += c * wk;
         }
     }
     let mut scale = 1.0_f64; // 2⁻ⁿ, exact
     for _ in 0..n {
         scale *= 0.5;
     }
-    let mut a = [0.0; MAX_POINTS];
-    for (ak, tk) in a.iter_mut().zip(t[0].iter()).take(n + 1) {
-        *ak = *tk * scale;
+    for sk in s.iter_mut() {
+        *sk *= scale;
     }
-    a
+    s
 }
 
 impl<S: Scalar> Kernel<S> {
