@@ -353,23 +353,21 @@ impl<S: Scalar> Kernel<S> {
 /// (correctly rounded; `len = 1` gives `t = 0`).
 #[inline(always)]
 fn for_uniform_chunks<S: Scalar, P, F: FnMut(&[S; LANES], &mut [P])>(out: &mut [P], mut f: F) {
-    let m = out.len().saturating_sub(1);
-    let single = m == 0;
-    let mf = S::from_f64(m.max(1) as f64);
-    let mut lanes = [S::ZERO; LANES];
+    // len = 1: m = 1 below and the only index is 0, so t = 0.
+    let mf = S::from_f64(out.len().saturating_sub(1).max(1) as f64);
+    let step = S::from_f64(LANES as f64);
+    // The indices i of the current chunk as floats (exact below 2⁵³ for f64, 2²⁴ for f32).
+    let mut idx = [S::ZERO; LANES];
     let mut x = S::ZERO;
-    for l in lanes.iter_mut() {
-        *l = x;
+    for i in idx.iter_mut() {
+        *i = x;
         x = x + S::ONE;
     }
-    for (c, och) in out.chunks_mut(LANES).enumerate() {
-        let base = S::from_f64((c * LANES) as f64);
+    for och in out.chunks_mut(LANES) {
         let mut t = [S::ZERO; LANES];
-        for (t, &l) in t.iter_mut().zip(&lanes) {
-            *t = (base + l) / mf;
-        }
-        if single {
-            t = [S::ZERO; LANES];
+        for (t, i) in t.iter_mut().zip(idx.iter_mut()) {
+            *t = *i / mf;
+            *i = *i + step;
         }
         f(&t, och);
     }
