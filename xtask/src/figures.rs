@@ -25,6 +25,8 @@ use ballcurve::construction::{alpha_geometry, beta_geometry};
 use ballcurve::glam::DVec2;
 use ballcurve::{AlphaCurve, BetaCurve};
 
+use crate::Result;
+
 /// The control polygon of every figure: an open zig-zag spanning the page, like the paper's.
 pub const POLYGON: [(f64, f64); 7] = [
     (0.0, 0.6),
@@ -62,7 +64,7 @@ pub fn figures_dir(root: &Path) -> PathBuf {
 }
 
 /// Writes `fig1.svg … fig6.svg` into `out_dir` (created if missing).
-pub fn run(out_dir: &Path) -> Result<(), String> {
+pub fn run(out_dir: &Path) -> Result {
     std::fs::create_dir_all(out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     for (name, svg) in all()? {
@@ -78,7 +80,7 @@ pub fn run(out_dir: &Path) -> Result<(), String> {
 
 /// `cargo xtask figures`: writes the figures to `target/figures/` under `root` and copies
 /// Figures 2 and 5 to `docs/` (the README shows them). Returns the figures directory.
-pub fn generate(root: &Path) -> Result<PathBuf, String> {
+pub fn generate(root: &Path) -> Result<PathBuf> {
     let dir = figures_dir(root);
     run(&dir)?;
     let docs = root.join("docs");
@@ -95,7 +97,7 @@ pub fn generate(root: &Path) -> Result<PathBuf, String> {
 }
 
 /// The six figures as `(file name, SVG text)`.
-pub fn all() -> Result<Vec<(&'static str, String)>, String> {
+pub fn all() -> Result<Vec<(&'static str, String)>> {
     Ok(vec![
         ("fig1.svg", fig1()?),
         ("fig2.svg", fig2()?),
@@ -389,7 +391,7 @@ fn parallelogram(svg: &mut Svg, o: DVec2, a: DVec2, b: DVec2) {
 // ---------------------------------------------------------------------------------------
 // The figures
 
-fn fig1() -> Result<String, String> {
+fn fig1() -> Result<String> {
     let alpha = 0.0;
     let p = polygon();
     let c = AlphaCurve::new(p, alpha).map_err(err)?;
@@ -464,7 +466,7 @@ fn fig1() -> Result<String, String> {
     ))
 }
 
-fn fig2() -> Result<String, String> {
+fn fig2() -> Result<String> {
     let p = polygon();
     let mut svg = Svg::new(&p);
     control_polygon(&mut svg, &p, "P", None);
@@ -550,7 +552,7 @@ fn drawing_method(
     svg
 }
 
-fn fig3() -> Result<String, String> {
+fn fig3() -> Result<String> {
     let p = polygon();
     let c = AlphaCurve::new(p, 1.0).map_err(err)?;
     let tri = c.construction(0.5);
@@ -570,7 +572,7 @@ fn fig3() -> Result<String, String> {
     ))
 }
 
-fn fig4() -> Result<String, String> {
+fn fig4() -> Result<String> {
     let beta = 0.0;
     let q = polygon();
     let c = BetaCurve::new(q, beta).map_err(err)?;
@@ -645,7 +647,7 @@ fn fig4() -> Result<String, String> {
     ))
 }
 
-fn fig5() -> Result<String, String> {
+fn fig5() -> Result<String> {
     let q = polygon();
     let mut svg = Svg::new(&q);
     control_polygon(&mut svg, &q, "Q", None);
@@ -677,7 +679,7 @@ fn fig5() -> Result<String, String> {
     ))
 }
 
-fn fig6() -> Result<String, String> {
+fn fig6() -> Result<String> {
     let q = polygon();
     let c = BetaCurve::new(q, 0.0).map_err(err)?;
     let tri = c.construction(0.5);
@@ -703,11 +705,11 @@ mod tests {
 
     /// A minimal XML well-formedness check: balanced, properly nested tags, quoted and
     /// unique attributes, known entities, one root element. Returns the root's name.
-    fn check_xml(text: &str) -> Result<String, String> {
+    fn check_xml(text: &str) -> std::result::Result<String, String> {
         let mut stack: Vec<String> = Vec::new();
         let mut root = None;
         let mut rest = text;
-        let check_entities = |s: &str| -> Result<(), String> {
+        let check_entities = |s: &str| -> std::result::Result<(), String> {
             for (i, _) in s.match_indices('&') {
                 let tail = &s[i + 1..];
                 let end = tail
