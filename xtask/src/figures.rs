@@ -376,8 +376,17 @@ fn bezier_polygon(svg: &mut Svg, v: &[DVec2], p: &[DVec2]) {
     }
 }
 
-/// The parallelogram on `o` with edges `a` and `b`: its far corner is `o + a + b`.
-fn parallelogram(svg: &mut Svg, o: DVec2, a: DVec2, b: DVec2) {
+/// The parallelogram on `o` with edges along `da` and `db` whose far corner is `corner`
+/// (the paper's reading of eq. 8, 16, 17): the edges are the components of `corner − o`
+/// along `da` and `db`, so the drawing uses the library's `V` point and no retyped weights.
+fn parallelogram(svg: &mut Svg, o: DVec2, da: DVec2, db: DVec2, corner: DVec2) {
+    let w = corner - o;
+    let det = da.perp_dot(db);
+    if det.abs() < 1e-12 {
+        return;
+    }
+    let a = da * (w.perp_dot(db) / det);
+    let b = db * (da.perp_dot(w) / det);
     let corners = [o, o + a, o + a + b, o + b, o];
     svg.path(
         &corners,
@@ -402,14 +411,12 @@ fn fig1() -> Result<String> {
     extent.extend_from_slice(&v);
     let mut svg = Svg::new(&extent);
 
-    // V3 (eq. 8): parallelogram on P3 with edges (2−2α)/5 (Q1′ − P3) and (1−α)/5 (Q2′ − P3).
+    // V3 (eq. 8): parallelogram on P3 with edges along Q1′ − P3 and Q2′ − P3.
     svg.line(p[0], p[6], CONSTRUCT, 1.0, Some("2 4"));
     svg.line(p[1], p[5], CONSTRUCT, 1.0, Some("2 4"));
     svg.line(p[3], g.q1, CONSTRUCT, 1.0, Some("2 4"));
     svg.line(p[3], g.q2, CONSTRUCT, 1.0, Some("2 4"));
-    let ea = (g.q1 - p[3]) * ((2.0 - 2.0 * alpha) / 5.0);
-    let eb = (g.q2 - p[3]) * ((1.0 - alpha) / 5.0);
-    parallelogram(&mut svg, p[3], ea, eb);
+    parallelogram(&mut svg, p[3], g.q1 - p[3], g.q2 - p[3], g.v3);
     for (q, sub) in [(g.q1, "1"), (g.q2, "2")] {
         svg.dot(q, 3.5, CONSTRUCT, CONSTRUCT);
         svg.label(q, &[("Q", sub), ("′", "")], 18.0, 16.0, CONSTRUCT);
@@ -583,20 +590,10 @@ fn fig4() -> Result<String> {
     extent.extend_from_slice(&v);
     let mut svg = Svg::new(&extent);
 
-    // V2 (eq. 16): parallelogram on Q1 with edges (1−β)/15 (Q0 − Q1), (10+5β)/15 (Q2 − Q1);
+    // V2 (eq. 16): parallelogram on Q1 with edges along Q0 − Q1 and Q2 − Q1;
     // V4 (eq. 17) mirrors it on Q5.
-    parallelogram(
-        &mut svg,
-        q[1],
-        (q[0] - q[1]) * ((1.0 - beta) / 15.0),
-        (q[2] - q[1]) * ((10.0 + 5.0 * beta) / 15.0),
-    );
-    parallelogram(
-        &mut svg,
-        q[5],
-        (q[4] - q[5]) * ((10.0 + 5.0 * beta) / 15.0),
-        (q[6] - q[5]) * ((1.0 - beta) / 15.0),
-    );
+    parallelogram(&mut svg, q[1], q[0] - q[1], q[2] - q[1], g.v2);
+    parallelogram(&mut svg, q[5], q[4] - q[5], q[6] - q[5], g.v4);
 
     control_polygon(&mut svg, &q, "Q", Some(&v));
     bezier_polygon(&mut svg, &v, &q);
