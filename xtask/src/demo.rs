@@ -4,8 +4,9 @@
 //! `target/demo/` is
 //! - the page: every file of `demo/` except its test harness (`test/`, `node_modules/`,
 //!   `package.json`, `package-lock.json`);
-//! - `pkg/`: the npm package `wasm/pkg/` (built by `npm ci && npm run build` in `wasm/` when
-//!   it is missing or older than the Rust sources); the page loads its web ES module;
+//! - `pkg/web/`: the web build (ES module + `init`) of the npm package `wasm/pkg/`, built by
+//!   `npm ci && npm run build` in `wasm/` when it is missing or older than the Rust sources;
+//!   the page imports `./pkg/web/ballcurve.js`;
 //! - `figures/`: `fig1.svg … fig6.svg` from [`crate::figures`].
 //!
 //! `--build-only` assembles and exits (what `cargo xtask test` runs before the browser test
@@ -17,6 +18,11 @@ use std::time::SystemTime;
 use crate::cli::DemoOptions;
 use crate::cmd::Cmd;
 use crate::{figures, serve, Result};
+
+/// The package's web build, relative to `wasm/pkg/` and to `target/demo/pkg/`.
+const WEB_BUILD: &str = "web";
+/// The WebAssembly file of the web build (its presence and age decide whether to rebuild).
+const WASM_FILE: &str = "ballcurve_bg.wasm";
 
 /// Entries of `demo/` that belong to the browser test, not to the page.
 const NOT_SERVED: [&str; 4] = ["test", "node_modules", "package.json", "package-lock.json"];
@@ -52,7 +58,7 @@ pub fn build(root: &Path) -> Result<PathBuf> {
 /// Builds `wasm/pkg/` with npm when it is missing or older than the Rust sources.
 fn build_package(root: &Path) -> Result {
     let wasm = root.join("wasm");
-    let marker = wasm.join("pkg").join("package.json");
+    let marker = wasm.join("pkg").join("web").join(WASM_FILE);
     let sources = [
         root.join("src"),
         wasm.join("src"),
@@ -117,11 +123,15 @@ pub fn assemble(root: &Path, out: &Path, figs: &Path) -> Result {
         return Err(format!("{} is missing", page.join("index.html").display()).into());
     }
     copy_dir(&page, out, &NOT_SERVED)?;
-    let pkg = root.join("wasm").join("pkg");
-    if !pkg.is_dir() {
-        return Err(format!("{} is missing (run npm run build in wasm/)", pkg.display()).into());
+    let pkg = root.join("wasm").join("pkg").join(WEB_BUILD);
+    if !pkg.join(WASM_FILE).is_file() {
+        return Err(format!(
+            "{} is missing (run `npm run build` in wasm/)",
+            pkg.join(WASM_FILE).display()
+        )
+        .into());
     }
-    copy_dir(&pkg, &out.join("pkg"), &["node_modules"])?;
+    copy_dir(&pkg, &out.join("pkg").join(WEB_BUILD), &[])?;
     copy_dir(figs, &out.join("figures"), &[])
 }
 
@@ -166,7 +176,8 @@ mod tests {
         mk("demo/package.json");
         mk("demo/node_modules/x/index.js");
         mk("wasm/pkg/web/ballcurve.js");
-        mk("wasm/pkg/node_modules/y.js");
+        mk("wasm/pkg/web/ballcurve_bg.wasm");
+        mk("wasm/pkg/cjs/ballcurve.js");
         mk("figs/fig1.svg");
         mk("out/stale.txt");
         let out = base.join("out");
@@ -174,12 +185,13 @@ mod tests {
         assert!(out.join("index.html").is_file());
         assert!(out.join("demo.js").is_file());
         assert!(out.join("pkg/web/ballcurve.js").is_file());
+        assert!(out.join("pkg/web/ballcurve_bg.wasm").is_file());
         assert!(out.join("figures/fig1.svg").is_file());
         for gone in [
             "test",
             "package.json",
             "node_modules",
-            "pkg/node_modules",
+            "pkg/cjs",
             "stale.txt",
         ] {
             assert!(!out.join(gone).exists(), "{gone} should not be served");
