@@ -23,7 +23,7 @@ const FAMILY_NAMES = {
 };
 const SYMBOL = { alpha: 'α', beta: 'β' };
 /** The figures' zig-zag polygon (xtask/src/figures.rs), in world units (y up). */
-const PAPER_POLYGON = [[0, 0.6], [1.4, 4.4], [3, 0.3], [4.5, 4.8], [6, 0.2], [7.6, 4.3], [9, 0.7]];
+const PAPER_POLYGON = [[0, 0.5], [1.4, 4.4], [3, 0.3], [4.1, 4.8], [6, 0.2], [7.6, 3.9], [9, 1]];
 
 const INK = '#222222';
 const BEZIER = '#1f6fb4';

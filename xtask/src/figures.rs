@@ -27,15 +27,16 @@ use ballcurve::{AlphaCurve, BetaCurve};
 
 use crate::Result;
 
-/// The control polygon of every figure: an open zig-zag spanning the page, like the paper's.
+/// The control polygon of every figure: an open zig-zag spanning the page, like the paper's
+/// (not mirror-symmetric, so that the parallelogram of eq. 8 does not degenerate).
 pub const POLYGON: [(f64, f64); 7] = [
-    (0.0, 0.6),
+    (0.0, 0.5),
     (1.4, 4.4),
     (3.0, 0.3),
-    (4.5, 4.8),
+    (4.1, 4.8),
     (6.0, 0.2),
-    (7.6, 4.3),
-    (9.0, 0.7),
+    (7.6, 3.9),
+    (9.0, 1.0),
 ];
 
 /// Number of parameter values at which each curve is sampled (uniform in `[0, 1]`).
