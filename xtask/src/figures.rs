@@ -931,6 +931,20 @@ mod tests {
     }
 
     #[test]
+    fn committed_docs_copies_are_current() {
+        let docs = crate::repo_root().join("docs");
+        for (name, svg) in all().unwrap() {
+            if name == "fig2.svg" || name == "fig5.svg" {
+                let committed = std::fs::read_to_string(docs.join(name)).unwrap();
+                assert!(
+                    committed == svg,
+                    "docs/{name} is stale: run `cargo xtask figures` and commit it"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn drawing_methods_show_every_de_casteljau_level() {
         let figs = written("levels");
         for (i, letter) in [(2, "P"), (5, "Q")] {
