@@ -128,11 +128,9 @@ function readHash() {
 // ------------------------------------------------------------------------------------------
 // The library calls
 
-/** The admissible interval of the family's parameter at degree n. */
-const interval = (family, n) => admissibleInterval(family, n);
-
+/** Whether `value` lies in the family's admissible interval at degree n. */
 function admissible(family, n, value) {
-  const iv = interval(family, n);
+  const iv = admissibleInterval(family, n);
   const aboveLo = iv.loClosed ? value >= iv.lo : value > iv.lo;
   const belowHi = iv.hiClosed ? value <= iv.hi : value < iv.hi;
   return aboveLo && belowHi;
@@ -269,7 +267,10 @@ function syncHandles() {
   if (handles.length === n) return;
   layers.handles.replaceChildren();
   handles = state.points.map((_, i) => {
-    const g = el('g', { class: 'handle', 'data-index': i }, layers.handles);
+    const g = el('g', {
+      class: 'handle', 'data-index': i, tabindex: 0, role: 'button',
+      'aria-label': `control point ${i}: drag it, or use the arrow keys (Shift: larger steps)`,
+    }, layers.handles);
     el('circle', { r: 18, fill: '#ffffff', 'fill-opacity': 0, stroke: 'none' }, g);
     el('circle', { r: 7, fill: '#ffffff', stroke: INK, 'stroke-width': 2, class: 'knob' }, g);
     g.addEventListener('pointerdown', (e) => {
@@ -291,6 +292,15 @@ function syncHandles() {
     };
     g.addEventListener('pointerup', end);
     g.addEventListener('pointercancel', end);
+    g.addEventListener('keydown', (e) => {
+      const step = e.shiftKey ? 0.25 : 0.05;
+      const move = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, step], ArrowDown: [0, -step] }[e.key];
+      if (!move) return;
+      e.preventDefault();
+      const [x, y] = state.points[i];
+      state.points[i] = [round(x + move[0]), round(y + move[1])];
+      changed();
+    });
     return g;
   });
 }
@@ -528,7 +538,7 @@ function readouts(p, d) {
   const sym = SYMBOL[state.family];
   $('param-label').textContent = sym ?? 'parameter';
   $('r-param').textContent = sym
-    ? `${fmt(state.param)}  ∈ ${prettyInterval(interval(state.family, state.degree).text)} (admissible)`
+    ? `${fmt(state.param)}  ∈ ${prettyInterval(admissibleInterval(state.family, state.degree).text)} (admissible)`
     : '— (no shape parameter)';
   $('r-t').textContent = fmt(state.t);
   $('r-p').textContent = vec(p);
@@ -569,7 +579,7 @@ function setupParamSlider() {
   $('param-block').hidden = !has;
   $('no-param').hidden = has;
   if (!has) return;
-  const iv = interval(family, state.degree);
+  const iv = admissibleInterval(family, state.degree);
   const step = 0.001;
   let lo = Number.isFinite(iv.lo) ? iv.lo : -2;
   let hi = Number.isFinite(iv.hi) ? iv.hi : 2;

@@ -170,6 +170,16 @@ describe('demo page', () => {
     assertClean();
   });
 
+  it('a focused control point moves with the arrow keys', async () => {
+    const before = await attr('#control-polygon', 'd');
+    const y = pathPoints(before)[5][1];
+    await page.locator('#layer-handles .handle[data-index="5"]').focus();
+    await page.keyboard.press('Shift+ArrowUp');
+    const after = pathPoints(await changedAttr('#control-polygon', 'd', before));
+    assert.ok(after[5][1] < y - 5, `P5 should move up the page: ${y} -> ${after[5][1]}`);
+    assertClean();
+  });
+
   it('dragging a control point by touch moves it', async () => {
     const h = (await page.evaluate(() => window.__ballcurveDemo.handles()))[1];
     const before = await attr('#control-polygon', 'd');
