@@ -131,10 +131,12 @@ const INK: &str = "#222222";
 const BEZIER: &str = "#1f6fb4";
 const CURVE: &str = "#c0282d";
 const CONSTRUCT: &str = "#2a9d3c";
-/// Distinct colours for families of curves and de Casteljau levels (colour-blind safe order).
+/// Distinct colours for families of curves (colour-blind safe order).
 const PALETTE: [&str; 6] = [
     "#0072b2", "#e69f00", "#009e73", "#cc79a7", "#d55e00", "#56b4e9",
 ];
+/// de Casteljau levels 1, 2, …: hues apart from the Bézier polygon's blue and the curve's red.
+const LEVELS: [&str; 5] = ["#e69f00", "#009e73", "#cc79a7", "#7b52ab", "#56b4e9"];
 
 // ---------------------------------------------------------------------------------------
 // A small SVG writer with a world → page transform (y up in the world, down on the page).
@@ -220,12 +222,16 @@ impl Svg {
     fn label(&mut self, p: DVec2, parts: &[(&str, &str)], dx: f64, dy: f64, color: &str) {
         let (x, y) = self.map(p);
         let mut text = String::new();
+        // After a subscript the next part moves back up to the baseline.
+        let mut lowered = false;
         for (base, sub) in parts {
-            let _ = write!(text, "<tspan>{}</tspan>", esc(base));
-            if !sub.is_empty() {
+            let up = if lowered { " dy=\"-4\"" } else { "" };
+            let _ = write!(text, "<tspan{up}>{}</tspan>", esc(base));
+            lowered = !sub.is_empty();
+            if lowered {
                 let _ = write!(
                     text,
-                    "<tspan dy=\"4\" font-size=\"11\">{}</tspan><tspan dy=\"-4\"> </tspan>",
+                    "<tspan dy=\"4\" font-size=\"11\">{}</tspan>",
                     esc(sub)
                 );
             }
@@ -235,7 +241,7 @@ impl Svg {
             "  <text x=\"{:.2}\" y=\"{:.2}\" fill=\"{color}\" font-size=\"15\" font-style=\"italic\" text-anchor=\"middle\">{}</text>",
             x + dx,
             y + dy,
-            text.trim_end_matches("<tspan dy=\"-4\"> </tspan>")
+            text
         );
     }
 
@@ -510,7 +516,7 @@ fn fig2() -> Result<String> {
 fn triangle(svg: &mut Svg, levels: &[Vec<DVec2>]) {
     let n = levels.len().saturating_sub(1);
     for (k, level) in levels.iter().enumerate().skip(1) {
-        let color = PALETTE[(k - 1) % PALETTE.len()];
+        let color = LEVELS[(k - 1) % LEVELS.len()];
         if k < n {
             svg.path(
                 level,
@@ -552,7 +558,7 @@ fn drawing_method(
     for k in 1..levels.len().saturating_sub(1) {
         svg.legend(
             format!("de Casteljau level {k} at t = 1/2 ({} points)", 7 - k),
-            PALETTE[(k - 1) % PALETTE.len()],
+            LEVELS[(k - 1) % LEVELS.len()],
             "",
         );
     }
