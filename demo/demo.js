@@ -377,14 +377,13 @@ function drawBezier(curve, legend) {
   const n = state.degree;
   const v = pairs(curve.toBezier());
   const P = state.points;
-  const name = state.family === 'beta' ? 'Q' : 'P';
   polyline(g, v, BEZIER, 1.6, { 'stroke-dasharray': '8 5', class: 'bezier-polygon' });
   v.forEach((q, i) => {
     dot(g, q, 3.5, BEZIER);
     const same = Math.hypot(q[0] - P[i][0], q[1] - P[i][1]) < 1e-9;
     if (!same) label(g, q, 'V', String(i), 14, isPeak(v, i) ? 26 : -12, BEZIER);
   });
-  legend.push([`equivalent Bézier polygon V`, BEZIER, '8 5']);
+  legend.push(['equivalent Bézier polygon V', BEZIER, '8 5']);
   if (n !== 6 || !hasParam(state.family)) {
     note(g, VIEW.w - 12, VIEW.h - 12,
       'V₁/V₅ ratios and the V₃ (α) or V₂, V₄ (β) constructions: sextic α-B / β-B curves',

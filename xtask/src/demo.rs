@@ -2,8 +2,8 @@
 //! package if needed, assembles `target/demo/` and serves it on `http://127.0.0.1:N/`.
 //!
 //! `target/demo/` is
-//! - the page: every file of `demo/` except its test harness (`test/`, `node_modules/`,
-//!   `package.json`, `package-lock.json`);
+//! - the page: every file of `demo/` except its test harness and notes (`test/`,
+//!   `node_modules/`, `package.json`, `package-lock.json`, `README.md`);
 //! - `pkg/web/`: the web build (ES module + `init`) of the npm package `wasm/pkg/`, built by
 //!   `npm ci && npm run build` in `wasm/` when it is missing or older than the Rust sources;
 //!   the page imports `./pkg/web/ballcurve.js`;
@@ -24,8 +24,14 @@ const WEB_BUILD: &str = "web";
 /// The WebAssembly file of the web build (its presence and age decide whether to rebuild).
 const WASM_FILE: &str = "ballcurve_bg.wasm";
 
-/// Entries of `demo/` that belong to the browser test, not to the page.
-const NOT_SERVED: [&str; 4] = ["test", "node_modules", "package.json", "package-lock.json"];
+/// Entries of `demo/` that belong to the browser test or document it, not to the page.
+const NOT_SERVED: [&str; 5] = [
+    "test",
+    "node_modules",
+    "package.json",
+    "package-lock.json",
+    "README.md",
+];
 
 /// The directory the demo is served from: `target/demo/` under `root`.
 pub fn demo_dir(root: &Path) -> PathBuf {
@@ -174,6 +180,7 @@ mod tests {
         mk("demo/demo.js");
         mk("demo/test/demo.test.mjs");
         mk("demo/package.json");
+        mk("demo/README.md");
         mk("demo/node_modules/x/index.js");
         mk("wasm/pkg/web/ballcurve.js");
         mk("wasm/pkg/web/ballcurve_bg.wasm");
@@ -190,6 +197,7 @@ mod tests {
         for gone in [
             "test",
             "package.json",
+            "README.md",
             "node_modules",
             "pkg/cjs",
             "stale.txt",
