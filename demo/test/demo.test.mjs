@@ -73,6 +73,19 @@ async function changedAttr(selector, name, old) {
   return attr(selector, name);
 }
 
+/** Waits until handle `i` is within 3 px of (x, y) (rendering follows on the next frame). */
+async function handleNear(i, x, y) {
+  try {
+    await page.waitForFunction(([k, hx, hy]) => {
+      const h = window.__ballcurveDemo.handles()[k];
+      return Math.abs(h.x - hx) < 3 && Math.abs(h.y - hy) < 3;
+    }, [i, x, y], { timeout: 5000 });
+  } catch {
+    const at = (await page.evaluate(() => window.__ballcurveDemo.handles()))[i];
+    assert.fail(`handle ${i} is at ${at.x},${at.y}, expected near ${x},${y}`);
+  }
+}
+
 async function openPage(hash = '') {
   await page.goto(site.url + hash);
   await page.waitForFunction(() => window.__ballcurveDemo?.ready === true, null, { timeout: 15000 });
@@ -155,11 +168,8 @@ describe('demo page', () => {
     await page.mouse.down();
     await page.mouse.move(h.x + 30, h.y + 150, { steps: 8 });
     await page.mouse.up();
-    const afterPoly = await changedAttr('#control-polygon', 'd', beforePoly);
-    const moved = (await page.evaluate(() => window.__ballcurveDemo.handles()))[3];
-    assert.ok(Math.abs(moved.x - (h.x + 30)) < 3 && Math.abs(moved.y - (h.y + 150)) < 3,
-      `handle at ${JSON.stringify(moved)}, expected near ${h.x + 30},${h.y + 150}`);
-    assert.notEqual(afterPoly, beforePoly);
+    await handleNear(3, h.x + 30, h.y + 150);
+    assert.notEqual(await attr('#control-polygon', 'd'), beforePoly);
     const afterCurve = pathPoints(await attr('#curve', 'd'));
     // P3 went down the page, so the middle of the curve goes down too (p(1/2) is an
     // affine combination with a positive weight on P3).
@@ -190,10 +200,8 @@ describe('demo page', () => {
     await touch('touchStart', h.x, h.y);
     for (let k = 1; k <= 6; k++) await touch('touchMove', h.x + 10 * k, h.y + 8 * k);
     await touch('touchEnd');
-    await changedAttr('#control-polygon', 'd', before);
-    const moved = (await page.evaluate(() => window.__ballcurveDemo.handles()))[1];
-    assert.ok(Math.abs(moved.x - (h.x + 60)) < 3 && Math.abs(moved.y - (h.y + 48)) < 3,
-      `handle at ${JSON.stringify(moved)}`);
+    await handleNear(1, h.x + 60, h.y + 48);
+    assert.notEqual(await attr('#control-polygon', 'd'), before);
     await cdp.detach();
     assertClean();
   });
