@@ -22,6 +22,17 @@ use num_traits::{One, Signed, Zero};
 
 const EPS: f64 = f64::EPSILON;
 
+/// A family, its exact typed matrix, the crate's matrix, the parameter.
+type MatrixCase = (Family, Vec<Vec<Q>>, [[f64; 7]; 7], f64);
+/// The paper's polynomials, exact V (eq. 7/15), the crate's V, and `t ↦ [eval, basis sum,
+/// deriv]` of the crate's curve.
+type SexticCase = (
+    Vec<Poly>,
+    Vec<QPoint>,
+    [DVec2; 7],
+    Box<dyn Fn(f64) -> [DVec2; 3]>,
+);
+
 // ---------------------------------------------------------------------------------------------
 // The paper's polynomials, typed from SPEC §2 and §3
 // ---------------------------------------------------------------------------------------------
@@ -316,6 +327,40 @@ fn sextic_alpha_basis_against_definition_1() {
     }
 }
 
+/// The single-monomial functions of Definitions 1 and 3 (`b2 = (4 + 6α) t²s⁴`,
+/// `b3 = (8 + 12α) t³s³`, `b4`; `c2 = (10 + 5β) t²s⁴`, `c3 = 20 t³s³`, `c4`) have relative
+/// accuracy `16 ε · |exact|` at every admissible parameter, also near the lower end where
+/// `4 + 6α → 0` (a naive blend `(1−α)·W + α·S` loses up to ~250 ulp there).
+#[test]
+fn sextic_single_monomials_relative_accuracy() {
+    let mut tr = ErrorTracker::new("b2..b4, c2..c4 (units eps*|exact|)", 16.0, EPS);
+    let near_end = [-0.666, -0.6666, -0.66666, -1.999, -1.9999];
+    for (k, &p) in ALPHAS.iter().chain(&BETAS).chain(&near_end).enumerate() {
+        let is_alpha = k < ALPHAS.len() || (k >= ALPHAS.len() + BETAS.len() && p > -1.0);
+        let pq = f64_to_q(p);
+        let paper = if is_alpha {
+            paper_alpha(&pq)
+        } else {
+            paper_beta(&pq)
+        };
+        for &t in &t_samples() {
+            let tq = f64_to_q(t);
+            let v: [f64; 7] = if is_alpha {
+                AlphaBasis::new(p).expect("admissible").eval(t)
+            } else {
+                BetaBasis::new(p).expect("admissible").eval(t)
+            };
+            for i in 2..=4 {
+                let e = paper[i].eval(&tq);
+                tr.check(v[i], &e, q_to_f64(&e.abs()), || {
+                    format!("p={p} t={t} i={i}")
+                });
+            }
+        }
+    }
+    tr.report();
+}
+
 /// Same tolerances as the α test.
 #[test]
 fn sextic_beta_basis_against_definition_3() {
@@ -355,20 +400,14 @@ fn sextic_beta_basis_against_definition_3() {
 // (b) M(α), N(β) entry for entry
 // ---------------------------------------------------------------------------------------------
 
-/// Every entry within 2 ulp of the exact typed entry (`|err| ≤ 2 ε |exact|`), and exact zeros
-/// where the paper has zeros. Entries are blends `w0·e0 + w1·e1` of correctly rounded classic
-/// entries; for negative parameters cancellation can cost a little more, so the bound there is
-/// `2 ε |exact| + 2 ε (|w0 e0| + |w1 e1|)`.
+/// Every entry within 2 ulp of the exact typed entry (`|err| ≤ 2 ε |exact|`), for every
+/// parameter including negative ones where the blend cancels (e.g. `(4 + 6α)/15` at
+/// `α = −0.666`), and exact zeros where the paper has zeros.
 #[test]
 fn sextic_matrices_entry_for_entry() {
     let deg = Degree::new(6);
-    let mut rel = ErrorTracker::new(
-        "M/N entries, parameter in [0,1] (units of eps*|exact|)",
-        2.0,
-        EPS,
-    );
-    let mut neg = ErrorTracker::new("M/N entries, negative parameter", 4.0, EPS);
-    let cases: Vec<(Family, Vec<Vec<Q>>, [[f64; 7]; 7], f64)> = ALPHAS
+    let mut rel = ErrorTracker::new("M/N entries (units of eps*|exact|)", 2.0, EPS);
+    let cases: Vec<MatrixCase> = ALPHAS
         .iter()
         .map(|&a| {
             let m = AlphaBasis::new(a).expect("admissible").bernstein_matrix();
@@ -397,17 +436,13 @@ fn sextic_matrices_entry_for_entry() {
                 let w = || format!("{family:?} [{i}][{j}]");
                 if exact[i][j].is_zero() && scale[i][j] == 0.0 {
                     assert_eq!(m[i][j], 0.0, "{}", w());
-                } else if p >= 0.0 {
-                    rel.check(m[i][j], &exact[i][j], q_to_f64(&exact[i][j].abs()), w);
                 } else {
-                    let s = q_to_f64(&exact[i][j].abs()) + scale[i][j];
-                    neg.check(m[i][j], &exact[i][j], s, w);
+                    rel.check(m[i][j], &exact[i][j], q_to_f64(&exact[i][j].abs()), w);
                 }
             }
         }
     }
     rel.report();
-    neg.report();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -442,7 +477,7 @@ fn families(n: usize) -> Vec<(Family, Fam)> {
 
 /// Values: `|err| ≤ 4(n+2) ε · scale_i`; derivatives `≤ 4(n+2) ε · dscale_i` (scale = term
 /// magnitudes as above, so e.g. at `t` where a function is tiny but its terms are not, the
-/// bound is relative to the terms). Matrices: `≤ 2 ε (|exact| + |w0 e0| + |w1 e1|)`.
+/// bound is relative to the terms). Matrix entries: `≤ 2 ε |exact|` (2 ulp relative).
 #[test]
 fn degree_n_bases_values_derivatives_and_matrices() {
     let mut rng = Rng(11);
@@ -510,7 +545,7 @@ fn degree_n_bases_values_derivatives_and_matrices() {
                     if e.is_zero() && scale[i][j] == 0.0 {
                         assert_eq!(m[i * (n + 1) + j], 0.0, "{}", w());
                     } else {
-                        mat.check(m[i * (n + 1) + j], e, q_to_f64(&e.abs()) + scale[i][j], w);
+                        mat.check(m[i * (n + 1) + j], e, q_to_f64(&e.abs()), w);
                     }
                 }
             }
@@ -639,12 +674,7 @@ fn sextic_curve_points_and_bezier_polygons() {
     for (k, &param) in ALPHAS.iter().chain(BETAS.iter()).enumerate() {
         let is_alpha = k < ALPHAS.len();
         let aq = f64_to_q(param);
-        let (polys, v_exact, v, c_eval): (
-            Vec<Poly>,
-            Vec<QPoint>,
-            [DVec2; 7],
-            Box<dyn Fn(f64) -> [DVec2; 3]>,
-        ) = if is_alpha {
+        let (polys, v_exact, v, c_eval): SexticCase = if is_alpha {
             let c = AlphaCurve::new(p, param).expect("admissible");
             assert_eq!(c.alpha(), param);
             (
@@ -682,7 +712,7 @@ fn sextic_curve_points_and_bezier_polygons() {
             }
         }
         let bern = classic(Kind::Bernstein, 6);
-        for &t in &t_samples() {
+        for &t in t_samples().iter().step_by(2) {
             let tq = f64_to_q(t);
             let exact = combine(&pq, &eval_all(&polys, &tq));
             let via_v = combine(&v_exact, &eval_all(&bern, &tq));

@@ -1,4 +1,4 @@
-use super::{bernstein, check_degree, powers, said_ball, wang_ball, Monomial};
+use super::{bernstein, check_degree, powers, said_ball, wang_ball, Monomial, MAX_DEGREE};
 use crate::domain;
 use crate::error::Error;
 use crate::point::Scalar;
@@ -15,7 +15,8 @@ pub enum Classic {
 }
 
 impl Classic {
-    /// Basis function `i` of degree `n` (`i ≤ n`) as a monomial `c t^a s^b`.
+    /// Basis function `i` of degree `n` (`i ≤ n ≤ 24`) as a monomial `c t^a s^b`
+    /// ([`Monomial::ZERO`] out of range).
     #[inline]
     pub const fn term(self, n: usize, i: usize) -> Monomial {
         match self {
@@ -103,47 +104,123 @@ impl Family {
     }
 
     /// Coefficient of `B_j` in basis function `i` of degree `n`: the blend of the classic
-    /// closed forms ([`Monomial::bernstein_coefficient`]). No validation.
+    /// closed forms ([`Monomial::bernstein_coefficient`]). No validation of the parameter;
+    /// NaN for `n > 24`, `i > n` or `j > n`.
+    ///
+    /// Where both blended functions are the same monomial (e.g. Wang-Ball = Said-Ball for
+    /// `n ≤ 3`, or the middle Said-Ball and Bernstein functions) the blend is that monomial
+    /// itself (the weights sum to 1), so the parameter cannot spoil it by rounding.
+    /// Otherwise `(a0 + p (a1 − a0)) / C(n, j)` with the exact integer numerators `a0, a1` of
+    /// the two closed forms and the parameter `p`, evaluated with error-free transformations:
+    /// every entry is within about 1 ulp of the exact value for the given `p`, also where the
+    /// blend cancels near the lower end of the admissible interval.
     #[inline]
     pub fn bernstein_entry(self, n: usize, i: usize, j: usize) -> f64 {
-        let [(w0, k0), (w1, k1)] = self.blend();
-        let e0 = k0.term(n, i).bernstein_coefficient(n, j);
-        if w1 == 0.0 {
-            return w0 * e0;
+        if n > MAX_DEGREE || i > n || j > n {
+            return f64::NAN;
         }
-        w0 * e0 + w1 * k1.term(n, i).bernstein_coefficient(n, j)
+        let [(_, k0), (w1, k1)] = self.blend();
+        let (m0, m1) = (k0.term(n, i), k1.term(n, i));
+        // Identical functions, or weight 0 on the second one (then w0 = 1 − 0 = 1).
+        if m0 == m1 || w1 == 0.0 {
+            return m0.bernstein_coefficient(n, j);
+        }
+        // Both coefficients share the denominator C(n, j): with exact integer numerators
+        // a0, a1 and the parameter p = w1 (w0 = 1 − p) the entry is (a0 + p (a1 − a0)) / C(n, j).
+        // The numerator is computed with error-free transformations, so even where it
+        // cancels (p near the lower end of the interval) the entry stays within ~1 ulp.
+        let a0 = m0.bernstein_numerator(n, j) as f64;
+        let a1 = m1.bernstein_numerator(n, j) as f64;
+        blend_exact(a0, a1, w1) / crate::math::binomial(n, j) as f64
     }
 
-    /// Values of the `n + 1` functions at `t` into `out[..=n]`. No validation (`n ≤ 24`,
-    /// `out.len() > n` required; shorter `out` is filled as far as it goes).
+    /// Values of the `n + 1` functions at `t` into `out[..=n]`. No validation of the
+    /// parameter; `out.len() > n` expected (a shorter `out` is filled as far as it goes);
+    /// NaN for `n > 24`.
+    ///
+    /// How each blend `w0·f + w1·g` (`w0 = 1 − p`, `w1 = p`) is evaluated:
+    /// - `f` and `g` the same monomial, or `p = 0`: just `f` (the weights sum to 1). E.g. for
+    ///   `n ≤ 3` every finite `α` is admissible and gives Wang-Ball values exactly, even for
+    ///   `|α| ~ 1e300` where `(1 − α)·W + α·W` would round to 0.
+    /// - the same powers `tᵃsᵇ` with coefficients `c0, c1` (e.g. sextic `b2 = (4 + 6α) t²s⁴`,
+    ///   and in general the functions that vanish at the lower end of the interval): one
+    ///   monomial with the coefficient `c0 + p (c1 − c0)` computed with error-free
+    ///   transformations, so the value stays accurate to a few ulps where the blend cancels.
+    /// - otherwise `w0·f + w1·g`.
     #[inline]
     pub fn eval_unchecked<S: Scalar>(self, n: usize, t: S, out: &mut [S]) {
-        let (tp, sp) = powers(n, t);
-        let [(w0, k0), (w1, k1)] = self.blend();
-        let (w0, w1) = (S::from_f64(w0), S::from_f64(w1));
-        for (i, o) in out.iter_mut().enumerate().take(n + 1) {
-            let v0 = k0.term(n, i).value(&tp, &sp);
-            *o = if k0 == k1 {
-                v0
-            } else {
-                w0 * v0 + w1 * k1.term(n, i).value(&tp, &sp)
-            };
-        }
+        self.blend_into(n, t, out, Monomial::value_with);
     }
 
-    /// Derivatives of the `n + 1` functions at `t` into `out[..=n]`. No validation.
+    /// Derivatives of the `n + 1` functions at `t` into `out[..=n]`, evaluated like
+    /// [`Family::eval_unchecked`]. No validation of the parameter; NaN for `n > 24`.
     #[inline]
     pub fn deriv_unchecked<S: Scalar>(self, n: usize, t: S, out: &mut [S]) {
+        self.blend_into(n, t, out, Monomial::derivative_with);
+    }
+
+    /// The blend of [`Family::eval_unchecked`] for `f` = value or derivative of a monomial
+    /// with a given coefficient.
+    #[inline(always)]
+    fn blend_into<S: Scalar>(
+        self,
+        n: usize,
+        t: S,
+        out: &mut [S],
+        f: fn(Monomial, f64, &[S], &[S]) -> S,
+    ) {
+        if n > MAX_DEGREE {
+            out.iter_mut()
+                .take(n + 1)
+                .for_each(|o| *o = S::from_f64(f64::NAN));
+            return;
+        }
         let (tp, sp) = powers(n, t);
-        let [(w0, k0), (w1, k1)] = self.blend();
-        let (w0, w1) = (S::from_f64(w0), S::from_f64(w1));
+        let [(w0f, k0), (p, k1)] = self.blend();
+        let (w0, w1) = (S::from_f64(w0f), S::from_f64(p));
         for (i, o) in out.iter_mut().enumerate().take(n + 1) {
-            let v0 = k0.term(n, i).derivative(&tp, &sp);
-            *o = if k0 == k1 {
-                v0
+            let (m0, m1) = (k0.term(n, i), k1.term(n, i));
+            let (c0, c1) = (m0.coeff as f64, m1.coeff as f64);
+            *o = if m0 == m1 || p == 0.0 {
+                f(m0, c0, &tp, &sp)
+            } else if (m0.t_pow, m0.s_pow) == (m1.t_pow, m1.s_pow) {
+                f(m0, blend_exact(c0, c1, p), &tp, &sp)
             } else {
-                w0 * v0 + w1 * k1.term(n, i).derivative(&tp, &sp)
+                w0 * f(m0, c0, &tp, &sp) + w1 * f(m1, c1, &tp, &sp)
             };
         }
     }
+}
+
+/// `a0 + p (a1 − a0)` for integers `a0, a1 < 2^53` (so `a1 − a0` is exact), with the product
+/// and the sum made error-free (Dekker, Knuth): within about 1 ulp of the exact value even
+/// when it cancels. `= a0` for `p = 0` and `= a1` for `p = 1`, exactly.
+#[inline]
+fn blend_exact(a0: f64, a1: f64, p: f64) -> f64 {
+    let (prod, prod_err) = two_product(p, a1 - a0);
+    let (sum, sum_err) = two_sum(a0, prod);
+    sum + (sum_err + prod_err)
+}
+
+/// `a · b = p + e` exactly (Dekker's product with Veltkamp splitting; no FMA needed).
+#[inline]
+fn two_product(a: f64, b: f64) -> (f64, f64) {
+    fn split(x: f64) -> (f64, f64) {
+        let c = 134_217_729.0 * x; // 2^27 + 1
+        let hi = c - (c - x);
+        (hi, x - hi)
+    }
+    let p = a * b;
+    let (ah, al) = split(a);
+    let (bh, bl) = split(b);
+    let e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+    (p, e)
+}
+
+/// `a + b = s + e` exactly (Knuth's two-sum).
+#[inline]
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
 }
