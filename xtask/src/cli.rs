@@ -49,6 +49,8 @@ pub struct DemoOptions {
     pub port: u16,
     /// Serve `target/demo/` as it is, without writing figures or assembling it.
     pub no_build: bool,
+    /// Write the figures and assemble `target/demo/`, then exit without serving.
+    pub build_only: bool,
 }
 
 impl Default for DemoOptions {
@@ -56,6 +58,7 @@ impl Default for DemoOptions {
         DemoOptions {
             port: DEFAULT_PORT,
             no_build: false,
+            build_only: false,
         }
     }
 }
@@ -122,6 +125,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command> {
                 match split_flag(&arg) {
                     ("--port", v) => opts.port = port("--port", &value("--port", v, &mut args)?)?,
                     ("--no-build", None) => opts.no_build = true,
+                    ("--build-only", None) => opts.build_only = true,
                     _ => return Err(format!("demo: unknown argument {arg:?}").into()),
                 }
             }
@@ -183,10 +187,20 @@ mod tests {
         let want = Command::Demo(DemoOptions {
             port: 9000,
             no_build: false,
+            build_only: false,
         });
         assert_eq!(p(&["demo", "--port", "9000"]).unwrap(), want);
         assert_eq!(p(&["demo", "--port=9000"]).unwrap(), want);
         assert_eq!(p(&["demo"]).unwrap(), Command::Demo(DemoOptions::default()));
+        let build_only = Command::Demo(DemoOptions {
+            port: 0,
+            no_build: false,
+            build_only: true,
+        });
+        assert_eq!(
+            p(&["demo", "--build-only", "--port", "0"]).unwrap(),
+            build_only
+        );
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //!
 //! * `cargo xtask test [--quick] [--list] [--only NAMES] [--skip NAMES] [--no-install]` —
 //!   installs what is missing, then runs every check (see [`steps`]).
-//! * `cargo xtask demo [--port N] [--no-build]` — writes the figures, assembles
+//! * `cargo xtask demo [--port N] [--no-build] [--build-only]` — writes the figures, assembles
 //!   `target/demo/` and serves it on `http://127.0.0.1:N/` (default 8000).
 //! * `cargo xtask figures` — writes the paper's figures to `target/figures/`.
 //! * `cargo xtask serve [--dir DIR] [--port N]` — serves a directory (port 0 = any free port;
@@ -42,6 +42,7 @@ commands:
   demo      write the figures, assemble target/demo/ and serve it
               --port N       port on 127.0.0.1 (default 8000)
               --no-build     serve target/demo/ as it is
+              --build-only   write the figures, assemble target/demo/ and exit
   figures   write the paper's figures to target/figures/
   serve     serve a directory over HTTP on 127.0.0.1
               --dir DIR      directory (default target/demo)
