@@ -18,6 +18,8 @@ pub enum Command {
     Demo(DemoOptions),
     /// `cargo xtask figures`.
     Figures,
+    /// `cargo xtask bench-compare …` (options parsed by [`crate::bench_compare::run`]).
+    BenchCompare(Vec<String>),
     /// `cargo xtask serve [--dir DIR] [--port N]`.
     Serve {
         /// Directory to serve (default `target/demo`).
@@ -105,6 +107,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command> {
     };
     match command.as_str() {
         "help" | "-h" | "--help" => Ok(Command::Help),
+        "bench-compare" => Ok(Command::BenchCompare(args.collect())),
         "test" => {
             let mut opts = TestOptions::default();
             while let Some(arg) = args.next() {

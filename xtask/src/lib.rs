@@ -12,6 +12,7 @@
 //! seconds. The library half exists so that tests (and other tools) can reach the pieces,
 //! e.g. [`serve::Server`].
 
+pub mod bench_compare;
 pub mod cli;
 pub mod cmd;
 pub mod demo;
@@ -47,6 +48,9 @@ commands:
   serve     serve a directory over HTTP on 127.0.0.1
               --dir DIR      directory (default target/demo)
               --port N       port (default 8000; 0 = any free port)
+  bench-compare  measure eval_many, wasm and the peers (Python bezier, bezier-js) in one run
+              --quick, --reps N, --sizes A,B, --no-python, --no-node, --no-wasm,
+              --svg PATH, --strict (fail when a target is missed)
   help      print this message
 ";
 
@@ -71,6 +75,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = String>) -> ExitCode {
         Ok(cli::Command::Test(opts)) => runner::run(&root, &steps::all(), &opts),
         Ok(cli::Command::Demo(opts)) => demo::run(&root, &opts),
         Ok(cli::Command::Figures) => figures::generate(&root).map(|_| ()),
+        Ok(cli::Command::BenchCompare(args)) => bench_compare::run(&args).map_err(Into::into),
         Ok(cli::Command::Serve { dir, port }) => {
             let dir = dir.unwrap_or_else(|| root.join("target").join("demo"));
             serve::serve_dir(&dir, port)
