@@ -43,6 +43,7 @@ pub use glam;
 
 pub mod algorithms;
 pub mod basis;
+pub mod batch;
 pub mod construction;
 pub mod convert;
 pub mod curve;

@@ -2,7 +2,7 @@
 //!
 //! * `cargo xtask test [--quick] [--list] [--only NAMES] [--skip NAMES] [--no-install]` —
 //!   installs what is missing, then runs every check (see [`steps`]).
-//! * `cargo xtask demo [--port N] [--no-build]` — writes the figures, assembles
+//! * `cargo xtask demo [--port N] [--no-build] [--build-only]` — writes the figures, assembles
 //!   `target/demo/` and serves it on `http://127.0.0.1:N/` (default 8000).
 //! * `cargo xtask figures` — writes the paper's figures to `target/figures/`.
 //! * `cargo xtask serve [--dir DIR] [--port N]` — serves a directory (port 0 = any free port;
@@ -13,6 +13,7 @@
 //! e.g. [`serve::Server`].
 
 pub mod accuracy;
+pub mod bench_compare;
 pub mod cli;
 pub mod cmd;
 pub mod demo;
@@ -43,10 +44,14 @@ commands:
   demo      write the figures, assemble target/demo/ and serve it
               --port N       port on 127.0.0.1 (default 8000)
               --no-build     serve target/demo/ as it is
+              --build-only   write the figures, assemble target/demo/ and exit
   figures   write the paper's figures to target/figures/
   serve     serve a directory over HTTP on 127.0.0.1
               --dir DIR      directory (default target/demo)
               --port N       port (default 8000; 0 = any free port)
+  bench-compare  measure eval_many, wasm and the peers (Python bezier, bezier-js) in one run
+              --quick, --reps N, --sizes A,B, --no-python, --no-node, --no-wasm,
+              --svg PATH, --strict (fail when a target is missed)
   help      print this message
 ";
 
@@ -71,6 +76,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = String>) -> ExitCode {
         Ok(cli::Command::Test(opts)) => runner::run(&root, &steps::all(), &opts),
         Ok(cli::Command::Demo(opts)) => demo::run(&root, &opts),
         Ok(cli::Command::Figures) => figures::generate(&root).map(|_| ()),
+        Ok(cli::Command::BenchCompare(args)) => bench_compare::run(&args).map_err(Into::into),
         Ok(cli::Command::Serve { dir, port }) => {
             let dir = dir.unwrap_or_else(|| root.join("target").join("demo"));
             serve::serve_dir(&dir, port)
