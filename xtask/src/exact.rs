@@ -14,7 +14,7 @@
 //! - The evaluation paths of the crate, each with its documented error bound.
 
 use ballcurve::glam::DVec2;
-use ballcurve::{algorithms, domain, eval, AlphaCurve, BetaCurve, Curve, Family};
+use ballcurve::{algorithms, batch, domain, eval, AlphaCurve, BetaCurve, Curve, Family};
 use num_bigint::BigInt;
 use num_traits::{Signed, ToPrimitive, Zero};
 
@@ -659,11 +659,17 @@ pub enum Path {
     SaidBallNative,
     /// `algorithms::eval_native(family, P, t)`: the blend of the classic native evaluations.
     EvalNative,
+    /// `batch::eval_many(V, ts, out)` on Bézier points: `t` in a batch of `LANES + 1` equal
+    /// parameters, so that both the vector kernel (first result) and the scalar tail (last)
+    /// are measured.
+    EvalMany,
+    /// `Curve::new(family, P)?.eval_many(ts, out)`, batched like [`Path::EvalMany`].
+    CurveEvalMany,
 }
 
 impl Path {
     /// Every path.
-    pub const ALL: [Path; 9] = [
+    pub const ALL: [Path; 11] = [
         Path::BasisSum,
         Path::DeCasteljau,
         Path::Horner,
@@ -673,6 +679,8 @@ impl Path {
         Path::WangBallNative,
         Path::SaidBallNative,
         Path::EvalNative,
+        Path::EvalMany,
+        Path::CurveEvalMany,
     ];
 
     /// The path's name in the tables.
@@ -687,6 +695,8 @@ impl Path {
             Path::WangBallNative => "algorithms::eval_wang_ball",
             Path::SaidBallNative => "algorithms::eval_said_ball",
             Path::EvalNative => "algorithms::eval_native",
+            Path::EvalMany => "batch::eval_many",
+            Path::CurveEvalMany => "Curve::eval_many",
         }
     }
 
@@ -706,6 +716,8 @@ impl Path {
             // the blend of two separate evaluations loses everything there (ACCURACY.md,
             // finding 7).
             Path::EvalNative => !bern && family.parameter().is_none_or(|p| p.abs() <= 3.0),
+            Path::EvalMany => bern,
+            Path::CurveEvalMany => true,
         }
     }
 
@@ -735,6 +747,11 @@ impl Path {
             Path::WangBallNative => one(algorithms::eval_wang_ball(pts, t).ok()),
             Path::SaidBallNative => one(algorithms::eval_said_ball(pts, t).ok()),
             Path::EvalNative => one(algorithms::eval_native(c.family, pts, t).ok()),
+            Path::EvalMany => batched(t, |ts, out| batch::eval_many(pts, ts, out).is_ok()),
+            Path::CurveEvalMany => {
+                let k = Curve::new(c.family, pts).ok()?;
+                batched(t, |ts, out| k.eval_many(ts, out).is_ok())
+            }
         }
     }
 
@@ -751,8 +768,22 @@ impl Path {
             Path::WangBallNative => n / 2.0 + 4.0,
             Path::SaidBallNative => n + 6.0,
             Path::EvalNative => 2.0 * n + 8.0,
+            // Centred power form up to POWER_MAX_DEGREE (conditioned like 2^⌈n/2⌉), relative
+            // Volk–Schumaker above.
+            Path::EvalMany | Path::CurveEvalMany if n as usize <= batch::POWER_MAX_DEGREE => {
+                4.0 * n + 8.0
+            }
+            Path::EvalMany | Path::CurveEvalMany => n + 6.0,
         }
     }
+}
+
+/// `t` evaluated in a batch of `LANES + 1` equal parameters by `f(ts, out)`: the first result
+/// comes from the vector kernel, the last from the scalar tail; both are returned.
+fn batched(t: f64, f: impl FnOnce(&[f64], &mut [DVec2]) -> bool) -> Option<Vec<DVec2>> {
+    let ts = [t; batch::LANES + 1];
+    let mut out = [DVec2::ZERO; batch::LANES + 1];
+    f(&ts, &mut out).then(|| vec![out[0], out[batch::LANES]])
 }
 
 /// The polygon size `‖P‖∞`.
