@@ -69,6 +69,30 @@ impl Ratio {
     pub fn to_f64(self) -> f64 {
         self.num as f64 / self.den as f64
     }
+    /// Writes `num / den` rounded to 6 decimals, like `{:.6}` (`-0.666667` for `-2/3`), but
+    /// from the exact rational with integer arithmetic: the quotient `q = ⌊|num|·10⁶ / den⌋`
+    /// is rounded half to even on the remainder, then written as `q / 10⁶` `.` `q mod 10⁶`
+    /// (six digits), with a `-` for a negative `num`. No floating-point formatting is linked,
+    /// which keeps the WebAssembly build small.
+    ///
+    /// ```
+    /// use ballcurve::domain::Ratio;
+    /// let mut s = String::new();
+    /// Ratio::new(-2, 3).write_decimal6(&mut s).unwrap();
+    /// assert_eq!(s, "-0.666667");
+    /// ```
+    pub fn write_decimal6(self, w: &mut impl fmt::Write) -> fmt::Result {
+        const SCALE: u128 = 1_000_000;
+        let den = u128::from(self.den.max(1));
+        let scaled = u128::from(self.num.unsigned_abs()) * SCALE;
+        let (mut q, rem) = (scaled / den, scaled % den);
+        if 2 * rem > den || (2 * rem == den && q % 2 == 1) {
+            q += 1;
+        }
+        let sign = if self.num < 0 { "-" } else { "" };
+        write!(w, "{sign}{}.{:06}", q / SCALE, q % SCALE)
+    }
+
     /// Exact comparison of a finite `x` with this rational.
     pub fn cmp_f64(self, x: f64) -> Ordering {
         cmp_exact(x, self.num, self.den).reverse()
@@ -219,7 +243,9 @@ impl fmt::Display for Interval {
             if r.den == 1 {
                 write!(f, "{r}")
             } else {
-                write!(f, "{r} (≈ {:.6})", r.to_f64())
+                write!(f, "{r} (≈ ")?;
+                r.write_decimal6(f)?;
+                write!(f, ")")
             }
         };
         match self.lo {

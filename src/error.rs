@@ -60,16 +60,44 @@ pub enum Error {
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.write_message(f, |f, x| write!(f, "{x}"))
+    }
+}
+
+impl Error {
+    /// Writes the [`Display`](fmt::Display) message to `w`, with every `f64` in it (the
+    /// `value` of [`Error::Parameter`] and [`Error::Range`]) written by `num`; `Display` is
+    /// `write_message(f, |f, x| write!(f, "{x}"))`. A caller with its own number formatting
+    /// (the wasm wrapper uses JavaScript's, so that no Rust float formatting is linked into
+    /// the `.wasm`) gets the same message text without retyping it.
+    ///
+    /// ```
+    /// use std::fmt::Write;
+    /// let e = ballcurve::AlphaCurve::new([ballcurve::glam::DVec2::ZERO; 7], 2.0).unwrap_err();
+    /// let mut s = String::new();
+    /// e.write_message(&mut s, |w, x| write!(w, "<{x}>")).unwrap();
+    /// assert!(s.starts_with("alpha = <2> is outside the admissible interval"), "{s}");
+    /// assert_eq!(s.replace("<2>", "2"), e.to_string());
+    /// ```
+    pub fn write_message<W: fmt::Write + ?Sized>(
+        &self,
+        f: &mut W,
+        mut num: impl FnMut(&mut W, f64) -> fmt::Result,
+    ) -> fmt::Result {
         match *self {
             Error::Parameter {
                 name,
                 value,
                 degree,
                 interval,
-            } => write!(
-                f,
-                "{name} = {value} is outside the admissible interval {interval} for degree {degree}"
-            ),
+            } => {
+                write!(f, "{name} = ")?;
+                num(f, value)?;
+                write!(
+                    f,
+                    " is outside the admissible interval {interval} for degree {degree}"
+                )
+            }
             Error::Degree { degree, min, max } => {
                 write!(
                     f,
@@ -91,7 +119,11 @@ impl fmt::Display for Error {
                 name,
                 value,
                 allowed,
-            } => write!(f, "{name} = {value} is out of range; allowed: {allowed}"),
+            } => {
+                write!(f, "{name} = ")?;
+                num(f, value)?;
+                write!(f, " is out of range; allowed: {allowed}")
+            }
         }
     }
 }

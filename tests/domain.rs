@@ -435,3 +435,39 @@ fn no_singular_parameter_inside_the_interval() {
         }
     }
 }
+
+fn decimal6(r: Ratio) -> String {
+    let mut s = String::new();
+    r.write_decimal6(&mut s).unwrap();
+    s
+}
+
+/// `Ratio::write_decimal6` (integer arithmetic on the exact end) writes what `{:.6}` of the
+/// nearest `f64` writes, for every finite end of every interval, so the interval text is
+/// unchanged; plus hand-computed cases: exact, rounding up, ties to even, negative zero.
+#[test]
+fn decimal6_matches_float_formatting_of_every_end() {
+    for n in 1..=24 {
+        for i in [domain::alpha(n), domain::beta(n)] {
+            for b in [i.lo, i.hi] {
+                if let Bound::Closed(r) | Bound::Open(r) = b {
+                    assert_eq!(decimal6(r), format!("{:.6}", r.to_f64()), "{r} (n = {n})");
+                }
+            }
+        }
+    }
+    let cases = [
+        (-2, 3, "-0.666667"),
+        (1, 8, "0.125000"),
+        (7, 1, "7.000000"),
+        (-1024, 675015, "-0.001517"),
+        (1, 2_000_000, "0.000000"),
+        (3, 2_000_000, "0.000002"),
+        (5, 2_000_000, "0.000002"),
+        (-1, 3_000_000, "-0.000000"),
+        (2_999_999_999, 1_000_000_000, "3.000000"),
+    ];
+    for (num, den, text) in cases {
+        assert_eq!(decimal6(Ratio::new(num, den)), text, "{num}/{den}");
+    }
+}
