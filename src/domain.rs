@@ -90,7 +90,9 @@ impl Ratio {
             q += 1;
         }
         let sign = if self.num < 0 { "-" } else { "" };
-        write!(w, "{sign}{}.{:06}", q / SCALE, q % SCALE)
+        // q / 10⁶ ≤ ⌈|num| / den⌉ ≤ 2⁶³ and q mod 10⁶ < 10⁶: integer formatting of u64 and
+        // u32 (smaller than u128's in the WebAssembly build).
+        write!(w, "{sign}{}.{:06}", (q / SCALE) as u64, (q % SCALE) as u32)
     }
 
     /// Exact comparison of a finite `x` with this rational.

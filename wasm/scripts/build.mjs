@@ -45,7 +45,9 @@ if (!crate || !core) throw new Error('cargo metadata lists no ballcurve-wasm / b
 
 // Optional size-for-speed trade: BALLCURVE_WASM_OPT_LEVEL=s (or z) builds the wasm with that
 // opt-level (smaller, but evalMany is markedly slower); default: the release profile (3).
-const cargoEnv = { ...process.env };
+// panic = "abort": the wrapper never panics on any input (every export returns Result), so
+// the unwinding and panic-message machinery is dead weight in the .wasm.
+const cargoEnv = { ...process.env, CARGO_PROFILE_RELEASE_PANIC: 'abort' };
 const optLevel = process.env.BALLCURVE_WASM_OPT_LEVEL;
 if (optLevel) {
   if (!['0', '1', '2', '3', 's', 'z'].includes(optLevel)) {

@@ -3,7 +3,7 @@
 use core::fmt;
 
 use ballcurve::basis::{MAX_DEGREE, MIN_DEGREE};
-use wasm_bindgen::JsValue;
+use wasm_bindgen::prelude::*;
 
 use crate::args::FAMILIES;
 use crate::interval::interval_text;
@@ -61,7 +61,7 @@ impl From<ballcurve::Error> for Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::Core(e) => fmt::Display::fmt(e, f),
+            Error::Core(e) => e.write_message(f, write_f64),
             Error::Dimension {
                 name,
                 count,
@@ -73,10 +73,14 @@ impl fmt::Display for Error {
                 2 * count,
                 3 * count
             ),
-            Error::Degree(d) => write!(
-                f,
-                "degree = {d} is not supported; allowed: an integer in {MIN_DEGREE}..={MAX_DEGREE}"
-            ),
+            Error::Degree(d) => {
+                f.write_str("degree = ")?;
+                write_f64(f, *d)?;
+                write!(
+                    f,
+                    " is not supported; allowed: an integer in {MIN_DEGREE}..={MAX_DEGREE}"
+                )
+            }
             Error::ArrayType(name) => {
                 write!(f, "{name} must be a Float64Array or an array of numbers")
             }
@@ -110,6 +114,57 @@ impl fmt::Display for Error {
             Error::Js(v) => write!(f, "{v:?}"),
         }
     }
+}
+
+#[wasm_bindgen]
+extern "C" {
+    /// `Number.prototype.toExponential.call(x)`, i.e. `x.toExponential()`: JavaScript's
+    /// shortest round-trip decimal digits of `x` (the fewest digits that read back as `x`,
+    /// the closest such when several qualify), in exponent form: `"1.5e+0"`, `"1e-7"`,
+    /// `"0e+0"`.
+    #[wasm_bindgen(js_namespace = ["Number", "prototype", "toExponential"], js_name = call)]
+    fn to_exponential(x: f64) -> String;
+}
+
+/// Writes `x` as Rust's `{}` does (`NaN`, `inf`, `-inf`, `-0`, `0.1`, `1000000`, `0.0000001`:
+/// the shortest round-trip digits, never an exponent), with the digits from JavaScript's
+/// `toExponential()`, so that the `.wasm` links no Rust float formatting (some 25 KiB).
+/// The messages are the core's, character for character (tests/common: `messages_*`).
+pub(crate) fn write_f64<W: fmt::Write + ?Sized>(w: &mut W, x: f64) -> fmt::Result {
+    if x.is_nan() {
+        return w.write_str("NaN");
+    }
+    if x.is_sign_negative() {
+        w.write_char('-')?;
+    }
+    if x.is_infinite() {
+        return w.write_str("inf");
+    }
+    let e = to_exponential(x.abs());
+    let (mantissa, exp) = e.split_once('e').unwrap_or((&e, "0"));
+    let exp: i32 = exp.parse().unwrap_or(0);
+    let digits = mantissa.as_bytes().iter().filter(|c| c.is_ascii_digit());
+    // The decimal point goes after `exp + 1` digits: before all of them (with zeros in
+    // between) when `exp < 0`, after trailing zeros when there are fewer digits.
+    let point = exp + 1;
+    if point <= 0 {
+        w.write_str("0.")?;
+        for _ in 0..-point {
+            w.write_char('0')?;
+        }
+    }
+    let mut count = 0;
+    for &c in digits {
+        if count == point && point > 0 {
+            w.write_char('.')?;
+        }
+        w.write_char(char::from(c))?;
+        count += 1;
+    }
+    for _ in count..point {
+        w.write_char('0')?;
+    }
+    Ok(())
 }
 
 fn family_list(f: &mut fmt::Formatter<'_>) -> fmt::Result {

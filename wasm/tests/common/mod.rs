@@ -323,3 +323,96 @@ fn every_error_path_throws_and_module_stays_usable() {
     c.set_alpha(1.0).unwrap();
     assert_eq!(c.alpha(), 1.0);
 }
+
+/// Finite test numbers: special values, both ends of the exponent range, the switch points
+/// of JavaScript's exponent notation (1e21, 1e-7), and 3000 pseudo-random bit patterns
+/// (xorshift64, all magnitudes).
+fn message_numbers() -> Vec<f64> {
+    let mut values = vec![
+        0.0,
+        -0.0,
+        0.5,
+        1.5,
+        -7.0,
+        24.5,
+        25.0,
+        0.1 + 0.2,
+        1e-6,
+        1e-7,
+        123_456_789.0,
+        1e20,
+        1e21,
+        1e22,
+        1e300,
+        -2.5e-300,
+        f64::MAX,
+        f64::MIN_POSITIVE,
+        5e-324,
+    ];
+    let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+    while values.len() < 3000 {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        let v = f64::from_bits(x);
+        if v.is_finite() {
+            values.push(v);
+        }
+    }
+    values
+}
+
+/// The wrapper writes the numbers in its messages with JavaScript's digits (no Rust float
+/// formatting in the `.wasm`); the text is still exactly Rust's `{}`: the core's `Display`
+/// for core errors, `degree = {d}` for the wrapper's own.
+#[wasm_bindgen_test]
+fn messages_write_numbers_exactly_as_rust_does() {
+    for v in message_numbers() {
+        if !(v.fract() == 0.0 && (1.0..=24.0).contains(&v)) {
+            let e = Curve::new(fam("bernstein"), v, &arr(&[0.0; 4]), None).unwrap_err();
+            let want = format!("degree = {v} is not supported; allowed: an integer in 1..=24");
+            assert_eq!(e.to_string(), want);
+        }
+        let a = 1.0 + v.abs();
+        if a > 1.0 && a.is_finite() {
+            let e = AlphaCurve::new(&arr(&ZIGZAG), a).unwrap_err();
+            let core = ballcurve::Error::Parameter {
+                name: "alpha",
+                value: a,
+                degree: 6,
+                interval: ballcurve::domain::alpha(6),
+            };
+            assert_eq!(e.to_string(), core.to_string());
+            let thrown: String = JsValue::from(e)
+                .unchecked_into::<js_sys::Error>()
+                .message()
+                .into();
+            assert_eq!(thrown, core.to_string());
+        }
+        let b = -2.0 - v.abs();
+        if b.is_finite() {
+            let e = BetaCurve::new(&arr(&ZIGZAG), b).unwrap_err();
+            let core = ballcurve::Error::Parameter {
+                name: "beta",
+                value: b,
+                degree: 6,
+                interval: ballcurve::domain::beta(6),
+            };
+            assert_eq!(e.to_string(), core.to_string());
+        }
+    }
+    for (t, text) in [
+        (f64::NAN, "NaN"),
+        (f64::INFINITY, "inf"),
+        (f64::NEG_INFINITY, "-inf"),
+    ] {
+        let e = AlphaCurve::new(&arr(&ZIGZAG), 0.5)
+            .unwrap()
+            .eval(t)
+            .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            format!("t = {text} is out of range; allowed: a finite number")
+        );
+    }
+}
