@@ -70,10 +70,10 @@ impl Ratio {
         self.num as f64 / self.den as f64
     }
     /// Writes `num / den` rounded to 6 decimals, like `{:.6}` (`-0.666667` for `-2/3`), but
-    /// from the exact rational with integer arithmetic: the quotient `q = ⌊|num|·10⁶ / den⌋`
-    /// is rounded half to even on the remainder, then written as `q / 10⁶` `.` `q mod 10⁶`
-    /// (six digits), with a `-` for a negative `num`. No floating-point formatting is linked,
-    /// which keeps the WebAssembly build small.
+    /// from the exact rational with integer arithmetic: long division of `|num|` by `den`
+    /// gives the integer part and six decimals, the last rounded half to even on the
+    /// remainder, with a `-` for a negative `num`. No floating-point formatting (and no
+    /// 128-bit division) is linked, which keeps the WebAssembly build small.
     ///
     /// ```
     /// use ballcurve::domain::Ratio;
@@ -82,17 +82,37 @@ impl Ratio {
     /// assert_eq!(s, "-0.666667");
     /// ```
     pub fn write_decimal6(self, w: &mut impl fmt::Write) -> fmt::Result {
-        const SCALE: u128 = 1_000_000;
-        let den = u128::from(self.den.max(1));
-        let scaled = u128::from(self.num.unsigned_abs()) * SCALE;
-        let (mut q, rem) = (scaled / den, scaled % den);
-        if 2 * rem > den || (2 * rem == den && q % 2 == 1) {
-            q += 1;
+        let den = self.den.max(1);
+        let mag = self.num.unsigned_abs();
+        let (mut int, mut rem) = (mag / den, mag % den);
+        let mut frac: u32 = 0;
+        for _ in 0..6 {
+            // 10 · rem = digit · den + rem', by ten additions of rem < den, each reduced
+            // below den (the true sum is < 2 den, so the wrapped difference is exact).
+            let (mut digit, mut r) = (0, 0u64);
+            for _ in 0..10 {
+                let (sum, carry) = r.overflowing_add(rem);
+                if carry || sum >= den {
+                    r = sum.wrapping_sub(den);
+                    digit += 1;
+                } else {
+                    r = sum;
+                }
+            }
+            frac = 10 * frac + digit;
+            rem = r;
+        }
+        // Round half to even: rem / den against 1/2, compared as rem against den − rem.
+        let up = den - rem;
+        if rem > up || (rem == up && frac % 2 == 1) {
+            frac += 1;
+            if frac == 1_000_000 {
+                frac = 0;
+                int += 1;
+            }
         }
         let sign = if self.num < 0 { "-" } else { "" };
-        // q / 10⁶ ≤ ⌈|num| / den⌉ ≤ 2⁶³ and q mod 10⁶ < 10⁶: integer formatting of u64 and
-        // u32 (smaller than u128's in the WebAssembly build).
-        write!(w, "{sign}{}.{:06}", (q / SCALE) as u64, (q % SCALE) as u32)
+        write!(w, "{sign}{int}.{frac:06}")
     }
 
     /// Exact comparison of a finite `x` with this rational.

@@ -466,6 +466,10 @@ fn decimal6_matches_float_formatting_of_every_end() {
         (5, 2_000_000, "0.000002"),
         (-1, 3_000_000, "-0.000000"),
         (2_999_999_999, 1_000_000_000, "3.000000"),
+        (-19_999_995, 10_000_000, "-2.000000"),
+        (i64::MIN, 1, "-9223372036854775808.000000"),
+        (i64::MAX, u64::MAX, "0.500000"),
+        (i64::MAX - 1, u64::MAX, "0.500000"),
     ];
     for (num, den, text) in cases {
         assert_eq!(decimal6(Ratio::new(num, den)), text, "{num}/{den}");
