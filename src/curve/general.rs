@@ -109,9 +109,15 @@ impl<P: Point> Curve<P> {
         &self.bezier[..=self.degree]
     }
 
-    /// The point at `t` (Volk–Schumaker on the Bézier polygon).
+    /// The point at `t`: for a Wang-Ball curve the native scheme on the control points
+    /// ([`algorithms::eval_wang_ball`](crate::algorithms::eval_wang_ball), `⌊3n/2⌋`
+    /// interpolations; measured ~3× faster than Horner at every degree, BENCHMARKS.md), for
+    /// every other family Volk–Schumaker on the cached Bézier polygon.
     #[inline]
     pub fn eval(&self, t: P::Scalar) -> P {
+        if self.family == Family::WangBall {
+            return crate::algorithms::wang_ball_eval_unchecked(self.points(), t);
+        }
         horner_unchecked(self.bezier_points(), t)
     }
 
@@ -124,6 +130,42 @@ impl<P: Point> Curve<P> {
     #[inline]
     pub fn deriv(&self, t: P::Scalar) -> P {
         horner_deriv_unchecked(self.bezier_points(), t)
+    }
+
+    /// `out[j] = eval(ts[j])` for every parameter, vectorized and allocation-free
+    /// ([`crate::batch`]). Errors with [`Error::Length`] if `out.len() != ts.len()`.
+    #[inline]
+    pub fn eval_many(&self, ts: &[P::Scalar], out: &mut [P]) -> Result<(), Error> {
+        crate::batch::check_batch(ts, out)?;
+        crate::batch::eval_many_unchecked::<P, { crate::batch::DYNAMIC }>(
+            self.bezier_points(),
+            ts,
+            out,
+        );
+        Ok(())
+    }
+
+    /// `out[j] = deriv(ts[j])` for every parameter ([`crate::batch`]). Errors with
+    /// [`Error::Length`] if `out.len() != ts.len()`.
+    #[inline]
+    pub fn deriv_many(&self, ts: &[P::Scalar], out: &mut [P]) -> Result<(), Error> {
+        crate::batch::check_batch(ts, out)?;
+        crate::batch::deriv_many_unchecked::<P, { crate::batch::DYNAMIC }>(
+            self.bezier_points(),
+            ts,
+            out,
+        );
+        Ok(())
+    }
+
+    /// `out[i] = eval(i / (len − 1))` with `len = out.len()`; `len = 1` samples `t = 0`
+    /// ([`crate::batch::sample_uniform`]).
+    #[inline]
+    pub fn sample_uniform(&self, out: &mut [P]) {
+        crate::batch::sample_uniform_unchecked::<P, { crate::batch::DYNAMIC }>(
+            self.bezier_points(),
+            out,
+        );
     }
 
     /// The derivative curve (hodograph) as a Bézier curve of degree `n − 1`; for `n = 1` the

@@ -18,6 +18,8 @@ pub enum Command {
     Demo(DemoOptions),
     /// `cargo xtask figures`.
     Figures,
+    /// `cargo xtask bench-compare …` (options parsed by [`crate::bench_compare::run`]).
+    BenchCompare(Vec<String>),
     /// `cargo xtask serve [--dir DIR] [--port N]`.
     Serve {
         /// Directory to serve (default `target/demo`).
@@ -49,6 +51,8 @@ pub struct DemoOptions {
     pub port: u16,
     /// Serve `target/demo/` as it is, without writing figures or assembling it.
     pub no_build: bool,
+    /// Write the figures and assemble `target/demo/`, then exit without serving.
+    pub build_only: bool,
 }
 
 impl Default for DemoOptions {
@@ -56,6 +60,7 @@ impl Default for DemoOptions {
         DemoOptions {
             port: DEFAULT_PORT,
             no_build: false,
+            build_only: false,
         }
     }
 }
@@ -102,6 +107,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command> {
     };
     match command.as_str() {
         "help" | "-h" | "--help" => Ok(Command::Help),
+        "bench-compare" => Ok(Command::BenchCompare(args.collect())),
         "test" => {
             let mut opts = TestOptions::default();
             while let Some(arg) = args.next() {
@@ -122,6 +128,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command> {
                 match split_flag(&arg) {
                     ("--port", v) => opts.port = port("--port", &value("--port", v, &mut args)?)?,
                     ("--no-build", None) => opts.no_build = true,
+                    ("--build-only", None) => opts.build_only = true,
                     _ => return Err(format!("demo: unknown argument {arg:?}").into()),
                 }
             }
@@ -183,10 +190,20 @@ mod tests {
         let want = Command::Demo(DemoOptions {
             port: 9000,
             no_build: false,
+            build_only: false,
         });
         assert_eq!(p(&["demo", "--port", "9000"]).unwrap(), want);
         assert_eq!(p(&["demo", "--port=9000"]).unwrap(), want);
         assert_eq!(p(&["demo"]).unwrap(), Command::Demo(DemoOptions::default()));
+        let build_only = Command::Demo(DemoOptions {
+            port: 0,
+            no_build: false,
+            build_only: true,
+        });
+        assert_eq!(
+            p(&["demo", "--build-only", "--port", "0"]).unwrap(),
+            build_only
+        );
     }
 
     #[test]
