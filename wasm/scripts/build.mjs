@@ -47,7 +47,15 @@ if (!crate || !core) throw new Error('cargo metadata lists no ballcurve-wasm / b
 // opt-level (smaller, but evalMany is markedly slower); default: the release profile (3).
 // panic = "abort": the wrapper never panics on any input (every export returns Result), so
 // the unwinding and panic-message machinery is dead weight in the .wasm.
-const cargoEnv = { ...process.env, CARGO_PROFILE_RELEASE_PANIC: 'abort' };
+// -inline-threshold=25 (LLVM's default at opt-level 3: 250) keeps opt-level 3 but stops LLVM
+// from inlining every cold core function (constructors, conversions, splitting) into each
+// export: 17 KiB smaller. The hot loops are #[inline(always)]/small and still inlined;
+// evalMany is as fast as with the default threshold (same-run comparison in wasm/README.md).
+const cargoEnv = {
+  ...process.env,
+  CARGO_PROFILE_RELEASE_PANIC: 'abort',
+  RUSTFLAGS: [process.env.RUSTFLAGS, '-C llvm-args=-inline-threshold=25'].filter(Boolean).join(' '),
+};
 const optLevel = process.env.BALLCURVE_WASM_OPT_LEVEL;
 if (optLevel) {
   if (!['0', '1', '2', '3', 's', 'z'].includes(optLevel)) {
@@ -83,7 +91,9 @@ for (const [dir, target] of [['web', 'web'], ['cjs', 'nodejs']]) {
     '--typescript', '--weak-refs', input,
   ]);
   const wasm = join(outDir, `${outName}_bg.wasm`);
-  run(wasmOpt, ['-O3', ...features, wasm, '-o', wasm]);
+  // --merge-similar-functions: one body for functions differing only in constants (the
+  // 2D/3D and alpha/beta copies of cold code); --converge: repeat until no further gain.
+  run(wasmOpt, ['-O3', '--merge-similar-functions', '--converge', ...features, wasm, '-o', wasm]);
   const bytes = readFileSync(wasm);
   sizes.push({ file: `pkg/${dir}/${outName}_bg.wasm`, raw: bytes.length, gzip: gzipSync(bytes, { level: 9 }).length });
 }
