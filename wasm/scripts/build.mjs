@@ -50,7 +50,7 @@ if (!crate || !core) throw new Error('cargo metadata lists no ballcurve-wasm / b
 // -inline-threshold=25 (LLVM's default at opt-level 3: 250) keeps opt-level 3 but stops LLVM
 // from inlining every cold core function (constructors, conversions, splitting) into each
 // export: 17 KiB smaller. The hot loops are #[inline(always)]/small and still inlined;
-// evalMany is as fast as with the default threshold (same-run comparison in wasm/README.md).
+// evalMany is as fast as with the default threshold (same-run comparison, branch wasmsize).
 const cargoEnv = {
   ...process.env,
   CARGO_PROFILE_RELEASE_PANIC: 'abort',
@@ -152,7 +152,9 @@ copyFileSync(join(crateDir, 'README.md'), join(pkgDir, 'README.md'));
 for (const s of sizes) {
   console.log(`${s.file}: ${s.raw} bytes raw (${(s.raw / 1024).toFixed(1)} KiB), ${s.gzip} bytes gzipped (${(s.gzip / 1024).toFixed(1)} KiB)`);
 }
-// The size budget of issue 4: 64 KiB raw. Reported, not enforced (see wasm/README.md, "Size").
+// The size budget of issue 4: 64 KiB raw. Reported, not yet enforced: at opt-level 3 the
+// .wasm is ~103 KiB (and ~94 KiB even at opt-level z); the rest is the 2D/3D and per-class
+// monomorphised curve code, which sharing (one point type for every dimension) would remove.
 const budget = 64 * 1024;
 for (const s of sizes) {
   if (s.raw > budget) console.warn(`warning: ${s.file} is ${s.raw} bytes, over the ${budget}-byte budget`);
