@@ -42,6 +42,7 @@
 use core::cmp::Ordering;
 use core::fmt;
 
+use crate::basis::MAX_DEGREE;
 use crate::error::Error;
 use crate::math::{binomial, gcd};
 
@@ -298,14 +299,23 @@ impl fmt::Display for Interval {
 
 const ONE: Bound = Bound::Closed(Ratio { num: 1, den: 1 });
 
+/// The empty interval `(1, 1)`, returned for unsupported degrees (`n >` [`MAX_DEGREE`]).
+pub const EMPTY: Interval = Interval {
+    lo: Bound::Open(Ratio { num: 1, den: 1 }),
+    hi: Bound::Open(Ratio { num: 1, den: 1 }),
+};
+
 /// Admissible `α` for the degree-`n` α family `(1 − α) W + α S` (module docs).
-/// `n = 6`: `(−2/3, 1]`.
+/// `n = 6`: `(−2/3, 1]`. [`EMPTY`] for `n >` [`MAX_DEGREE`].
 ///
 /// ```
 /// let i = ballcurve::domain::alpha(6);
 /// assert!(i.contains(-0.66) && i.contains(1.0) && !i.contains(-0.6667) && !i.contains(1.01));
 /// ```
 pub const fn alpha(n: usize) -> Interval {
+    if n > MAX_DEGREE {
+        return EMPTY;
+    }
     if n <= 3 {
         return Interval::ALL;
     }
@@ -319,13 +329,16 @@ pub const fn alpha(n: usize) -> Interval {
 }
 
 /// Admissible `β` for the degree-`n` β family `(1 − β) S + β B` (module docs).
-/// `n = 6`: `(−2, 1]`.
+/// `n = 6`: `(−2, 1]`. [`EMPTY`] for `n >` [`MAX_DEGREE`].
 ///
 /// ```
 /// let i = ballcurve::domain::beta(6);
 /// assert!(i.contains(-1.99) && !i.contains(-2.0) && i.contains(1.0) && !i.contains(f64::NAN));
 /// ```
 pub const fn beta(n: usize) -> Interval {
+    if n > MAX_DEGREE {
+        return EMPTY;
+    }
     if n <= 2 {
         return Interval::ALL;
     }
@@ -385,6 +398,15 @@ mod tests {
         assert_eq!(Ratio::new(-1, 3).cmp_f64(-5e-324), Ordering::Less);
         assert_eq!(Ratio::new(0, 1).cmp_f64(-0.0), Ordering::Equal);
         assert_eq!(Ratio::new(3, 1).cmp_f64(1e300), Ordering::Less);
+    }
+
+    #[test]
+    fn unsupported_degrees_are_empty() {
+        for n in [25, 63, 64, 1000, usize::MAX] {
+            assert_eq!(alpha(n), EMPTY);
+            assert_eq!(beta(n), EMPTY);
+        }
+        assert!(!EMPTY.contains(1.0) && !EMPTY.contains(0.5));
     }
 
     #[test]

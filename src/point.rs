@@ -94,10 +94,12 @@ pub trait Point:
     fn coord(&self, k: usize) -> Self::Scalar;
     /// Sets coordinate `k` (`k < DIM`); out-of-range `k` is ignored.
     fn set_coord(&mut self, k: usize, v: Self::Scalar);
-    /// Affine combination `(1 − t)·self + t·other`, computed as `self + t·(other − self)`.
+    /// Affine combination `(1 − t)·self + t·other`, computed in that form so that `t = 0`
+    /// gives `self` and `t = 1` gives `other` exactly (the form `self + t·(other − self)`
+    /// is not exact at `t = 1`).
     #[inline(always)]
     fn lerp_to(self, other: Self, t: Self::Scalar) -> Self {
-        self + (other - self) * t
+        self * (<Self::Scalar as Scalar>::ONE - t) + other * t
     }
 }
 

@@ -238,12 +238,12 @@ fn operation_counts() {
             "n = {n}"
         );
         // derivatives: each interpolation of (value, derivative) pairs is
-        // diff = b − a, a + diff·t, diff + lerp(a', b', t)
+        // lerp(a, b, t) and (b − a) + lerp(a', b', t)
         let per = |k| Counts {
-            lerp: k,
-            add: 2 * k,
+            lerp: 2 * k,
+            add: k,
             sub: k,
-            mul: k,
+            mul: 0,
             scalar: 0,
         };
         assert_eq!(count(|| deriv_wang_ball(&p, t)), per(wang_lerps(n)));

@@ -137,10 +137,9 @@ impl<P: Point> Interp for Jet<P> {
     type S = P::Scalar;
     #[inline(always)]
     fn lerp(self, other: Self, t: P::Scalar) -> Self {
-        let diff = other.v - self.v;
         Jet {
-            v: self.v + diff * t,
-            d: diff + self.d.lerp_to(other.d, t),
+            v: self.v.lerp_to(other.v, t),
+            d: (other.v - self.v) + self.d.lerp_to(other.d, t),
         }
     }
 }

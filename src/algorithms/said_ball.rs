@@ -114,9 +114,8 @@ pub(crate) fn eval_unchecked<P: Point>(points: &[P], t: P::Scalar) -> P {
 
 /// The point and first derivative `(c(t), c'(t))` of a Said-Ball curve: the same recursion on
 /// (point, derivative) pairs. Each interpolation `(1 − t)a + t b` also yields
-/// `(b − a) + (1 − t)a' + t b'`: one interpolation of the derivatives, one subtraction, one
-/// product and two sums (7 point operations instead of 3), as many times as
-/// [`eval_said_ball`] interpolates.
+/// `(b − a) + (1 − t)a' + t b'`: one interpolation of the points, one of the derivatives, one
+/// subtraction and one sum, as many times as [`eval_said_ball`] interpolates.
 ///
 /// ```
 /// use ballcurve::algorithms;

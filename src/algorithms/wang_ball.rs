@@ -73,7 +73,7 @@ pub(crate) fn eval_unchecked<P: Point>(points: &[P], t: P::Scalar) -> P {
 /// The point and the first derivative `(c(t), c'(t))` of a Wang-Ball curve, by the same
 /// scheme run on (point, derivative) pairs: each interpolation `(1 − t)a + t b` also yields
 /// `(b − a) + (1 − t)a' + t b'`, so the cost is `⌊3n/2⌋` interpolations of points,
-/// `⌊3n/2⌋` of derivatives and `⌊3n/2⌋` additions.
+/// `⌊3n/2⌋` of derivatives, `⌊3n/2⌋` subtractions and `⌊3n/2⌋` additions.
 ///
 /// ```
 /// use ballcurve::algorithms;

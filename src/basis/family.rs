@@ -171,7 +171,7 @@ impl Family {
     ) {
         if n > MAX_DEGREE {
             out.iter_mut()
-                .take(n + 1)
+                .take(n.saturating_add(1))
                 .for_each(|o| *o = S::from_f64(f64::NAN));
             return;
         }

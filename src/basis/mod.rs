@@ -136,8 +136,8 @@ impl Monomial {
     /// the common denominator `C(n, j)` (0 outside `a ≤ j ≤ n − b`; `n ≤ 24` assumed).
     #[inline]
     pub(crate) fn bernstein_numerator(self, n: usize, j: usize) -> u64 {
-        let k = self.t_pow + self.s_pow;
-        if j < self.t_pow || j + self.s_pow > n || k > n {
+        let k = self.t_pow.saturating_add(self.s_pow);
+        if j < self.t_pow || j.saturating_add(self.s_pow) > n || k > n {
             return 0;
         }
         self.coeff * crate::math::binomial(n - k, j - self.t_pow)

@@ -20,6 +20,8 @@ pub enum Command {
     Figures,
     /// `cargo xtask bench-compare …` (options parsed by [`crate::bench_compare::run`]).
     BenchCompare(Vec<String>),
+    /// `cargo xtask accuracy …` (options parsed by [`crate::accuracy::run`]).
+    Accuracy(Vec<String>),
     /// `cargo xtask serve [--dir DIR] [--port N]`.
     Serve {
         /// Directory to serve (default `target/demo`).
@@ -108,6 +110,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command> {
     match command.as_str() {
         "help" | "-h" | "--help" => Ok(Command::Help),
         "bench-compare" => Ok(Command::BenchCompare(args.collect())),
+        "accuracy" => Ok(Command::Accuracy(args.collect())),
         "test" => {
             let mut opts = TestOptions::default();
             while let Some(arg) = args.next() {

@@ -52,6 +52,7 @@ commands:
   bench-compare  measure eval_many, wasm and the peers (Python bezier, bezier-js) in one run
               --quick, --reps N, --sizes A,B, --no-python, --no-node, --no-wasm,
               --svg PATH, --strict (fail when a target is missed)
+  accuracy  measure every evaluation path against exact arithmetic; writes ACCURACY.md
   help      print this message
 ";
 
@@ -77,6 +78,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = String>) -> ExitCode {
         Ok(cli::Command::Demo(opts)) => demo::run(&root, &opts),
         Ok(cli::Command::Figures) => figures::generate(&root).map(|_| ()),
         Ok(cli::Command::BenchCompare(args)) => bench_compare::run(&args).map_err(Into::into),
+        Ok(cli::Command::Accuracy(args)) => accuracy::run(&args).map_err(Into::into),
         Ok(cli::Command::Serve { dir, port }) => {
             let dir = dir.unwrap_or_else(|| root.join("target").join("demo"));
             serve::serve_dir(&dir, port)
