@@ -208,33 +208,38 @@ fn operation_counts() {
             "n = {n}"
         );
         assert_eq!(h.scalar, n + 2, "n = {n}");
-        // α native: Wang-Ball + Said-Ball + (1−α)·W + α·S
+        // α native: Wang-Ball + Said-Ball + (1−α)·W + α·S; for n ≤ 3 the two bases coincide
+        // and Wang-Ball alone is evaluated.
         let a = count(|| eval_native(Family::Alpha(0.5), &p, t));
-        assert_eq!(
-            a,
+        let a_expected = if n <= 3 {
+            only_lerps(wang_lerps(n))
+        } else {
             Counts {
                 lerp: wang_lerps(n) + said_lerps(n),
                 add: 1,
                 mul: 2,
                 ..Counts::default()
-            },
-            "n = {n}"
-        );
-        // β native: Said-Ball + Horner + blend
+            }
+        };
+        assert_eq!(a, a_expected, "n = {n}");
+        // β native: Said-Ball + Horner + blend; for n ≤ 2 Said-Ball alone.
         let b = count(|| eval_native(Family::Beta(0.5), &p, t));
-        assert_eq!(
-            (b.lerp, b.add, b.sub, b.mul),
-            (said_lerps(n), n + 1, 0, 2 * n + 3),
-            "n = {n}"
-        );
+        let b_expected = if n <= 2 {
+            (said_lerps(n), 0, 0, 0)
+        } else {
+            (said_lerps(n), n + 1, 0, 2 * n + 3)
+        };
+        assert_eq!((b.lerp, b.add, b.sub, b.mul), b_expected, "n = {n}");
         // α = 0 is Wang-Ball alone, β = 1 Bézier alone (weight 0 skipped, weight 1 unscaled)
         assert_eq!(
             count(|| eval_native(Family::Alpha(0.0), &p, t)),
             only_lerps(wang_lerps(n))
         );
+        // (for n ≤ 2 Said-Ball = Bernstein and the Said-Ball scheme is used)
+        let b1 = if n <= 2 { only_lerps(said_lerps(n)) } else { h };
         assert_eq!(
             count(|| eval_native(Family::Beta(1.0), &p, t)),
-            h,
+            b1,
             "n = {n}"
         );
         // derivatives: each interpolation of (value, derivative) pairs is

@@ -79,9 +79,9 @@ pub(crate) fn native_unchecked<P: Point>(family: Family, points: &[P], t: P::Sca
         Family::WangBall => wang_ball::eval_unchecked(points, t),
         Family::SaidBall => said_ball::eval_unchecked(points, t),
         Family::Bernstein => horner_unchecked(points, t),
-        Family::Alpha(_) | Family::Beta(_) => {
-            blend_parts(family, |k| classic_unchecked(k, points, t))
-        }
+        Family::Alpha(_) | Family::Beta(_) => blend_parts(family, points.len() - 1, |k| {
+            classic_unchecked(k, points, t)
+        }),
     }
 }
 
@@ -101,15 +101,18 @@ pub(crate) fn native_unchecked<P: Point>(family: Family, points: &[P], t: P::Sca
 pub fn deriv_native<P: Point>(family: Family, points: &[P], t: P::Scalar) -> Result<P, Error> {
     let n = check_points("points", points)?;
     super::validate(family, n)?;
-    Ok(blend_parts(family, |k| {
+    Ok(blend_parts(family, n, |k| {
         classic_deriv_unchecked(k, points, t)
     }))
 }
 
 /// `w₀·part(K₀) + w₁·part(K₁)` over `family.blend()`; a part of weight 0 is skipped and a
 /// weight 1 is not multiplied, so a classic family (and `α`, `β` ∈ {0, 1}) costs one part.
+/// Where the two blended bases coincide at degree `n` (α: `n ≤ 3`, β: `n ≤ 2`, where every
+/// parameter is admissible) the blend is that basis itself: one part, unweighted, so a huge
+/// parameter cannot amplify the two parts' rounding differences.
 #[inline(always)]
-fn blend_parts<P: Point>(family: Family, part: impl Fn(Classic) -> P) -> P {
+fn blend_parts<P: Point>(family: Family, n: usize, part: impl Fn(Classic) -> P) -> P {
     let weighted = |w: f64, k: Classic| {
         let v = part(k);
         if w == 1.0 {
@@ -118,6 +121,10 @@ fn blend_parts<P: Point>(family: Family, part: impl Fn(Classic) -> P) -> P {
             v * P::Scalar::from_f64(w)
         }
     };
+    let [(_, k0), (_, k1)] = family.blend();
+    if (0..=n).all(|i| k0.term(n, i) == k1.term(n, i)) {
+        return part(k0);
+    }
     match family.blend() {
         [(w0, k0), (0.0, _)] => weighted(w0, k0),
         [(0.0, _), (w1, k1)] => weighted(w1, k1),
