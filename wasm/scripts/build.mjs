@@ -55,6 +55,13 @@ if (optLevel) {
   }
   cargoEnv.CARGO_PROFILE_RELEASE_OPT_LEVEL = optLevel;
 }
+// wasm SIMD (simd128; Node >= 16.4 and every current browser): the batch kernel of evalMany
+// runs on f64x2 lanes. On by default (faster: wasm/README.md, "Performance");
+// BALLCURVE_WASM_SIMD=0 builds the scalar .wasm for engines without SIMD.
+const simd = process.env.BALLCURVE_WASM_SIMD !== '0';
+if (simd) {
+  cargoEnv.RUSTFLAGS = [process.env.RUSTFLAGS, '-C target-feature=+simd128'].filter(Boolean).join(' ');
+}
 run('cargo', ['build', '-p', 'ballcurve-wasm', '--target', 'wasm32-unknown-unknown', '--release'], {
   stdio: ['ignore', 'inherit', 'inherit'],
   env: cargoEnv,
@@ -73,6 +80,7 @@ const features = [
   '--enable-sign-ext',
   '--enable-reference-types',
   '--enable-multivalue',
+  ...(simd ? ['--enable-simd'] : []),
 ];
 
 const sizes = [];

@@ -5,9 +5,40 @@ use ballcurve::glam::{DVec2, DVec3};
 use ballcurve::Family;
 use wasm_bindgen::prelude::*;
 
-use crate::args::{degree_arg, family_arg, numbers, space_of, Space};
+use js_sys::Float64Array;
+
+use crate::args::{check_finite, degree_arg, family_arg, numbers, space_of, Space};
 use crate::error::Error;
 use crate::flat::{on_dim, read_points, read_sextic, Dim};
+
+/// `many(ts)` written into the caller's `out`: the body of `evalManyInto` / `derivManyInto`.
+///
+/// Checks `ts` (finite) and `out.length == ts.length · dim` before computing anything, so a
+/// refused call leaves `out` untouched; the result is copied into `out` with one
+/// `TypedArray.prototype.set` (no JavaScript array is created).
+fn many_into(
+    ts: &JsValue,
+    out: &Float64Array,
+    dim: usize,
+    many: impl Fn(&[f64]) -> Result<Vec<f64>, Error>,
+) -> Result<(), Error> {
+    let ts = numbers("ts", ts)?;
+    check_finite("ts", &ts)?;
+    let expected = ts
+        .len()
+        .checked_mul(dim)
+        .ok_or(Error::OutOfMemory(usize::MAX))?;
+    let actual = out.length() as usize;
+    if actual != expected {
+        return Err(Error::Core(ballcurve::Error::Length {
+            name: "out",
+            expected,
+            actual,
+        }));
+    }
+    out.copy_from(&many(&ts)?);
+    Ok(())
+}
 
 /// The methods every curve class shares, documented once.
 macro_rules! curve_methods {
@@ -32,8 +63,9 @@ macro_rules! curve_methods {
 
             /// The points at every parameter of `ts`, as one flat
             /// `Float64Array(ts.length * dim)`: `[x(t₀), y(t₀), (z(t₀),) x(t₁), …]`. Equal to
-            /// calling `eval` for each `t`, in one call. Throws `RangeError` naming the first
-            /// non-finite entry of `ts`.
+            /// calling `eval` for each `t` up to rounding (it runs the core's vectorised batch
+            /// kernel, `ballcurve::batch`: within a few `10⁻¹⁵` of the polygon's size), in one
+            /// call. Throws `RangeError` naming the first non-finite entry of `ts`.
             #[wasm_bindgen(js_name = evalMany)]
             pub fn eval_many(
                 &self,
@@ -49,6 +81,29 @@ macro_rules! curve_methods {
                 #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] ts: &JsValue,
             ) -> Result<Vec<f64>, Error> {
                 self.inner.deriv_many(&numbers("ts", ts)?)
+            }
+
+            /// `evalMany(ts)` written into `out`, a `Float64Array(ts.length * dim)` the caller
+            /// owns and may reuse between calls (no result array is created). Throws
+            /// `RangeError` naming the first non-finite entry of `ts`, or if `out.length` is not
+            /// `ts.length * dim`; `out` is then unchanged.
+            #[wasm_bindgen(js_name = evalManyInto)]
+            pub fn eval_many_into(
+                &self,
+                #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] ts: &JsValue,
+                out: &Float64Array,
+            ) -> Result<(), Error> {
+                many_into(ts, out, self.inner.dim(), |ts| self.inner.eval_many(ts))
+            }
+
+            /// `derivMany(ts)` written into `out`, like `evalManyInto`.
+            #[wasm_bindgen(js_name = derivManyInto)]
+            pub fn deriv_many_into(
+                &self,
+                #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] ts: &JsValue,
+                out: &Float64Array,
+            ) -> Result<(), Error> {
+                many_into(ts, out, self.inner.dim(), |ts| self.inner.deriv_many(ts))
             }
 
             /// The equivalent Bézier control points `V = P·M` (paper eq. 6 and 14 for the sextic

@@ -53,13 +53,52 @@ pub(crate) fn to_flat<P: Flat>(pts: &[P]) -> Vec<f64> {
     out
 }
 
-/// `f(t)` for every `t` of `ts`, flat: the loop behind `evalMany` and `derivMany`.
+/// Points evaluated per call of the core's batch kernel: the stack buffer of [`sample_into`]
+/// (a multiple of [`ballcurve::batch::LANES`]; 64 `DVec3` are 1.5 KiB).
+const CHUNK: usize = 64;
+
+/// `f` for every parameter of `ts`, flat, into `out`: the loop behind `evalMany`,
+/// `evalManyInto` and their `deriv` twins.
 ///
-/// All `ts` are checked first, then the output is allocated once (fallibly) and filled in one
-/// pass without bounds checks; `f` is inlined, so for a curve this is a Horner loop over the
-/// cached Bézier polygon. Generic over the point type so a SIMD point type can reuse it.
-#[inline]
-pub(crate) fn sample<P: Flat>(ts: &[f64], f: impl Fn(f64) -> P) -> Result<Vec<f64>, Error> {
+/// All `ts` are checked first (a NaN or infinite entry is a `RangeError` naming its index),
+/// then `out.len() == ts.len() · P::DIM`; only then is anything written. `f` is the core's
+/// vectorised batch kernel (`eval_many` / `deriv_many`), run on chunks of [`CHUNK`]
+/// parameters into a stack buffer of points whose coordinates are then copied to `out`, so
+/// nothing is allocated and no point type is reinterpreted as floats.
+pub(crate) fn sample_into<P: Flat>(
+    ts: &[f64],
+    out: &mut [f64],
+    f: impl Fn(&[f64], &mut [P]) -> Result<(), ballcurve::Error>,
+) -> Result<(), Error> {
+    check_finite("ts", ts)?;
+    let expected = ts
+        .len()
+        .checked_mul(P::DIM)
+        .ok_or(Error::OutOfMemory(usize::MAX))?;
+    if out.len() != expected {
+        return Err(Error::Core(ballcurve::Error::Length {
+            name: "out",
+            expected,
+            actual: out.len(),
+        }));
+    }
+    let mut buf = [P::ORIGIN; CHUNK];
+    for (tc, oc) in ts.chunks(CHUNK).zip(out.chunks_mut(CHUNK * P::DIM)) {
+        let pts = buf.get_mut(..tc.len()).unwrap_or_default();
+        f(tc, pts)?;
+        for (p, o) in pts.iter().zip(oc.chunks_exact_mut(P::DIM)) {
+            p.write(o);
+        }
+    }
+    Ok(())
+}
+
+/// Like [`sample_into`], into a new array of `ts.len() · P::DIM` numbers (allocated once,
+/// fallibly, after `ts` is checked).
+pub(crate) fn sample<P: Flat>(
+    ts: &[f64],
+    f: impl Fn(&[f64], &mut [P]) -> Result<(), ballcurve::Error>,
+) -> Result<Vec<f64>, Error> {
     check_finite("ts", ts)?;
     let len = ts
         .len()
@@ -69,9 +108,7 @@ pub(crate) fn sample<P: Flat>(ts: &[f64], f: impl Fn(f64) -> P) -> Result<Vec<f6
     out.try_reserve_exact(len)
         .map_err(|_| Error::OutOfMemory(len))?;
     out.resize(len, 0.0);
-    for (t, o) in ts.iter().zip(out.chunks_exact_mut(P::DIM)) {
-        f(*t).write(o);
-    }
+    sample_into(ts, &mut out, f)?;
     Ok(out)
 }
 
@@ -85,6 +122,10 @@ pub(crate) trait Shape<P: Flat> {
     fn at(&self, t: f64) -> P;
     /// The first derivative at `t`.
     fn deriv_at(&self, t: f64) -> P;
+    /// `out[j]` = the point at `ts[j]`, by the core's batch kernel.
+    fn at_many(&self, ts: &[f64], out: &mut [P]) -> Result<(), ballcurve::Error>;
+    /// `out[j]` = the first derivative at `ts[j]`, by the core's batch kernel.
+    fn deriv_at_many(&self, ts: &[f64], out: &mut [P]) -> Result<(), ballcurve::Error>;
     /// The de Casteljau triangle at `t`, level by level, flat.
     fn triangle(&self, t: f64) -> Vec<f64>;
     /// The two halves of a subdivision at `t`.
@@ -112,6 +153,14 @@ macro_rules! impl_shape {
             #[inline(always)]
             fn deriv_at(&self, t: f64) -> P {
                 self.deriv(t)
+            }
+            #[inline(always)]
+            fn at_many(&self, ts: &[f64], out: &mut [P]) -> Result<(), ballcurve::Error> {
+                self.eval_many(ts, out)
+            }
+            #[inline(always)]
+            fn deriv_at_many(&self, ts: &[f64], out: &mut [P]) -> Result<(), ballcurve::Error> {
+                self.deriv_many(ts, out)
             }
             fn triangle(&self, t: f64) -> Vec<f64> {
                 to_flat(self.construction(t).points())
@@ -180,11 +229,11 @@ impl<A: Shape<DVec2>, B: Shape<DVec3>> Dim<A, B> {
     }
 
     pub(crate) fn eval_many(&self, ts: &[f64]) -> Result<Vec<f64>, Error> {
-        on_dim!(self, c => sample(ts, |t| c.at(t)))
+        on_dim!(self, c => sample(ts, |t, o| c.at_many(t, o)))
     }
 
     pub(crate) fn deriv_many(&self, ts: &[f64]) -> Result<Vec<f64>, Error> {
-        on_dim!(self, c => sample(ts, |t| c.deriv_at(t)))
+        on_dim!(self, c => sample(ts, |t, o| c.deriv_at_many(t, o)))
     }
 
     pub(crate) fn construction(&self, t: f64) -> Result<Vec<f64>, Error> {

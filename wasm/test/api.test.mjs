@@ -1,5 +1,5 @@
 // The JS API of the built package against exact references derived by hand from SPEC §2–3
-// (and BigInt binomials), every error path, and evalMany ≡ eval.
+// (and BigInt binomials), every error path, and evalMany ≡ eval (up to rounding) ≡ evalManyInto.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
@@ -226,13 +226,54 @@ test('evalMany / derivMany equal repeated eval / deriv, for every class and dime
     const many = c.evalMany(ts);
     const dmany = c.derivMany(ts);
     assert.equal(many.length, ts.length * c.dim);
+    // evalMany runs the core's vectorised batch kernel (centred power form / Volk–Schumaker
+    // on lanes), eval the scalar Horner scheme: equal up to rounding, which scales with the
+    // Bézier polygon's size D (and n·D for the derivative); measured ≤ 2e-15·D here.
+    const D = Math.max(...c.toBezier().map(Math.abs));
     for (let k = 0; k < ts.length; k++) {
-      assert.deepEqual(many.subarray(k * c.dim, (k + 1) * c.dim), c.eval(ts[k]));
-      assert.deepEqual(dmany.subarray(k * c.dim, (k + 1) * c.dim), c.deriv(ts[k]));
+      const p = c.eval(ts[k]);
+      const d = c.deriv(ts[k]);
+      for (let i = 0; i < c.dim; i++) {
+        assert.ok(Math.abs(many[k * c.dim + i] - p[i]) <= 1e-14 * D, `evalMany[${k}] vs eval`);
+        assert.ok(Math.abs(dmany[k * c.dim + i] - d[i]) <= 1e-14 * c.degree * D, `derivMany[${k}] vs deriv`);
+      }
     }
+    // A parameter's result does not depend on its position in ts (nor on the array kind).
     assert.deepEqual(c.evalMany(Array.from(ts.subarray(0, 3))), many.subarray(0, 3 * c.dim));
+    assert.deepEqual(c.evalMany(ts.subarray(100, 101)), many.subarray(100 * c.dim, 101 * c.dim));
     assert.equal(c.evalMany(new Float64Array(0)).length, 0);
+    // evalManyInto / derivManyInto write exactly what evalMany / derivMany return.
+    const out = new Float64Array(ts.length * c.dim).fill(7);
+    assert.equal(c.evalManyInto(ts, out), undefined);
+    assert.deepEqual(out, many);
+    c.derivManyInto(Array.from(ts), out);
+    assert.deepEqual(out, dmany);
+    c.evalManyInto(new Float64Array(0), new Float64Array(0));
   }
+});
+
+test('evalManyInto / derivManyInto: bad out or ts throw RangeError, out unchanged, module usable', () => {
+  const c = new AlphaCurve(P(), 0.5);
+  const ts = new Float64Array([0, 0.25, 0.5, 1]);
+  for (const [name, f] of [['evalManyInto', (t, o) => c.evalManyInto(t, o)], ['derivManyInto', (t, o) => c.derivManyInto(t, o)]]) {
+    for (const len of [0, 7, 9, 16]) {
+      const out = new Float64Array(len).fill(3);
+      assert.throws(() => f(ts, out), (e) => e instanceof RangeError && /out has length \d+; expected 8/.test(e.message), `${name} out.length ${len}`);
+      assert.ok(out.every((v) => v === 3), `${name}: out unchanged`);
+    }
+    const out = new Float64Array(8).fill(3);
+    assert.throws(() => f(new Float64Array([0, NaN, 1, 0.5]), out), (e) => e instanceof RangeError && /ts\[1\] is not finite/.test(e.message));
+    assert.throws(() => f([0, 0.5, 1, -Infinity], out), (e) => e instanceof RangeError && /ts\[3\] is not finite/.test(e.message));
+    assert.ok(out.every((v) => v === 3), `${name}: out unchanged after a non-finite t`);
+    assert.throws(() => f('0.5', out), TypeError);
+    assert.throws(() => f(ts, [0, 0, 0, 0, 0, 0, 0, 0]), TypeError);
+  }
+  // Still usable: the same results as before the refused calls.
+  const out = new Float64Array(8);
+  c.evalManyInto(ts, out);
+  assert.deepEqual(out, c.evalMany(ts));
+  close(out.subarray(0, 2), [0, 0], 1e-15); // p(0) = P₀
+  close(out.subarray(6, 8), [6, 0], 1e-15); // p(1) = P₆
 });
 
 /** [description, thunk, error class, message pattern] for every error path. */
