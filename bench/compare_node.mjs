@@ -7,7 +7,9 @@
 // ALPHA: its α-B control points and α (for ballcurve's wasm `AlphaCurve`). Methods:
 // `bezier_js` (bezier-js `compute` per point), `js_horner` (a hand-written Volk–Schumaker
 // Horner loop on Float64Array), and `wasm_<label>` (ballcurve wasm `evalMany`) for each
-// wasm-bindgen `--target nodejs` package directory given. Parameters t_i = i/(N−1).
+// wasm-bindgen `--target nodejs` package directory given: `evalManyInto(ts, out)` into a
+// reused array when the package has it (then also `wasm_<label>_new_array`: `evalMany`).
+// Parameters t_i = i/(N−1).
 // `time` prints `RESULT method N median min max` (ns/point); `dump` writes OUT_PREFIX.method.bin
 // (f64 little-endian x,y pairs).
 import { createRequire } from 'node:module';
@@ -86,7 +88,13 @@ for (const arg of wasmArgs) {
   const [dir, label] = arg.split('=');
   const wasm = require(path.resolve(dir, 'ballcurve_wasm.js'));
   const curve = new wasm.AlphaCurve(pts, alpha);
-  methods.push([`wasm_${label}`, (ts) => curve.evalMany(ts)]);
+  if (typeof curve.evalManyInto === 'function') {
+    // The faster API (into the caller's reusable array); evalMany (a new array per call) too.
+    methods.push([`wasm_${label}`, (ts, out) => (curve.evalManyInto(ts, out), out)]);
+    methods.push([`wasm_${label}_new_array`, (ts) => curve.evalMany(ts)]);
+  } else {
+    methods.push([`wasm_${label}`, (ts) => curve.evalMany(ts)]);
+  }
 }
 
 if (mode === 'dump') {

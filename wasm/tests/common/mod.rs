@@ -162,11 +162,47 @@ fn eval_many_equals_eval() {
     let many = c.eval_many(&arr(&ts)).unwrap();
     let dmany = c.deriv_many(&arr(&ts)).unwrap();
     assert_eq!(many.len(), ts.len() * 3);
+    // evalMany runs the core's vectorised batch kernel, eval the scalar Horner scheme: equal
+    // up to rounding relative to the Bézier polygon's size D (n·D for the derivative).
+    let d = c.to_bezier().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
     for (k, t) in ts.iter().enumerate() {
-        assert_eq!(&many[3 * k..3 * k + 3], c.eval(*t).unwrap().as_slice());
-        assert_eq!(&dmany[3 * k..3 * k + 3], c.deriv(*t).unwrap().as_slice());
+        let (p, q) = (c.eval(*t).unwrap(), c.deriv(*t).unwrap());
+        for i in 0..3 {
+            assert!((many[3 * k + i] - p[i]).abs() <= 1e-14 * d, "evalMany[{k}]");
+            assert!(
+                (dmany[3 * k + i] - q[i]).abs() <= 6e-14 * d,
+                "derivMany[{k}]"
+            );
+        }
     }
     assert_eq!(c.eval_many(&arr(&[])).unwrap(), Vec::<f64>::new());
+    // evalManyInto / derivManyInto write the same numbers into the caller's array.
+    let out = js_sys::Float64Array::new_with_length(many.len() as u32);
+    c.eval_many_into(&arr(&ts), &out).unwrap();
+    assert_eq!(out.to_vec(), many);
+    c.deriv_many_into(&arr(&ts), &out).unwrap();
+    assert_eq!(out.to_vec(), dmany);
+}
+
+#[wasm_bindgen_test]
+fn eval_many_into_errors_leave_out_unchanged() {
+    let c = AlphaCurve::new(&arr(&ZIGZAG), 0.5).unwrap();
+    let ts = arr(&[0.0, 0.5, 1.0]);
+    for len in [0, 5, 7, 9] {
+        let out = js_sys::Float64Array::from(vec![3.0; len].as_slice());
+        assert_range(c.eval_many_into(&ts, &out), "out has length");
+        assert_range(c.deriv_many_into(&ts, &out), "expected 6");
+        assert!(out.to_vec().iter().all(|v| *v == 3.0));
+    }
+    let out = js_sys::Float64Array::from([3.0; 6].as_slice());
+    assert_range(
+        c.eval_many_into(&arr(&[0.0, f64::NAN, 1.0]), &out),
+        "ts[1] is not finite",
+    );
+    assert_type(c.deriv_many_into(&JsValue::NULL, &out), "ts must be");
+    assert!(out.to_vec().iter().all(|v| *v == 3.0));
+    c.eval_many_into(&ts, &out).unwrap();
+    assert_eq!(out.to_vec(), c.eval_many(&ts).unwrap());
 }
 
 #[wasm_bindgen_test]
