@@ -53,18 +53,19 @@ pub(crate) fn to_flat<P: Flat>(pts: &[P]) -> Vec<f64> {
     out
 }
 
-/// Points evaluated per call of the core's batch kernel: the stack buffer of [`sample_into`]
-/// (a multiple of [`ballcurve::batch::LANES`]; 64 `DVec3` are 1.5 KiB).
-const CHUNK: usize = 64;
+/// Most points evaluated per call of the core's batch kernel, the size of [`sample_into`]'s
+/// scratch buffer. The kernel computes its power-form coefficients once per call (a few
+/// hundred ns), so the chunks are long: 4096 `DVec3` are 96 KiB.
+const CHUNK: usize = 4096;
 
 /// `f` for every parameter of `ts`, flat, into `out`: the loop behind `evalMany`,
 /// `evalManyInto` and their `deriv` twins.
 ///
 /// All `ts` are checked first (a NaN or infinite entry is a `RangeError` naming its index),
 /// then `out.len() == ts.len() · P::DIM`; only then is anything written. `f` is the core's
-/// vectorised batch kernel (`eval_many` / `deriv_many`), run on chunks of [`CHUNK`]
-/// parameters into a stack buffer of points whose coordinates are then copied to `out`, so
-/// nothing is allocated and no point type is reinterpreted as floats.
+/// vectorised batch kernel (`eval_many` / `deriv_many`), run on chunks of at most [`CHUNK`]
+/// parameters into a scratch buffer of points (allocated once, fallibly) whose coordinates are
+/// then copied to `out`, so no point type is reinterpreted as floats.
 pub(crate) fn sample_into<P: Flat>(
     ts: &[f64],
     out: &mut [f64],
@@ -82,7 +83,11 @@ pub(crate) fn sample_into<P: Flat>(
             actual: out.len(),
         }));
     }
-    let mut buf = [P::ORIGIN; CHUNK];
+    let len = ts.len().min(CHUNK);
+    let mut buf = Vec::new();
+    buf.try_reserve_exact(len)
+        .map_err(|_| Error::OutOfMemory(len.saturating_mul(P::DIM)))?;
+    buf.resize(len, P::ORIGIN);
     for (tc, oc) in ts.chunks(CHUNK).zip(out.chunks_mut(CHUNK * P::DIM)) {
         let pts = buf.get_mut(..tc.len()).unwrap_or_default();
         f(tc, pts)?;
