@@ -68,7 +68,7 @@ if (optLevel) {
 // BALLCURVE_WASM_SIMD=0 builds the scalar .wasm for engines without SIMD.
 const simd = process.env.BALLCURVE_WASM_SIMD !== '0';
 if (simd) {
-  cargoEnv.RUSTFLAGS = [process.env.RUSTFLAGS, '-C target-feature=+simd128'].filter(Boolean).join(' ');
+  cargoEnv.RUSTFLAGS = `${cargoEnv.RUSTFLAGS} -C target-feature=+simd128`;
 }
 run('cargo', ['build', '-p', 'ballcurve-wasm', '--target', 'wasm32-unknown-unknown', '--release'], {
   stdio: ['ignore', 'inherit', 'inherit'],
