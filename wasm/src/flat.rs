@@ -98,13 +98,12 @@ pub(crate) fn sample_into<P: Flat>(
     Ok(())
 }
 
-/// Like [`sample_into`], into a new array of `ts.len() · P::DIM` numbers (allocated once,
-/// fallibly, after `ts` is checked).
+/// Like [`sample_into`] (which checks `ts`), into a new array of `ts.len() · P::DIM` numbers
+/// (allocated once, fallibly).
 pub(crate) fn sample<P: Flat>(
     ts: &[f64],
     f: impl Fn(&[f64], &mut [P]) -> Result<(), ballcurve::Error>,
 ) -> Result<Vec<f64>, Error> {
-    check_finite("ts", ts)?;
     let len = ts
         .len()
         .checked_mul(P::DIM)
