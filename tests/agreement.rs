@@ -75,9 +75,15 @@ fn from_flat<P: Point<Scalar = f64>>(xs: &[f64]) -> Vec<P> {
 }
 
 /// The outputs of one curve, as JSON fields.
+/// `eval_many` / `deriv_many` of a curve (the batch kernel, which the wasm `evalMany` uses).
+type Many<'a, P> = &'a dyn Fn(&[f64], &mut [P]) -> Result<(), ballcurve::Error>;
+
+#[allow(clippy::too_many_arguments)]
 fn curve_fields<P: Point<Scalar = f64>>(
     eval: impl Fn(f64) -> P,
     deriv: impl Fn(f64) -> P,
+    eval_many: Many<'_, P>,
+    deriv_many: Many<'_, P>,
     bezier: &[P],
     construction: &[P],
     split: Option<(Vec<P>, Vec<P>)>,
@@ -85,12 +91,18 @@ fn curve_fields<P: Point<Scalar = f64>>(
 ) -> String {
     let evals: Vec<String> = ts.iter().map(|&t| list(flat(&[eval(t)]))).collect();
     let derivs: Vec<String> = ts.iter().map(|&t| list(flat(&[deriv(t)]))).collect();
+    let mut many = vec![P::ORIGIN; ts.len()];
+    eval_many(ts, &mut many).unwrap();
+    let eval_many = list(flat(&many));
+    deriv_many(ts, &mut many).unwrap();
+    let deriv_many = list(flat(&many));
     let split = match split {
         Some((l, r)) => format!("[{},{}]", list(flat(&l)), list(flat(&r))),
         None => "null".into(),
     };
     format!(
-        "\"eval\":[{}],\"deriv\":[{}],\"bezier\":{},\"construction\":{},\"split\":{split}",
+        "\"eval\":[{}],\"deriv\":[{}],\"evalMany\":{eval_many},\"derivMany\":{deriv_many},\
+         \"bezier\":{},\"construction\":{},\"split\":{split}",
         evals.join(","),
         derivs.join(","),
         list(flat(bezier)),
@@ -139,6 +151,8 @@ fn case<P: Point<Scalar = f64>>(rng: &mut Rng, out: &mut String) -> usize {
             curve_fields(
                 |t| c.eval(t),
                 |t| c.deriv(t),
+                &|ts, out| c.eval_many(ts, out),
+                &|ts, out| c.deriv_many(ts, out),
                 &c.to_bezier(),
                 c.construction(t0).points(),
                 s,
@@ -154,6 +168,8 @@ fn case<P: Point<Scalar = f64>>(rng: &mut Rng, out: &mut String) -> usize {
             curve_fields(
                 |t| c.eval(t),
                 |t| c.deriv(t),
+                &|ts, out| c.eval_many(ts, out),
+                &|ts, out| c.deriv_many(ts, out),
                 &c.to_bezier(),
                 c.construction(t0).points(),
                 s,
@@ -169,6 +185,8 @@ fn case<P: Point<Scalar = f64>>(rng: &mut Rng, out: &mut String) -> usize {
             curve_fields(
                 |t| c.eval(t),
                 |t| c.deriv(t),
+                &|ts, out| c.eval_many(ts, out),
+                &|ts, out| c.deriv_many(ts, out),
                 c.bezier_points(),
                 c.construction(t0).points(),
                 s,

@@ -67,8 +67,8 @@ test(`native and wasm agree bit for bit on ${cases.length} curves`, () => {
       same(`${id} basis(${t})`, bc.basis(c.family, c.degree, t, p), c.basis[j]);
       same(`${id} basisDeriv(${t})`, bc.basisDeriv(c.family, c.degree, t, p), c.basisDeriv[j]);
     });
-    same(`${id} evalMany`, curve.evalMany(ts), c.eval.flat());
-    same(`${id} derivMany`, curve.derivMany(ts), c.deriv.flat());
+    same(`${id} evalMany`, curve.evalMany(ts), c.evalMany);
+    same(`${id} derivMany`, curve.derivMany(ts), c.derivMany);
     same(`${id} construction(${ts[0]})`, curve.construction(ts[0]), c.construction);
     same(`${id} basisMatrix`, bc.basisMatrix(c.family, c.degree, p), c.matrix);
     if (c.split !== null) {
