@@ -295,17 +295,29 @@ fn wasm_bindgen_test(ctx: &Ctx) -> Result {
         .run()
 }
 
-/// A short fixed-seed run of every fuzz target (`cargo +nightly fuzz list`).
+/// `rustup run nightly cargo …`: cargo-fuzz needs the nightly toolchain. (`$CARGO` is the
+/// stable toolchain's own binary, which does not understand `+nightly`.)
+fn nightly_cargo() -> Cmd {
+    Cmd::new("rustup").args(["run", "nightly", "cargo"])
+}
+
+/// A short fixed-seed run of every fuzz target (`cargo +nightly fuzz list`), each from an empty
+/// corpus under `target/fuzz-smoke/` so that the run does not depend on what earlier local
+/// fuzzing left in `fuzz/corpus`.
 fn fuzz_smoke(ctx: &Ctx) -> Result {
-    let list = Cmd::cargo()
-        .args(["+nightly", "fuzz", "list"])
+    let list = nightly_cargo()
+        .args(["fuzz", "list"])
         .dir(&ctx.root)
         .read()
         .ok_or("`cargo +nightly fuzz list` failed")?;
     let runs = format!("-runs={FUZZ_SMOKE_RUNS}");
     for target in list.lines().map(str::trim).filter(|t| !t.is_empty()) {
-        Cmd::cargo()
-            .args(["+nightly", "fuzz", "run", target, "--", &runs, "-seed=1"])
+        let corpus = ctx.root.join("target").join("fuzz-smoke").join(target);
+        let _ = std::fs::remove_dir_all(&corpus);
+        std::fs::create_dir_all(&corpus)?;
+        let corpus = corpus.to_string_lossy().into_owned();
+        nightly_cargo()
+            .args(["fuzz", "run", target, &corpus, "--", &runs, "-seed=1"])
             .dir(&ctx.root)
             .run()?;
     }
