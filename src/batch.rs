@@ -240,7 +240,10 @@ impl<S: Scalar> Kernel<S> {
                     *acc = if lo { last } else { first };
                 }
             }
-            for (&fwd, &bwd) in a.iter().zip(a.iter().rev()).skip(1) {
+            // (a[k], a[len − 1 − k]) for k ≥ 1
+            let later = a.get(1..).unwrap_or(&[]);
+            let earlier = a.get(..a.len().saturating_sub(1)).unwrap_or(&[]);
+            for (&fwd, &bwd) in later.iter().zip(earlier.iter().rev()) {
                 for ((acc, &lo), &u) in acc.iter_mut().zip(&lower).zip(&u) {
                     let c = if lo { bwd } else { fwd };
                     *acc = *acc * u + c;

@@ -96,8 +96,8 @@ pub(crate) fn from_bezier_unchecked<P: Point>(family: Family, bezier: &[P], out:
         // pivot
         let mut piv = col;
         let mut best = a[col][col].abs();
-        for (r, row) in a.iter().enumerate().take(k).skip(col + 1) {
-            if row[col].abs() > best {
+        for (r, row) in a.iter().enumerate().take(k) {
+            if r > col && row[col].abs() > best {
                 best = row[col].abs();
                 piv = r;
             }

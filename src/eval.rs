@@ -113,7 +113,8 @@ pub(crate) fn horner_unchecked<P: Point>(bezier: &[P], t: P::Scalar) -> P {
         let v = s / t;
         let mut acc = bezier[0];
         let mut tn = one;
-        for (i, b) in bezier.iter().enumerate().skip(1) {
+        for (k, b) in bezier.get(1..).unwrap_or(&[]).iter().enumerate() {
+            let i = k + 1;
             c = c * (n - i + 1) as u64 / i as u64; // C(n, i) from C(n, i − 1)
             acc = acc * v + *b * P::Scalar::from_f64(c as f64);
             tn = tn * t;

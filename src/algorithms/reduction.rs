@@ -253,7 +253,10 @@ pub fn reduce_best<P: Point>(
     let lead = lead_and_scale(Family::Bernstein, v).0;
     let gamma = lead * P::Scalar::from_f64(-1.0 / binomial(2 * n, n - 2) as f64);
     let mut jmax = 0.0f64;
-    for (i, vi) in v.iter_mut().enumerate().take(n).skip(1) {
+    for (i, vi) in v.iter_mut().enumerate().take(n) {
+        if i == 0 {
+            continue;
+        }
         let mag = (binomial(n, i - 1) * binomial(n, i + 1)) as f64 / binomial(n, i) as f64;
         let j = if (n - 1 - i) % 2 == 0 { mag } else { -mag };
         jmax = jmax.max(mag);

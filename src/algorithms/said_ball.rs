@@ -60,7 +60,7 @@ pub(crate) fn scheme<I: Interp>(n: usize, p: impl Fn(usize) -> I, t: I::S) -> I 
     let m = n / 2;
     // row[a] = V(a, m + 1) = P_a; for even n, row[m] = P_m is the terminal state V(m, m)
     let mut row = [p(0); HALF];
-    for (a, r) in row.iter_mut().enumerate().take(m + 1).skip(1) {
+    for (a, r) in row.iter_mut().enumerate().take(m + 1) {
         *r = p(a);
     }
     let row = &mut row[..=m];

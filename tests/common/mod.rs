@@ -195,7 +195,7 @@ impl Poly {
             self.c
                 .iter()
                 .enumerate()
-                .skip(1)
+                .filter(|&(k, _)| k >= 1)
                 .map(|(k, c)| c * qi(k as i64))
                 .collect(),
         )
