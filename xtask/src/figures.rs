@@ -23,7 +23,7 @@ use std::path::{Path, PathBuf};
 
 use ballcurve::construction::{alpha_geometry, beta_geometry};
 use ballcurve::glam::DVec2;
-use ballcurve::{AlphaCurve, BetaCurve};
+use ballcurve::{AlphaCurve, BetaCurve, Curve, Family};
 
 use crate::Result;
 
@@ -481,11 +481,40 @@ fn fig1() -> Result<String> {
 }
 
 fn fig2() -> Result<String> {
+    curve_family(
+        &FamilyFigure {
+            family: Family::Alpha,
+            symbol: "α",
+            letter: "P",
+            params: &FIG2_ALPHAS,
+            classic: [(0, "sextic Wang-Ball"), (4, "sextic Said-Ball")],
+        },
+        "Figure 2. α-B curves for α = 0, 1/4, 2/4, 3/4, 1",
+        "Tu & Yan 2022, Figure 2: as α grows the α-B curve approaches its control polygon.",
+    )
+}
+
+/// Figures 2 and 5: what differs between the α and β families of curves.
+struct FamilyFigure {
+    /// The family at a parameter value.
+    family: fn(f64) -> Family,
+    /// `"α"` or `"β"`.
+    symbol: &'static str,
+    /// Control point letter, `"P"` or `"Q"`.
+    letter: &'static str,
+    /// The paper's parameter values and their printed form.
+    params: &'static [(f64, &'static str)],
+    /// Curves (by index) that are classic curves, with their names.
+    classic: [(usize, &'static str); 2],
+}
+
+/// One polygon, the family's curves at the paper's parameter values, and a legend.
+fn curve_family(f: &FamilyFigure, title: &str, caption: &str) -> Result<String> {
     let p = polygon();
     let mut svg = Svg::new(&p);
-    control_polygon(&mut svg, &p, "P", None);
-    for (k, (alpha, text)) in FIG2_ALPHAS.iter().enumerate() {
-        let c = AlphaCurve::new(p, *alpha).map_err(err)?;
+    control_polygon(&mut svg, &p, f.letter, None);
+    for (k, (param, text)) in f.params.iter().enumerate() {
+        let c = Curve::new((f.family)(*param), &p).map_err(err)?;
         let color = PALETTE[k % PALETTE.len()];
         let pts = sample(|t| c.eval(t));
         svg.path(
@@ -494,22 +523,22 @@ fn fig2() -> Result<String> {
             2.2,
             None,
             &format!(
-                "class=\"curve\" data-param=\"{alpha}\" data-label=\"{}\"",
+                "class=\"curve\" data-param=\"{param}\" data-label=\"{}\"",
                 k + 1
             ),
         );
-        let name = match k {
-            0 => " (sextic Wang-Ball)",
-            4 => " (sextic Said-Ball)",
-            _ => "",
+        let name = match f.classic.iter().find(|(i, _)| *i == k) {
+            Some((_, name)) => format!(" ({name})"),
+            None => String::new(),
         };
-        svg.legend(format!("curve {}: α = {text}{name}", k + 1), color, "");
+        svg.legend(
+            format!("curve {}: {} = {text}{name}", k + 1, f.symbol),
+            color,
+            "",
+        );
     }
-    svg.legend("control polygon P₀…P₆", INK, "");
-    Ok(svg.finish(
-        "Figure 2. α-B curves for α = 0, 1/4, 2/4, 3/4, 1",
-        "Tu & Yan 2022, Figure 2: as α grows the α-B curve approaches its control polygon.",
-    ))
+    svg.legend(format!("control polygon {0}₀…{0}₆", f.letter), INK, "");
+    Ok(svg.finish(title, caption))
 }
 
 /// Draws the de Casteljau triangle levels 1 … n−1 and the curve point (level n).
@@ -652,35 +681,17 @@ fn fig4() -> Result<String> {
 }
 
 fn fig5() -> Result<String> {
-    let q = polygon();
-    let mut svg = Svg::new(&q);
-    control_polygon(&mut svg, &q, "Q", None);
-    for (k, (beta, text)) in FIG5_BETAS.iter().enumerate() {
-        let c = BetaCurve::new(q, *beta).map_err(err)?;
-        let color = PALETTE[k % PALETTE.len()];
-        let pts = sample(|t| c.eval(t));
-        svg.path(
-            &pts,
-            color,
-            2.2,
-            None,
-            &format!(
-                "class=\"curve\" data-param=\"{beta}\" data-label=\"{}\"",
-                k + 1
-            ),
-        );
-        let name = match k {
-            0 => " (sextic Said-Ball)",
-            3 => " (sextic Bézier)",
-            _ => "",
-        };
-        svg.legend(format!("curve {}: β = {text}{name}", k + 1), color, "");
-    }
-    svg.legend("control polygon Q₀…Q₆", INK, "");
-    Ok(svg.finish(
+    curve_family(
+        &FamilyFigure {
+            family: Family::Beta,
+            symbol: "β",
+            letter: "Q",
+            params: &FIG5_BETAS,
+            classic: [(0, "sextic Said-Ball"), (3, "sextic Bézier")],
+        },
         "Figure 5. β-B curves for β = 0, 1/3, 2/3, 1",
         "Tu & Yan 2022, Figure 5: as β grows the β-B curve approaches its control polygon.",
-    ))
+    )
 }
 
 fn fig6() -> Result<String> {
