@@ -78,6 +78,8 @@ struct Kernel<S> {
     n: usize,
     r: [S; MAX_DIM],
     a: [[S; MAX_POINTS]; MAX_DIM],
+    /// The polygon's first and last point, returned exactly at `t = 0` and `t = 1`.
+    ends: [[S; MAX_DIM]; 2],
 }
 
 /// The coordinates of `pts` as `f64`, structure of arrays (`dim ≤ MAX_DIM` coordinates).
@@ -149,9 +151,20 @@ impl<S: Scalar> Kernel<S> {
             n,
             r: [S::ZERO; MAX_DIM],
             a: [[S::ZERO; MAX_POINTS]; MAX_DIM],
+            ends: [[S::ZERO; MAX_DIM]; 2],
         };
-        for ((vk, rk), ak) in v.iter().zip(&mut kern.r).zip(&mut kern.a).take(dim) {
+        for (k, ((vk, rk), ak)) in v
+            .iter()
+            .zip(&mut kern.r)
+            .zip(&mut kern.a)
+            .enumerate()
+            .take(dim)
+        {
             let pts = &vk[..=n];
+            if let (Some(&first), Some(&last)) = (pts.first(), pts.last()) {
+                kern.ends[0][k] = S::from_f64(first);
+                kern.ends[1][k] = S::from_f64(last);
+            }
             let lo = pts.iter().copied().fold(f64::INFINITY, f64::min);
             let hi = pts.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             // The reference point, representable in S, and the differences to it in f64.
@@ -266,6 +279,48 @@ impl<S: Scalar> Kernel<S> {
             self.power_chunk::<P, DEG>(t, out);
         } else {
             self.vs_chunk(t, out);
+        }
+        self.fix_ends(t, out);
+    }
+
+    /// Replaces the points at `t = 0` and `t = 1` by the polygon's end points, which the
+    /// curve interpolates (the power form and the reference-point shift would otherwise
+    /// round them). One lane-wise test per chunk; the fix-up loop runs only for chunks that
+    /// hold an end parameter.
+    #[inline(always)]
+    fn fix_ends<P: Point<Scalar = S>>(&self, t: &[S; LANES], out: &mut [P]) {
+        // Π t(1 − t) is zero iff some lane is at an end (or, harmlessly, underflows: the
+        // cold path tests each lane exactly).
+        let mut w = [S::ZERO; LANES];
+        for (w, &t) in w.iter_mut().zip(t) {
+            *w = t * (S::ONE - t);
+        }
+        let mut h = LANES / 2;
+        while h > 0 {
+            for l in 0..h {
+                w[l] = w[l] * w[l + h];
+            }
+            h /= 2;
+        }
+        if w[0] == S::ZERO {
+            self.fix_ends_cold(t, out);
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn fix_ends_cold<P: Point<Scalar = S>>(&self, t: &[S; LANES], out: &mut [P]) {
+        for (o, &t) in out.iter_mut().zip(t) {
+            let end = if t == S::ZERO {
+                &self.ends[0]
+            } else if t == S::ONE {
+                &self.ends[1]
+            } else {
+                continue;
+            };
+            for (k, &e) in end.iter().enumerate().take(P::DIM) {
+                o.set_coord(k, e);
+            }
         }
     }
 
@@ -387,6 +442,134 @@ fn check_bezier<P>(bezier: &[P]) -> Result<(), Error> {
     check_degree(bezier.len() - 1)
 }
 
+/// A batch evaluator prepared once for one Bézier curve `c(t) = Σᵢ Vᵢ C(n,i) tⁱ (1 − t)ⁿ⁻ⁱ`
+/// (degree `1..=24`), or for its derivative `c'(t) = n Σᵢ (Vᵢ₊₁ − Vᵢ) Bᵢⁿ⁻¹(t)`.
+///
+/// [`Sampler::new`] / [`Sampler::derivative`] compute the coefficients of the module's scheme
+/// once (`O(n²)` flops); every [`Sampler::eval_many`] / [`Sampler::sample_uniform`] call then
+/// only evaluates, so many short calls on one curve cost no more per point than one long call.
+/// [`eval_many`]`(bezier, ts, out)` is `Sampler::new(bezier)?.eval_many(ts, out)`, with the same
+/// results bit for bit. `Copy`, no allocation (about 1.5 KB for `DVec3`).
+///
+/// The end points are exact: a parameter equal to `0` (or `1`) gives exactly the first (last)
+/// point of the evaluated polygon: `V₀` and `Vₙ`, or `n (V₁ − V₀)` and `n (Vₙ − Vₙ₋₁)`
+/// (rounded once) for a derivative sampler.
+///
+/// ```
+/// use ballcurve::batch::Sampler;
+/// let s = Sampler::new(&[0.0_f64, 1.0, 1.0, 0.0])?;
+/// let mut out = [0.0; 3];
+/// s.eval_many(&[0.0, 0.5, 1.0], &mut out)?;
+/// assert_eq!(out, [0.0, 0.75, 0.0]);
+/// let d = Sampler::derivative(&[0.0_f64, 1.0, 1.0, 0.0])?;
+/// d.eval_many(&[0.0, 0.5, 1.0], &mut out)?;
+/// assert_eq!(out, [3.0, 0.0, -3.0]);
+/// # Ok::<(), ballcurve::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Sampler<P: Point> {
+    kernel: Kernel<P::Scalar>,
+    /// The Bézier polygon (for points with more than `MAX_DIM` coordinates, evaluated one
+    /// at a time by `eval::horner`).
+    bezier: [P; MAX_POINTS],
+    n: usize,
+    derivative: bool,
+}
+
+impl<P: Point> Sampler<P> {
+    /// The evaluator of the Bézier curve with control points `bezier` (degree
+    /// `bezier.len() − 1`). Errors with [`Error::Degree`] for an empty or too long polygon.
+    pub fn new(bezier: &[P]) -> Result<Self, Error> {
+        check_bezier(bezier)?;
+        Ok(Self::new_unchecked(bezier, false))
+    }
+
+    /// The evaluator of the derivative `c'(t)` of the Bézier curve `bezier` (constant for
+    /// degree 1). Errors as [`Sampler::new`].
+    pub fn derivative(bezier: &[P]) -> Result<Self, Error> {
+        check_bezier(bezier)?;
+        Ok(Self::new_unchecked(bezier, true))
+    }
+
+    /// `bezier.len()` is `1..=MAX_POINTS`.
+    #[inline(always)]
+    pub(crate) fn new_unchecked(bezier: &[P], derivative: bool) -> Self {
+        let n = bezier.len().saturating_sub(1).min(MAX_DEGREE);
+        let mut poly = [P::ORIGIN; MAX_POINTS];
+        for (d, s) in poly.iter_mut().zip(bezier) {
+            *d = *s;
+        }
+        let v = coords_f64(&poly[..=n]);
+        let kernel = if derivative {
+            Kernel::new(&hodograph_f64(&v, n), n.saturating_sub(1), P::DIM)
+        } else {
+            Kernel::new(&v, n, P::DIM)
+        };
+        Sampler {
+            kernel,
+            bezier: poly,
+            n,
+            derivative,
+        }
+    }
+
+    /// The degree of the evaluated polynomial: `n`, or `n − 1` for a derivative sampler.
+    pub fn degree(&self) -> usize {
+        self.kernel.n
+    }
+
+    /// `out[j]` = the curve (or derivative) at `ts[j]`. Errors with [`Error::Length`] if
+    /// `out.len() != ts.len()`. Allocates nothing.
+    pub fn eval_many(&self, ts: &[P::Scalar], out: &mut [P]) -> Result<(), Error> {
+        check_batch(ts, out)?;
+        self.eval_into::<RUNTIME>(ts, out);
+        Ok(())
+    }
+
+    /// Uniform sampling, `out[i]` at `tᵢ = i / (len − 1)` (as [`sample_uniform`]).
+    pub fn sample_uniform(&self, out: &mut [P]) {
+        self.uniform_into::<RUNTIME>(out);
+    }
+
+    /// The point (or derivative) at `t`, one at a time, for `P::DIM > MAX_DIM`.
+    #[inline(always)]
+    fn one(&self, t: P::Scalar) -> P {
+        let v = &self.bezier[..=self.n];
+        if self.derivative {
+            crate::eval::horner_deriv_unchecked(v, t)
+        } else {
+            crate::eval::horner_unchecked(v, t)
+        }
+    }
+
+    /// [`Sampler::eval_many`] without the length check (`ts.len() == out.len()`), for a
+    /// degree `DEG` known at compile time (or [`RUNTIME`]).
+    #[inline(always)]
+    pub(crate) fn eval_into<const DEG: usize>(&self, ts: &[P::Scalar], out: &mut [P]) {
+        if P::DIM > MAX_DIM {
+            for (o, &t) in out.iter_mut().zip(ts) {
+                *o = self.one(t);
+            }
+            return;
+        }
+        self.kernel.eval_slice::<P, DEG>(ts, out);
+    }
+
+    /// [`Sampler::sample_uniform`] for a degree `DEG` known at compile time (or [`RUNTIME`]).
+    #[inline(always)]
+    pub(crate) fn uniform_into<const DEG: usize>(&self, out: &mut [P]) {
+        if P::DIM > MAX_DIM {
+            for_uniform_chunks(out, |t, och: &mut [P]| {
+                for (o, &t) in och.iter_mut().zip(t) {
+                    *o = self.one(t);
+                }
+            });
+            return;
+        }
+        self.kernel.eval_uniform::<P, DEG>(out);
+    }
+}
+
 /// Points `c(tⱼ)` for every `tⱼ` of `ts` of the Bézier curve `bezier`, into `out`.
 #[inline(always)]
 pub(crate) fn eval_many_unchecked<P: Point, const DEG: usize>(
@@ -394,15 +577,7 @@ pub(crate) fn eval_many_unchecked<P: Point, const DEG: usize>(
     ts: &[P::Scalar],
     out: &mut [P],
 ) {
-    let n = bezier.len() - 1;
-    if P::DIM > MAX_DIM {
-        for (o, &t) in out.iter_mut().zip(ts) {
-            *o = crate::eval::horner_unchecked(bezier, t);
-        }
-        return;
-    }
-    let k = Kernel::<P::Scalar>::new(&coords_f64(bezier), n, P::DIM);
-    k.eval_slice::<P, DEG>(ts, out);
+    Sampler::new_unchecked(bezier, false).eval_into::<DEG>(ts, out);
 }
 
 /// Derivatives `c'(tⱼ)` of the Bézier curve `bezier`, into `out`.
@@ -412,32 +587,13 @@ pub(crate) fn deriv_many_unchecked<P: Point, const DEG: usize>(
     ts: &[P::Scalar],
     out: &mut [P],
 ) {
-    let n = bezier.len() - 1;
-    if P::DIM > MAX_DIM {
-        for (o, &t) in out.iter_mut().zip(ts) {
-            *o = crate::eval::horner_deriv_unchecked(bezier, t);
-        }
-        return;
-    }
-    let h = hodograph_f64(&coords_f64(bezier), n);
-    let k = Kernel::<P::Scalar>::new(&h, n.saturating_sub(1), P::DIM);
-    k.eval_slice::<P, DEG>(ts, out);
+    Sampler::new_unchecked(bezier, true).eval_into::<DEG>(ts, out);
 }
 
 /// `out[i] = c(i / (len − 1))` of the Bézier curve `bezier`.
 #[inline(always)]
 pub(crate) fn sample_uniform_unchecked<P: Point, const DEG: usize>(bezier: &[P], out: &mut [P]) {
-    let n = bezier.len() - 1;
-    if P::DIM > MAX_DIM {
-        for_uniform_chunks(out, |t, och: &mut [P]| {
-            for (o, &t) in och.iter_mut().zip(t) {
-                *o = crate::eval::horner_unchecked(bezier, t);
-            }
-        });
-        return;
-    }
-    let k = Kernel::<P::Scalar>::new(&coords_f64(bezier), n, P::DIM);
-    k.eval_uniform::<P, DEG>(out);
+    Sampler::new_unchecked(bezier, false).uniform_into::<DEG>(out);
 }
 
 /// Checks the lengths of a batch call.

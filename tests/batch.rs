@@ -433,3 +433,99 @@ fn degree_one_derivative() {
     .unwrap_or_else(|e| panic!("{e}"));
     assert!(out.iter().all(|d| *d == DVec2::new(3.0, -4.0)));
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// A prepared `Sampler` gives bit for bit what the one-shot functions give, for the
+    /// curve, its derivative and uniform sampling, at every degree 1..=24.
+    #[test]
+    fn sampler_is_the_one_shot_functions(poly in dvec2_polygon(), ts in prop::collection::vec(-0.5f64..=1.5, 0..40), m in 0usize..30) {
+        let fail = |e: Error| TestCaseError::fail(e.to_string());
+        let s = batch::Sampler::new(&poly).map_err(fail)?;
+        let d = batch::Sampler::derivative(&poly).map_err(fail)?;
+        prop_assert_eq!(s.degree(), poly.len() - 1);
+        prop_assert_eq!(d.degree(), poly.len() - 2);
+        let (mut a, mut b) = (vec![DVec2::ZERO; ts.len()], vec![DVec2::ZERO; ts.len()]);
+        s.eval_many(&ts, &mut a).map_err(fail)?;
+        batch::eval_many(&poly, &ts, &mut b).map_err(fail)?;
+        prop_assert_eq!(&a, &b);
+        d.eval_many(&ts, &mut a).map_err(fail)?;
+        batch::deriv_many(&poly, &ts, &mut b).map_err(fail)?;
+        prop_assert_eq!(&a, &b);
+        let (mut u, mut w) = (vec![DVec2::ZERO; m], vec![DVec2::ZERO; m]);
+        s.sample_uniform(&mut u);
+        batch::sample_uniform(&poly, &mut w).map_err(fail)?;
+        prop_assert_eq!(u, w);
+    }
+
+    /// `t = 0` and `t = 1` give the polygon's end points exactly (finding 9 of ACCURACY.md),
+    /// wherever they sit in a chunk, for tiny end points beside a large polygon, far from the
+    /// origin, in `f64` and `f32`; the derivative gives `n (V₁ − V₀)` and `n (Vₙ − Vₙ₋₁)`.
+    #[test]
+    fn end_points_are_exact(poly in dvec2_polygon(), scale in prop::sample::select(vec![1e-30, 1e-20, 1.0, 1e6]),
+                            offset in prop::sample::select(vec![0.0, 1e6]), pos in 0usize..20) {
+        let fail = |e: Error| TestCaseError::fail(e.to_string());
+        let n = poly.len() - 1;
+        let mut v: Vec<DVec2> = poly.iter().map(|p| *p + DVec2::splat(offset)).collect();
+        // Tiny end points: the reference-point shift would round them to 0 (finding 9).
+        v[0] *= scale;
+        v[n] *= scale;
+        let mut ts = vec![0.37; 20];
+        ts[pos] = 0.0;
+        ts[19 - pos] = 1.0;
+        let mut out = vec![DVec2::ZERO; 20];
+        batch::eval_many(&v, &ts, &mut out).map_err(fail)?;
+        prop_assert_eq!(out[pos], v[0]);
+        prop_assert_eq!(out[19 - pos], v[n]);
+        batch::deriv_many(&v, &ts, &mut out).map_err(fail)?;
+        prop_assert_eq!(out[pos], (v[1] - v[0]) * n as f64);
+        prop_assert_eq!(out[19 - pos], (v[n] - v[n - 1]) * n as f64);
+        let mut u = vec![DVec2::ZERO; pos + 2];
+        batch::sample_uniform(&v, &mut u).map_err(fail)?;
+        prop_assert_eq!(u[0], v[0]);
+        prop_assert_eq!(u[pos + 1], v[n]);
+        let v32: Vec<Vec2> = v.iter().map(|p| p.as_vec2()).collect();
+        let ts32: Vec<f32> = ts.iter().map(|&t| t as f32).collect();
+        let mut o32 = vec![Vec2::ZERO; 20];
+        batch::eval_many(&v32, &ts32, &mut o32).map_err(fail)?;
+        prop_assert_eq!(o32[pos], v32[0]);
+        prop_assert_eq!(o32[19 - pos], v32[n]);
+    }
+}
+
+/// The curve types' batch methods interpolate the end points of their Bézier polygon
+/// exactly, as the single-point `eval` does, on the polygon of ACCURACY.md's finding 9.
+#[test]
+fn curves_interpolate_end_points() {
+    let v = [
+        DVec2::new(1e-20, 3.0),
+        DVec2::new(1.0, 1e-30),
+        DVec2::new(1e-20, 1e-25),
+    ];
+    let mut out = [DVec2::ZERO; 9];
+    let ts = [0.0, 1.0, 0.0, 0.5, 1.0, 0.0, 0.0, 1.0, 1.0];
+    batch::eval_many(&v, &ts, &mut out).unwrap_or_else(|e| panic!("{e}"));
+    for (o, &t) in out.iter().zip(&ts) {
+        if t == 0.0 {
+            assert_eq!(*o, v[0]);
+        } else if t == 1.0 {
+            assert_eq!(*o, v[2]);
+        }
+    }
+    let p = [0., 1., 2., 3., 4., 5., 6.].map(|x| DVec2::new(x * 1e-3 + 1e6, (x * 0.7).sin()));
+    let a = AlphaCurve::new(p, 0.3).unwrap_or_else(|e| panic!("{e}"));
+    let b = BetaCurve::new(p, -1.5).unwrap_or_else(|e| panic!("{e}"));
+    let c = Curve::new(Family::Alpha(0.3), &p).unwrap_or_else(|e| panic!("{e}"));
+    let mut o = [DVec2::ZERO; 2];
+    for (bez, res) in [
+        (a.to_bezier(), a.eval_many(&[0.0, 1.0], &mut o).map(|()| o)),
+        (b.to_bezier(), b.eval_many(&[0.0, 1.0], &mut o).map(|()| o)),
+    ] {
+        let res = res.unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(res, [bez[0], bez[6]]);
+    }
+    c.eval_many(&[0.0, 1.0], &mut o)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(o, [a.eval(0.0), a.eval(1.0)]);
+}
