@@ -48,8 +48,7 @@ use crate::error::{check_len, Error};
 use crate::math::binomial;
 use crate::point::{Point, Scalar};
 
-/// Number of parameters evaluated together in one chunk.
-pub const LANES: usize = 8;
+pub use crate::lanes::LANES;
 
 /// Largest degree evaluated with the centred power form; higher degrees use the
 /// Volk–Schumaker scheme (module docs).
@@ -57,7 +56,7 @@ pub const POWER_MAX_DEGREE: usize = 8;
 
 /// Largest point dimension handled by the lane kernels; points with more coordinates are
 /// evaluated one at a time with [`crate::eval::horner`].
-const MAX_DIM: usize = 4;
+use crate::lanes::MAX_DIM;
 
 /// Marker for "degree known only at run time" in the kernel drivers.
 const RUNTIME: usize = usize::MAX;
@@ -202,20 +201,7 @@ impl<S: Scalar> Kernel<S> {
             *y = (t + t) - S::ONE;
         }
         let n = n.min(MAX_DEGREE);
-        // acc[k][l]: Horner accumulator of coordinate k at lane l; the step j is the outer
-        // loop, so the DIM·LANES independent chains are interleaved.
-        let mut acc = [[S::ZERO; LANES]; MAX_DIM];
-        for (acc, a) in acc.iter_mut().zip(&self.a).take(P::DIM) {
-            *acc = [a[n]; LANES];
-        }
-        for j in (0..n).rev() {
-            for (acc, a) in acc.iter_mut().zip(&self.a).take(P::DIM) {
-                let c = a[j];
-                for (acc, &y) in acc.iter_mut().zip(&y) {
-                    *acc = *acc * y + c;
-                }
-            }
-        }
+        let acc = crate::lanes::power(&self.a, n, &y, P::DIM);
         for (k, (acc, &r)) in acc.iter().zip(&self.r).enumerate().take(P::DIM) {
             for (o, &acc) in out.iter_mut().zip(acc) {
                 o.set_coord(k, r + acc);

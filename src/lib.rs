@@ -50,6 +50,7 @@ pub mod curve;
 pub mod domain;
 mod error;
 pub mod eval;
+mod lanes;
 mod math;
 mod point;
 

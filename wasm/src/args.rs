@@ -110,7 +110,7 @@ extern "C" {
     /// skip restoring the wasm stack pointer and releasing `RefCell` borrows, and after a
     /// few hundred of them the module traps (`RuntimeError: memory access out of bounds`).
     #[wasm_bindgen(catch, js_namespace = Float64Array, js_name = from)]
-    fn float64_array_from(v: &JsValue) -> Result<Float64Array, JsValue>;
+    pub(crate) fn float64_array_from(v: &JsValue) -> Result<Float64Array, JsValue>;
 }
 
 /// The numbers of a `Float64Array` or of a plain array (converted as by

@@ -1,44 +1,15 @@
 //! The curve classes `AlphaCurve`, `BetaCurve` (the paper's sextic curves) and `Curve` (any
-//! family, any degree 1..=24).
+//! family, any degree 1..=24), all three over the one internal [`Shape`].
 
-use ballcurve::glam::{DVec2, DVec3};
 use ballcurve::Family;
 use wasm_bindgen::prelude::*;
 
 use js_sys::Float64Array;
 
-use crate::args::{check_finite, degree_arg, family_arg, numbers, space_of, Space};
+use crate::args::{degree_arg, family_arg, numbers};
 use crate::error::Error;
-use crate::flat::{on_dim, read_points, read_sextic, Dim};
-
-/// `many(ts)` written into the caller's `out`: the body of `evalManyInto` / `derivManyInto`.
-///
-/// Checks `ts` (finite) and `out.length == ts.length · dim` before computing anything, so a
-/// refused call leaves `out` untouched; the result is copied into `out` with one
-/// `TypedArray.prototype.set` (no JavaScript array is created).
-fn many_into(
-    ts: &JsValue,
-    out: &Float64Array,
-    dim: usize,
-    many: impl Fn(&[f64]) -> Result<Vec<f64>, Error>,
-) -> Result<(), Error> {
-    let ts = numbers("ts", ts)?;
-    check_finite("ts", &ts)?;
-    let expected = ts
-        .len()
-        .checked_mul(dim)
-        .ok_or(Error::OutOfMemory(usize::MAX))?;
-    let actual = out.length() as usize;
-    if actual != expected {
-        return Err(Error::Core(ballcurve::Error::Length {
-            name: "out",
-            expected,
-            actual,
-        }));
-    }
-    out.copy_from(&many(&ts)?);
-    Ok(())
-}
+use crate::flat::Shape;
+use crate::many::{many, many_into};
 
 /// The methods every curve class shares, documented once.
 macro_rules! curve_methods {
@@ -51,13 +22,13 @@ macro_rules! curve_methods {
             /// Horner scheme, accurate to a few ulps of the polygon's size. Any finite `t` is
             /// accepted; outside `[0, 1]` the polynomial is extrapolated. Throws `RangeError`
             /// if `t` is NaN or infinite.
-            pub fn eval(&self, t: f64) -> Result<Vec<f64>, Error> {
+            pub fn eval(&self, t: f64) -> Result<Float64Array, Error> {
                 self.inner.eval(t)
             }
 
             /// The first derivative `p'(t) = Σ Pᵢ fᵢ'(t)`, as `Float64Array(dim)` (the
             /// hodograph `n Σ (Vᵢ₊₁ − Vᵢ) Bᵢⁿ⁻¹(t)`). Throws `RangeError` for a non-finite `t`.
-            pub fn deriv(&self, t: f64) -> Result<Vec<f64>, Error> {
+            pub fn deriv(&self, t: f64) -> Result<Float64Array, Error> {
                 self.inner.deriv(t)
             }
 
@@ -70,8 +41,8 @@ macro_rules! curve_methods {
             pub fn eval_many(
                 &self,
                 #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] ts: &JsValue,
-            ) -> Result<Vec<f64>, Error> {
-                self.inner.eval_many(&numbers("ts", ts)?)
+            ) -> Result<Float64Array, Error> {
+                many(&self.inner, false, ts)
             }
 
             /// The first derivatives at every parameter of `ts`, flat like `evalMany`.
@@ -79,8 +50,8 @@ macro_rules! curve_methods {
             pub fn deriv_many(
                 &self,
                 #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] ts: &JsValue,
-            ) -> Result<Vec<f64>, Error> {
-                self.inner.deriv_many(&numbers("ts", ts)?)
+            ) -> Result<Float64Array, Error> {
+                many(&self.inner, true, ts)
             }
 
             /// `evalMany(ts)` written into `out`, a `Float64Array(ts.length * dim)` the caller
@@ -91,9 +62,9 @@ macro_rules! curve_methods {
             pub fn eval_many_into(
                 &self,
                 #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] ts: &JsValue,
-                out: &Float64Array,
+                #[wasm_bindgen(unchecked_param_type = "Float64Array")] out: &JsValue,
             ) -> Result<(), Error> {
-                many_into(ts, out, self.inner.dim(), |ts| self.inner.eval_many(ts))
+                many_into(&self.inner, false, ts, out)
             }
 
             /// `derivMany(ts)` written into `out`, like `evalManyInto`.
@@ -101,15 +72,15 @@ macro_rules! curve_methods {
             pub fn deriv_many_into(
                 &self,
                 #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] ts: &JsValue,
-                out: &Float64Array,
+                #[wasm_bindgen(unchecked_param_type = "Float64Array")] out: &JsValue,
             ) -> Result<(), Error> {
-                many_into(ts, out, self.inner.dim(), |ts| self.inner.deriv_many(ts))
+                many_into(&self.inner, true, ts, out)
             }
 
             /// The equivalent Bézier control points `V = P·M` (paper eq. 6 and 14 for the sextic
             /// families), as `Float64Array((degree + 1) * dim)`.
             #[wasm_bindgen(js_name = toBezier)]
-            pub fn to_bezier(&self) -> Vec<f64> {
+            pub fn to_bezier(&self) -> Float64Array {
                 self.inner.to_bezier()
             }
 
@@ -119,13 +90,13 @@ macro_rules! curve_methods {
             /// `Vᵢᵏ = (1 − t) Vᵢᵏ⁻¹ + t Vᵢ₊₁ᵏ⁻¹`, and the last point (level `n`) is the curve
             /// point `p(t)`: `(n + 1)(n + 2)/2` points, 28 for a sextic curve. Throws
             /// `RangeError` for a non-finite `t`.
-            pub fn construction(&self, t: f64) -> Result<Vec<f64>, Error> {
+            pub fn construction(&self, t: f64) -> Result<Float64Array, Error> {
                 self.inner.construction(t)
             }
 
             /// The control points, flat, as given to the constructor (or produced by `split`).
             #[wasm_bindgen(getter)]
-            pub fn points(&self) -> Vec<f64> {
+            pub fn points(&self) -> Float64Array {
                 self.inner.points()
             }
 
@@ -147,7 +118,7 @@ macro_rules! curve_methods {
 /// The sextic classes of the paper, which differ only in the family and parameter name.
 macro_rules! sextic_class {
     (
-        $class:ident, $param:ident, $with:ident, $set:ident,
+        $class:ident, $variant:ident, $param:ident, $set:ident,
         class: [$($class_doc:literal),*], ctor: [$($ctor_doc:literal),*],
         get: $get_doc:literal, set: [$($set_doc:literal),*], split: $split_ty:literal
     ) => {
@@ -155,7 +126,7 @@ macro_rules! sextic_class {
         #[wasm_bindgen]
         #[derive(Clone, Debug)]
         pub struct $class {
-            inner: Dim<ballcurve::$class<DVec2>, ballcurve::$class<DVec3>>,
+            inner: Shape,
         }
 
         #[wasm_bindgen]
@@ -167,28 +138,20 @@ macro_rules! sextic_class {
                 $param: f64,
             ) -> Result<$class, Error> {
                 let points = &numbers("points", points)?;
-                let inner = match space_of("points", 7, points)? {
-                    Space::D2 => Dim::Two(ballcurve::$class::new(read_sextic(points), $param)?),
-                    Space::D3 => {
-                        Dim::Three(ballcurve::$class::new(read_sextic(points), $param)?)
-                    }
-                };
+                let inner = Shape::new(Family::$variant($param), 6, points)?;
                 Ok($class { inner })
             }
 
             #[doc = $get_doc]
             #[wasm_bindgen(getter)]
             pub fn $param(&self) -> f64 {
-                on_dim!(&self.inner, c => c.$param())
+                self.inner.family().parameter().unwrap_or(f64::NAN)
             }
 
             $(#[doc = $set_doc])*
             #[wasm_bindgen(setter)]
             pub fn $set(&mut self, value: f64) -> Result<(), Error> {
-                self.inner = match &self.inner {
-                    Dim::Two(c) => Dim::Two(c.$with(value)?),
-                    Dim::Three(c) => Dim::Three(c.$with(value)?),
-                };
+                self.inner = self.inner.with_parameter(value)?;
                 Ok(())
             }
 
@@ -208,7 +171,7 @@ macro_rules! sextic_class {
 }
 
 sextic_class!(
-    AlphaCurve, alpha, with_alpha, set_alpha,
+    AlphaCurve, Alpha, alpha, set_alpha,
     class: [
         "The paper's sextic α-B curve `p(t) = Σᵢ₌₀⁶ Pᵢ bᵢ(t)` (Tu & Yan 2022, eq. 2), with the",
         "α-B basis `bᵢ = (1 − α) Wᵢ + α Sᵢ` (Definition 1): Wang-Ball at `α = 0`, Said-Ball",
@@ -228,7 +191,7 @@ sextic_class!(
 );
 
 sextic_class!(
-    BetaCurve, beta, with_beta, set_beta,
+    BetaCurve, Beta, beta, set_beta,
     class: [
         "The paper's sextic β-B curve `q(t) = Σᵢ₌₀⁶ Qᵢ cᵢ(t)` (Tu & Yan 2022, eq. 10), with",
         "the β-B basis `cᵢ = (1 − β) Sᵢ + β Bᵢ` (Definition 3): Said-Ball at `β = 0`, Bézier",
@@ -253,7 +216,7 @@ sextic_class!(
 #[wasm_bindgen]
 #[derive(Clone, Debug)]
 pub struct Curve {
-    inner: Dim<ballcurve::Curve<DVec2>, ballcurve::Curve<DVec3>>,
+    inner: Shape,
 }
 
 #[wasm_bindgen]
@@ -273,15 +236,12 @@ impl Curve {
         let n = degree_arg(degree)?;
         let points = &numbers("points", points)?;
         let family = family_arg(&family, n, parameter)?;
-        let inner = match space_of("points", n + 1, points)? {
-            Space::D2 => Dim::Two(ballcurve::Curve::new(family, &read_points(points))?),
-            Space::D3 => Dim::Three(ballcurve::Curve::new(family, &read_points(points))?),
-        };
+        let inner = Shape::new(family, n, points)?;
         Ok(Curve { inner })
     }
 
     fn core_family(&self) -> Family {
-        on_dim!(&self.inner, c => c.family())
+        self.inner.family()
     }
 
     /// The family name: `"bernstein"`, `"said-ball"`, `"wang-ball"`, `"alpha"` or `"beta"`.
@@ -305,10 +265,7 @@ impl Curve {
         if family.parameter().is_none() {
             return Err(Error::NoParameter(family.name()));
         }
-        self.inner = match &self.inner {
-            Dim::Two(c) => Dim::Two(c.with_parameter(value)?),
-            Dim::Three(c) => Dim::Three(c.with_parameter(value)?),
-        };
+        self.inner = self.inner.with_parameter(value)?;
         Ok(())
     }
 

@@ -33,6 +33,8 @@ pub enum Error {
     Degree(f64),
     /// A coordinate or parameter argument that is neither a `Float64Array` nor an array.
     ArrayType(&'static str),
+    /// An `out` argument that is not a `Float64Array`.
+    OutType,
     /// A family argument that is not a string.
     FamilyType,
     /// A family name that is not one of `FAMILIES`.
@@ -84,6 +86,7 @@ impl fmt::Display for Error {
             Error::ArrayType(name) => {
                 write!(f, "{name} must be a Float64Array or an array of numbers")
             }
+            Error::OutType => f.write_str("out must be a Float64Array"),
             Error::FamilyType => {
                 f.write_str("family must be a string; allowed: ")?;
                 family_list(f)
@@ -185,6 +188,7 @@ impl Error {
     fn kind(&self) -> Kind {
         match self {
             Error::ArrayType(_)
+            | Error::OutType
             | Error::FamilyType
             | Error::MissingParameter { .. }
             | Error::NoParameter(_) => Kind::Type,

@@ -1,262 +1,251 @@
-//! Flat `Float64Array` coordinates ↔ points, and the curve operations shared by every class,
-//! written once, generic over the point type.
+//! Flat `Float64Array` coordinates ↔ points, and the one curve type behind every class.
+//!
+//! All three JavaScript classes hold a [`Shape`]: a core [`Curve<DVec3>`] (a 2D curve is
+//! stored with `z = 0`) and its dimension. The core's arithmetic is coordinate-wise, so the
+//! `x`, `y` of a 2D curve stored this way are bit for bit those of a `Curve<DVec2>`, and the
+//! sextic classes' `Curve` with `Family::Alpha(α)` / `Family::Beta(β)` at degree 6 runs the
+//! same code as the core's `AlphaCurve` / `BetaCurve` (the agreement test compares them bit
+//! for bit). One non-generic type keeps the `.wasm` small: every operation exists once.
+//!
+//! Batch evaluation (`evalMany`, `derivMany` and their `Into` twins) runs the core's
+//! vectorised [`Sampler`] in the curve's own dimension (`DVec2` or `DVec3`), prepared once per
+//! curve and kept in the `Shape`.
 
+use core::cell::OnceCell;
+
+use ballcurve::basis::{MAX_DEGREE, MAX_POINTS};
+use ballcurve::batch::Sampler;
 use ballcurve::glam::{DVec2, DVec3};
-use ballcurve::{AlphaCurve, BetaCurve, Curve, Point};
+use ballcurve::{Curve, Family, Point};
+use js_sys::Float64Array;
 
-use crate::args::{check_finite, check_t};
+use crate::args::{check_t, space_of, Space};
 use crate::error::Error;
 
-/// A point with `f64` coordinates, read from and written to `DIM` consecutive numbers.
-pub(crate) trait Flat: Point<Scalar = f64> {
-    /// The point whose coordinates are `chunk` (`chunk.len() == DIM`).
-    #[inline(always)]
-    fn read(chunk: &[f64]) -> Self {
-        let mut p = Self::ORIGIN;
-        for (k, v) in chunk.iter().enumerate() {
-            p.set_coord(k, *v);
-        }
-        p
+/// The point with coordinates `c` (2 or 3 of them), `z = 0` in 2D.
+#[inline]
+fn read3(c: &[f64]) -> DVec3 {
+    let mut p = DVec3::ZERO;
+    for (k, v) in c.iter().enumerate().take(3) {
+        p.set_coord(k, *v);
     }
+    p
+}
 
-    /// Writes the coordinates to `chunk` (`chunk.len() == DIM`).
-    #[inline(always)]
-    fn write(self, chunk: &mut [f64]) {
-        for (k, o) in chunk.iter_mut().enumerate() {
-            *o = self.coord(k);
-        }
+/// The points of `flat` (`dim` coordinates each) with `z = 0` in 2D, into `out`.
+fn read_points(flat: &[f64], dim: usize, out: &mut [DVec3]) {
+    for (p, c) in out.iter_mut().zip(flat.chunks_exact(dim.max(1))) {
+        *p = read3(c);
     }
 }
 
-impl<P: Point<Scalar = f64>> Flat for P {}
-
-/// The points of a flat array whose length is a multiple of `P::DIM`.
-pub(crate) fn read_points<P: Flat>(flat: &[f64]) -> Vec<P> {
-    flat.chunks_exact(P::DIM).map(P::read).collect()
-}
-
-/// Seven points from a flat array of length `7 · P::DIM`.
-pub(crate) fn read_sextic<P: Flat>(flat: &[f64]) -> [P; 7] {
-    let mut pts = [P::ORIGIN; 7];
-    for (p, c) in pts.iter_mut().zip(flat.chunks_exact(P::DIM)) {
-        *p = P::read(c);
+/// The first `dim` coordinates of each point, flat, as a new `Float64Array` (at most
+/// [`MAX_TRIANGLE`] points).
+#[inline(never)]
+pub(crate) fn to_flat(pts: &[DVec3], dim: usize) -> Float64Array {
+    let mut buf = [0.0; 3 * MAX_TRIANGLE];
+    let mut len = 0;
+    for (p, o) in pts.iter().zip(buf.chunks_exact_mut(dim.clamp(1, 3))) {
+        o.copy_from_slice(&p.to_array()[..o.len()]);
+        len += o.len();
     }
-    pts
+    Float64Array::from(buf.get(..len).unwrap_or_default())
 }
 
-/// The flat coordinates of `pts`.
-pub(crate) fn to_flat<P: Flat>(pts: &[P]) -> Vec<f64> {
-    let mut out = vec![0.0; pts.len() * P::DIM];
-    for (p, c) in pts.iter().zip(out.chunks_exact_mut(P::DIM)) {
-        p.write(c);
-    }
-    out
-}
+/// The most points a flat result holds: the de Casteljau triangle of degree 24.
+const MAX_TRIANGLE: usize = MAX_POINTS * (MAX_POINTS + 1) / 2;
 
-/// Most points evaluated per call of the core's batch kernel, the size of [`sample_into`]'s
-/// scratch buffer. The kernel computes its power-form coefficients once per call (a few
-/// hundred ns), so the chunks are long: 4096 `DVec3` are 96 KiB.
-const CHUNK: usize = 4096;
-
-/// `f` for every parameter of `ts`, flat, into `out`: the loop behind `evalMany`,
-/// `evalManyInto` and their `deriv` twins.
-///
-/// All `ts` are checked first (a NaN or infinite entry is a `RangeError` naming its index),
-/// then `out.len() == ts.len() · P::DIM`; only then is anything written. `f` is the core's
-/// vectorised batch kernel (`eval_many` / `deriv_many`), run on chunks of at most [`CHUNK`]
-/// parameters into a scratch buffer of points (allocated once, fallibly) whose coordinates are
-/// then copied to `out`, so no point type is reinterpreted as floats.
-pub(crate) fn sample_into<P: Flat>(
-    ts: &[f64],
-    out: &mut [f64],
-    f: impl Fn(&[f64], &mut [P]) -> Result<(), ballcurve::Error>,
-) -> Result<(), Error> {
-    check_finite("ts", ts)?;
-    let expected = ts
-        .len()
-        .checked_mul(P::DIM)
-        .ok_or(Error::OutOfMemory(usize::MAX))?;
-    if out.len() != expected {
-        return Err(Error::Core(ballcurve::Error::Length {
-            name: "out",
-            expected,
-            actual: out.len(),
-        }));
-    }
-    let len = ts.len().min(CHUNK);
-    let mut buf = Vec::new();
-    buf.try_reserve_exact(len)
-        .map_err(|_| Error::OutOfMemory(len.saturating_mul(P::DIM)))?;
-    buf.resize(len, P::ORIGIN);
-    for (tc, oc) in ts.chunks(CHUNK).zip(out.chunks_mut(CHUNK * P::DIM)) {
-        let pts = buf.get_mut(..tc.len()).unwrap_or_default();
-        f(tc, pts)?;
-        for (p, o) in pts.iter().zip(oc.chunks_exact_mut(P::DIM)) {
-            p.write(o);
-        }
-    }
-    Ok(())
-}
-
-/// Like [`sample_into`] (which checks `ts`), into a new array of `ts.len() · P::DIM` numbers
-/// (allocated once, fallibly).
-pub(crate) fn sample<P: Flat>(
-    ts: &[f64],
-    f: impl Fn(&[f64], &mut [P]) -> Result<(), ballcurve::Error>,
-) -> Result<Vec<f64>, Error> {
-    let len = ts
-        .len()
-        .checked_mul(P::DIM)
-        .ok_or(Error::OutOfMemory(usize::MAX))?;
-    let mut out = Vec::new();
-    out.try_reserve_exact(len)
-        .map_err(|_| Error::OutOfMemory(len))?;
-    out.resize(len, 0.0);
-    sample_into(ts, &mut out, f)?;
-    Ok(out)
-}
-
-/// What the bindings need of a core curve type.
-pub(crate) trait Shape<P: Flat> {
-    /// The control points.
-    fn control(&self) -> &[P];
-    /// The equivalent Bézier control points, flat.
-    fn bezier_flat(&self) -> Vec<f64>;
-    /// The point at `t`.
-    fn at(&self, t: f64) -> P;
-    /// The first derivative at `t`.
-    fn deriv_at(&self, t: f64) -> P;
-    /// `out[j]` = the point at `ts[j]`, by the core's batch kernel.
-    fn at_many(&self, ts: &[f64], out: &mut [P]) -> Result<(), ballcurve::Error>;
-    /// `out[j]` = the first derivative at `ts[j]`, by the core's batch kernel.
-    fn deriv_at_many(&self, ts: &[f64], out: &mut [P]) -> Result<(), ballcurve::Error>;
-    /// The de Casteljau triangle at `t`, level by level, flat.
-    fn triangle(&self, t: f64) -> Vec<f64>;
-    /// The two halves of a subdivision at `t`.
-    fn halves(&self, t: f64) -> Result<(Self, Self), ballcurve::Error>
-    where
-        Self: Sized;
-}
-
-macro_rules! impl_shape {
-    ($ty:ident, $c:ident => control: $control:expr, bezier: $bezier:expr) => {
-        impl<P: Flat> Shape<P> for $ty<P> {
-            #[inline]
-            fn control(&self) -> &[P] {
-                let $c = self;
-                $control
-            }
-            fn bezier_flat(&self) -> Vec<f64> {
-                let $c = self;
-                to_flat(&$bezier)
-            }
-            #[inline(always)]
-            fn at(&self, t: f64) -> P {
-                self.eval(t)
-            }
-            #[inline(always)]
-            fn deriv_at(&self, t: f64) -> P {
-                self.deriv(t)
-            }
-            #[inline(always)]
-            fn at_many(&self, ts: &[f64], out: &mut [P]) -> Result<(), ballcurve::Error> {
-                self.eval_many(ts, out)
-            }
-            #[inline(always)]
-            fn deriv_at_many(&self, ts: &[f64], out: &mut [P]) -> Result<(), ballcurve::Error> {
-                self.deriv_many(ts, out)
-            }
-            fn triangle(&self, t: f64) -> Vec<f64> {
-                to_flat(self.construction(t).points())
-            }
-            fn halves(&self, t: f64) -> Result<(Self, Self), ballcurve::Error> {
-                self.split(t)
-            }
-        }
+/// The points of `flat`, a 2D or 3D array of `count` points (all finite), with `z = 0` in 2D,
+/// and the dimension. Errors name the argument `name`.
+pub(crate) fn points_arg(
+    name: &'static str,
+    count: usize,
+    flat: &[f64],
+) -> Result<([DVec3; MAX_POINTS], usize), Error> {
+    let dim = match space_of(name, count, flat)? {
+        Space::D2 => 2,
+        Space::D3 => 3,
     };
+    let mut pts = [DVec3::ZERO; MAX_POINTS];
+    read_points(flat, dim, &mut pts);
+    Ok((pts, dim))
 }
 
-impl_shape!(AlphaCurve, c => control: c.points(), bezier: c.to_bezier());
-impl_shape!(BetaCurve, c => control: c.points(), bezier: c.to_bezier());
-impl_shape!(Curve, c => control: c.points(), bezier: c.bezier_points());
-
-/// A curve in 2D or 3D: the one place where the dimension is dispatched.
-#[derive(Clone, Debug)]
-pub(crate) enum Dim<A, B> {
-    /// Points are `DVec2`.
-    Two(A),
-    /// Points are `DVec3`.
-    Three(B),
+/// A batch evaluator in the curve's dimension.
+#[derive(Clone, Copy, Debug)]
+enum Batch {
+    Two(Sampler<DVec2>),
+    Three(Sampler<DVec3>),
 }
 
-/// `body` with `$c` bound to the 2D or the 3D curve.
-macro_rules! on_dim {
-    ($d:expr, $c:ident => $body:expr) => {
-        match $d {
-            $crate::flat::Dim::Two($c) => $body,
-            $crate::flat::Dim::Three($c) => $body,
-        }
-    };
-}
-pub(crate) use on_dim;
-
-impl<A: Shape<DVec2>, B: Shape<DVec3>> Dim<A, B> {
-    /// 2 or 3.
-    pub(crate) fn dim(&self) -> usize {
-        match self {
-            Dim::Two(_) => 2,
-            Dim::Three(_) => 3,
-        }
-    }
-
-    /// The degree `n` (number of control points − 1).
-    pub(crate) fn degree(&self) -> usize {
-        on_dim!(self, c => c.control().len().saturating_sub(1))
-    }
-
-    pub(crate) fn points(&self) -> Vec<f64> {
-        on_dim!(self, c => to_flat(c.control()))
-    }
-
-    pub(crate) fn to_bezier(&self) -> Vec<f64> {
-        on_dim!(self, c => c.bezier_flat())
-    }
-
-    pub(crate) fn eval(&self, t: f64) -> Result<Vec<f64>, Error> {
-        check_t(t)?;
-        Ok(on_dim!(self, c => to_flat(&[c.at(t)])))
-    }
-
-    pub(crate) fn deriv(&self, t: f64) -> Result<Vec<f64>, Error> {
-        check_t(t)?;
-        Ok(on_dim!(self, c => to_flat(&[c.deriv_at(t)])))
-    }
-
-    pub(crate) fn eval_many(&self, ts: &[f64]) -> Result<Vec<f64>, Error> {
-        on_dim!(self, c => sample(ts, |t, o| c.at_many(t, o)))
-    }
-
-    pub(crate) fn deriv_many(&self, ts: &[f64]) -> Result<Vec<f64>, Error> {
-        on_dim!(self, c => sample(ts, |t, o| c.deriv_at_many(t, o)))
-    }
-
-    pub(crate) fn construction(&self, t: f64) -> Result<Vec<f64>, Error> {
-        check_t(t)?;
-        Ok(on_dim!(self, c => c.triangle(t)))
-    }
-
-    /// Subdivision at `t` into two curves of the same dimension.
-    pub(crate) fn split(&self, t: f64) -> Result<(Self, Self), Error> {
-        check_t(t)?;
-        Ok(match self {
-            Dim::Two(c) => {
-                let (l, r) = c.halves(t)?;
-                (Dim::Two(l), Dim::Two(r))
+impl Batch {
+    /// The sampler of the curve (or, with `derivative`, of its derivative) with Bézier
+    /// polygon `bezier`, in `dim` dimensions.
+    #[inline(never)]
+    fn new(bezier: &[DVec3], dim: usize, derivative: bool) -> Result<Batch, ballcurve::Error> {
+        Ok(if dim == 2 {
+            let mut v = [DVec2::ZERO; MAX_POINTS];
+            for (d, s) in v.iter_mut().zip(bezier) {
+                *d = s.truncate();
             }
-            Dim::Three(c) => {
-                let (l, r) = c.halves(t)?;
-                (Dim::Three(l), Dim::Three(r))
-            }
+            let v = v.get(..bezier.len()).unwrap_or_default();
+            Batch::Two(if derivative {
+                Sampler::derivative(v)?
+            } else {
+                Sampler::new(v)?
+            })
+        } else {
+            Batch::Three(if derivative {
+                Sampler::derivative(bezier)?
+            } else {
+                Sampler::new(bezier)?
+            })
         })
     }
+}
+
+/// Parameters evaluated per kernel call in `many`: the chunk of 4096 `DVec3` outputs is
+/// 96 KiB (the kernel's coefficients are prepared once per curve, so the chunk length only
+/// trades the buffers' size against the per-chunk calls into JavaScript).
+pub(crate) const CHUNK: usize = 4096;
+
+/// A curve of any family and degree, 2D or 3D: what every class holds.
+#[derive(Clone, Debug)]
+pub(crate) struct Shape {
+    curve: Curve<DVec3>,
+    dim: usize,
+    /// The batch evaluators, prepared at the first `evalMany` / `derivMany`.
+    eval: OnceCell<Batch>,
+    deriv: OnceCell<Batch>,
+}
+
+impl Shape {
+    /// A curve of `family` and degree `n` from the flat control points `flat` (argument
+    /// `"points"`).
+    #[inline(never)]
+    pub(crate) fn new(family: Family, n: usize, flat: &[f64]) -> Result<Shape, Error> {
+        let n = n.min(MAX_DEGREE);
+        let (pts, dim) = points_arg("points", n + 1, flat)?;
+        Ok(Shape::from_curve(Curve::new(family, &pts[..=n])?, dim))
+    }
+
+    fn from_curve(curve: Curve<DVec3>, dim: usize) -> Shape {
+        Shape {
+            curve,
+            dim,
+            eval: OnceCell::new(),
+            deriv: OnceCell::new(),
+        }
+    }
+
+    /// 2 or 3.
+    pub(crate) fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// The degree `n`.
+    pub(crate) fn degree(&self) -> usize {
+        self.curve.degree()
+    }
+
+    /// The family with its shape parameter.
+    pub(crate) fn family(&self) -> Family {
+        self.curve.family()
+    }
+
+    /// The same control points with the shape parameter `p` (validated by the core for the
+    /// family and degree).
+    #[inline(never)]
+    pub(crate) fn with_parameter(&self, p: f64) -> Result<Shape, Error> {
+        Ok(Shape::from_curve(self.curve.with_parameter(p)?, self.dim))
+    }
+
+    /// The control points, flat.
+    #[inline(never)]
+    pub(crate) fn points(&self) -> Float64Array {
+        to_flat(self.curve.points(), self.dim)
+    }
+
+    /// The equivalent Bézier control points, flat.
+    #[inline(never)]
+    pub(crate) fn to_bezier(&self) -> Float64Array {
+        to_flat(self.curve.bezier_points(), self.dim)
+    }
+
+    /// The point at `t`.
+    #[inline(never)]
+    pub(crate) fn eval(&self, t: f64) -> Result<Float64Array, Error> {
+        check_t(t)?;
+        Ok(to_flat(&[self.curve.eval(t)], self.dim))
+    }
+
+    /// The first derivative at `t`.
+    #[inline(never)]
+    pub(crate) fn deriv(&self, t: f64) -> Result<Float64Array, Error> {
+        check_t(t)?;
+        Ok(to_flat(&[self.curve.deriv(t)], self.dim))
+    }
+
+    /// The de Casteljau triangle at `t`, level by level, flat.
+    #[inline(never)]
+    pub(crate) fn construction(&self, t: f64) -> Result<Float64Array, Error> {
+        check_t(t)?;
+        Ok(to_flat(self.curve.construction(t).points(), self.dim))
+    }
+
+    /// Subdivision at `t` into two curves of the same family, degree and dimension.
+    #[inline(never)]
+    pub(crate) fn split(&self, t: f64) -> Result<(Shape, Shape), Error> {
+        check_t(t)?;
+        let (l, r) = self.curve.split(t)?;
+        Ok((
+            Shape::from_curve(l, self.dim),
+            Shape::from_curve(r, self.dim),
+        ))
+    }
+
+    /// The batch evaluator of the curve or its derivative, prepared on first use.
+    fn batch(&self, derivative: bool) -> Result<Batch, Error> {
+        let cell = if derivative { &self.deriv } else { &self.eval };
+        if let Some(b) = cell.get() {
+            return Ok(*b);
+        }
+        let b = Batch::new(self.curve.bezier_points(), self.dim, derivative)?;
+        Ok(*cell.get_or_init(|| b))
+    }
+
+    /// The points (or derivatives) at the parameters `ts` (at most [`CHUNK`], all finite),
+    /// flat, into `out` (`ts.len() · dim` numbers).
+    #[inline(never)]
+    pub(crate) fn sample(
+        &self,
+        derivative: bool,
+        ts: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), Error> {
+        match self.batch(derivative)? {
+            Batch::Two(s) => run(&s, ts, out),
+            Batch::Three(s) => run(&s, ts, out),
+        }
+    }
+}
+
+/// `sampler` at `ts`, the points written straight into the flat `out` (`ts.len() · P::DIM`
+/// numbers, viewed as `P`s: `DVec2`/`DVec3` are `#[repr(C)]` arrays of `f64`).
+#[inline(always)]
+fn run<P: Point<Scalar = f64> + bytemuck::Pod>(
+    sampler: &Sampler<P>,
+    ts: &[f64],
+    out: &mut [f64],
+) -> Result<(), Error> {
+    let actual = out.len();
+    let pts: &mut [P] = bytemuck::try_cast_slice_mut(out).map_err(|_| {
+        Error::Core(ballcurve::Error::Length {
+            name: "out",
+            expected: ts.len() * P::DIM,
+            actual,
+        })
+    })?;
+    sampler.eval_many(ts, pts)?;
+    Ok(())
 }

@@ -1,13 +1,14 @@
 //! Basis functions, conversion matrices and the geometric meaning of the shape parameters.
 
-use ballcurve::basis::{self, AlphaBasis, BetaBasis};
-use ballcurve::glam::{DVec2, DVec3};
-use ballcurve::{AlphaCurve, BetaCurve};
+use ballcurve::basis::{self, MAX_POINTS};
+use ballcurve::glam::DVec3;
+use ballcurve::{AlphaCurve, BetaCurve, Family};
+use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
-use crate::args::{check_t, degree_arg, family_arg, numbers, space_of, Space};
+use crate::args::{check_t, degree_arg, family_arg, numbers};
 use crate::error::Error;
-use crate::flat::{read_sextic, to_flat, Flat};
+use crate::flat::{points_arg, to_flat};
 use crate::object::{f64_array, object};
 
 /// The seven α-B basis functions at `t` (paper Definition 1, eq. 1, SPEC errata applied),
@@ -17,9 +18,8 @@ use crate::object::{f64_array, object};
 /// `alpha` must lie in `(−2/3, 1]`, `t` must be finite (outside `[0, 1]` the polynomials are
 /// extrapolated); otherwise throws `RangeError`.
 #[wasm_bindgen(js_name = alphaBasis)]
-pub fn alpha_basis(alpha: f64, t: f64) -> Result<Vec<f64>, Error> {
-    check_t(t)?;
-    Ok(AlphaBasis::new(alpha)?.eval(t).to_vec())
+pub fn alpha_basis(alpha: f64, t: f64) -> Result<Float64Array, Error> {
+    values(Family::Alpha(alpha), 6, t, false)
 }
 
 /// The seven β-B basis functions at `t` (paper Definition 3, eq. 9),
@@ -28,35 +28,52 @@ pub fn alpha_basis(alpha: f64, t: f64) -> Result<Vec<f64>, Error> {
 ///
 /// `beta` must lie in `(−2, 1]`, `t` must be finite; otherwise throws `RangeError`.
 #[wasm_bindgen(js_name = betaBasis)]
-pub fn beta_basis(beta: f64, t: f64) -> Result<Vec<f64>, Error> {
-    check_t(t)?;
-    Ok(BetaBasis::new(beta)?.eval(t).to_vec())
+pub fn beta_basis(beta: f64, t: f64) -> Result<Float64Array, Error> {
+    values(Family::Beta(beta), 6, t, false)
 }
 
 /// The paper's conversion matrix `M(α)` (eq. 3) to the sextic Bernstein basis, row-major as
 /// `Float64Array(49)`: entry `7i + j` is the coefficient of `Bⱼ` in `bᵢ` (`b = M·B`, so the
 /// Bézier points are `V = P·M`). Throws `RangeError` unless `alpha ∈ (−2/3, 1]`.
 #[wasm_bindgen(js_name = alphaMatrix)]
-pub fn alpha_matrix(alpha: f64) -> Result<Vec<f64>, Error> {
-    Ok(AlphaBasis::new(alpha)?
-        .bernstein_matrix()
-        .iter()
-        .flatten()
-        .copied()
-        .collect())
+pub fn alpha_matrix(alpha: f64) -> Result<Float64Array, Error> {
+    matrix(Family::Alpha(alpha), 6)
 }
 
 /// The paper's conversion matrix `N(β)` (eq. 11) to the sextic Bernstein basis, row-major as
 /// `Float64Array(49)`: entry `7i + j` is the coefficient of `Bⱼ` in `cᵢ`. Throws `RangeError`
 /// unless `beta ∈ (−2, 1]`.
 #[wasm_bindgen(js_name = betaMatrix)]
-pub fn beta_matrix(beta: f64) -> Result<Vec<f64>, Error> {
-    Ok(BetaBasis::new(beta)?
-        .bernstein_matrix()
-        .iter()
-        .flatten()
-        .copied()
-        .collect())
+pub fn beta_matrix(beta: f64) -> Result<Float64Array, Error> {
+    matrix(Family::Beta(beta), 6)
+}
+
+/// The `n + 1` basis functions of `family` (validated for degree `n`) or, with `derivative`,
+/// their first derivatives, at `t`: the body of `basis`, `basisDeriv`, `alphaBasis`,
+/// `betaBasis` (the sextic classes' bases are the families at degree 6, bit for bit).
+#[inline(never)]
+fn values(family: Family, n: usize, t: f64, derivative: bool) -> Result<Float64Array, Error> {
+    check_t(t)?;
+    let mut out = [0.0; MAX_POINTS];
+    let out = out.get_mut(..=n).ok_or(Error::Degree(n as f64))?;
+    if derivative {
+        basis::deriv(family, n, t, out)?;
+    } else {
+        basis::eval(family, n, t, out)?;
+    }
+    Ok(Float64Array::from(&*out))
+}
+
+/// The conversion matrix of `family` at degree `n`, row-major: the body of `basisMatrix`,
+/// `alphaMatrix`, `betaMatrix`.
+#[inline(never)]
+fn matrix(family: Family, n: usize) -> Result<Float64Array, Error> {
+    let mut out = [0.0; MAX_POINTS * MAX_POINTS];
+    let out = out
+        .get_mut(..(n + 1) * (n + 1))
+        .ok_or(Error::Degree(n as f64))?;
+    basis::bernstein_matrix(family, n, out)?;
+    Ok(Float64Array::from(&*out))
 }
 
 /// The `degree + 1` basis functions of `family` at `t`, as `Float64Array(degree + 1)`:
@@ -72,13 +89,9 @@ pub fn basis(
     degree: f64,
     t: f64,
     parameter: Option<f64>,
-) -> Result<Vec<f64>, Error> {
+) -> Result<Float64Array, Error> {
     let n = degree_arg(degree)?;
-    let family = family_arg(&family, n, parameter)?;
-    check_t(t)?;
-    let mut out = vec![0.0; n + 1];
-    basis::eval(family, n, t, &mut out)?;
-    Ok(out)
+    values(family_arg(&family, n, parameter)?, n, t, false)
 }
 
 /// The first derivatives `fᵢ'(t)` of the `degree + 1` basis functions of `family`, as
@@ -89,13 +102,9 @@ pub fn basis_deriv(
     degree: f64,
     t: f64,
     parameter: Option<f64>,
-) -> Result<Vec<f64>, Error> {
+) -> Result<Float64Array, Error> {
     let n = degree_arg(degree)?;
-    let family = family_arg(&family, n, parameter)?;
-    check_t(t)?;
-    let mut out = vec![0.0; n + 1];
-    basis::deriv(family, n, t, &mut out)?;
-    Ok(out)
+    values(family_arg(&family, n, parameter)?, n, t, true)
 }
 
 /// The conversion matrix of `family` at `degree` to the Bernstein basis, row-major as
@@ -107,16 +116,17 @@ pub fn basis_matrix(
     #[wasm_bindgen(unchecked_param_type = "Family")] family: JsValue,
     degree: f64,
     parameter: Option<f64>,
-) -> Result<Vec<f64>, Error> {
+) -> Result<Float64Array, Error> {
     let n = degree_arg(degree)?;
-    let family = family_arg(&family, n, parameter)?;
-    let mut out = vec![0.0; (n + 1) * (n + 1)];
-    basis::bernstein_matrix(family, n, &mut out)?;
-    Ok(out)
+    matrix(family_arg(&family, n, parameter)?, n)
 }
 
-fn point<P: Flat>(p: P) -> JsValue {
-    f64_array(&to_flat(&[p]))
+/// Seven control points (2D ones with `z = 0`) and their dimension.
+fn sextic_arg(points: &JsValue) -> Result<([DVec3; 7], usize), Error> {
+    let (p, dim) = points_arg("points", 7, &numbers("points", points)?)?;
+    let mut seven = [DVec3::ZERO; 7];
+    seven.copy_from_slice(&p[..7]);
+    Ok((seven, dim))
 }
 
 /// The geometric meaning of `α` for 7 control points (paper §2.3, Figure 1): the Bézier points
@@ -132,15 +142,9 @@ pub fn alpha_geometry(
     #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] points: &JsValue,
     alpha: f64,
 ) -> Result<JsValue, Error> {
-    let points = &numbers("points", points)?;
-    match space_of("points", 7, points)? {
-        Space::D2 => alpha_geometry_in::<DVec2>(points, alpha),
-        Space::D3 => alpha_geometry_in::<DVec3>(points, alpha),
-    }
-}
-
-fn alpha_geometry_in<P: Flat>(points: &[f64], alpha: f64) -> Result<JsValue, Error> {
-    let g = AlphaCurve::<P>::new(read_sextic(points), alpha)?.geometry();
+    let (points, dim) = sextic_arg(points)?;
+    let g = AlphaCurve::new(points, alpha)?.geometry();
+    let point = |p: DVec3| JsValue::from(to_flat(&[p], dim));
     object(&[
         ("v1", point(g.v1)),
         ("v3", point(g.v3)),
@@ -163,15 +167,9 @@ pub fn beta_geometry(
     #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] points: &JsValue,
     beta: f64,
 ) -> Result<JsValue, Error> {
-    let points = &numbers("points", points)?;
-    match space_of("points", 7, points)? {
-        Space::D2 => beta_geometry_in::<DVec2>(points, beta),
-        Space::D3 => beta_geometry_in::<DVec3>(points, beta),
-    }
-}
-
-fn beta_geometry_in<P: Flat>(points: &[f64], beta: f64) -> Result<JsValue, Error> {
-    let g = BetaCurve::<P>::new(read_sextic(points), beta)?.geometry();
+    let (points, dim) = sextic_arg(points)?;
+    let g = BetaCurve::new(points, beta)?.geometry();
+    let point = |p: DVec3| JsValue::from(to_flat(&[p], dim));
     object(&[
         ("v1", point(g.v1)),
         ("v2", point(g.v2)),

@@ -19,6 +19,7 @@ mod error;
 mod flat;
 mod functions;
 mod interval;
+mod many;
 mod object;
 
 pub use curves::{AlphaCurve, BetaCurve, Curve};

@@ -276,6 +276,51 @@ test('evalManyInto / derivManyInto: bad out or ts throw RangeError, out unchange
   close(out.subarray(6, 8), [6, 0], 1e-15); // p(1) = P₆
 });
 
+test('evalMany / evalManyInto: long inputs in chunks, views with byte offsets, hostile arrays', () => {
+  const c = new AlphaCurve(P(), 0.3);
+  const N = 10000; // more than two of the wrapper's chunks of 4096 parameters
+  const ts = new Float64Array(N).map((_, i) => ((i * 7919) % N) / N);
+  const many = c.evalMany(ts);
+  assert.ok(many instanceof Float64Array && many.length === 2 * N);
+  // Chunking changes nothing: around every chunk boundary, equal to the one-parameter call.
+  for (const k of [0, 1, 4095, 4096, 4097, 8191, 8192, 8193, N - 1]) {
+    assert.deepEqual(many.subarray(2 * k, 2 * k + 2), c.evalMany(ts.subarray(k, k + 1)), `t[${k}]`);
+  }
+  assert.deepEqual(c.derivMany(ts).subarray(2 * 4096, 2 * 4097), c.derivMany([ts[4096]]));
+  // Views into larger buffers, in and out: only the viewed numbers are read and written.
+  const big = new Float64Array(N + 5).fill(NaN);
+  big.set(ts, 3);
+  assert.deepEqual(c.evalMany(big.subarray(3, 3 + N)), many);
+  const obig = new Float64Array(2 * N + 4).fill(9);
+  c.evalManyInto(big.subarray(3, 3 + N), obig.subarray(2, 2 + 2 * N));
+  assert.deepEqual(obig.subarray(2, 2 + 2 * N), many);
+  assert.deepEqual([obig[0], obig[1], obig[2 * N + 2], obig[2 * N + 3]], [9, 9, 9, 9]);
+  // A non-finite t in a later chunk: the error names its index, and out is unchanged.
+  const bad = ts.slice();
+  bad[9000] = NaN;
+  const out = new Float64Array(2 * N).fill(3);
+  for (const f of [(t, o) => c.evalManyInto(t, o), (t, o) => c.derivManyInto(t, o)]) {
+    assert.throws(() => f(bad, out), (e) => e instanceof RangeError && /ts\[9000\] is not finite/.test(e.message));
+    assert.ok(out.every((v) => v === 3), 'out unchanged');
+  }
+  assert.throws(() => c.evalMany(bad), (e) => e instanceof RangeError && /ts\[9000\] is not finite/.test(e.message));
+  // Hostile arrays: lying or throwing getters, proxies, detached buffers are refused with a
+  // TypeError (never a trap), many times over, and the module stays usable.
+  class Liar extends Float64Array { get length() { return 2 ** 31; } }
+  class Thrower extends Float64Array { get buffer() { throw new Error('boom'); } }
+  const detached = new Float64Array(4);
+  structuredClone(detached.buffer, { transfer: [detached.buffer] });
+  const hostile = [new Liar(4), new Thrower(4), new Proxy(new Float64Array(4), {}), detached];
+  for (let round = 0; round < 300; round++) {
+    for (const h of hostile) {
+      assert.throws(() => c.evalMany(h), (e) => e instanceof TypeError && /ts must be a Float64Array/.test(e.message));
+      assert.throws(() => c.evalManyInto(h, new Float64Array(8)), TypeError);
+      assert.throws(() => c.derivManyInto(ts.subarray(0, 4), h), (e) => e instanceof TypeError && /out must be a Float64Array/.test(e.message));
+    }
+  }
+  assert.deepEqual(c.evalMany(ts), many);
+});
+
 /** [description, thunk, error class, message pattern] for every error path. */
 const c0 = () => new AlphaCurve(P(), 0.5);
 const withNaN = (i, v = NaN) => { const p = P(); p[i] = v; return p; };

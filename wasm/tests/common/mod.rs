@@ -46,7 +46,7 @@ fn get(o: &JsValue, key: &str) -> JsValue {
 fn alpha_basis_at_half_is_exact() {
     // t = s = 1/2, α = 1/2: b0 = (1 − α + α/4)/4 = 5/32, b1 = 2/16, b2 = (4 + 6α)/64 = 7/64,
     // b3 = (8 + 12α)/64 = 14/64; symmetric.
-    let b = alpha_basis(0.5, 0.5).unwrap();
+    let b = alpha_basis(0.5, 0.5).unwrap().to_vec();
     let want = [
         5. / 32.,
         1. / 8.,
@@ -63,7 +63,7 @@ fn alpha_basis_at_half_is_exact() {
 fn beta_basis_at_half_is_exact() {
     // β = 1/2: c0 = (1 − β + β/4)/16 = 5/128, c1 = (4 − β)/32 = 7/64, c2 = (10 + 5β)/64,
     // c3 = 20/64.
-    let c = beta_basis(0.5, 0.5).unwrap();
+    let c = beta_basis(0.5, 0.5).unwrap().to_vec();
     let want = [
         5. / 128.,
         7. / 64.,
@@ -79,7 +79,7 @@ fn beta_basis_at_half_is_exact() {
 #[wasm_bindgen_test]
 fn matrices_match_spec() {
     // SPEC §2 row 0 of M(α) at α = 1/2: 1, (4−2α)/6, (6−5α)/15, (4−4α)/20, (1−α)/15, 0, 0.
-    let m = alpha_matrix(0.5).unwrap();
+    let m = alpha_matrix(0.5).unwrap().to_vec();
     let row0 = [1., 3. / 6., 3.5 / 15., 2. / 20., 0.5 / 15., 0., 0.];
     for (j, w) in row0.iter().enumerate() {
         assert!((m[j] - w).abs() <= 1e-16, "M[0][{j}] = {}", m[j]);
@@ -88,14 +88,14 @@ fn matrices_match_spec() {
     }
     assert!((m[3 * 7 + 3] - 14. / 20.).abs() <= 1e-16);
     // N(1) is the identity (β = 1 is Bernstein).
-    let n = beta_matrix(1.0).unwrap();
+    let n = beta_matrix(1.0).unwrap().to_vec();
     for i in 0..7 {
         for j in 0..7 {
             assert_eq!(n[i * 7 + j], if i == j { 1.0 } else { 0.0 });
         }
     }
     // basisMatrix("beta", 6, 0) row 1: 0, 4/6, 4/15, 0, …
-    let n0 = basis_matrix(fam("beta"), 6.0, Some(0.0)).unwrap();
+    let n0 = basis_matrix(fam("beta"), 6.0, Some(0.0)).unwrap().to_vec();
     assert_eq!(n0.len(), 49);
     assert_eq!(n0[7 + 1], 4. / 6.);
     assert_eq!(n0[7 + 2], 4. / 15.);
@@ -104,24 +104,29 @@ fn matrices_match_spec() {
 #[wasm_bindgen_test]
 fn general_basis_values() {
     assert_eq!(
-        basis(fam("bernstein"), 2.0, 0.5, None).unwrap(),
+        basis(fam("bernstein"), 2.0, 0.5, None).unwrap().to_vec(),
         [0.25, 0.5, 0.25]
     );
     // Wang-Ball degree 6 at 1/2: W0 = s² = 1/4.
-    assert_eq!(basis(fam("wang-ball"), 6.0, 0.5, None).unwrap()[0], 0.25);
+    assert_eq!(
+        basis(fam("wang-ball"), 6.0, 0.5, None).unwrap().to_vec()[0],
+        0.25
+    );
     // Said-Ball degree 6: S3 = 20 t³ s³ = 20/64.
     assert_eq!(
-        basis(fam("said-ball"), 6.0, 0.5, None).unwrap()[3],
+        basis(fam("said-ball"), 6.0, 0.5, None).unwrap().to_vec()[3],
         20. / 64.
     );
     // α family at degree 6 equals alphaBasis.
     assert_eq!(
-        basis(fam("alpha"), 6.0, 0.5, Some(0.5)).unwrap(),
-        alpha_basis(0.5, 0.5).unwrap()
+        basis(fam("alpha"), 6.0, 0.5, Some(0.5)).unwrap().to_vec(),
+        alpha_basis(0.5, 0.5).unwrap().to_vec()
     );
     // b0'(0) = −(2α + 2)
     assert_eq!(
-        basis_deriv(fam("alpha"), 6.0, 0.0, Some(0.5)).unwrap()[0],
+        basis_deriv(fam("alpha"), 6.0, 0.0, Some(0.5))
+            .unwrap()
+            .to_vec()[0],
         -3.0
     );
 }
@@ -130,25 +135,25 @@ fn general_basis_values() {
 fn alpha_curve_values() {
     let c = AlphaCurve::new(&arr(&ZIGZAG), 0.5).unwrap();
     assert_eq!((c.dim(), c.degree(), c.alpha()), (2, 6, 0.5));
-    assert_eq!(c.points(), ZIGZAG);
-    assert_eq!(c.eval(0.0).unwrap(), [0.0, 0.0]);
-    assert_eq!(c.eval(1.0).unwrap(), [6.0, 0.0]);
+    assert_eq!(c.points().to_vec(), ZIGZAG);
+    assert_eq!(c.eval(0.0).unwrap().to_vec(), [0.0, 0.0]);
+    assert_eq!(c.eval(1.0).unwrap().to_vec(), [6.0, 0.0]);
     // p(1/2) = Σ Pᵢ bᵢ(1/2) with the exact basis values above:
     // x = (1·4 + 2·3.5 + 3·7 + 4·3.5 + 5·4 + 6·5)/32 = 96/32 = 3,
     // y = 2·(4 + 7 + 4)/32 = 30/32.
-    let p = c.eval(0.5).unwrap();
+    let p = c.eval(0.5).unwrap().to_vec();
     assert!(
         (p[0] - 3.0).abs() < 1e-14 && (p[1] - 30. / 32.).abs() < 1e-14,
         "{p:?}"
     );
     // p'(0) = (2α + 2)(P1 − P0) = 3·(1, 2)
-    let d = c.deriv(0.0).unwrap();
+    let d = c.deriv(0.0).unwrap().to_vec();
     assert!(
         (d[0] - 3.0).abs() < 1e-13 && (d[1] - 6.0).abs() < 1e-13,
         "{d:?}"
     );
     // V1 = ((4 − 2α)P0 + (2 + 2α)P1)/6 = (3·P0 + 3·P1)/6 = (1/2, 1)
-    let v = c.to_bezier();
+    let v = c.to_bezier().to_vec();
     assert_eq!(v.len(), 14);
     assert!((v[2] - 0.5).abs() < 1e-15 && (v[3] - 1.0).abs() < 1e-15);
 }
@@ -159,14 +164,18 @@ fn eval_many_equals_eval() {
     let c = BetaCurve::new(&arr(&c3), 0.25).unwrap();
     assert_eq!(c.dim(), 3);
     let ts: Vec<f64> = (0..=100).map(|k| k as f64 / 100.0 - 0.1).collect();
-    let many = c.eval_many(&arr(&ts)).unwrap();
-    let dmany = c.deriv_many(&arr(&ts)).unwrap();
+    let many = c.eval_many(&arr(&ts)).unwrap().to_vec();
+    let dmany = c.deriv_many(&arr(&ts)).unwrap().to_vec();
     assert_eq!(many.len(), ts.len() * 3);
     // evalMany runs the core's vectorised batch kernel, eval the scalar Horner scheme: equal
     // up to rounding relative to the Bézier polygon's size D (n·D for the derivative).
-    let d = c.to_bezier().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let d = c
+        .to_bezier()
+        .to_vec()
+        .iter()
+        .fold(0.0_f64, |m, x| m.max(x.abs()));
     for (k, t) in ts.iter().enumerate() {
-        let (p, q) = (c.eval(*t).unwrap(), c.deriv(*t).unwrap());
+        let (p, q) = (c.eval(*t).unwrap().to_vec(), c.deriv(*t).unwrap().to_vec());
         for i in 0..3 {
             assert!((many[3 * k + i] - p[i]).abs() <= 1e-14 * d, "evalMany[{k}]");
             assert!(
@@ -175,7 +184,7 @@ fn eval_many_equals_eval() {
             );
         }
     }
-    assert_eq!(c.eval_many(&arr(&[])).unwrap(), Vec::<f64>::new());
+    assert_eq!(c.eval_many(&arr(&[])).unwrap().to_vec(), Vec::<f64>::new());
     // evalManyInto / derivManyInto write the same numbers into the caller's array.
     let out = js_sys::Float64Array::new_with_length(many.len() as u32);
     c.eval_many_into(&arr(&ts), &out).unwrap();
@@ -202,20 +211,23 @@ fn eval_many_into_errors_leave_out_unchanged() {
     assert_type(c.deriv_many_into(&JsValue::NULL, &out), "ts must be");
     assert!(out.to_vec().iter().all(|v| *v == 3.0));
     c.eval_many_into(&ts, &out).unwrap();
-    assert_eq!(out.to_vec(), c.eval_many(&ts).unwrap());
+    assert_eq!(out.to_vec(), c.eval_many(&ts).unwrap().to_vec());
 }
 
 #[wasm_bindgen_test]
 fn construction_and_split() {
     let c = AlphaCurve::new(&arr(&ZIGZAG), 1.0).unwrap();
-    let tri = c.construction(0.5).unwrap();
+    let tri = c.construction(0.5).unwrap().to_vec();
     assert_eq!(tri.len(), 28 * 2);
-    assert_eq!(&tri[..14], c.to_bezier().as_slice());
-    assert_eq!(&tri[54..], c.eval(0.5).unwrap().as_slice());
+    assert_eq!(&tri[..14], c.to_bezier().to_vec().as_slice());
+    assert_eq!(&tri[54..], c.eval(0.5).unwrap().to_vec().as_slice());
     let parts = c.split(0.25).unwrap();
     assert_eq!(parts.len(), 2);
-    let mid = c.eval(0.25).unwrap();
-    let (l, r) = (parts[0].eval(1.0).unwrap(), parts[1].eval(0.0).unwrap());
+    let mid = c.eval(0.25).unwrap().to_vec();
+    let (l, r) = (
+        parts[0].eval(1.0).unwrap().to_vec(),
+        parts[1].eval(0.0).unwrap().to_vec(),
+    );
     for k in 0..2 {
         assert!((l[k] - mid[k]).abs() < 1e-12 && (r[k] - mid[k]).abs() < 1e-12);
     }
@@ -230,12 +242,15 @@ fn general_curve() {
         (c.family().as_str(), c.parameter(), c.degree()),
         ("bernstein", None, 2)
     );
-    assert_eq!(c.eval(0.5).unwrap(), [1.0, 1.0]);
-    assert_eq!(c.construction(0.5).unwrap().len(), 6 * 2);
+    assert_eq!(c.eval(0.5).unwrap().to_vec(), [1.0, 1.0]);
+    assert_eq!(c.construction(0.5).unwrap().to_vec().len(), 6 * 2);
     assert_type(c.set_parameter(0.5), "has no shape parameter");
     let mut a = Curve::new(fam("alpha"), 6.0, &arr(&ZIGZAG), Some(0.5)).unwrap();
     let sextic = AlphaCurve::new(&arr(&ZIGZAG), 0.5).unwrap();
-    assert_eq!(a.eval(0.3).unwrap(), sextic.eval(0.3).unwrap());
+    assert_eq!(
+        a.eval(0.3).unwrap().to_vec(),
+        sextic.eval(0.3).unwrap().to_vec()
+    );
     a.set_parameter(0.0).unwrap();
     assert_eq!(a.parameter(), Some(0.0));
     assert_range(a.set_parameter(-0.7), "alpha = -0.7");
@@ -351,11 +366,14 @@ fn every_error_path_throws_and_module_stays_usable() {
     // A plain array is accepted like a Float64Array.
     let plain: js_sys::Array = ZIGZAG.iter().map(|x| JsValue::from_f64(*x)).collect();
     assert_eq!(
-        BetaCurve::new(&plain, 0.5).unwrap().points(),
-        BetaCurve::new(&arr(&ZIGZAG), 0.5).unwrap().points()
+        BetaCurve::new(&plain, 0.5).unwrap().points().to_vec(),
+        BetaCurve::new(&arr(&ZIGZAG), 0.5)
+            .unwrap()
+            .points()
+            .to_vec()
     );
     // Still usable after all of the above.
-    assert_eq!(c.eval(1.0).unwrap(), [6.0, 0.0]);
+    assert_eq!(c.eval(1.0).unwrap().to_vec(), [6.0, 0.0]);
     c.set_alpha(1.0).unwrap();
     assert_eq!(c.alpha(), 1.0);
 }

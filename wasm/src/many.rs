@@ -1,0 +1,173 @@
+//! `evalMany`, `derivMany` and their `Into` twins: parameters from JavaScript into the core's
+//! batch kernel and the points back, in chunks, with no whole-array copy on either side.
+//!
+//! The caller's arrays are read and written through *fresh* `Float64Array` views on their
+//! buffers (or, for a plain array, one `Float64Array.from` copy), made by JavaScript
+//! built-ins whose exceptions are caught: a subclass or proxy with throwing or lying
+//! `length`/`buffer` getters, a detached buffer or a throwing array element becomes a
+//! `TypeError`, never an exception unwinding through Rust frames (which would leave the wasm
+//! stack pointer and `RefCell` borrows unrestored, and the module trapping after a few
+//! hundred of them) and never a failed length assertion inside `js-sys` (a trap). The views'
+//! own `length` is genuine, so every chunk copy (`TypedArray.prototype.set`) has matching
+//! lengths.
+//!
+//! Per chunk of [`CHUNK`] parameters: one copy of the `t`s into wasm memory, the finiteness
+//! check (a `RangeError` naming the first bad index), the kernel ([`Shape::sample`]), one
+//! copy of the coordinates out.
+
+use js_sys::{Array, Float64Array, Reflect};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+use crate::args::float64_array_from;
+use crate::error::Error;
+use crate::flat::{Shape, CHUNK};
+
+#[wasm_bindgen]
+extern "C" {
+    /// `Float64Array`, for the constructors below.
+    #[wasm_bindgen(extends = Float64Array, js_name = Float64Array)]
+    type F64Array;
+
+    /// `new Float64Array(buffer, byteOffset, length)`, exceptions caught.
+    #[wasm_bindgen(catch, constructor, js_class = "Float64Array")]
+    fn view(buffer: &JsValue, byte_offset: &JsValue, length: &JsValue)
+        -> Result<F64Array, JsValue>;
+
+    /// `new Float64Array(length)`, exceptions (an allocation failure) caught.
+    #[wasm_bindgen(catch, constructor, js_class = "Float64Array")]
+    fn zeroed(length: f64) -> Result<F64Array, JsValue>;
+}
+
+/// A fresh view of the `Float64Array` `v` (same buffer, offset and length; `None` if `v` is
+/// not a `Float64Array` or one of the steps throws).
+fn view_of(v: &JsValue) -> Option<Float64Array> {
+    v.dyn_ref::<Float64Array>()?;
+    let get = |key: &str| Reflect::get(v, &JsValue::from_str(key)).ok();
+    let v = F64Array::view(&get("buffer")?, &get("byteOffset")?, &get("length")?).ok()?;
+    Some(v.unchecked_into())
+}
+
+/// The numbers of `ts` (a `Float64Array`: a view; an array: converted as by
+/// `Float64Array.from`) as a plain `Float64Array`.
+fn ts_arg(ts: &JsValue) -> Result<Float64Array, Error> {
+    let view = if Array::is_array(ts) {
+        float64_array_from(ts).ok()
+    } else {
+        view_of(ts)
+    };
+    view.ok_or(Error::ArrayType("ts"))
+}
+
+/// A vector of `len` zeros, allocated fallibly.
+fn zeros(len: usize) -> Result<Vec<f64>, Error> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(len)
+        .map_err(|_| Error::OutOfMemory(len))?;
+    v.resize(len, 0.0);
+    Ok(v)
+}
+
+/// `ts.len() · dim` as a typed-array length.
+fn out_len(len: usize, dim: usize) -> Result<usize, Error> {
+    len.checked_mul(dim)
+        .filter(|&l| l <= u32::MAX as usize)
+        .ok_or(Error::OutOfMemory(usize::MAX))
+}
+
+/// The first non-finite entry of `ts`, as the error naming `ts[offset + index]`.
+fn check_finite_at(ts: &[f64], offset: usize) -> Result<(), Error> {
+    match ts.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(i) => Err(ballcurve::Error::NonFinite {
+            name: "ts",
+            index: offset + i,
+        }
+        .into()),
+    }
+}
+
+/// Chunked evaluation of `shape` (or its derivative) at the `ts` into `out`
+/// (`out.length == ts.length · dim`). With `checked`, the `ts` are known to be finite;
+/// otherwise each chunk is checked before anything of it is written.
+fn fill(
+    shape: &Shape,
+    derivative: bool,
+    ts: &Float64Array,
+    out: &Float64Array,
+    checked: bool,
+) -> Result<(), Error> {
+    let len = ts.length() as usize;
+    let dim = shape.dim();
+    let chunk = len.min(CHUNK);
+    let mut tbuf = zeros(chunk)?;
+    let mut obuf = zeros(chunk * dim)?;
+    let mut a = 0;
+    while a < len {
+        let b = (a + CHUNK).min(len);
+        let (tc, oc) = match (tbuf.get_mut(..b - a), obuf.get_mut(..(b - a) * dim)) {
+            (Some(tc), Some(oc)) => (tc, oc),
+            _ => break,
+        };
+        ts.subarray(a as u32, b as u32).copy_to(tc);
+        if !checked {
+            check_finite_at(tc, a)?;
+        }
+        shape.sample(derivative, tc, oc)?;
+        out.subarray((a * dim) as u32, (b * dim) as u32)
+            .copy_from(oc);
+        a = b;
+    }
+    Ok(())
+}
+
+/// The body of `evalMany` / `derivMany`: a new `Float64Array(ts.length · dim)`.
+pub(crate) fn many(shape: &Shape, derivative: bool, ts: &JsValue) -> Result<Float64Array, Error> {
+    let ts = ts_arg(ts)?;
+    let total = out_len(ts.length() as usize, shape.dim())?;
+    let out: Float64Array = F64Array::zeroed(total as f64)
+        .map_err(|_| Error::OutOfMemory(total))?
+        .unchecked_into();
+    // A refused call throws and drops `out`, so chunks may be checked as they come.
+    fill(shape, derivative, &ts, &out, false)?;
+    Ok(out)
+}
+
+/// The body of `evalManyInto` / `derivManyInto`: checks `ts` (all finite) and `out` (a
+/// `Float64Array` of `ts.length · dim` numbers) before writing anything, so a refused call
+/// leaves `out` unchanged.
+pub(crate) fn many_into(
+    shape: &Shape,
+    derivative: bool,
+    ts: &JsValue,
+    out: &JsValue,
+) -> Result<(), Error> {
+    let ts = ts_arg(ts)?;
+    let out = view_of(out).ok_or(Error::OutType)?;
+    let len = ts.length() as usize;
+    let expected = out_len(len, shape.dim())?;
+    let actual = out.length() as usize;
+    if actual != expected {
+        return Err(Error::Core(ballcurve::Error::Length {
+            name: "out",
+            expected,
+            actual,
+        }));
+    }
+    // One chunk is checked before it is written; longer inputs are checked in a first pass.
+    let checked = len > CHUNK;
+    if checked {
+        let mut tbuf = zeros(CHUNK)?;
+        let mut a = 0;
+        while a < len {
+            let b = (a + CHUNK).min(len);
+            let Some(tc) = tbuf.get_mut(..b - a) else {
+                break;
+            };
+            ts.subarray(a as u32, b as u32).copy_to(tc);
+            check_finite_at(tc, a)?;
+            a = b;
+        }
+    }
+    fill(shape, derivative, &ts, &out, checked)
+}
