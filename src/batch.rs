@@ -213,43 +213,10 @@ impl<S: Scalar> Kernel<S> {
     #[inline(always)]
     fn vs_chunk<P: Point<Scalar = S>>(&self, t: &[S; LANES], out: &mut [P]) {
         let n = self.n.min(MAX_DEGREE);
-        let mut lower = [false; LANES];
-        let mut u = [S::ZERO; LANES];
-        let mut z = [S::ZERO; LANES];
-        for (((lo, u), z), &t) in lower.iter_mut().zip(&mut u).zip(&mut z).zip(t) {
-            let s = S::ONE - t;
-            *lo = t <= S::HALF;
-            let w;
-            (w, *z) = if *lo { (t, s) } else { (s, t) };
-            *u = w / *z;
-        }
-        // zⁿ, lane-wise (n multiplications, like eval::horner).
-        let mut zn = [S::ONE; LANES];
-        for _ in 0..n {
-            for (zn, &z) in zn.iter_mut().zip(&z) {
-                *zn = *zn * z;
-            }
-        }
-        for (k, (a, &r)) in self.a.iter().zip(&self.r).enumerate().take(P::DIM) {
-            let a = &a[..=n];
-            // Horner order: aₙ, aₙ₋₁, … for lower lanes; a₀, a₁, … for upper lanes.
-            let mut acc = [S::ZERO; LANES];
-            if let (Some(&first), Some(&last)) = (a.first(), a.last()) {
-                for (acc, &lo) in acc.iter_mut().zip(&lower) {
-                    *acc = if lo { last } else { first };
-                }
-            }
-            // (a[k], a[len − 1 − k]) for k ≥ 1
-            let later = a.get(1..).unwrap_or(&[]);
-            let earlier = a.get(..a.len().saturating_sub(1)).unwrap_or(&[]);
-            for (&fwd, &bwd) in later.iter().zip(earlier.iter().rev()) {
-                for ((acc, &lo), &u) in acc.iter_mut().zip(&lower).zip(&u) {
-                    let c = if lo { bwd } else { fwd };
-                    *acc = *acc * u + c;
-                }
-            }
-            for ((o, &acc), &zn) in out.iter_mut().zip(&acc).zip(&zn) {
-                o.set_coord(k, r + acc * zn);
+        let v = crate::lanes::volk_schumaker(&self.a, n, t, P::DIM);
+        for (k, (v, &r)) in v.iter().zip(&self.r).enumerate().take(P::DIM) {
+            for (o, &v) in out.iter_mut().zip(v) {
+                o.set_coord(k, r + v);
             }
         }
     }
@@ -310,22 +277,25 @@ impl<S: Scalar> Kernel<S> {
         }
     }
 
-    /// A full chunk written through a fixed-size array (no per-lane length checks), or a
-    /// short tail written through a scratch chunk.
+    /// One chunk into `out` (`out.len() ≤ LANES`): written through a fixed-size array (no
+    /// per-lane length checks), which is `out` itself for a full chunk and the scratch chunk
+    /// `tmp` (then copied) for a short tail, so that the chunk code is inlined once.
     #[inline(always)]
     fn chunk_into<P: Point<Scalar = S>, const POWER: bool, const DEG: usize>(
         &self,
         t: &[S; LANES],
         out: &mut [P],
+        tmp: &mut [P; LANES],
     ) {
-        match <&mut [P; LANES]>::try_from(&mut *out) {
-            Ok(full) => self.chunk::<P, POWER, DEG>(t, full),
-            Err(_) => {
-                let mut tmp = [P::ORIGIN; LANES];
-                self.chunk::<P, POWER, DEG>(t, &mut tmp);
-                for (o, p) in out.iter_mut().zip(tmp) {
-                    *o = p;
-                }
+        let short = out.len() < LANES;
+        let dst: &mut [P; LANES] = match <&mut [P; LANES]>::try_from(&mut *out) {
+            Ok(full) => full,
+            Err(_) => tmp,
+        };
+        self.chunk::<P, POWER, DEG>(t, dst);
+        if short {
+            for (o, p) in out.iter_mut().zip(tmp.iter()) {
+                *o = *p;
             }
         }
     }
@@ -338,23 +308,19 @@ impl<S: Scalar> Kernel<S> {
         ts: &[S],
         out: &mut [P],
     ) {
-        let mut tc = ts.chunks_exact(LANES);
-        let mut oc = out.chunks_exact_mut(LANES);
-        for (tch, och) in (&mut tc).zip(&mut oc) {
-            if let (Ok(t), Ok(o)) = (
-                <&[S; LANES]>::try_from(tch),
-                <&mut [P; LANES]>::try_from(och),
-            ) {
-                self.chunk::<P, POWER, DEG>(t, o);
-            }
-        }
-        let mut t = [S::ZERO; LANES];
-        for (d, s) in t.iter_mut().zip(tc.remainder()) {
-            *d = *s;
-        }
-        let tail = oc.into_remainder();
-        if !tail.is_empty() {
-            self.chunk_into::<P, POWER, DEG>(&t, tail);
+        let mut tmp = [P::ORIGIN; LANES];
+        let mut pad = [S::ZERO; LANES];
+        for (tch, och) in ts.chunks(LANES).zip(out.chunks_mut(LANES)) {
+            let t: &[S; LANES] = match <&[S; LANES]>::try_from(tch) {
+                Ok(t) => t,
+                Err(_) => {
+                    for (d, s) in pad.iter_mut().zip(tch) {
+                        *d = *s;
+                    }
+                    &pad
+                }
+            };
+            self.chunk_into::<P, POWER, DEG>(t, och, &mut tmp);
         }
     }
 
@@ -364,7 +330,10 @@ impl<S: Scalar> Kernel<S> {
         &self,
         out: &mut [P],
     ) {
-        for_uniform_chunks(out, |t, och| self.chunk_into::<P, POWER, DEG>(t, och));
+        let mut tmp = [P::ORIGIN; LANES];
+        for_uniform_chunks(out, |t, och| {
+            self.chunk_into::<P, POWER, DEG>(t, och, &mut tmp)
+        });
     }
 
     /// Evaluates at every parameter of `ts` into `out` (equal lengths).

@@ -72,9 +72,92 @@ fn power_generic<S: Scalar>(
     acc
 }
 
+/// `v[k][l] = Σᵢ a[k][i] t_lⁱ s_lⁿ⁻ⁱ` (`s = 1 − t`; `a[k][i] = C(n,i)·dᵢ`) by Volk–Schumaker
+/// for the coordinates `k < dim`: for a lane with
+/// `t ≤ 1/2`, `sⁿ Σ a[k][i] (t/s)ⁱ` (Horner from `aₙ`); otherwise `tⁿ Σ a[k][i] (s/t)ⁿ⁻ⁱ`
+/// (Horner from `a₀`); the direction is chosen per lane by selects.
+#[inline(always)]
+pub(crate) fn volk_schumaker<S: Scalar>(
+    a: &Coeffs<S>,
+    n: usize,
+    t: &[S; LANES],
+    dim: usize,
+) -> [[S; LANES]; MAX_DIM] {
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    {
+        let any_a: &dyn Any = a;
+        let any_t: &dyn Any = t;
+        if let (Some(a), Some(t)) = (any_a.downcast_ref(), any_t.downcast_ref()) {
+            let r: [[f64; LANES]; MAX_DIM] = wasm::volk_schumaker(a, n, t, dim);
+            let mut out = [[S::ZERO; LANES]; MAX_DIM];
+            let any_out: &mut dyn Any = &mut out;
+            if let Some(o) = any_out.downcast_mut::<[[f64; LANES]; MAX_DIM]>() {
+                *o = r;
+            }
+            return out;
+        }
+    }
+    volk_schumaker_generic(a, n, t, dim)
+}
+
+/// The portable loop of [`volk_schumaker`].
+#[inline(always)]
+fn volk_schumaker_generic<S: Scalar>(
+    a: &Coeffs<S>,
+    n: usize,
+    t: &[S; LANES],
+    dim: usize,
+) -> [[S; LANES]; MAX_DIM] {
+    let n = n.min(MAX_POINTS - 1);
+    let mut lower = [false; LANES];
+    let mut u = [S::ZERO; LANES];
+    let mut z = [S::ZERO; LANES];
+    for (((lo, u), z), &t) in lower.iter_mut().zip(&mut u).zip(&mut z).zip(t) {
+        let s = S::ONE - t;
+        *lo = t <= S::HALF;
+        let w;
+        (w, *z) = if *lo { (t, s) } else { (s, t) };
+        *u = w / *z;
+    }
+    // zⁿ, lane-wise (n multiplications, like eval::horner).
+    let mut zn = [S::ONE; LANES];
+    for _ in 0..n {
+        for (zn, &z) in zn.iter_mut().zip(&z) {
+            *zn = *zn * z;
+        }
+    }
+    let mut out = [[S::ZERO; LANES]; MAX_DIM];
+    for (o, a) in out.iter_mut().zip(a).take(dim) {
+        let a = &a[..=n];
+        // Horner order: aₙ, aₙ₋₁, … for lower lanes; a₀, a₁, … for upper lanes.
+        let mut acc = [S::ZERO; LANES];
+        if let (Some(&first), Some(&last)) = (a.first(), a.last()) {
+            for (acc, &lo) in acc.iter_mut().zip(&lower) {
+                *acc = if lo { last } else { first };
+            }
+        }
+        // (a[k], a[len − 1 − k]) for k ≥ 1
+        let later = a.get(1..).unwrap_or(&[]);
+        let earlier = a.get(..a.len().saturating_sub(1)).unwrap_or(&[]);
+        for (&fwd, &bwd) in later.iter().zip(earlier.iter().rev()) {
+            for ((acc, &lo), &u) in acc.iter_mut().zip(&lower).zip(&u) {
+                let c = if lo { bwd } else { fwd };
+                *acc = *acc * u + c;
+            }
+        }
+        for ((o, &acc), &zn) in o.iter_mut().zip(&acc).zip(&zn) {
+            *o = acc * zn;
+        }
+    }
+    out
+}
+
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 mod wasm {
-    use core::arch::wasm32::{f64x2, f64x2_add, f64x2_extract_lane, f64x2_mul, f64x2_splat, v128};
+    use core::arch::wasm32::{
+        f64x2, f64x2_add, f64x2_div, f64x2_extract_lane, f64x2_le, f64x2_mul, f64x2_splat,
+        f64x2_sub, v128, v128_bitselect,
+    };
 
     use super::{Coeffs, LANES, MAX_DIM, MAX_POINTS};
 
@@ -89,12 +172,7 @@ mod wasm {
         y: &[f64; LANES],
         dim: usize,
     ) -> [[f64; LANES]; MAX_DIM] {
-        let mut yv = [f64x2_splat(0.0); V];
-        for (v, y) in yv.iter_mut().zip(y.chunks_exact(2)) {
-            if let [y0, y1] = *y {
-                *v = f64x2(y0, y1);
-            }
-        }
+        let yv = load(y);
         let mut acc: [[v128; V]; MAX_DIM] = [[f64x2_splat(0.0); V]; MAX_DIM];
         for (acc, a) in acc.iter_mut().zip(a).take(dim) {
             *acc = [f64x2_splat(a.get(n).copied().unwrap_or(0.0)); V];
@@ -109,12 +187,83 @@ mod wasm {
         }
         let mut out = [[0.0; LANES]; MAX_DIM];
         for (o, acc) in out.iter_mut().zip(&acc).take(dim) {
-            for (o, &v) in o.chunks_exact_mut(2).zip(acc) {
-                if let [o0, o1] = o {
-                    *o0 = f64x2_extract_lane::<0>(v);
-                    *o1 = f64x2_extract_lane::<1>(v);
+            store(acc, o);
+        }
+        out
+    }
+
+    /// The lanes of `y` as `f64x2` vectors.
+    #[inline(always)]
+    fn load(y: &[f64; LANES]) -> [v128; V] {
+        let mut v = [f64x2_splat(0.0); V];
+        for (v, y) in v.iter_mut().zip(y.chunks_exact(2)) {
+            if let [y0, y1] = *y {
+                *v = f64x2(y0, y1);
+            }
+        }
+        v
+    }
+
+    /// The vectors `v` as lanes.
+    #[inline(always)]
+    fn store(v: &[v128; V], o: &mut [f64; LANES]) {
+        for (o, &v) in o.chunks_exact_mut(2).zip(v) {
+            if let [o0, o1] = o {
+                *o0 = f64x2_extract_lane::<0>(v);
+                *o1 = f64x2_extract_lane::<1>(v);
+            }
+        }
+    }
+
+    /// [`super::volk_schumaker`] for `f64` on `f64x2` vectors (same operations, same
+    /// order; the per-lane choices are bit selects).
+    #[inline(always)]
+    pub(super) fn volk_schumaker(
+        a: &Coeffs<f64>,
+        n: usize,
+        t: &[f64; LANES],
+        dim: usize,
+    ) -> [[f64; LANES]; MAX_DIM] {
+        let n = n.min(MAX_POINTS - 1);
+        let tv = load(t);
+        let (one, half) = (f64x2_splat(1.0), f64x2_splat(0.5));
+        let mut lower = [f64x2_splat(0.0); V];
+        let mut u = [f64x2_splat(0.0); V];
+        let mut zn = [one; V];
+        for (((lo, u), zn), &t) in lower.iter_mut().zip(&mut u).zip(&mut zn).zip(&tv) {
+            let s = f64x2_sub(one, t);
+            *lo = f64x2_le(t, half);
+            let w = v128_bitselect(t, s, *lo);
+            let z = v128_bitselect(s, t, *lo);
+            *u = f64x2_div(w, z);
+            for _ in 0..n {
+                *zn = f64x2_mul(*zn, z);
+            }
+        }
+        let mut out = [[0.0; LANES]; MAX_DIM];
+        for (o, a) in out.iter_mut().zip(a).take(dim) {
+            let a = &a[..=n];
+            let (first, last) = match (a.first(), a.last()) {
+                (Some(&f), Some(&l)) => (f64x2_splat(f), f64x2_splat(l)),
+                _ => (f64x2_splat(0.0), f64x2_splat(0.0)),
+            };
+            let mut acc = [f64x2_splat(0.0); V];
+            for (acc, &lo) in acc.iter_mut().zip(&lower) {
+                *acc = v128_bitselect(last, first, lo);
+            }
+            let later = a.get(1..).unwrap_or(&[]);
+            let earlier = a.get(..a.len().saturating_sub(1)).unwrap_or(&[]);
+            for (&fwd, &bwd) in later.iter().zip(earlier.iter().rev()) {
+                let (fwd, bwd) = (f64x2_splat(fwd), f64x2_splat(bwd));
+                for ((acc, &lo), &u) in acc.iter_mut().zip(&lower).zip(&u) {
+                    let c = v128_bitselect(bwd, fwd, lo);
+                    *acc = f64x2_add(f64x2_mul(*acc, u), c);
                 }
             }
+            for (acc, &zn) in acc.iter_mut().zip(&zn) {
+                *acc = f64x2_mul(*acc, zn);
+            }
+            store(&acc, o);
         }
         out
     }
