@@ -279,7 +279,8 @@ impl<S: Scalar> Kernel<S> {
 
     /// One chunk into `out` (`out.len() ≤ LANES`): written through a fixed-size array (no
     /// per-lane length checks), which is `out` itself for a full chunk and the scratch chunk
-    /// `tmp` (then copied) for a short tail, so that the chunk code is inlined once.
+    /// `tmp` (then copied) for a short tail; on wasm32 the chunk code is inlined once, for a
+    /// smaller `.wasm`.
     #[inline(always)]
     fn chunk_into<P: Point<Scalar = S>, const POWER: bool, const DEG: usize>(
         &self,
@@ -287,6 +288,12 @@ impl<S: Scalar> Kernel<S> {
         out: &mut [P],
         tmp: &mut [P; LANES],
     ) {
+        // Full chunks inlined at a call site of their own off wasm: faster on x86-64
+        // (`sample_uniform_1e6` 2.6 against 3.9 ms), at the cost of a second copy of the code.
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Ok(full) = <&mut [P; LANES]>::try_from(&mut *out) {
+            return self.chunk::<P, POWER, DEG>(t, full);
+        }
         let short = out.len() < LANES;
         let dst: &mut [P; LANES] = match <&mut [P; LANES]>::try_from(&mut *out) {
             Ok(full) => full,
