@@ -54,7 +54,7 @@ if (!crate || !core) throw new Error('cargo metadata lists no ballcurve-wasm / b
 const cargoEnv = {
   ...process.env,
   CARGO_PROFILE_RELEASE_PANIC: 'abort',
-  RUSTFLAGS: [process.env.RUSTFLAGS, '-C llvm-args=-inline-threshold=25'].filter(Boolean).join(' '),
+  RUSTFLAGS: [process.env.RUSTFLAGS, '-C llvm-args=-inline-threshold=25', '-C llvm-args=-unroll-runtime=false'].filter(Boolean).join(' '),
 };
 const optLevel = process.env.BALLCURVE_WASM_OPT_LEVEL;
 if (optLevel) {

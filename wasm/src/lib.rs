@@ -32,6 +32,15 @@ pub use interval::admissible_interval;
 
 use wasm_bindgen::prelude::*;
 
+/// The allocator of the `.wasm`: `lol_alloc`'s free list (about 1 KiB of code instead of
+/// dlmalloc's 8), behind a lock so that no `unsafe` single-thread promise is needed. The
+/// memory test (`test/memory.test.mjs`) checks that create/evaluate/free cycles keep the
+/// wasm memory flat.
+#[cfg(target_arch = "wasm32")]
+#[global_allocator]
+static ALLOCATOR: lol_alloc::LockedAllocator<lol_alloc::FreeListAllocator> =
+    lol_alloc::LockedAllocator::new(lol_alloc::FreeListAllocator::new());
+
 #[wasm_bindgen(typescript_custom_section)]
 const TS_TYPES: &'static str = r#"
 /** A basis family: Bernstein (Bézier), Said-Ball, Wang-Ball, or the paper's shape-parameter
