@@ -70,7 +70,13 @@ const simd = process.env.BALLCURVE_WASM_SIMD !== '0';
 if (simd) {
   cargoEnv.RUSTFLAGS = `${cargoEnv.RUSTFLAGS} -C target-feature=+simd128`;
 }
-run('cargo', ['build', '-p', 'ballcurve-wasm', '--target', 'wasm32-unknown-unknown', '--release'], {
+// The core crate's own code (constructors, conversions, matrices, errors: everything but the
+// batch kernel, which is generic and compiled into the wrapper at opt-level 3) at opt-level
+// "z": 3.6 KiB smaller, evalMany as fast (same-run comparison, issue 4 note).
+run('cargo', [
+  'build', '--config', 'profile.release.package.ballcurve.opt-level="z"',
+  '-p', 'ballcurve-wasm', '--target', 'wasm32-unknown-unknown', '--release',
+], {
   stdio: ['ignore', 'inherit', 'inherit'],
   env: cargoEnv,
 });
@@ -101,7 +107,10 @@ for (const [dir, target] of [['web', 'web'], ['cjs', 'nodejs']]) {
   const wasm = join(outDir, `${outName}_bg.wasm`);
   // --merge-similar-functions: one body for functions differing only in constants (the
   // 2D/3D and alpha/beta copies of cold code); --converge: repeat until no further gain.
-  run(wasmOpt, ['-O3', '--merge-similar-functions', '--converge', ...features, wasm, '-o', wasm]);
+  run(wasmOpt, [
+    '-O3', '--merge-similar-functions', '--converge', '--strip-producers', '--strip-target-features',
+    ...features, wasm, '-o', wasm,
+  ]);
   const bytes = readFileSync(wasm);
   sizes.push({ file: `pkg/${dir}/${outName}_bg.wasm`, raw: bytes.length, gzip: gzipSync(bytes, { level: 9 }).length });
 }

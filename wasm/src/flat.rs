@@ -71,35 +71,48 @@ pub(crate) fn points_arg(
     Ok((pts, dim))
 }
 
-/// A batch evaluator in the curve's dimension.
+/// The batch evaluators of a curve: one kernel instance, `Sampler<DVec2>`, serves both
+/// dimensions (half the code of a `DVec3` instance besides): `xy` evaluates `(x, y)` and, for
+/// a 3D curve, `z` evaluates `(z, z)`. Every coordinate is computed on its own (its own
+/// reference point and coefficients), so the results are bit for bit those of a
+/// `Sampler<DVec3>`.
 #[derive(Clone, Copy, Debug)]
-enum Batch {
-    Two(Sampler<DVec2>),
-    Three(Sampler<DVec3>),
+struct Batch {
+    xy: Sampler<DVec2>,
+    z: Option<Sampler<DVec2>>,
+}
+
+/// The sampler of the curve (or, with `derivative`, of its derivative) whose Bézier polygon
+/// is `bezier` projected by `f`.
+fn sampler(
+    bezier: &[DVec3],
+    derivative: bool,
+    f: fn(DVec3) -> DVec2,
+) -> Result<Sampler<DVec2>, ballcurve::Error> {
+    let mut v = [DVec2::ZERO; MAX_POINTS];
+    for (d, s) in v.iter_mut().zip(bezier) {
+        *d = f(*s);
+    }
+    let v = v.get(..bezier.len()).unwrap_or_default();
+    if derivative {
+        Sampler::derivative(v)
+    } else {
+        Sampler::new(v)
+    }
 }
 
 impl Batch {
-    /// The sampler of the curve (or, with `derivative`, of its derivative) with Bézier
+    /// The evaluators of the curve (or, with `derivative`, of its derivative) with Bézier
     /// polygon `bezier`, in `dim` dimensions.
     #[inline(never)]
     fn new(bezier: &[DVec3], dim: usize, derivative: bool) -> Result<Batch, ballcurve::Error> {
-        Ok(if dim == 2 {
-            let mut v = [DVec2::ZERO; MAX_POINTS];
-            for (d, s) in v.iter_mut().zip(bezier) {
-                *d = s.truncate();
-            }
-            let v = v.get(..bezier.len()).unwrap_or_default();
-            Batch::Two(if derivative {
-                Sampler::derivative(v)?
+        Ok(Batch {
+            xy: sampler(bezier, derivative, DVec3::truncate)?,
+            z: if dim == 3 {
+                Some(sampler(bezier, derivative, |p| DVec2::splat(p.z))?)
             } else {
-                Sampler::new(v)?
-            })
-        } else {
-            Batch::Three(if derivative {
-                Sampler::derivative(bezier)?
-            } else {
-                Sampler::new(bezier)?
-            })
+                None
+            },
         })
     }
 }
@@ -204,48 +217,51 @@ impl Shape {
         ))
     }
 
-    /// The batch evaluator of the curve or its derivative, prepared on first use.
-    fn batch(&self, derivative: bool) -> Result<Batch, Error> {
+    /// The batch evaluators of the curve or its derivative, prepared on first use.
+    fn batch(&self, derivative: bool) -> Result<&Batch, Error> {
         let cell = if derivative { &self.deriv } else { &self.eval };
-        if let Some(b) = cell.get() {
-            return Ok(*b);
+        if cell.get().is_none() {
+            let b = Batch::new(self.curve.bezier_points(), self.dim, derivative)?;
+            let _ = cell.set(b);
         }
-        let b = Batch::new(self.curve.bezier_points(), self.dim, derivative)?;
-        Ok(*cell.get_or_init(|| b))
+        cell.get().ok_or(Error::OutOfMemory(0))
     }
 
     /// The points (or derivatives) at the parameters `ts` (at most [`CHUNK`], all finite),
-    /// flat, into `out` (`ts.len() · dim` numbers).
+    /// flat, into `out` (`ts.len() · dim` numbers); a 3D curve needs `scratch` for
+    /// `2 · ts.len()` points.
     #[inline(never)]
     pub(crate) fn sample(
         &self,
         derivative: bool,
         ts: &[f64],
         out: &mut [f64],
+        scratch: &mut [DVec2],
     ) -> Result<(), Error> {
-        match self.batch(derivative)? {
-            Batch::Two(s) => run(&s, ts, out),
-            Batch::Three(s) => run(&s, ts, out),
+        let b = self.batch(derivative)?;
+        let Some(z) = &b.z else {
+            // 2D: the points straight into `out` (`DVec2` is `#[repr(C)]` `[f64; 2]`).
+            let actual = out.len();
+            let pts: &mut [DVec2] = bytemuck::try_cast_slice_mut(out).map_err(|_| {
+                Error::Core(ballcurve::Error::Length {
+                    name: "out",
+                    expected: 2 * ts.len(),
+                    actual,
+                })
+            })?;
+            b.xy.eval_many(ts, pts)?;
+            return Ok(());
+        };
+        let (xy, zz) = scratch.split_at_mut(scratch.len() / 2);
+        let (xy, zz) = match (xy.get_mut(..ts.len()), zz.get_mut(..ts.len())) {
+            (Some(xy), Some(zz)) => (xy, zz),
+            _ => return Err(Error::OutOfMemory(3 * ts.len())),
+        };
+        b.xy.eval_many(ts, xy)?;
+        z.eval_many(ts, zz)?;
+        for ((o, p), q) in out.chunks_exact_mut(3).zip(&*xy).zip(&*zz) {
+            o.copy_from_slice(&[p.x, p.y, q.x]);
         }
+        Ok(())
     }
-}
-
-/// `sampler` at `ts`, the points written straight into the flat `out` (`ts.len() · P::DIM`
-/// numbers, viewed as `P`s: `DVec2`/`DVec3` are `#[repr(C)]` arrays of `f64`).
-#[inline(always)]
-fn run<P: Point<Scalar = f64> + bytemuck::Pod>(
-    sampler: &Sampler<P>,
-    ts: &[f64],
-    out: &mut [f64],
-) -> Result<(), Error> {
-    let actual = out.len();
-    let pts: &mut [P] = bytemuck::try_cast_slice_mut(out).map_err(|_| {
-        Error::Core(ballcurve::Error::Length {
-            name: "out",
-            expected: ts.len() * P::DIM,
-            actual,
-        })
-    })?;
-    sampler.eval_many(ts, pts)?;
-    Ok(())
 }

@@ -9,7 +9,6 @@ use wasm_bindgen::prelude::*;
 use crate::args::{check_t, degree_arg, family_arg, numbers};
 use crate::error::Error;
 use crate::flat::{points_arg, to_flat};
-use crate::object::{f64_array, object};
 
 /// The seven α-B basis functions at `t` (paper Definition 1, eq. 1, SPEC errata applied),
 /// `bᵢ(t) = (1 − α) Wᵢ(t) + α Sᵢ(t)`, as `Float64Array(7)`; e.g.
@@ -144,15 +143,12 @@ pub fn alpha_geometry(
 ) -> Result<JsValue, Error> {
     let (points, dim) = sextic_arg(points)?;
     let g = AlphaCurve::new(points, alpha)?.geometry();
-    let point = |p: DVec3| JsValue::from(to_flat(&[p], dim));
-    object(&[
-        ("v1", point(g.v1)),
-        ("v3", point(g.v3)),
-        ("v5", point(g.v5)),
-        ("q1", point(g.q1)),
-        ("q2", point(g.q2)),
-        ("ratio", f64_array(&[g.ratio.0, g.ratio.1])),
-    ])
+    points_object(
+        &["v1", "v3", "v5", "q1", "q2"],
+        &[g.v1, g.v3, g.v5, g.q1, g.q2],
+        dim,
+        g.ratio,
+    )
 }
 
 /// The geometric meaning of `β` for 7 control points (paper §3.3, Figure 4): the Bézier points
@@ -169,12 +165,30 @@ pub fn beta_geometry(
 ) -> Result<JsValue, Error> {
     let (points, dim) = sextic_arg(points)?;
     let g = BetaCurve::new(points, beta)?.geometry();
-    let point = |p: DVec3| JsValue::from(to_flat(&[p], dim));
-    object(&[
-        ("v1", point(g.v1)),
-        ("v2", point(g.v2)),
-        ("v4", point(g.v4)),
-        ("v5", point(g.v5)),
-        ("ratio", f64_array(&[g.ratio.0, g.ratio.1])),
-    ])
+    points_object(
+        &["v1", "v2", "v4", "v5"],
+        &[g.v1, g.v2, g.v4, g.v5],
+        dim,
+        g.ratio,
+    )
+}
+
+/// The object `{ keys[i]: Float64Array(dim) of pts[i], …, ratio: Float64Array([r.0, r.1]) }`
+/// of a geometric construction (shared by `alphaGeometry` and `betaGeometry`).
+#[inline(never)]
+fn points_object(
+    keys: &[&str],
+    pts: &[DVec3],
+    dim: usize,
+    ratio: (f64, f64),
+) -> Result<JsValue, Error> {
+    let o = js_sys::Object::new();
+    let set = |key: &str, value: JsValue| {
+        js_sys::Reflect::set(&o, &JsValue::from_str(key), &value).map_err(Error::Js)
+    };
+    for (key, p) in keys.iter().zip(pts) {
+        set(key, to_flat(&[*p], dim).into())?;
+    }
+    set("ratio", Float64Array::from(&[ratio.0, ratio.1][..]).into())?;
+    Ok(o.into())
 }

@@ -15,6 +15,7 @@
 //! check (a `RangeError` naming the first bad index), the kernel ([`Shape::sample`]), one
 //! copy of the coordinates out.
 
+use ballcurve::glam::DVec2;
 use js_sys::{Array, Float64Array, Reflect};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -102,6 +103,14 @@ fn fill(
     let chunk = len.min(CHUNK);
     let mut tbuf = zeros(chunk)?;
     let mut obuf = zeros(chunk * dim)?;
+    // 3D: the (x, y) and (z, z) points of a chunk (see `Shape::sample`).
+    let mut scratch = Vec::new();
+    if dim == 3 {
+        scratch
+            .try_reserve_exact(2 * chunk)
+            .map_err(|_| Error::OutOfMemory(4 * chunk))?;
+        scratch.resize(2 * chunk, DVec2::ZERO);
+    }
     let mut a = 0;
     while a < len {
         let b = (a + CHUNK).min(len);
@@ -113,7 +122,7 @@ fn fill(
         if !checked {
             check_finite_at(tc, a)?;
         }
-        shape.sample(derivative, tc, oc)?;
+        shape.sample(derivative, tc, oc, &mut scratch)?;
         out.subarray((a * dim) as u32, (b * dim) as u32)
             .copy_from(oc);
         a = b;

@@ -1,6 +1,6 @@
-//! Plain JavaScript objects and typed arrays built from Rust values.
+//! Plain JavaScript objects built from Rust values.
 
-use js_sys::{Float64Array, Object, Reflect};
+use js_sys::{Object, Reflect};
 use wasm_bindgen::JsValue;
 
 use crate::error::Error;
@@ -12,9 +12,4 @@ pub(crate) fn object(entries: &[(&str, JsValue)]) -> Result<JsValue, Error> {
         Reflect::set(&o, &JsValue::from_str(key), value).map_err(Error::Js)?;
     }
     Ok(o.into())
-}
-
-/// A new `Float64Array` holding a copy of `v`.
-pub(crate) fn f64_array(v: &[f64]) -> JsValue {
-    Float64Array::from(v).into()
 }
