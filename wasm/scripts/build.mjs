@@ -49,7 +49,8 @@ if (!crate || !core) throw new Error('cargo metadata lists no ballcurve-wasm / b
 // the unwinding and panic-message machinery is dead weight in the .wasm.
 // -inline-threshold=25 (LLVM's default at opt-level 3: 250) keeps opt-level 3 but stops LLVM
 // from inlining every cold core function (constructors, conversions, splitting) into each
-// export: 17 KiB smaller. The hot loops are #[inline(always)]/small and still inlined;
+// export: 17 KiB smaller. -unroll-runtime=false: no partial unrolling of loops with a run-time
+// trip count (the batch kernel's degree loops): 5 KiB smaller, evalMany as fast. The hot loops are #[inline(always)]/small and still inlined;
 // evalMany is as fast as with the default threshold (same-run comparison, branch wasmsize).
 const cargoEnv = {
   ...process.env,
@@ -169,11 +170,13 @@ copyFileSync(join(crateDir, 'README.md'), join(pkgDir, 'README.md'));
 for (const s of sizes) {
   console.log(`${s.file}: ${s.raw} bytes raw (${(s.raw / 1024).toFixed(1)} KiB), ${s.gzip} bytes gzipped (${(s.gzip / 1024).toFixed(1)} KiB)`);
 }
-// The size budget of issue 4: 64 KiB raw. Reported, not yet enforced: at opt-level 3 the
-// .wasm is ~103 KiB (and ~94 KiB even at opt-level z); the rest is the 2D/3D and per-class
-// monomorphised curve code, which sharing (one point type for every dimension) would remove.
+// The size budget of issue 4: 64 KiB raw, enforced for the default (simd128, opt-level 3)
+// build: a build over it fails. BALLCURVE_WASM_SIMD=0 and BALLCURVE_WASM_OPT_LEVEL builds
+// (benchmark variants) only report their size.
 const budget = 64 * 1024;
-for (const s of sizes) {
-  if (s.raw > budget) console.warn(`warning: ${s.file} is ${s.raw} bytes, over the ${budget}-byte budget`);
+const over = sizes.filter((s) => s.raw > budget);
+for (const s of over) console.error(`${s.file} is ${s.raw} bytes, over the ${budget}-byte budget`);
+if (over.length > 0 && simd && !optLevel) {
+  throw new Error(`the .wasm is over its ${budget}-byte budget (wasm/scripts/build.mjs)`);
 }
 console.log(`built ${pkgDir} (ballcurve ${crate.version})`);

@@ -4,7 +4,7 @@
 use ballcurve::Family;
 use wasm_bindgen::prelude::*;
 
-use js_sys::Float64Array;
+use js_sys::{Array, Float64Array};
 
 use crate::args::{degree_arg, family_arg, numbers};
 use crate::error::Error;
@@ -160,9 +160,8 @@ macro_rules! sextic_class {
             /// Casteljau triangle, converted back to this basis). Throws `RangeError` for a
             /// non-finite `t`.
             #[wasm_bindgen(unchecked_return_type = $split_ty)]
-            pub fn split(&self, t: f64) -> Result<Vec<$class>, Error> {
-                let (l, r) = self.inner.split(t)?;
-                Ok(vec![$class { inner: l }, $class { inner: r }])
+            pub fn split(&self, t: f64) -> Result<Array, Error> {
+                self.inner.split(t, |inner| $class { inner }.into())
             }
         }
 
@@ -273,9 +272,8 @@ impl Curve {
     /// parameter that trace the curve on `[0, t]` and `[t, 1]`. Throws `RangeError` for a
     /// non-finite `t`.
     #[wasm_bindgen(unchecked_return_type = "[Curve, Curve]")]
-    pub fn split(&self, t: f64) -> Result<Vec<Curve>, Error> {
-        let (l, r) = self.inner.split(t)?;
-        Ok(vec![Curve { inner: l }, Curve { inner: r }])
+    pub fn split(&self, t: f64) -> Result<Array, Error> {
+        self.inner.split(t, |inner| Curve { inner }.into())
     }
 }
 

@@ -114,7 +114,8 @@ impl fmt::Display for Error {
             Error::OutOfMemory(len) => {
                 write!(f, "cannot allocate an output array of {len} numbers")
             }
-            Error::Js(v) => write!(f, "{v:?}"),
+            // Thrown as the exception itself (`From<Error> for JsValue`); never formatted there.
+            Error::Js(_) => f.write_str("a JavaScript built-in threw an exception"),
         }
     }
 }

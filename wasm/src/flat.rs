@@ -17,7 +17,8 @@ use ballcurve::basis::{MAX_DEGREE, MAX_POINTS};
 use ballcurve::batch::Sampler;
 use ballcurve::glam::{DVec2, DVec3};
 use ballcurve::{Curve, Family, Point};
-use js_sys::Float64Array;
+use js_sys::{Array, Float64Array};
+use wasm_bindgen::JsValue;
 
 use crate::args::{check_t, space_of, Space};
 use crate::error::Error;
@@ -206,14 +207,15 @@ impl Shape {
         Ok(to_flat(self.curve.construction(t).points(), self.dim))
     }
 
-    /// Subdivision at `t` into two curves of the same family, degree and dimension.
+    /// Subdivision at `t` into two curves of the same family, degree and dimension, as the
+    /// JavaScript array `[wrap(left), wrap(right)]` (`wrap` makes the class object).
     #[inline(never)]
-    pub(crate) fn split(&self, t: f64) -> Result<(Shape, Shape), Error> {
+    pub(crate) fn split(&self, t: f64, wrap: fn(Shape) -> JsValue) -> Result<Array, Error> {
         check_t(t)?;
         let (l, r) = self.curve.split(t)?;
-        Ok((
-            Shape::from_curve(l, self.dim),
-            Shape::from_curve(r, self.dim),
+        Ok(Array::of2(
+            &wrap(Shape::from_curve(l, self.dim)),
+            &wrap(Shape::from_curve(r, self.dim)),
         ))
     }
 

@@ -6,6 +6,7 @@ use ballcurve_wasm::{
     basis_matrix, beta_basis, beta_matrix, AlphaCurve, BetaCurve, Curve, Error,
 };
 use js_sys::Reflect;
+use wasm_bindgen::convert::TryFromJsValue;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -221,7 +222,12 @@ fn construction_and_split() {
     assert_eq!(tri.len(), 28 * 2);
     assert_eq!(&tri[..14], c.to_bezier().to_vec().as_slice());
     assert_eq!(&tri[54..], c.eval(0.5).unwrap().to_vec().as_slice());
-    let parts = c.split(0.25).unwrap();
+    let parts: Vec<AlphaCurve> = c
+        .split(0.25)
+        .unwrap()
+        .iter()
+        .map(|v| AlphaCurve::try_from_js_value(v).unwrap())
+        .collect();
     assert_eq!(parts.len(), 2);
     let mid = c.eval(0.25).unwrap().to_vec();
     let (l, r) = (
@@ -255,7 +261,7 @@ fn general_curve() {
     assert_eq!(a.parameter(), Some(0.0));
     assert_range(a.set_parameter(-0.7), "alpha = -0.7");
     assert_eq!(a.parameter(), Some(0.0));
-    assert_eq!(a.split(0.5).unwrap().len(), 2);
+    assert_eq!(a.split(0.5).unwrap().length(), 2);
 }
 
 #[wasm_bindgen_test]
