@@ -55,6 +55,10 @@ pub const LANES: usize = 8;
 /// Volk–Schumaker scheme (module docs).
 pub const POWER_MAX_DEGREE: usize = 8;
 
+/// Parameters per block of the fixed-degree drivers and of uniform sampling (a multiple
+/// of [`LANES`]; a block's parameters and points stay in L1).
+const BLOCK: usize = 32 * LANES;
+
 /// Largest point dimension handled by the lane kernels; points with more coordinates are
 /// evaluated one at a time with [`crate::eval::horner`].
 const MAX_DIM: usize = 4;
@@ -309,7 +313,7 @@ impl<S: Scalar> Kernel<S> {
 
     #[cold]
     #[inline(never)]
-    fn fix_ends_cold<P: Point<Scalar = S>>(&self, t: &[S; LANES], out: &mut [P]) {
+    fn fix_ends_cold<P: Point<Scalar = S>>(&self, t: &[S], out: &mut [P]) {
         for (o, &t) in out.iter_mut().zip(t) {
             let end = if t == S::ZERO {
                 &self.ends[0]
@@ -344,6 +348,36 @@ impl<S: Scalar> Kernel<S> {
         }
     }
 
+    /// Power form for a degree `DEG` fixed at compile time, one point per iteration of a
+    /// plain loop over the slice: the Horner steps unroll, and LLVM's loop vectorizer runs
+    /// that loop over as many points at once as the vector registers hold (2 `f64` with
+    /// SSE2 or simd128, 4 with AVX2). The operations per point are those of
+    /// [`Kernel::power_chunk`]. Returns whether some parameter is `0` or `1` (the caller
+    /// then fixes the end points; counted branch-free, so the loop stays vectorizable).
+    #[inline(always)]
+    fn power_points<P: Point<Scalar = S>, const DEG: usize>(
+        &self,
+        ts: &[S],
+        out: &mut [P],
+    ) -> bool {
+        let n = DEG.min(MAX_DEGREE);
+        let mut ends = 0_usize;
+        for (o, &t) in out.iter_mut().zip(ts) {
+            ends += usize::from((t == S::ZERO) | (t == S::ONE));
+            let y = (t + t) - S::ONE;
+            let mut p = P::ORIGIN;
+            for (k, (a, &r)) in self.a.iter().zip(&self.r).enumerate().take(P::DIM) {
+                let mut acc = a[n];
+                for j in (0..n).rev() {
+                    acc = acc * y + a[j];
+                }
+                p.set_coord(k, r + acc);
+            }
+            *o = p;
+        }
+        ends != 0
+    }
+
     /// Evaluates at every parameter of `ts` into `out` (equal lengths), in chunks of
     /// `LANES` (the tail zero-padded).
     #[inline(always)]
@@ -352,6 +386,15 @@ impl<S: Scalar> Kernel<S> {
         ts: &[S],
         out: &mut [P],
     ) {
+        if POWER && DEG != RUNTIME {
+            // Blocks that stay in L1 between the evaluation and the end-point check.
+            for (tb, ob) in ts.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
+                if self.power_points::<P, DEG>(tb, ob) {
+                    self.fix_ends_cold(tb, ob);
+                }
+            }
+            return;
+        }
         let mut tc = ts.chunks_exact(LANES);
         let mut oc = out.chunks_exact_mut(LANES);
         for (tch, och) in (&mut tc).zip(&mut oc) {
@@ -378,7 +421,14 @@ impl<S: Scalar> Kernel<S> {
         &self,
         out: &mut [P],
     ) {
-        for_uniform_chunks(out, |t, och| self.chunk_into::<P, POWER, DEG>(t, och));
+        let mut params = UniformParams::new(out.len());
+        let mut ts = [S::ZERO; BLOCK];
+        for ob in out.chunks_mut(BLOCK) {
+            for tc in ts.chunks_exact_mut(LANES) {
+                tc.copy_from_slice(&params.next_chunk());
+            }
+            self.over_slice::<P, POWER, DEG>(&ts[..ob.len()], ob);
+        }
     }
 
     /// Evaluates at every parameter of `ts` into `out` (equal lengths).
@@ -407,27 +457,40 @@ impl<S: Scalar> Kernel<S> {
     }
 }
 
-/// Calls `f(t, chunk)` for the chunks of `LANES` points of `out` with `tᵢ = i / (len − 1)`
-/// (correctly rounded; `len = 1` gives `t = 0`).
-#[inline(always)]
-fn for_uniform_chunks<S: Scalar, P, F: FnMut(&[S; LANES], &mut [P])>(out: &mut [P], mut f: F) {
-    // len = 1: m = 1 below and the only index is 0, so t = 0.
-    let mf = S::from_f64(out.len().saturating_sub(1).max(1) as f64);
-    let step = S::from_f64(LANES as f64);
-    // The indices i of the current chunk as floats (exact below 2⁵³ for f64, 2²⁴ for f32).
-    let mut idx = [S::ZERO; LANES];
-    let mut x = S::ZERO;
-    for i in idx.iter_mut() {
-        *i = x;
-        x = x + S::ONE;
+/// The parameters `tᵢ = i / (len − 1)` (correctly rounded; `len = 1` gives `t = 0`) of
+/// uniform sampling into `len` points, one chunk of `LANES` after the other.
+struct UniformParams<S> {
+    /// `len − 1` (at least 1).
+    m: S,
+    /// The indices `i` of the next chunk as floats (exact below 2⁵³ for f64, 2²⁴ for f32).
+    idx: [S; LANES],
+}
+
+impl<S: Scalar> UniformParams<S> {
+    #[inline(always)]
+    fn new(len: usize) -> Self {
+        // len = 1: m = 1 and the only index is 0, so t = 0.
+        let m = S::from_f64(len.saturating_sub(1).max(1) as f64);
+        let mut idx = [S::ZERO; LANES];
+        let mut x = S::ZERO;
+        for i in idx.iter_mut() {
+            *i = x;
+            x = x + S::ONE;
+        }
+        UniformParams { m, idx }
     }
-    for och in out.chunks_mut(LANES) {
+
+    /// The parameters of the next chunk (a plain method, not a closure-taking driver, so
+    /// that it is inlined into the dispatched kernel).
+    #[inline(always)]
+    fn next_chunk(&mut self) -> [S; LANES] {
+        let step = S::from_f64(LANES as f64);
         let mut t = [S::ZERO; LANES];
-        for (t, i) in t.iter_mut().zip(idx.iter_mut()) {
-            *t = *i / mf;
+        for (t, i) in t.iter_mut().zip(self.idx.iter_mut()) {
+            *t = *i / self.m;
             *i = *i + step;
         }
-        f(&t, och);
+        t
     }
 }
 
@@ -546,28 +609,126 @@ impl<P: Point> Sampler<P> {
     /// degree `DEG` known at compile time (or [`RUNTIME`]).
     #[inline(always)]
     pub(crate) fn eval_into<const DEG: usize>(&self, ts: &[P::Scalar], out: &mut [P]) {
+        self.eval_into_on::<DEG>(Isa::Detect, ts, out);
+    }
+
+    /// [`Sampler::sample_uniform`] for a degree `DEG` known at compile time (or [`RUNTIME`]).
+    #[inline(always)]
+    pub(crate) fn uniform_into<const DEG: usize>(&self, out: &mut [P]) {
+        self.uniform_into_on::<DEG>(Isa::Detect, out);
+    }
+
+    /// [`Sampler::eval_into`] with the kernel compiled for `isa`.
+    #[inline(always)]
+    fn eval_into_on<const DEG: usize>(&self, isa: Isa, ts: &[P::Scalar], out: &mut [P]) {
         if P::DIM > MAX_DIM {
             for (o, &t) in out.iter_mut().zip(ts) {
                 *o = self.one(t);
             }
             return;
         }
-        self.kernel.eval_slice::<P, DEG>(ts, out);
+        let kernel = &self.kernel;
+        dispatch(isa, Slice::<P, DEG> { kernel, ts, out });
     }
 
-    /// [`Sampler::sample_uniform`] for a degree `DEG` known at compile time (or [`RUNTIME`]).
+    /// [`Sampler::uniform_into`] with the kernel compiled for `isa`.
     #[inline(always)]
-    pub(crate) fn uniform_into<const DEG: usize>(&self, out: &mut [P]) {
+    fn uniform_into_on<const DEG: usize>(&self, isa: Isa, out: &mut [P]) {
         if P::DIM > MAX_DIM {
-            for_uniform_chunks(out, |t, och: &mut [P]| {
-                for (o, &t) in och.iter_mut().zip(t) {
+            let mut params = UniformParams::new(out.len());
+            for och in out.chunks_mut(LANES) {
+                for (o, t) in och.iter_mut().zip(params.next_chunk()) {
                     *o = self.one(t);
                 }
-            });
+            }
             return;
         }
-        self.kernel.eval_uniform::<P, DEG>(out);
+        dispatch(
+            isa,
+            Uniform::<P, DEG> {
+                kernel: &self.kernel,
+                out,
+            },
+        );
     }
+}
+
+/// Which instruction set [`dispatch`] compiles a kernel run for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Isa {
+    /// The best one the CPU has, detected at run time (module docs, *Vectorization*).
+    Detect,
+    /// The build's target features only (what every other target always uses).
+    #[cfg_attr(not(test), expect(dead_code, reason = "the tests compare against it"))]
+    Baseline,
+}
+
+/// A kernel run handed to [`dispatch`]: `run` and everything it calls are
+/// `#[inline(always)]`, so that each instantiation compiles the whole kernel for its
+/// instruction set (a closure would stay a separate function, compiled for the baseline).
+trait Run {
+    /// What the run returns.
+    type Output;
+    /// Performs the run.
+    fn run(self) -> Self::Output;
+}
+
+/// [`Kernel::eval_slice`] over `ts` into `out`.
+struct Slice<'a, P: Point, const DEG: usize> {
+    kernel: &'a Kernel<P::Scalar>,
+    ts: &'a [P::Scalar],
+    out: &'a mut [P],
+}
+
+impl<P: Point, const DEG: usize> Run for Slice<'_, P, DEG> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        self.kernel.eval_slice::<P, DEG>(self.ts, self.out);
+    }
+}
+
+/// [`Kernel::eval_uniform`] into `out`.
+struct Uniform<'a, P: Point, const DEG: usize> {
+    kernel: &'a Kernel<P::Scalar>,
+    out: &'a mut [P],
+}
+
+impl<P: Point, const DEG: usize> Run for Uniform<'_, P, DEG> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        self.kernel.eval_uniform::<P, DEG>(self.out);
+    }
+}
+
+/// A [`Run`] as pulp's operation type.
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+struct Dispatched<J>(J);
+
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+impl<J: Run> pulp::WithSimd for Dispatched<J> {
+    type Output = J::Output;
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) -> J::Output {
+        self.0.run()
+    }
+}
+
+/// Performs `job` compiled for `isa`. On x86-64 with `std` and [`Isa::Detect`], pulp's
+/// `Arch::dispatch` runs it inside a `#[target_feature(enable = "avx2", …)]` function when
+/// the CPU has x86-64-v3 (AVX2; the detection is cached in an atomic, so the check costs one
+/// load), otherwise as compiled for the build's target. Both instantiations perform the same
+/// IEEE operations in the same order (Rust never contracts `a * b + c` into an FMA), so their
+/// results agree bit for bit.
+#[inline(always)]
+fn dispatch<J: Run>(isa: Isa, job: J) -> J::Output {
+    #[cfg(all(feature = "std", target_arch = "x86_64"))]
+    if isa == Isa::Detect {
+        return pulp::Arch::new().dispatch(Dispatched(job));
+    }
+    let _ = isa;
+    job.run()
 }
 
 /// Points `c(tⱼ)` for every `tⱼ` of `ts` of the Bézier curve `bezier`, into `out`.
@@ -664,3 +825,151 @@ pub(crate) const SEXTIC: usize = 6;
 pub(crate) const QUINTIC: usize = 5;
 /// Degree marker for a degree known only at run time.
 pub(crate) const DYNAMIC: usize = RUNTIME;
+
+#[cfg(test)]
+mod tests {
+    //! The dispatched kernels against the baseline build of the same kernels, and the
+    //! fixed-degree driver against the run-time-degree one, bit for bit.
+    use super::*;
+    use glam::{DVec2, DVec3, DVec4, Vec2, Vec3, Vec4};
+
+    /// Deterministic pseudo-random values in `[-1, 1)` (xorshift).
+    fn values(seed: u64, len: usize) -> impl Iterator<Item = f64> {
+        let mut x = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+        (0..len).map(move |_| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        })
+    }
+
+    fn polygon<P: Point>(n: usize, seed: u64) -> [P; MAX_POINTS] {
+        let mut v = values(seed, MAX_POINTS * P::DIM);
+        let mut poly = [P::ORIGIN; MAX_POINTS];
+        for p in poly.iter_mut().take(n + 1) {
+            for k in 0..P::DIM {
+                let c = v.next().unwrap_or(0.0);
+                p.set_coord(k, P::Scalar::from_f64(1000.0 + 3.0 * c));
+            }
+        }
+        poly
+    }
+
+    /// Parameters in `[-0.25, 1.25)` with both ends, `0.5`, and a tail.
+    fn params<S: Scalar>(len: usize, seed: u64) -> [S; 203] {
+        let mut ts = [S::ZERO; 203];
+        for (t, v) in ts.iter_mut().zip(values(seed, len)) {
+            *t = S::from_f64(0.5 + 0.75 * v);
+        }
+        for (i, t) in [0.0, 1.0, 0.5, 1.0, 0.0].into_iter().enumerate() {
+            ts[(i * 37) % len] = S::from_f64(t);
+        }
+        ts
+    }
+
+    fn bits<P: Point>(pts: &[P]) -> impl Iterator<Item = u64> + '_ {
+        pts.iter()
+            .flat_map(|p| (0..P::DIM).map(move |k| p.coord(k).to_f64().to_bits()))
+    }
+
+    fn assert_same<P: Point>(a: &[P], b: &[P], what: &str) {
+        assert_eq!(a.len(), b.len());
+        if let Some(i) = a
+            .iter()
+            .zip(b)
+            .position(|(p, q)| !bits(&[*p]).eq(bits(&[*q])))
+        {
+            panic!("{what}: point {i}: {:?} != {:?}", a[i], b[i]);
+        }
+    }
+
+    fn check<P: Point>() {
+        let len = 203;
+        let ts = params::<P::Scalar>(len, 7);
+        for n in 1..=MAX_DEGREE {
+            let poly = polygon::<P>(n, n as u64);
+            for derivative in [false, true] {
+                let s = Sampler::new_unchecked(&poly[..=n], derivative);
+                for m in [len, 1, 7, 8, 9, 64] {
+                    let (ts, what) = (&ts[..m], (n, derivative, m));
+                    let mut a = [P::ORIGIN; 203];
+                    let mut b = [P::ORIGIN; 203];
+                    s.eval_into_on::<RUNTIME>(Isa::Detect, ts, &mut a[..m]);
+                    s.eval_into_on::<RUNTIME>(Isa::Baseline, ts, &mut b[..m]);
+                    assert_same(&a[..m], &b[..m], &format!("eval {what:?}"));
+                    // The fixed-degree driver (per-point loop) agrees with the run-time
+                    // degree one (chunks of LANES).
+                    if s.degree() == SEXTIC {
+                        s.eval_into_on::<SEXTIC>(Isa::Detect, ts, &mut b[..m]);
+                        assert_same(&a[..m], &b[..m], &format!("eval::<6> {what:?}"));
+                    }
+                    s.uniform_into_on::<RUNTIME>(Isa::Detect, &mut a[..m]);
+                    s.uniform_into_on::<RUNTIME>(Isa::Baseline, &mut b[..m]);
+                    assert_same(&a[..m], &b[..m], &format!("uniform {what:?}"));
+                }
+            }
+        }
+    }
+
+    /// `eval_into::<DEG>` for the degrees the curves use, against `RUNTIME`, both ISAs.
+    fn check_fixed<P: Point>() {
+        let ts = params::<P::Scalar>(203, 11);
+        let poly = polygon::<P>(6, 3);
+        for (derivative, deg) in [(false, SEXTIC), (true, QUINTIC)] {
+            let s = Sampler::new_unchecked(&poly[..7], derivative);
+            assert_eq!(s.degree(), deg);
+            for isa in [Isa::Detect, Isa::Baseline] {
+                let mut a = [P::ORIGIN; 203];
+                let mut b = [P::ORIGIN; 203];
+                s.eval_into_on::<RUNTIME>(Isa::Baseline, &ts, &mut a);
+                match deg {
+                    SEXTIC => s.eval_into_on::<SEXTIC>(isa, &ts, &mut b),
+                    _ => s.eval_into_on::<QUINTIC>(isa, &ts, &mut b),
+                }
+                assert_same(&a, &b, &format!("eval {deg} {isa:?}"));
+                s.uniform_into_on::<RUNTIME>(Isa::Baseline, &mut a);
+                match deg {
+                    SEXTIC => s.uniform_into_on::<SEXTIC>(isa, &mut b),
+                    _ => s.uniform_into_on::<QUINTIC>(isa, &mut b),
+                }
+                assert_same(&a, &b, &format!("uniform {deg} {isa:?}"));
+                // Exact ends.
+                assert_same(&b[..1], &[s.kernel_end::<P>(0)], "t = 0");
+                assert_same(&b[202..], &[s.kernel_end::<P>(1)], "t = 1");
+            }
+        }
+    }
+
+    impl<P: Point> Sampler<P> {
+        fn kernel_end<Q: Point<Scalar = P::Scalar>>(&self, i: usize) -> Q {
+            let mut q = Q::ORIGIN;
+            for k in 0..Q::DIM {
+                q.set_coord(k, self.kernel.ends[i][k]);
+            }
+            q
+        }
+    }
+
+    #[test]
+    fn dispatched_equals_baseline() {
+        check::<f64>();
+        check::<DVec2>();
+        check::<DVec3>();
+        check::<DVec4>();
+        check::<f32>();
+        check::<Vec2>();
+        check::<Vec3>();
+        check::<Vec4>();
+    }
+
+    #[test]
+    fn fixed_degree_equals_runtime_degree() {
+        check_fixed::<f64>();
+        check_fixed::<DVec2>();
+        check_fixed::<DVec3>();
+        check_fixed::<f32>();
+        check_fixed::<Vec2>();
+        check_fixed::<Vec4>();
+    }
+}
