@@ -830,8 +830,10 @@ pub(crate) const DYNAMIC: usize = RUNTIME;
 mod tests {
     //! The dispatched kernels against the baseline build of the same kernels, and the
     //! fixed-degree driver against the run-time-degree one, bit for bit.
+    extern crate std;
     use super::*;
     use glam::{DVec2, DVec3, DVec4, Vec2, Vec3, Vec4};
+    use std::format;
 
     /// Deterministic pseudo-random values in `[-1, 1)` (xorshift).
     fn values(seed: u64, len: usize) -> impl Iterator<Item = f64> {
