@@ -195,19 +195,18 @@ impl<S: Scalar> Kernel<S> {
         kern
     }
 
-    /// One chunk, power form: coordinate `k` of `out[l]` is `r[k] + Σⱼ a[k][j] y_lʲ` with
-    /// `y_l = 2t_l − 1`. Writes `out.len() ≤ LANES` points.
+    /// One chunk, power form with the run-time degree: the operations of
+    /// [`Kernel::power_points`], with the step `j` as the outer loop so that the
+    /// `DIM·LANES` independent Horner chains are interleaved. Writes `out.len() ≤ LANES`
+    /// points.
     #[inline(always)]
-    fn power_chunk<P: Point<Scalar = S>, const DEG: usize>(&self, t: &[S; LANES], out: &mut [P]) {
-        debug_assert!(DEG == RUNTIME || DEG == self.n);
-        let n = if DEG == RUNTIME { self.n } else { DEG };
+    fn power_chunk<P: Point<Scalar = S>>(&self, t: &[S; LANES], out: &mut [P]) {
+        let n = self.n.min(MAX_DEGREE);
         let mut y = [S::ZERO; LANES];
         for (y, &t) in y.iter_mut().zip(t) {
             *y = (t + t) - S::ONE;
         }
-        let n = n.min(MAX_DEGREE);
-        // acc[k][l]: Horner accumulator of coordinate k at lane l; the step j is the outer
-        // loop, so the DIM·LANES independent chains are interleaved.
+        // acc[k][l]: Horner accumulator of coordinate k at lane l.
         let mut acc = [[S::ZERO; LANES]; MAX_DIM];
         for (acc, a) in acc.iter_mut().zip(&self.a).take(P::DIM) {
             *acc = [a[n]; LANES];
@@ -274,13 +273,9 @@ impl<S: Scalar> Kernel<S> {
 
     /// One chunk of `LANES` parameters into `out[..LANES.min(out.len())]`.
     #[inline(always)]
-    fn chunk<P: Point<Scalar = S>, const POWER: bool, const DEG: usize>(
-        &self,
-        t: &[S; LANES],
-        out: &mut [P],
-    ) {
+    fn chunk<P: Point<Scalar = S>, const POWER: bool>(&self, t: &[S; LANES], out: &mut [P]) {
         if POWER {
-            self.power_chunk::<P, DEG>(t, out);
+            self.power_chunk(t, out);
         } else {
             self.vs_chunk(t, out);
         }
@@ -331,16 +326,12 @@ impl<S: Scalar> Kernel<S> {
     /// A full chunk written through a fixed-size array (no per-lane length checks), or a
     /// short tail written through a scratch chunk.
     #[inline(always)]
-    fn chunk_into<P: Point<Scalar = S>, const POWER: bool, const DEG: usize>(
-        &self,
-        t: &[S; LANES],
-        out: &mut [P],
-    ) {
+    fn chunk_into<P: Point<Scalar = S>, const POWER: bool>(&self, t: &[S; LANES], out: &mut [P]) {
         match <&mut [P; LANES]>::try_from(&mut *out) {
-            Ok(full) => self.chunk::<P, POWER, DEG>(t, full),
+            Ok(full) => self.chunk::<P, POWER>(t, full),
             Err(_) => {
                 let mut tmp = [P::ORIGIN; LANES];
-                self.chunk::<P, POWER, DEG>(t, &mut tmp);
+                self.chunk::<P, POWER>(t, &mut tmp);
                 for (o, p) in out.iter_mut().zip(tmp) {
                     *o = p;
                 }
@@ -348,12 +339,12 @@ impl<S: Scalar> Kernel<S> {
         }
     }
 
-    /// Power form for a degree `DEG` fixed at compile time, one point per iteration of a
-    /// plain loop over the slice: the Horner steps unroll, and LLVM's loop vectorizer runs
-    /// that loop over as many points at once as the vector registers hold (2 `f64` with
-    /// SSE2 or simd128, 4 with AVX2). The operations per point are those of
-    /// [`Kernel::power_chunk`]. Returns whether some parameter is `0` or `1` (the caller
-    /// then fixes the end points; counted branch-free, so the loop stays vectorizable).
+    /// Power form of degree `DEG` (fixed at compile time), one point per iteration of a
+    /// plain loop: coordinate `k` of `out[l]` is `r[k] + Σⱼ a[k][j] y_lʲ` with
+    /// `y_l = 2t_l − 1`, by Horner. The Horner steps unroll, and LLVM's loop vectorizer runs
+    /// the loop over as many points at once as the vector registers hold (2 `f64` with SSE2
+    /// or simd128, 4 with AVX2, 8 with AVX-512). Returns whether some parameter is `0` or `1`
+    /// (counted branch-free, so that the loop stays vectorizable; the caller fixes them).
     #[inline(always)]
     fn power_points<P: Point<Scalar = S>, const DEG: usize>(
         &self,
@@ -378,23 +369,23 @@ impl<S: Scalar> Kernel<S> {
         ends != 0
     }
 
-    /// Evaluates at every parameter of `ts` into `out` (equal lengths), in chunks of
-    /// `LANES` (the tail zero-padded).
+    /// Power form of degree `DEG` at every parameter of `ts` into `out` (equal lengths), in
+    /// blocks that stay in L1 between the evaluation and the end-point fix.
     #[inline(always)]
-    fn over_slice<P: Point<Scalar = S>, const POWER: bool, const DEG: usize>(
-        &self,
-        ts: &[S],
-        out: &mut [P],
-    ) {
-        if POWER && DEG != RUNTIME {
-            // Blocks that stay in L1 between the evaluation and the end-point check.
-            for (tb, ob) in ts.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
-                if self.power_points::<P, DEG>(tb, ob) {
-                    self.fix_ends_cold(tb, ob);
-                }
+    fn power_slice<P: Point<Scalar = S>, const DEG: usize>(&self, ts: &[S], out: &mut [P]) {
+        debug_assert_eq!(DEG, self.n);
+        for (tb, ob) in ts.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
+            if self.power_points::<P, DEG>(tb, ob) {
+                self.fix_ends_cold(tb, ob);
             }
-            return;
         }
+    }
+
+    /// Volk–Schumaker (`POWER = false`) or the power form with the run-time degree at every
+    /// parameter of `ts` into `out` (equal lengths), in chunks of `LANES` (the tail
+    /// zero-padded, so that a result does not depend on its position).
+    #[inline(always)]
+    fn over_chunks<P: Point<Scalar = S>, const POWER: bool>(&self, ts: &[S], out: &mut [P]) {
         let mut tc = ts.chunks_exact(LANES);
         let mut oc = out.chunks_exact_mut(LANES);
         for (tch, och) in (&mut tc).zip(&mut oc) {
@@ -402,7 +393,7 @@ impl<S: Scalar> Kernel<S> {
                 <&[S; LANES]>::try_from(tch),
                 <&mut [P; LANES]>::try_from(och),
             ) {
-                self.chunk::<P, POWER, DEG>(t, o);
+                self.chunk::<P, POWER>(t, o);
             }
         }
         let mut t = [S::ZERO; LANES];
@@ -411,23 +402,7 @@ impl<S: Scalar> Kernel<S> {
         }
         let tail = oc.into_remainder();
         if !tail.is_empty() {
-            self.chunk_into::<P, POWER, DEG>(&t, tail);
-        }
-    }
-
-    /// Evaluates at `tᵢ = i / (len − 1)` (correctly rounded; `len = 1`: `t = 0`) into `out`.
-    #[inline(always)]
-    fn over_uniform<P: Point<Scalar = S>, const POWER: bool, const DEG: usize>(
-        &self,
-        out: &mut [P],
-    ) {
-        let mut params = UniformParams::new(out.len());
-        let mut ts = [S::ZERO; BLOCK];
-        for ob in out.chunks_mut(BLOCK) {
-            for tc in ts.chunks_exact_mut(LANES) {
-                tc.copy_from_slice(&params.next_chunk());
-            }
-            self.over_slice::<P, POWER, DEG>(&ts[..ob.len()], ob);
+            self.chunk_into::<P, POWER>(&t, tail);
         }
     }
 
@@ -436,23 +411,48 @@ impl<S: Scalar> Kernel<S> {
     fn eval_slice<P: Point<Scalar = S>, const DEG: usize>(&self, ts: &[S], out: &mut [P]) {
         if DEG != RUNTIME && DEG <= POWER_MAX_DEGREE {
             // A fixed low degree always uses the power form (see `Kernel::new`).
-            return self.over_slice::<P, true, DEG>(ts, out);
+            return self.power_slice::<P, DEG>(ts, out);
         }
         match self.scheme {
-            Scheme::Power => self.over_slice::<P, true, DEG>(ts, out),
-            Scheme::VolkSchumaker => self.over_slice::<P, false, DEG>(ts, out),
+            Scheme::Power => self.power_runtime(ts, out),
+            Scheme::VolkSchumaker => self.over_chunks::<P, false>(ts, out),
         }
     }
 
-    /// Evaluates at `tᵢ = i / (len − 1)` into `out`.
+    /// Power form, degree `n ≤ POWER_MAX_DEGREE` known only at run time. Where the kernels
+    /// are dispatched (x86-64 with `std`), `n` is made a compile-time constant by a `match`
+    /// (nine instantiations of [`Kernel::power_slice`]: the lane-chunk form below is not
+    /// vectorized well by LLVM for AVX2). Elsewhere, chunks of `LANES` in registers, one
+    /// instantiation (the wasm build stays small).
+    #[inline(always)]
+    fn power_runtime<P: Point<Scalar = S>>(&self, ts: &[S], out: &mut [P]) {
+        #[cfg(all(feature = "std", target_arch = "x86_64"))]
+        match self.n {
+            0 => self.power_slice::<P, 0>(ts, out),
+            1 => self.power_slice::<P, 1>(ts, out),
+            2 => self.power_slice::<P, 2>(ts, out),
+            3 => self.power_slice::<P, 3>(ts, out),
+            4 => self.power_slice::<P, 4>(ts, out),
+            5 => self.power_slice::<P, 5>(ts, out),
+            6 => self.power_slice::<P, 6>(ts, out),
+            7 => self.power_slice::<P, 7>(ts, out),
+            _ => self.power_slice::<P, POWER_MAX_DEGREE>(ts, out),
+        }
+        #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
+        self.over_chunks::<P, true>(ts, out);
+    }
+
+    /// Evaluates at `tᵢ = i / (len − 1)` (correctly rounded; `len = 1`: `t = 0`) into `out`,
+    /// through blocks of parameters.
     #[inline(always)]
     fn eval_uniform<P: Point<Scalar = S>, const DEG: usize>(&self, out: &mut [P]) {
-        if DEG != RUNTIME && DEG <= POWER_MAX_DEGREE {
-            return self.over_uniform::<P, true, DEG>(out);
-        }
-        match self.scheme {
-            Scheme::Power => self.over_uniform::<P, true, DEG>(out),
-            Scheme::VolkSchumaker => self.over_uniform::<P, false, DEG>(out),
+        let mut params = UniformParams::new(out.len());
+        let mut ts = [S::ZERO; BLOCK];
+        for ob in out.chunks_mut(BLOCK) {
+            for tc in ts.chunks_exact_mut(LANES) {
+                tc.copy_from_slice(&params.next_chunk());
+            }
+            self.eval_slice::<P, DEG>(&ts[..ob.len()], ob);
         }
     }
 }
@@ -900,11 +900,16 @@ mod tests {
                     s.eval_into_on::<RUNTIME>(Isa::Detect, ts, &mut a[..m]);
                     s.eval_into_on::<RUNTIME>(Isa::Baseline, ts, &mut b[..m]);
                     assert_same(&a[..m], &b[..m], &format!("eval {what:?}"));
-                    // The fixed-degree driver (per-point loop) agrees with the run-time
-                    // degree one (chunks of LANES).
+                    // The fixed-degree driver agrees with the run-time degree one, and the
+                    // per-point power form with the lane-chunk one (used where the kernels
+                    // are not dispatched: wasm, no_std).
                     if s.degree() == SEXTIC {
                         s.eval_into_on::<SEXTIC>(Isa::Detect, ts, &mut b[..m]);
                         assert_same(&a[..m], &b[..m], &format!("eval::<6> {what:?}"));
+                    }
+                    if s.kernel.scheme == Scheme::Power {
+                        s.kernel.over_chunks::<P, true>(ts, &mut b[..m]);
+                        assert_same(&a[..m], &b[..m], &format!("chunks {what:?}"));
                     }
                     s.uniform_into_on::<RUNTIME>(Isa::Detect, &mut a[..m]);
                     s.uniform_into_on::<RUNTIME>(Isa::Baseline, &mut b[..m]);

@@ -30,6 +30,9 @@
 //! ```
 //!
 //! `no_std`: disable the default `std` feature and enable `libm`.
+//!
+//! On x86-64, `std` also enables run-time CPU-feature dispatch of the batch kernels to AVX2
+//! ([`batch`], *Vectorization*); the opt-in `avx512` feature adds AVX-512 (Rust ≥ 1.89).
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
