@@ -34,12 +34,32 @@
 //!
 //! # Vectorization
 //!
-//! Parameters are processed in chunks of [`LANES`] values held in arrays; each coordinate
-//! is evaluated for the whole chunk (structure of arrays), so the inner loops are
-//! straight-line lane-wise arithmetic that LLVM turns into packed SSE2 (`mulpd`/`addpd`) on
-//! the default x86-64 target and into `f64x2` operations on wasm `simd128`. The tail
-//! (`len % LANES` parameters) is run through the same chunk code on a zero-padded copy, so a
-//! parameter's result does not depend on its position in the slice. Nothing is allocated.
+//! The kernels are plain scalar Rust (no intrinsics, no `unsafe`) written so that LLVM
+//! vectorizes them; nothing is allocated.
+//!
+//! - **Power form**: a loop over the parameters with one point per iteration and a degree
+//!   that is a compile-time constant (the sextic curves' `DEG`, or on dispatched builds a
+//!   `match` on the run-time degree), so the Horner steps unroll and the loop vectorizer
+//!   evaluates as many points at once as a vector register holds. Points at `t = 0` or `1`
+//!   are counted branch-free in the same loop and fixed per block of parameters.
+//! - **Volk–Schumaker**, and the power form of run-time degree on builds without dispatch:
+//!   chunks of [`LANES`] parameters held in arrays, each coordinate evaluated for the whole
+//!   chunk (structure of arrays), straight-line lane-wise arithmetic for the SLP vectorizer.
+//!   The tail (`len % LANES` parameters) runs through the same chunk code on a zero-padded
+//!   copy, so a parameter's result does not depend on its position in the slice.
+//!
+//! On the default x86-64 target this gives SSE2 (`mulpd`/`addpd`), on wasm `simd128`
+//! `f64x2` operations. **Run-time dispatch** (x86-64 with the `std` feature): the same
+//! kernel code is compiled a second time inside a `#[target_feature]` function for
+//! x86-64-v3 (AVX2, 4 `f64` per register), and [`Sampler::eval_many`],
+//! [`Sampler::sample_uniform`], the free functions and the curves' batch methods run that
+//! copy when the CPU has AVX2 (checked once; later calls cost one atomic load). With the
+//! opt-in `avx512` feature, an x86-64-v4 (AVX-512) copy is added. The
+//! `#[target_feature]` wrappers and the detection are the `pulp` crate's; this crate stays
+//! free of `unsafe`. The kernels use separate multiplications and additions (Rust never
+//! contracts them into FMAs), in the same order in every copy, so all copies — and the
+//! wasm build — give bit-identical results. Builds without dispatch (no_std, other
+//! architectures, wasm) do not depend on `pulp`.
 //!
 //! Outside `[0, 1]` the polynomial is extrapolated; a NaN parameter gives a NaN point.
 
