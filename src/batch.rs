@@ -221,28 +221,16 @@ impl<S: Scalar> Kernel<S> {
     #[inline(always)]
     fn power_chunk<P: Point<Scalar = S>>(&self, t: &[S; LANES], out: &mut [P]) {
         let n = self.n.min(MAX_DEGREE);
-        let mut y = [S::ZERO; LANES];
-        for (y, &t) in y.iter_mut().zip(t) {
-            *y = (t + t) - S::ONE;
-        }
-        let acc = crate::lanes::power(&self.a, n, &y, P::DIM);
-        for (k, (acc, &r)) in acc.iter().zip(&self.r).enumerate().take(P::DIM) {
-            for (o, &acc) in out.iter_mut().zip(acc) {
-                o.set_coord(k, r + acc);
-            }
-        }
+        let v = crate::lanes::power(&self.a, &self.r, n, t, P::DIM);
+        write_values(&v, out);
     }
 
     /// One chunk, Volk–Schumaker with the direction chosen per lane by selects.
     #[inline(always)]
     fn vs_chunk<P: Point<Scalar = S>>(&self, t: &[S; LANES], out: &mut [P]) {
         let n = self.n.min(MAX_DEGREE);
-        let v = crate::lanes::volk_schumaker(&self.a, n, t, P::DIM);
-        for (k, (v, &r)) in v.iter().zip(&self.r).enumerate().take(P::DIM) {
-            for (o, &v) in out.iter_mut().zip(v) {
-                o.set_coord(k, r + v);
-            }
-        }
+        let v = crate::lanes::volk_schumaker(&self.a, &self.r, n, t, P::DIM);
+        write_values(&v, out);
     }
 
     /// One chunk of `LANES` parameters into `out[..LANES.min(out.len())]`.
@@ -262,20 +250,7 @@ impl<S: Scalar> Kernel<S> {
     /// hold an end parameter.
     #[inline(always)]
     fn fix_ends<P: Point<Scalar = S>>(&self, t: &[S; LANES], out: &mut [P]) {
-        // Π t(1 − t) is zero iff some lane is at an end (or, harmlessly, underflows: the
-        // cold path tests each lane exactly).
-        let mut w = [S::ZERO; LANES];
-        for (w, &t) in w.iter_mut().zip(t) {
-            *w = t * (S::ONE - t);
-        }
-        let mut h = LANES / 2;
-        while h > 0 {
-            for l in 0..h {
-                w[l] = w[l] * w[l + h];
-            }
-            h /= 2;
-        }
-        if w[0] == S::ZERO {
+        if crate::lanes::has_end(t) {
             self.fix_ends_cold(t, out);
         }
     }
@@ -437,6 +412,16 @@ impl<S: Scalar> Kernel<S> {
                 tc.copy_from_slice(&params.next_chunk());
             }
             self.eval_slice::<P, DEG>(&ts[..ob.len()], ob);
+        }
+    }
+}
+
+/// Coordinate `k` of `out[l]` is `v[k][l]` (`out.len() ≤ LANES`).
+#[inline(always)]
+fn write_values<S: Scalar, P: Point<Scalar = S>>(v: &crate::lanes::Values<S>, out: &mut [P]) {
+    for (k, v) in v.iter().enumerate().take(P::DIM) {
+        for (o, &v) in out.iter_mut().zip(v) {
+            o.set_coord(k, v);
         }
     }
 }

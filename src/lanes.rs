@@ -1,12 +1,13 @@
-//! The Horner loop of the batch kernel's power form over a chunk of [`LANES`] parameters —
-//! the hot loop of `eval_many` — in one place, with an explicit `f64x2` version for wasm
-//! `simd128` builds.
+//! The lane kernels of the batch evaluator: one chunk of [`LANES`] parameters, every
+//! coordinate, in one place — the centred power form, Volk–Schumaker and the end-point test —
+//! with explicit `f64x2` versions for wasm `simd128` builds.
 //!
-//! LLVM auto-vectorizes the generic loop into packed SSE2 on x86-64, but for wasm32 it keeps
-//! most of it scalar (measured: 152 scalar `f64.mul` against 14 `f64x2.mul` in the wasm
-//! wrapper's kernel). With `target_feature = "simd128"` the `f64` case is therefore written
-//! with the (safe) `core::arch::wasm32` intrinsics; the operations and their order are the
-//! same (`acc·y + c`, no fused multiply-add), so both versions give identical bits.
+//! LLVM auto-vectorizes these generic loops poorly for wasm32 (measured: 152 scalar
+//! `f64.mul` against 14 `f64x2.mul` in the wasm wrapper's kernel), so with
+//! `target_feature = "simd128"` the `f64` case is written with the (safe)
+//! `core::arch::wasm32` intrinsics. The operations and their order are the same (`acc·y + c`,
+//! `r + acc`, no fused multiply-add), so both versions give identical bits; the native ↔ wasm
+//! agreement test (`wasm/test/agreement.test.mjs`) compares them bit for bit.
 
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 use core::any::Any;
@@ -23,91 +24,65 @@ pub(crate) const MAX_DIM: usize = 4;
 /// Coefficients, structure of arrays: `a[k][j]` is coefficient `j` of coordinate `k`.
 pub(crate) type Coeffs<S> = [[S; MAX_POINTS]; MAX_DIM];
 
-/// `acc[k][l] = Σⱼ a[k][j] y_lʲ` (`j ≤ n`) for the coordinates `k < dim`, by Horner's rule
-/// `acc ← acc·y + a[k][j]`, `j = n − 1, …, 0`; the `dim · LANES` chains are interleaved.
+/// One value per coordinate and lane: `v[k][l]`.
+pub(crate) type Values<S> = [[S; LANES]; MAX_DIM];
+
+/// `v[k][l] = r[k] + Σⱼ a[k][j] y_lʲ` with `y_l = 2t_l − 1` (`j ≤ n`), for the coordinates
+/// `k < dim`, by Horner's rule `acc ← acc·y + a[k][j]`, `j = n − 1, …, 0`; the `dim · LANES`
+/// chains are interleaved.
 #[inline(always)]
 pub(crate) fn power<S: Scalar>(
     a: &Coeffs<S>,
+    r: &[S; MAX_DIM],
     n: usize,
-    y: &[S; LANES],
+    t: &[S; LANES],
     dim: usize,
-) -> [[S; LANES]; MAX_DIM] {
+) -> Values<S> {
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-    {
-        let any_a: &dyn Any = a;
-        let any_y: &dyn Any = y;
-        if let (Some(a), Some(y)) = (any_a.downcast_ref(), any_y.downcast_ref()) {
-            let r: [[f64; LANES]; MAX_DIM] = wasm::power(a, n, y, dim);
-            let mut out = [[S::ZERO; LANES]; MAX_DIM];
-            let any_out: &mut dyn Any = &mut out;
-            if let Some(o) = any_out.downcast_mut::<[[f64; LANES]; MAX_DIM]>() {
-                *o = r;
-            }
-            return out;
-        }
+    if let Some((a, r, t)) = as_f64(a, r, t) {
+        return from_f64(wasm::power(a, r, n, t, dim));
     }
-    power_generic(a, n, y, dim)
-}
-
-/// The portable loop of [`power`].
-#[inline(always)]
-fn power_generic<S: Scalar>(
-    a: &Coeffs<S>,
-    n: usize,
-    y: &[S; LANES],
-    dim: usize,
-) -> [[S; LANES]; MAX_DIM] {
+    let n = n.min(MAX_POINTS - 1);
+    let mut y = [S::ZERO; LANES];
+    for (y, &t) in y.iter_mut().zip(t) {
+        *y = (t + t) - S::ONE;
+    }
     let mut acc = [[S::ZERO; LANES]; MAX_DIM];
     for (acc, a) in acc.iter_mut().zip(a).take(dim) {
-        *acc = [a.get(n).copied().unwrap_or(S::ZERO); LANES];
+        *acc = [a[n]; LANES];
     }
-    for j in (0..n.min(MAX_POINTS)).rev() {
+    for j in (0..n).rev() {
         for (acc, a) in acc.iter_mut().zip(a).take(dim) {
             let c = a[j];
-            for (acc, &y) in acc.iter_mut().zip(y) {
+            for (acc, &y) in acc.iter_mut().zip(&y) {
                 *acc = *acc * y + c;
             }
+        }
+    }
+    for (acc, &r) in acc.iter_mut().zip(r).take(dim) {
+        for acc in acc.iter_mut() {
+            *acc = r + *acc;
         }
     }
     acc
 }
 
-/// `v[k][l] = Σᵢ a[k][i] t_lⁱ s_lⁿ⁻ⁱ` (`s = 1 − t`; `a[k][i] = C(n,i)·dᵢ`) by Volk–Schumaker
-/// for the coordinates `k < dim`: for a lane with
-/// `t ≤ 1/2`, `sⁿ Σ a[k][i] (t/s)ⁱ` (Horner from `aₙ`); otherwise `tⁿ Σ a[k][i] (s/t)ⁿ⁻ⁱ`
-/// (Horner from `a₀`); the direction is chosen per lane by selects.
+/// `v[k][l] = r[k] + Σᵢ a[k][i] t_lⁱ s_lⁿ⁻ⁱ` (`s = 1 − t`, `a[k][i] = C(n,i)·dᵢ`) by
+/// Volk–Schumaker, for the coordinates `k < dim`: for a lane with `t ≤ 1/2`,
+/// `sⁿ Σ a[k][i] (t/s)ⁱ` (Horner from `aₙ`), otherwise `tⁿ Σ a[k][i] (s/t)ⁿ⁻ⁱ` (Horner from
+/// `a₀`); the direction is chosen per lane by selects.
 #[inline(always)]
 pub(crate) fn volk_schumaker<S: Scalar>(
     a: &Coeffs<S>,
+    r: &[S; MAX_DIM],
     n: usize,
     t: &[S; LANES],
     dim: usize,
-) -> [[S; LANES]; MAX_DIM] {
+) -> Values<S> {
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-    {
-        let any_a: &dyn Any = a;
-        let any_t: &dyn Any = t;
-        if let (Some(a), Some(t)) = (any_a.downcast_ref(), any_t.downcast_ref()) {
-            let r: [[f64; LANES]; MAX_DIM] = wasm::volk_schumaker(a, n, t, dim);
-            let mut out = [[S::ZERO; LANES]; MAX_DIM];
-            let any_out: &mut dyn Any = &mut out;
-            if let Some(o) = any_out.downcast_mut::<[[f64; LANES]; MAX_DIM]>() {
-                *o = r;
-            }
-            return out;
-        }
+    if let Some((a, r, t)) = as_f64(a, r, t) {
+        return from_f64(wasm::volk_schumaker(a, r, n, t, dim));
     }
-    volk_schumaker_generic(a, n, t, dim)
-}
-
-/// The portable loop of [`volk_schumaker`].
-#[inline(always)]
-fn volk_schumaker_generic<S: Scalar>(
-    a: &Coeffs<S>,
-    n: usize,
-    t: &[S; LANES],
-    dim: usize,
-) -> [[S; LANES]; MAX_DIM] {
     let n = n.min(MAX_POINTS - 1);
     let mut lower = [false; LANES];
     let mut u = [S::ZERO; LANES];
@@ -127,7 +102,7 @@ fn volk_schumaker_generic<S: Scalar>(
         }
     }
     let mut out = [[S::ZERO; LANES]; MAX_DIM];
-    for (o, a) in out.iter_mut().zip(a).take(dim) {
+    for ((o, a), &r) in out.iter_mut().zip(a).zip(r).take(dim) {
         let a = &a[..=n];
         // Horner order: aₙ, aₙ₋₁, … for lower lanes; a₀, a₁, … for upper lanes.
         let mut acc = [S::ZERO; LANES];
@@ -146,8 +121,50 @@ fn volk_schumaker_generic<S: Scalar>(
             }
         }
         for ((o, &acc), &zn) in o.iter_mut().zip(&acc).zip(&zn) {
-            *o = acc * zn;
+            *o = r + acc * zn;
         }
+    }
+    out
+}
+
+/// Whether some lane is exactly `0` or `1` (branch-free).
+#[inline(always)]
+pub(crate) fn has_end<S: Scalar>(t: &[S; LANES]) -> bool {
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    {
+        let any_t: &dyn Any = t;
+        if let Some(t) = any_t.downcast_ref() {
+            return wasm::has_end(t);
+        }
+    }
+    let mut any = false;
+    for &t in t {
+        any |= (t == S::ZERO) | (t == S::ONE);
+    }
+    any
+}
+
+/// The `f64` views of the kernel's arguments, when `S` is `f64`.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+fn as_f64<'a, S: Scalar>(
+    a: &'a Coeffs<S>,
+    r: &'a [S; MAX_DIM],
+    t: &'a [S; LANES],
+) -> Option<(&'a Coeffs<f64>, &'a [f64; MAX_DIM], &'a [f64; LANES])> {
+    let (a, r, t): (&dyn Any, &dyn Any, &dyn Any) = (a, r, t);
+    Some((a.downcast_ref()?, r.downcast_ref()?, t.downcast_ref()?))
+}
+
+/// `v` as `Values<S>` (`S` is `f64` where this is called).
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+fn from_f64<S: Scalar>(v: Values<f64>) -> Values<S> {
+    let mut out = [[S::ZERO; LANES]; MAX_DIM];
+    let any_out: &mut dyn Any = &mut out;
+    if let Some(o) = any_out.downcast_mut::<Values<f64>>() {
+        *o = v;
     }
     out
 }
@@ -155,42 +172,14 @@ fn volk_schumaker_generic<S: Scalar>(
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 mod wasm {
     use core::arch::wasm32::{
-        f64x2, f64x2_add, f64x2_div, f64x2_extract_lane, f64x2_le, f64x2_mul, f64x2_splat,
-        f64x2_sub, v128, v128_bitselect,
+        f64x2, f64x2_add, f64x2_div, f64x2_eq, f64x2_extract_lane, f64x2_le, f64x2_mul,
+        f64x2_splat, f64x2_sub, v128, v128_any_true, v128_bitselect, v128_or,
     };
 
-    use super::{Coeffs, LANES, MAX_DIM, MAX_POINTS};
+    use super::{Coeffs, Values, LANES, MAX_DIM, MAX_POINTS};
 
     /// `f64x2` vectors per chunk.
     const V: usize = LANES / 2;
-
-    /// [`super::power`] for `f64` on `f64x2` vectors (same operations, same order).
-    #[inline(always)]
-    pub(super) fn power(
-        a: &Coeffs<f64>,
-        n: usize,
-        y: &[f64; LANES],
-        dim: usize,
-    ) -> [[f64; LANES]; MAX_DIM] {
-        let yv = load(y);
-        let mut acc: [[v128; V]; MAX_DIM] = [[f64x2_splat(0.0); V]; MAX_DIM];
-        for (acc, a) in acc.iter_mut().zip(a).take(dim) {
-            *acc = [f64x2_splat(a.get(n).copied().unwrap_or(0.0)); V];
-        }
-        for j in (0..n.min(MAX_POINTS)).rev() {
-            for (acc, a) in acc.iter_mut().zip(a).take(dim) {
-                let c = f64x2_splat(a[j]);
-                for (acc, &y) in acc.iter_mut().zip(&yv) {
-                    *acc = f64x2_add(f64x2_mul(*acc, y), c);
-                }
-            }
-        }
-        let mut out = [[0.0; LANES]; MAX_DIM];
-        for (o, acc) in out.iter_mut().zip(&acc).take(dim) {
-            store(acc, o);
-        }
-        out
-    }
 
     /// The lanes of `y` as `f64x2` vectors.
     #[inline(always)]
@@ -215,15 +204,54 @@ mod wasm {
         }
     }
 
-    /// [`super::volk_schumaker`] for `f64` on `f64x2` vectors (same operations, same
-    /// order; the per-lane choices are bit selects).
+    /// [`super::power`] on `f64x2` vectors (same operations, same order).
     #[inline(always)]
-    pub(super) fn volk_schumaker(
+    pub(super) fn power(
         a: &Coeffs<f64>,
+        r: &[f64; MAX_DIM],
         n: usize,
         t: &[f64; LANES],
         dim: usize,
-    ) -> [[f64; LANES]; MAX_DIM] {
+    ) -> Values<f64> {
+        let n = n.min(MAX_POINTS - 1);
+        let one = f64x2_splat(1.0);
+        let mut yv = load(t);
+        for y in yv.iter_mut() {
+            *y = f64x2_sub(f64x2_add(*y, *y), one);
+        }
+        let mut acc: [[v128; V]; MAX_DIM] = [[f64x2_splat(0.0); V]; MAX_DIM];
+        for (acc, a) in acc.iter_mut().zip(a).take(dim) {
+            *acc = [f64x2_splat(a[n]); V];
+        }
+        for j in (0..n).rev() {
+            for (acc, a) in acc.iter_mut().zip(a).take(dim) {
+                let c = f64x2_splat(a[j]);
+                for (acc, &y) in acc.iter_mut().zip(&yv) {
+                    *acc = f64x2_add(f64x2_mul(*acc, y), c);
+                }
+            }
+        }
+        let mut out = [[0.0; LANES]; MAX_DIM];
+        for ((o, acc), &r) in out.iter_mut().zip(&mut acc).zip(r).take(dim) {
+            let r = f64x2_splat(r);
+            for acc in acc.iter_mut() {
+                *acc = f64x2_add(r, *acc);
+            }
+            store(acc, o);
+        }
+        out
+    }
+
+    /// [`super::volk_schumaker`] on `f64x2` vectors (same operations, same order; the
+    /// per-lane choices are bit selects).
+    #[inline(always)]
+    pub(super) fn volk_schumaker(
+        a: &Coeffs<f64>,
+        r: &[f64; MAX_DIM],
+        n: usize,
+        t: &[f64; LANES],
+        dim: usize,
+    ) -> Values<f64> {
         let n = n.min(MAX_POINTS - 1);
         let tv = load(t);
         let (one, half) = (f64x2_splat(1.0), f64x2_splat(0.5));
@@ -241,7 +269,7 @@ mod wasm {
             }
         }
         let mut out = [[0.0; LANES]; MAX_DIM];
-        for (o, a) in out.iter_mut().zip(a).take(dim) {
+        for ((o, a), &r) in out.iter_mut().zip(a).zip(r).take(dim) {
             let a = &a[..=n];
             let (first, last) = match (a.first(), a.last()) {
                 (Some(&f), Some(&l)) => (f64x2_splat(f), f64x2_splat(l)),
@@ -260,11 +288,23 @@ mod wasm {
                     *acc = f64x2_add(f64x2_mul(*acc, u), c);
                 }
             }
+            let r = f64x2_splat(r);
             for (acc, &zn) in acc.iter_mut().zip(&zn) {
-                *acc = f64x2_mul(*acc, zn);
+                *acc = f64x2_add(r, f64x2_mul(*acc, zn));
             }
             store(&acc, o);
         }
         out
+    }
+
+    /// [`super::has_end`]: lane-wise comparisons, one `any_true`.
+    #[inline(always)]
+    pub(super) fn has_end(t: &[f64; LANES]) -> bool {
+        let (zero, one) = (f64x2_splat(0.0), f64x2_splat(1.0));
+        let mut m = f64x2_splat(0.0);
+        for t in load(t) {
+            m = v128_or(m, v128_or(f64x2_eq(t, zero), f64x2_eq(t, one)));
+        }
+        v128_any_true(m)
     }
 }
