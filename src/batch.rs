@@ -34,8 +34,10 @@
 //!
 //! # Vectorization
 //!
-//! The kernels are plain scalar Rust (no intrinsics, no `unsafe`) written so that LLVM
-//! vectorizes them; nothing is allocated.
+//! The kernels are plain scalar Rust written so that LLVM vectorizes them (no `unsafe`);
+//! nothing is allocated. The one exception is wasm `simd128`, where LLVM leaves the lane
+//! chunks mostly scalar: there `crate::lanes` has explicit `f64x2` versions of the chunk
+//! kernels (the safe `core::arch::wasm32` intrinsics, the same operations in the same order).
 //!
 //! - **Power form**: a loop over the parameters with one point per iteration and a degree
 //!   that is a compile-time constant (the sextic curves' `DEG`, or on dispatched builds a
