@@ -16,7 +16,7 @@
 //! copy of the coordinates out.
 
 use ballcurve::glam::DVec2;
-use js_sys::{Array, Float64Array, Reflect};
+use js_sys::{Array, Float64Array};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
@@ -38,15 +38,31 @@ extern "C" {
     /// `new Float64Array(length)`, exceptions (an allocation failure) caught.
     #[wasm_bindgen(catch, constructor, js_class = "Float64Array")]
     fn zeroed(length: f64) -> Result<F64Array, JsValue>;
+
+    /// `v.buffer`, exceptions caught (a subclass may override the getter).
+    #[wasm_bindgen(catch, method, getter, js_name = buffer)]
+    fn buffer_of(v: &F64Array) -> Result<JsValue, JsValue>;
+
+    /// `v.byteOffset`, exceptions caught.
+    #[wasm_bindgen(catch, method, getter, js_name = byteOffset)]
+    fn byte_offset_of(v: &F64Array) -> Result<JsValue, JsValue>;
+
+    /// `v.length`, exceptions caught.
+    #[wasm_bindgen(catch, method, getter, js_name = length)]
+    fn length_of(v: &F64Array) -> Result<JsValue, JsValue>;
 }
 
 /// A fresh view of the `Float64Array` `v` (same buffer, offset and length; `None` if `v` is
 /// not a `Float64Array` or one of the steps throws).
 fn view_of(v: &JsValue) -> Option<Float64Array> {
-    v.dyn_ref::<Float64Array>()?;
-    let get = |key: &str| Reflect::get(v, &JsValue::from_str(key)).ok();
-    let v = F64Array::view(&get("buffer")?, &get("byteOffset")?, &get("length")?).ok()?;
-    Some(v.unchecked_into())
+    let v: &F64Array = v.dyn_ref::<Float64Array>()?.unchecked_ref();
+    let (buffer, offset, length) = (
+        v.buffer_of().ok()?,
+        v.byte_offset_of().ok()?,
+        v.length_of().ok()?,
+    );
+    let view = F64Array::view(&buffer, &offset, &length).ok()?;
+    Some(view.unchecked_into())
 }
 
 /// The numbers of `ts` (a `Float64Array`: a view; an array: converted as by
