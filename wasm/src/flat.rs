@@ -8,8 +8,8 @@
 //! for bit). One non-generic type keeps the `.wasm` small: every operation exists once.
 //!
 //! Batch evaluation (`evalMany`, `derivMany` and their `Into` twins) runs the core's
-//! vectorised [`Sampler`] in the curve's own dimension (`DVec2` or `DVec3`), prepared once per
-//! curve and kept in the `Shape`.
+//! vectorised [`Sampler`], one `Sampler<DVec2>` instance for both dimensions (`Batch`),
+//! prepared once per curve and kept in the `Shape`.
 
 use core::cell::OnceCell;
 
@@ -222,11 +222,11 @@ impl Shape {
     /// The batch evaluators of the curve or its derivative, prepared on first use.
     fn batch(&self, derivative: bool) -> Result<&Batch, Error> {
         let cell = if derivative { &self.deriv } else { &self.eval };
-        if cell.get().is_none() {
-            let b = Batch::new(self.curve.bezier_points(), self.dim, derivative)?;
-            let _ = cell.set(b);
+        if let Some(b) = cell.get() {
+            return Ok(b);
         }
-        cell.get().ok_or(Error::OutOfMemory(0))
+        let b = Batch::new(self.curve.bezier_points(), self.dim, derivative)?;
+        Ok(cell.get_or_init(|| b))
     }
 
     /// The points (or derivatives) at the parameters `ts` (at most [`CHUNK`], all finite),
