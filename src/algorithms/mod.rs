@@ -146,7 +146,9 @@ impl<P: Point> Interp for Jet<P> {
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::*;
+    use std::format;
 
     #[test]
     fn tabulated_validation_is_family_validate() {
