@@ -8,7 +8,8 @@
 // `bezier_js` (bezier-js `compute` per point), `js_horner` (a hand-written Volk–Schumaker
 // Horner loop on Float64Array), and `wasm_<label>` (ballcurve wasm `evalMany`) for each
 // wasm-bindgen `--target nodejs` package directory given: `evalManyInto(ts, out)` into a
-// reused array when the package has it (then also `wasm_<label>_new_array`: `evalMany`).
+// reused array when the package has it (then also `wasm_<label>_new_array`: `evalMany`), and
+// `wasm_<label>_samples`: `evalSamples` on a `Samples` (zero-copy).
 // Parameters t_i = i/(N−1).
 // `time` prints `RESULT method N median min max` (ns/point); `dump` writes OUT_PREFIX.method.bin
 // (f64 little-endian x,y pairs).
@@ -84,12 +85,26 @@ function jsHorner(ts, out) {
 const bezierJsMaxN = Number(process.env.BENCH_BEZIER_JS_MAX_N || Infinity);
 const methods = [['js_horner', (ts, out) => jsHorner(ts, out)]];
 if (mode === 'dump' || n <= bezierJsMaxN) methods.unshift(['bezier_js', (ts, out) => bezierJs(ts, out)]);
+// In `time` mode every method reads the same parameters and writes the same output buffer,
+// as the native harness's methods do: views of a `Samples` of the simd128 module (the JS
+// loops and evalManyInto run on them as on any Float64Array; evalSamples on the `Samples`
+// itself, with no copy). Views are taken afresh before each timed call (a growing wasm
+// memory detaches old ones). `dump` mode: plain arrays.
+let host = null;
 for (const arg of wasmArgs) {
   const [dir, label] = arg.split('=');
-  const wasm = require(path.resolve(dir, 'ballcurve_wasm.js'));
+  const wasm = require(path.resolve(dir, 'ballcurve.js'));
   const curve = new wasm.AlphaCurve(pts, alpha);
+  if (typeof wasm.Samples === 'function') {
+    // Zero-copy: the parameters in the module's memory (a caller fills `samples.ts` instead
+    // of an array of its own), the points read from `samples.points`.
+    const samples = new wasm.Samples(n, 2);
+    samples.ts.set(ts);
+    if (mode === 'time' && label === 'simd128') host = samples;
+    methods.push([`wasm_${label}_samples`, () => (curve.evalSamples(samples), samples.points)]);
+  }
   if (typeof curve.evalManyInto === 'function') {
-    // The faster API (into the caller's reusable array); evalMany (a new array per call) too.
+    // The caller's arrays (copied in and out in chunks); evalMany (a new array per call) too.
     methods.push([`wasm_${label}`, (ts, out) => (curve.evalManyInto(ts, out), out)]);
     methods.push([`wasm_${label}_new_array`, (ts) => curve.evalMany(ts)]);
   } else {
@@ -104,16 +119,18 @@ if (mode === 'dump') {
   }
 } else {
   const reps = Number(third);
-  const out = new Float64Array(2 * n);
+  const own = new Float64Array(2 * n);
+  const buffers = () => (host ? [host.ts, host.points] : [ts, own]);
   const samples = methods.map(() => []);
-  for (const [, f] of methods) for (let w = 0; w < 3; w++) f(ts, out); // warm-up / JIT
+  for (const [, f] of methods) for (let w = 0; w < 3; w++) f(...buffers()); // warm-up / JIT
   for (let r = 0; r < reps; r++) {
     methods.forEach(([name, f], k) => {
       // ~1 ms samples (bezier-js is ~100× slower: fewer calls).
       const budget = name === 'bezier_js' ? 1_000 : 50_000;
       const inner = Math.max(1, Math.floor(budget / n));
+      const [tv, ov] = buffers();
       const t0 = process.hrtime.bigint();
-      for (let i = 0; i < inner; i++) f(ts, out);
+      for (let i = 0; i < inner; i++) f(tv, ov);
       const dt = Number(process.hrtime.bigint() - t0);
       samples[k].push(dt / (inner * n));
     });

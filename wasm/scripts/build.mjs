@@ -11,18 +11,20 @@
 //   5. prints the .wasm sizes, raw and gzipped
 //
 // Usage: node scripts/build.mjs   (or `npm run build` in wasm/);
-//        BALLCURVE_WASM_OPT_LEVEL=s npm run build   for a smaller, slower .wasm
+//        BALLCURVE_WASM_OPT_LEVEL=s npm run build   for a smaller, slower .wasm;
+//        BALLCURVE_WASM_OUT=DIR   builds the package into DIR instead of wasm/pkg (emptied
+//        first; `cargo xtask bench-compare` builds its scalar and simd128 packages so)
 
 import { execFileSync } from 'node:child_process';
 import { copyFileSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { dirname, join } from 'node:path';
+import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 
 const WASM_BINDGEN_VERSION = '0.2.130';
 const here = dirname(fileURLToPath(import.meta.url));
 const crateDir = join(here, '..');
-const pkgDir = join(crateDir, 'pkg');
+const pkgDir = process.env.BALLCURVE_WASM_OUT ? resolve(process.env.BALLCURVE_WASM_OUT) : join(crateDir, 'pkg');
 const outName = 'ballcurve';
 
 function run(cmd, args, opts = {}) {

@@ -70,10 +70,29 @@ pub(crate) fn check_t(t: f64) -> Result<(), Error> {
 
 /// Every entry of `values` is finite.
 pub(crate) fn check_finite(name: &'static str, values: &[f64]) -> Result<(), Error> {
-    match values.iter().position(|v| !v.is_finite()) {
-        None => Ok(()),
-        Some(index) => Err(ballcurve::Error::NonFinite { name, index }.into()),
+    check_finite_at(name, values, 0)
+}
+
+/// Every entry of `values` is finite; the error names the first bad one as
+/// `name[offset + index]`. Blocks of 256 are tested branch-free (a fold that vectorises: about
+/// 0.1 ns a number in wasm), the position searched only in a block that fails.
+pub(crate) fn check_finite_at(
+    name: &'static str,
+    values: &[f64],
+    offset: usize,
+) -> Result<(), Error> {
+    for (b, block) in values.chunks(256).enumerate() {
+        if block.iter().fold(true, |ok, v| ok & v.is_finite()) {
+            continue;
+        }
+        let i = block.iter().position(|v| !v.is_finite()).unwrap_or(0);
+        return Err(ballcurve::Error::NonFinite {
+            name,
+            index: offset + 256 * b + i,
+        }
+        .into());
     }
+    Ok(())
 }
 
 /// The dimension of a flat array of `count` points.

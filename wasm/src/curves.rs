@@ -10,6 +10,7 @@ use crate::args::{degree_arg, family_arg, numbers};
 use crate::error::Error;
 use crate::flat::Shape;
 use crate::many::{many, many_into};
+use crate::samples::{eval_samples, Samples};
 
 /// The methods every curve class shares, documented once.
 macro_rules! curve_methods {
@@ -75,6 +76,22 @@ macro_rules! curve_methods {
                 #[wasm_bindgen(unchecked_param_type = "Float64Array")] out: &JsValue,
             ) -> Result<(), Error> {
                 many_into(&self.inner, true, ts, out)
+            }
+
+            /// `samples.points` = the points at `samples.ts` (a [`Samples`] of this curve's
+            /// `dim`), computed in the module's memory with no copy in or out: the fastest
+            /// batch evaluation, bit for bit `evalMany(samples.ts)`. Throws `RangeError`
+            /// naming the first non-finite entry of `samples.ts`, or if `samples.dim` is not
+            /// the curve's; `samples.points` is then unchanged.
+            #[wasm_bindgen(js_name = evalSamples)]
+            pub fn eval_samples(&self, samples: &mut Samples) -> Result<(), Error> {
+                eval_samples(&self.inner, false, samples)
+            }
+
+            /// `samples.points` = the first derivatives at `samples.ts`, like `evalSamples`.
+            #[wasm_bindgen(js_name = derivSamples)]
+            pub fn deriv_samples(&self, samples: &mut Samples) -> Result<(), Error> {
+                eval_samples(&self.inner, true, samples)
             }
 
             /// The equivalent Bézier control points `V = P·M` (paper eq. 6 and 14 for the sextic

@@ -6,7 +6,7 @@ use ballcurve::basis::{MAX_DEGREE, MIN_DEGREE};
 use wasm_bindgen::prelude::*;
 
 use crate::args::FAMILIES;
-use crate::interval::interval_text;
+use crate::interval::write_interval;
 
 /// Why a call from JavaScript was refused.
 ///
@@ -102,10 +102,10 @@ impl fmt::Display for Error {
                 };
                 write!(
                     f,
-                    "parameter is required for family \"{family}\"; allowed: a number in {} \
-                     for degree {degree}",
-                    interval_text(&interval)
-                )
+                    "parameter is required for family \"{family}\"; allowed: a number in "
+                )?;
+                write_interval(f, &interval)?;
+                write!(f, " for degree {degree}")
             }
             Error::NoParameter(family) => write!(
                 f,
@@ -139,34 +139,45 @@ pub(crate) fn write_f64<W: fmt::Write + ?Sized>(w: &mut W, x: f64) -> fmt::Resul
         return w.write_str("NaN");
     }
     if x.is_sign_negative() {
-        w.write_char('-')?;
+        w.write_str("-")?;
     }
     if x.is_infinite() {
         return w.write_str("inf");
     }
-    let e = to_exponential(x.abs());
-    let (mantissa, exp) = e.split_once('e').unwrap_or((&e, "0"));
-    let exp: i32 = exp.parse().unwrap_or(0);
-    let digits = mantissa.as_bytes().iter().filter(|c| c.is_ascii_digit());
-    // The decimal point goes after `exp + 1` digits: before all of them (with zeros in
-    // between) when `exp < 0`, after trailing zeros when there are fewer digits.
-    let point = exp + 1;
+    // "d.ddde±x" (or "de±x"): the digits (at most 17), then the decimal exponent.
+    let (mut digits, mut count, mut exp10) = ([b'0'; 24], 0, 0_i32);
+    let (mut in_exp, mut negative) = (false, false);
+    for c in to_exponential(x.abs()).bytes() {
+        match c {
+            b'e' => in_exp = true,
+            b'-' => negative = true,
+            b'0'..=b'9' if in_exp => {
+                exp10 = exp10.wrapping_mul(10).wrapping_add(i32::from(c - b'0'));
+            }
+            b'0'..=b'9' => {
+                if let Some(d) = digits.get_mut(count) {
+                    *d = c;
+                    count += 1;
+                }
+            }
+            _ => {}
+        }
+    }
+    // The decimal point goes after `point` digits: before all of them (with zeros in
+    // between) when `point ≤ 0`, after trailing zeros when there are fewer digits.
+    let point = if negative { 1 - exp10 } else { 1 + exp10 };
     if point <= 0 {
         w.write_str("0.")?;
-        for _ in 0..-point {
-            w.write_char('0')?;
-        }
     }
-    let mut count = 0;
-    for &c in digits {
-        if count == point && point > 0 {
-            w.write_char('.')?;
+    for k in point.min(0)..point.max(count as i32) {
+        if k == point && point > 0 {
+            w.write_str(".")?;
         }
-        w.write_char(char::from(c))?;
-        count += 1;
-    }
-    for _ in count..point {
-        w.write_char('0')?;
+        let digit = usize::try_from(k)
+            .ok()
+            .and_then(|k| digits.get(k).copied())
+            .unwrap_or(b'0');
+        w.write_char(char::from(digit))?;
     }
     Ok(())
 }

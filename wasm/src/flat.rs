@@ -229,9 +229,9 @@ impl Shape {
         Ok(cell.get_or_init(|| b))
     }
 
-    /// The points (or derivatives) at the parameters `ts` (at most [`CHUNK`], all finite),
-    /// flat, into `out` (`ts.len() · dim` numbers); a 3D curve needs `scratch` for
-    /// `2 · ts.len()` points.
+    /// The points (or derivatives) at the parameters `ts` (all finite), flat, into `out`
+    /// (`ts.len() · dim` numbers); a 3D curve needs `scratch` for `2 · ts.len()` points
+    /// (callers pass at most [`CHUNK`] parameters in 3D).
     #[inline(never)]
     pub(crate) fn sample(
         &self,

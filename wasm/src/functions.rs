@@ -2,7 +2,7 @@
 
 use ballcurve::basis::{self, MAX_POINTS};
 use ballcurve::glam::DVec3;
-use ballcurve::{AlphaCurve, BetaCurve, Family};
+use ballcurve::Family;
 use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
@@ -142,7 +142,8 @@ pub fn alpha_geometry(
     alpha: f64,
 ) -> Result<JsValue, Error> {
     let (points, dim) = sextic_arg(points)?;
-    let g = AlphaCurve::new(points, alpha)?.geometry();
+    Family::Alpha(alpha).validate(6)?;
+    let g = ballcurve::construction::alpha_geometry(&points, alpha);
     points_object(
         &["v1", "v3", "v5", "q1", "q2"],
         &[g.v1, g.v3, g.v5, g.q1, g.q2],
@@ -164,7 +165,8 @@ pub fn beta_geometry(
     beta: f64,
 ) -> Result<JsValue, Error> {
     let (points, dim) = sextic_arg(points)?;
-    let g = BetaCurve::new(points, beta)?.geometry();
+    Family::Beta(beta).validate(6)?;
+    let g = ballcurve::construction::beta_geometry(&points, beta);
     points_object(
         &["v1", "v2", "v4", "v5"],
         &[g.v1, g.v2, g.v4, g.v5],

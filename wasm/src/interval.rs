@@ -1,5 +1,7 @@
 //! `admissibleInterval`: the admissible shape parameters of a family and degree.
 
+use core::fmt;
+
 use ballcurve::domain::{self, Bound, Interval};
 use ballcurve::Family;
 use wasm_bindgen::prelude::*;
@@ -8,20 +10,27 @@ use crate::args::{degree_arg, family_kind};
 use crate::error::Error;
 use crate::object::object;
 
-/// `"(-2/3, 1]"`: the interval with its exact rational ends (`-Infinity`/`Infinity` when
-/// unbounded).
-pub(crate) fn interval_text(i: &Interval) -> String {
-    let lo = match i.lo {
-        Bound::Unbounded => "(-Infinity".to_string(),
-        Bound::Closed(r) => format!("[{r}"),
-        Bound::Open(r) => format!("({r}"),
-    };
-    let hi = match i.hi {
-        Bound::Unbounded => "Infinity)".to_string(),
-        Bound::Closed(r) => format!("{r}]"),
-        Bound::Open(r) => format!("{r})"),
-    };
-    format!("{lo}, {hi}")
+/// Writes `"(-2/3, 1]"`: the interval with its exact rational ends (`-Infinity`/`Infinity`
+/// when unbounded).
+pub(crate) fn write_interval<W: fmt::Write + ?Sized>(w: &mut W, i: &Interval) -> fmt::Result {
+    match i.lo {
+        Bound::Unbounded => w.write_str("(-Infinity")?,
+        Bound::Closed(r) => write!(w, "[{r}")?,
+        Bound::Open(r) => write!(w, "({r}")?,
+    }
+    w.write_str(", ")?;
+    match i.hi {
+        Bound::Unbounded => w.write_str("Infinity)"),
+        Bound::Closed(r) => write!(w, "{r}]"),
+        Bound::Open(r) => write!(w, "{r})"),
+    }
+}
+
+/// The text of [`write_interval`].
+fn interval_text(i: &Interval) -> String {
+    let mut s = String::new();
+    let _ = write_interval(&mut s, i);
+    s
 }
 
 /// The admissible shape parameters of `family` (`"alpha"` or `"beta"`) at `degree` (1..=24):

@@ -21,6 +21,7 @@ mod functions;
 mod interval;
 mod many;
 mod object;
+mod samples;
 
 pub use curves::{AlphaCurve, BetaCurve, Curve};
 pub use error::Error;
@@ -29,6 +30,7 @@ pub use functions::{
     beta_geometry, beta_matrix,
 };
 pub use interval::admissible_interval;
+pub use samples::Samples;
 
 use wasm_bindgen::prelude::*;
 

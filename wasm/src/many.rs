@@ -15,7 +15,6 @@
 //! check (a `RangeError` naming the first bad index), the kernel ([`Shape::sample`]), one
 //! copy of the coordinates out.
 
-use ballcurve::glam::DVec2;
 use js_sys::{Array, Float64Array};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -23,6 +22,7 @@ use wasm_bindgen::JsCast;
 use crate::args::float64_array_from;
 use crate::error::Error;
 use crate::flat::{Shape, CHUNK};
+use crate::samples::Samples;
 
 #[wasm_bindgen]
 extern "C" {
@@ -50,6 +50,19 @@ extern "C" {
     /// `v.length`, exceptions caught.
     #[wasm_bindgen(catch, method, getter, js_name = length)]
     fn length_of(v: &F64Array) -> Result<JsValue, JsValue>;
+
+    /// `v.subarray(begin, end)`, exceptions caught (a detached buffer).
+    #[wasm_bindgen(catch, method, js_name = subarray)]
+    fn part(v: &F64Array, begin: u32, end: u32) -> Result<F64Array, JsValue>;
+
+    /// `v.set(src, offset)`, exceptions caught (a detached buffer).
+    #[wasm_bindgen(catch, method, js_name = set)]
+    fn put(v: &F64Array, src: &F64Array, offset: u32) -> Result<(), JsValue>;
+}
+
+/// `v` as the import type above.
+fn f64a(v: &Float64Array) -> &F64Array {
+    v.unchecked_ref()
 }
 
 /// A fresh view of the `Float64Array` `v` (same buffer, offset and length; `None` if `v` is
@@ -77,7 +90,7 @@ fn ts_arg(ts: &JsValue) -> Result<Float64Array, Error> {
 }
 
 /// A vector of `len` zeros, allocated fallibly.
-fn zeros(len: usize) -> Result<Vec<f64>, Error> {
+pub(crate) fn zeros(len: usize) -> Result<Vec<f64>, Error> {
     let mut v = Vec::new();
     v.try_reserve_exact(len)
         .map_err(|_| Error::OutOfMemory(len))?;
@@ -92,55 +105,32 @@ fn out_len(len: usize, dim: usize) -> Result<usize, Error> {
         .ok_or(Error::OutOfMemory(usize::MAX))
 }
 
-/// The first non-finite entry of `ts`, as the error naming `ts[offset + index]`.
-fn check_finite_at(ts: &[f64], offset: usize) -> Result<(), Error> {
-    match ts.iter().position(|v| !v.is_finite()) {
-        None => Ok(()),
-        Some(i) => Err(ballcurve::Error::NonFinite {
-            name: "ts",
-            index: offset + i,
-        }
-        .into()),
-    }
-}
-
 /// Chunked evaluation of `shape` (or its derivative) at the `ts` into `out`
-/// (`out.length == ts.length · dim`). With `checked`, the `ts` are known to be finite;
-/// otherwise each chunk is checked before anything of it is written.
+/// (`out.length == ts.length · dim`) through the chunk buffers `s` ([`with_chunks`]), each
+/// chunk checked before anything of it is written; with `out = None`, only the check (a
+/// first pass that keeps `out` unchanged on a bad `t`). Nothing here allocates in wasm
+/// memory, so views of it (a `Samples`' `ts` or `points` passed as `ts` or `out`) stay
+/// attached; copies from or to a detached buffer are caught (`TypeError`).
 fn fill(
     shape: &Shape,
     derivative: bool,
+    s: &mut Samples,
     ts: &Float64Array,
-    out: &Float64Array,
-    checked: bool,
+    out: Option<&Float64Array>,
 ) -> Result<(), Error> {
     let len = ts.length() as usize;
     let dim = shape.dim();
-    let chunk = len.min(CHUNK);
-    let mut tbuf = zeros(chunk)?;
-    let mut obuf = zeros(chunk * dim)?;
-    // 3D: the (x, y) and (z, z) points of a chunk (see `Shape::sample`).
-    let mut scratch = Vec::new();
-    if dim == 3 {
-        scratch
-            .try_reserve_exact(2 * chunk)
-            .map_err(|_| Error::OutOfMemory(4 * chunk))?;
-        scratch.resize(2 * chunk, DVec2::ZERO);
-    }
     let mut a = 0;
     while a < len {
         let b = (a + CHUNK).min(len);
-        let (tc, oc) = match (tbuf.get_mut(..b - a), obuf.get_mut(..(b - a) * dim)) {
-            (Some(tc), Some(oc)) => (tc, oc),
-            _ => break,
-        };
-        ts.subarray(a as u32, b as u32).copy_to(tc);
-        if !checked {
-            check_finite_at(tc, a)?;
+        let chunk = f64a(ts).part(a as u32, b as u32).map_err(Error::Js)?;
+        f64a(&s.ts_view(b - a)).put(&chunk, 0).map_err(Error::Js)?;
+        s.run(shape, derivative, b - a, "ts", a, out.is_none())?;
+        if let Some(out) = out {
+            f64a(out)
+                .put(f64a(&s.points_view(b - a)), (a * dim) as u32)
+                .map_err(Error::Js)?;
         }
-        shape.sample(derivative, tc, oc, &mut scratch)?;
-        out.subarray((a * dim) as u32, (b * dim) as u32)
-            .copy_from(oc);
         a = b;
     }
     Ok(())
@@ -148,13 +138,24 @@ fn fill(
 
 /// The body of `evalMany` / `derivMany`: a new `Float64Array(ts.length · dim)`.
 pub(crate) fn many(shape: &Shape, derivative: bool, ts: &JsValue) -> Result<Float64Array, Error> {
+    // The chunk buffers first: allocating after the views are made could detach them.
+    let mut s = Samples::alloc(CHUNK, shape.dim())?;
+    many_with(shape, derivative, &mut s, ts)
+}
+
+fn many_with(
+    shape: &Shape,
+    derivative: bool,
+    s: &mut Samples,
+    ts: &JsValue,
+) -> Result<Float64Array, Error> {
     let ts = ts_arg(ts)?;
     let total = out_len(ts.length() as usize, shape.dim())?;
     let out: Float64Array = F64Array::zeroed(total as f64)
         .map_err(|_| Error::OutOfMemory(total))?
         .unchecked_into();
     // A refused call throws and drops `out`, so chunks may be checked as they come.
-    fill(shape, derivative, &ts, &out, false)?;
+    fill(shape, derivative, s, &ts, Some(&out))?;
     Ok(out)
 }
 
@@ -164,6 +165,18 @@ pub(crate) fn many(shape: &Shape, derivative: bool, ts: &JsValue) -> Result<Floa
 pub(crate) fn many_into(
     shape: &Shape,
     derivative: bool,
+    ts: &JsValue,
+    out: &JsValue,
+) -> Result<(), Error> {
+    // The chunk buffers first: allocating after the views are made could detach them.
+    let mut s = Samples::alloc(CHUNK, shape.dim())?;
+    many_into_with(shape, derivative, &mut s, ts, out)
+}
+
+fn many_into_with(
+    shape: &Shape,
+    derivative: bool,
+    s: &mut Samples,
     ts: &JsValue,
     out: &JsValue,
 ) -> Result<(), Error> {
@@ -180,19 +193,8 @@ pub(crate) fn many_into(
         }));
     }
     // One chunk is checked before it is written; longer inputs are checked in a first pass.
-    let checked = len > CHUNK;
-    if checked {
-        let mut tbuf = zeros(CHUNK)?;
-        let mut a = 0;
-        while a < len {
-            let b = (a + CHUNK).min(len);
-            let Some(tc) = tbuf.get_mut(..b - a) else {
-                break;
-            };
-            ts.subarray(a as u32, b as u32).copy_to(tc);
-            check_finite_at(tc, a)?;
-            a = b;
-        }
+    if len > CHUNK {
+        fill(shape, derivative, s, &ts, None)?;
     }
-    fill(shape, derivative, &ts, &out, checked)
+    fill(shape, derivative, s, &ts, Some(&out))
 }

@@ -4,7 +4,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   AlphaCurve, BetaCurve, Curve, alphaBasis, betaBasis, alphaMatrix, betaMatrix, basis,
-  basisDeriv, basisMatrix, admissibleInterval, alphaGeometry, betaGeometry,
+  basisDeriv, basisMatrix, admissibleInterval, alphaGeometry, betaGeometry, Samples,
 } from './load.mjs';
 
 const ZIGZAG = [0, 0, 1, 2, 2, 0, 3, 2, 4, 0, 5, 2, 6, 0];
@@ -416,4 +416,106 @@ test('a freed curve throws a JS Error instead of trapping', () => {
   c.free();
   assert.throws(() => c.eval(0.5), Error);
   close(new AlphaCurve(P(), 0.5).eval(0.5), [3, 30 / 32], 1e-15);
+});
+
+test('Samples: evalSamples / derivSamples equal evalMany / derivMany bit for bit, every class and dimension', () => {
+  const curves = [
+    new AlphaCurve(P(), 0.3), new BetaCurve(P3(), -0.5),
+    new Curve('wang-ball', 6, P()), new Curve('bernstein', 20, new Float64Array(63).map((_, i) => Math.sin(i))),
+    new Curve('said-ball', 3, new Float64Array([1e6, 1e6, 1e6 + 1, 1e6 + 2, 1e6 + 3, 1e6, 1e6 + 4, 1e6 + 1])),
+  ];
+  for (const n of [0, 1, 7, 8, 9, 4095, 4096, 4097, 10000]) {
+    const ts = new Float64Array(n).map((_, i) => (i * 0.6180339887498949) % 1.25 - 0.125);
+    for (const c of curves) {
+      const s = new Samples(n, c.dim);
+      assert.equal(s.dim, c.dim);
+      assert.equal(s.ts.length, n);
+      assert.equal(s.points.length, n * c.dim);
+      assert.ok(s.points.every((v) => v === 0), 'zeroed at first');
+      s.ts.set(ts);
+      c.evalSamples(s);
+      assert.deepEqual(s.points, c.evalMany(ts), `evalSamples n = ${n}`);
+      c.derivSamples(s);
+      assert.deepEqual(s.points, c.derivMany(ts), `derivSamples n = ${n}`);
+      // evalManyInto with the Samples' own views as ts and out (no allocation detaches them).
+      const want = c.evalMany(ts);
+      const views = [s.ts, s.points];
+      c.evalManyInto(...views);
+      assert.deepEqual(views[1], want, `evalManyInto on the views, n = ${n}`);
+      s.free();
+    }
+  }
+});
+
+test('Samples: errors name the input, leave points unchanged, and the module stays usable', () => {
+  for (const [args, re] of [
+    [[-1], /length = -1 is out of range; allowed: an integer in \[0, 268435456\]/],
+    [[1.5], /length = 1\.5 is out of range/],
+    [[NaN], /length = NaN is out of range/],
+    [[2 ** 28 + 1], /length = 268435457 is out of range/],
+    [[10, 4], /dim = 4 is out of range; allowed: 2 or 3/],
+    [[10, 2.5], /dim = 2\.5 is out of range/],
+  ]) {
+    assert.throws(() => new Samples(...args), (e) => e instanceof RangeError && re.test(e.message), String(args));
+  }
+  const c = new AlphaCurve(P(), 0.5);
+  const s = new Samples(5000);
+  assert.equal(s.dim, 2);
+  const ts = s.ts;
+  for (let i = 0; i < ts.length; i++) ts[i] = i / 4999;
+  c.evalSamples(s);
+  const good = s.points.slice();
+  s.ts[4321] = NaN;
+  assert.throws(() => c.evalSamples(s), (e) => e instanceof RangeError && /^samples\.ts\[4321\] is not finite/.test(e.message));
+  assert.deepEqual(s.points, good, 'points unchanged');
+  s.ts[4321] = -Infinity;
+  assert.throws(() => c.derivSamples(s), /samples\.ts\[4321\] is not finite/);
+  assert.deepEqual(s.points, good, 'points unchanged');
+  s.ts[4321] = 4321 / 4999;
+  const s3 = new Samples(3, 3);
+  assert.throws(() => c.evalSamples(s3), (e) => e instanceof RangeError && /^samples\.dim = 3 is out of range; allowed: the curve's dim$/.test(e.message));
+  assert.throws(() => new BetaCurve(P3(), 0).evalSamples(s), /samples\.dim = 2 is out of range/);
+  assert.throws(() => c.evalSamples({}), Error);
+  assert.throws(() => c.evalSamples(c), Error);
+  c.evalSamples(s);
+  assert.deepEqual(s.points, good, 'usable after the errors');
+  s3.free();
+  s.free();
+  assert.throws(() => c.evalSamples(s), Error, 'a freed Samples throws');
+  assert.deepEqual(c.eval(0.5), new AlphaCurve(P(), 0.5).eval(0.5));
+});
+
+test('Samples: views detach when the memory grows and are taken afresh; stale views never harm the module', () => {
+  const c = new AlphaCurve(P(), 0.25);
+  const n = 1000;
+  const ts = new Float64Array(n).map((_, i) => i / (n - 1));
+  const want = c.evalMany(ts);
+  const s = new Samples(n);
+  const old = s.ts;
+  old.set(ts);
+  // Enough allocation to grow the memory: the old view is detached (length 0), the data stays.
+  const big = new Samples(4_000_000);
+  assert.equal(old.length, 0, 'detached');
+  assert.deepEqual(s.ts, ts, 'a fresh view sees the same numbers');
+  c.evalSamples(s);
+  assert.deepEqual(s.points, want);
+  big.free();
+  // Views kept past free(): writing through them only ever reaches sample buffers (kept for
+  // later Samples), never a curve or the allocator.
+  for (let round = 0; round < 50; round++) {
+    const a = new Samples(300 + round);
+    const stale = [a.ts, a.points];
+    a.free();
+    stale[0].fill(NaN);
+    stale[1].fill(1e300);
+    const b = new Samples(300 + round);
+    assert.ok(b.points.every((v) => v === 0), 'a new Samples is zeroed');
+    const d = new Curve('bernstein', 6, P());
+    // Bézier zigzag at t = 1/2: x = 3, y = 2·(C(6,1) + C(6,3) + C(6,5))/64 = 1.
+    assert.deepEqual(Array.from(d.eval(0.5)), [3, 1]);
+    b.free();
+    d.free();
+  }
+  c.evalSamples(s);
+  assert.deepEqual(s.points, want, 'usable after stale writes');
 });

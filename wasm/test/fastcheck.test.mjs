@@ -224,6 +224,35 @@ function exercise(c, ok, args) {
       if (ok && Array.from(ts).every(inRangeT)) finite(name, m.value);
     }
   }
+  // Samples of the curve's dim (or an arbitrary one): evalSamples ≡ evalMany bit for bit when
+  // accepted, refused only for another dim or a non-finite t; anything else as the argument
+  // throws an Error.
+  let tf = new Float64Array(3).fill(0.5);
+  try {
+    tf = Float64Array.from(ts);
+  } catch {
+    // a hostile or detached array: the default parameters
+  }
+  const sdim = args.sdim === undefined ? dim : args.sdim;
+  const sr = call('new Samples', () => new bc.Samples(tf.length, sdim));
+  if (sr) {
+    const smp = sr.value;
+    assert.ok(smp.dim === 2 || smp.dim === 3, 'Samples dim');
+    smp.ts.set(tf);
+    for (const [name, f, many] of [
+      ['evalSamples', () => c.evalSamples(smp), () => c.evalMany(tf)],
+      ['derivSamples', () => c.derivSamples(smp), () => c.derivMany(tf)],
+    ]) {
+      if (call(name, f)) {
+        assert.equal(smp.dim, dim, `${name} accepted another dim`);
+        assert.deepEqual(smp.points, many(), `${name} ≡ evalMany`);
+      } else {
+        assert.ok(smp.dim !== dim || !Array.from(tf).every(Number.isFinite), `${name} refused`);
+      }
+    }
+    smp.free();
+  }
+  call('evalSamples(t)', () => c.evalSamples(t));
   const s = call('split', () => c.split(t));
   if (s) {
     assert.ok(Array.isArray(s.value) && s.value.length === 2, 'split: [left, right]');
@@ -256,8 +285,9 @@ const properties = [
       setTo: anything,
       t: tArb,
       ts: tsArb,
+      sdim: fc.oneof(fc.constant(undefined), fc.constantFrom(2, 3), anything),
     }),
-    ({ which, pts, p, q, setTo, t, ts }) => {
+    ({ which, pts, p, q, setTo, t, ts, sdim }) => {
       const Cls = which === 'alpha' ? bc.AlphaCurve : bc.BetaCurve;
       const param = which === 'alpha' ? p : q;
       const r = call(`new ${Cls.name}`, () => new Cls(pts, param));
@@ -265,7 +295,7 @@ const properties = [
       const c = r.value;
       const iv = bc.admissibleInterval(which, 6);
       assert.ok(param >= iv.lo && param <= iv.hi, `accepted ${which} = ${String(param)}`);
-      exercise(c, inRangePoints(pts), { t, ts });
+      exercise(c, inRangePoints(pts), { t, ts, sdim });
       const before = c[which];
       if (!call(`set ${which}`, () => { c[which] = setTo; })) {
         assert.equal(c[which], before, 'failed setter changed the curve');
@@ -288,7 +318,7 @@ const properties = [
       const c = r.value;
       assert.equal(c.family, family);
       assert.equal(c.degree, toNumber(degree));
-      exercise(c, inRangePoints(pts) && (param === undefined || inRangeP(param)), { t, ts });
+      exercise(c, inRangePoints(pts) && (param === undefined || inRangeP(param)), { t, ts, sdim: undefined });
       const before = c.parameter;
       if (!call('set parameter', () => { c.parameter = setTo; })) {
         assert.equal(c.parameter, before, 'failed setter changed the curve');

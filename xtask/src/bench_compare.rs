@@ -11,7 +11,9 @@
 //! | `python_bezier` | Python (`bench/compare_python.py`) | `bezier.Curve.evaluate_multi` |
 //! | `bezier_js` | Node (`bench/compare_node.mjs`) | bezier-js `compute` per point (N ≤ 10⁵) |
 //! | `js_horner` | Node | a hand-written Horner loop on `Float64Array` |
-//! | `wasm_scalar`, `wasm_simd128` | Node | ballcurve's wasm `AlphaCurve.evalMany` |
+//! | `wasm_simd128`, `wasm_scalar` | Node | ballcurve's wasm `AlphaCurve.evalManyInto` (the caller's `Float64Array`s, copied in chunks) |
+//! | `wasm_simd128_new_array`, `wasm_scalar_new_array` | Node | `evalMany` (a new result array per call) |
+//! | `wasm_simd128_samples`, `wasm_scalar_samples` | Node | `evalSamples` on a `Samples` (zero-copy: parameters and points in the module's memory) |
 //!
 //! Each tool interleaves its methods rep by rep and reports the median, min and max ns/point
 //! of `--reps` samples of ~1 ms; ratios are formed between methods measured in the same
@@ -34,7 +36,7 @@ use std::process::Command;
 /// The issue-6 targets, checked at N = 10⁶ (bezier-js: at its largest N, 10⁵; its cost per
 /// point is flat): `(description, numerator, denominator, bound, at_most)`:
 /// `numerator / denominator ≤ bound` when `at_most`, else `≥ bound`.
-const TARGETS: [(&str, &str, &str, f64, bool); 4] = [
+const TARGETS: [(&str, &str, &str, f64, bool); 5] = [
     (
         "eval_many ≤ 2.0 × buffer pass",
         "eval_many",
@@ -50,9 +52,16 @@ const TARGETS: [(&str, &str, &str, f64, bool); 4] = [
         false,
     ),
     (
-        "wasm simd128 evalMany ≥ 5 × the JS Horner loop",
+        "wasm simd128 evalManyInto (JS arrays) ≥ 5 × the JS Horner loop",
         "js_horner",
         "wasm_simd128",
+        5.0,
+        false,
+    ),
+    (
+        "wasm simd128 evalSamples (zero-copy) ≥ 5 × the JS Horner loop",
+        "js_horner",
+        "wasm_simd128_samples",
         5.0,
         false,
     ),
@@ -237,47 +246,37 @@ fn node_env(root: &Path) -> Result<(PathBuf, String), String> {
     Ok((modules, version))
 }
 
-/// Builds the wasm crate (scalar and simd128, separate target dirs) and runs wasm-bindgen
-/// `--target nodejs`; the package directories with their labels.
+/// Builds the npm package twice with its own build script (`wasm/scripts/build.mjs`: the
+/// shipped flags, wasm-opt), simd128 and scalar (`BALLCURVE_WASM_SIMD=0`), into
+/// `target/bench-wasm/<label>/` (separate cargo target dirs); the `--target nodejs` builds
+/// (`<label>/cjs/`) with their labels. Installs `wasm/node_modules` (binaryen) if missing.
 fn wasm_builds(root: &Path) -> Result<Vec<(PathBuf, &'static str)>, String> {
-    let src = root.join("wasm").join("src");
-    let has_eval_many = std::fs::read_dir(&src)
-        .map_err(|e| format!("{}: {e}", src.display()))?
-        .filter_map(|e| e.ok())
-        .any(|e| std::fs::read_to_string(e.path()).is_ok_and(|s| s.contains("evalMany")));
-    if !has_eval_many {
-        return Err("the wasm crate has no `evalMany` yet (branch `wasm` not merged)".into());
+    let wasm_dir = root.join("wasm");
+    if !wasm_dir
+        .join("node_modules")
+        .join(".bin")
+        .join("wasm-opt")
+        .exists()
+    {
+        status(
+            Command::new("npm")
+                .current_dir(&wasm_dir)
+                .args(["ci", "--no-audit", "--no-fund"]),
+        )?;
     }
     let base = root.join("target").join("bench-wasm");
     let mut pkgs = Vec::new();
-    for (label, flags) in [("scalar", ""), ("simd128", "-C target-feature=+simd128")] {
-        let target_dir = base.join(format!("{label}-target"));
-        let mut build = Command::new("cargo");
+    for (label, simd) in [("scalar", "0"), ("simd128", "1")] {
+        let out = base.join(label);
+        let mut build = Command::new("node");
         build
-            .current_dir(root)
-            .args([
-                "build",
-                "-p",
-                "ballcurve-wasm",
-                "--target",
-                "wasm32-unknown-unknown",
-            ])
-            .args(["--release", "--quiet", "--target-dir"])
-            .arg(&target_dir)
-            .env("RUSTFLAGS", flags);
+            .current_dir(&wasm_dir)
+            .arg(wasm_dir.join("scripts").join("build.mjs"))
+            .env("BALLCURVE_WASM_SIMD", simd)
+            .env("BALLCURVE_WASM_OUT", &out)
+            .env("CARGO_TARGET_DIR", base.join(format!("{label}-target")));
         status(&mut build)?;
-        let wasm = target_dir
-            .join("wasm32-unknown-unknown")
-            .join("release")
-            .join("ballcurve_wasm.wasm");
-        let pkg = base.join(label);
-        status(
-            Command::new("wasm-bindgen")
-                .args(["--target", "nodejs", "--out-dir"])
-                .arg(&pkg)
-                .arg(&wasm),
-        )?;
-        pkgs.push((pkg, label));
+        pkgs.push((out.join("cjs"), label));
     }
     Ok(pkgs)
 }
@@ -433,6 +432,8 @@ pub fn run(args: &[String]) -> Result<(), String> {
     }
     for (_, label) in &wasm {
         methods.push(format!("wasm_{label}"));
+        methods.push(format!("wasm_{label}_new_array"));
+        methods.push(format!("wasm_{label}_samples"));
     }
     let mut check_lines = Vec::new();
     for m in &methods {
@@ -536,12 +537,15 @@ pub fn run(args: &[String]) -> Result<(), String> {
 }
 
 /// The order and labels of the methods in tables and plots.
-const METHODS: [(&str, &str); 8] = [
+const METHODS: [(&str, &str); 11] = [
     ("buffer_pass", "buffer pass (Rust)"),
     ("eval_many", "ballcurve eval_many"),
     ("eval_loop", "ballcurve eval loop"),
-    ("wasm_simd128", "ballcurve wasm simd128"),
-    ("wasm_scalar", "ballcurve wasm scalar"),
+    ("wasm_simd128_samples", "wasm simd128 evalSamples"),
+    ("wasm_simd128", "wasm simd128 evalManyInto"),
+    ("wasm_simd128_new_array", "wasm simd128 evalMany"),
+    ("wasm_scalar_samples", "wasm scalar evalSamples"),
+    ("wasm_scalar", "wasm scalar evalManyInto"),
     ("js_horner", "JS Horner loop"),
     ("python_bezier", "Python bezier"),
     ("bezier_js", "bezier-js"),
@@ -649,8 +653,8 @@ fn report(
         s,
         "\nRatios, best sample / best sample (median / median in parentheses):\n"
     );
-    let _ = writeln!(s, "| N | eval_many / buffer pass | Python bezier / eval_many | eval loop / eval_many | JS Horner / wasm simd128 | bezier-js / wasm simd128 | wasm scalar / wasm simd128 |");
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "| N | eval_many / buffer pass | Python bezier / eval_many | eval loop / eval_many | JS Horner / wasm evalSamples | JS Horner / wasm evalManyInto | bezier-js / wasm evalManyInto | wasm scalar / simd128 (evalManyInto) |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|");
     let ratio = |a: &str, b: &str, n: usize| match (get(table, a, n), get(table, b, n)) {
         (Some(x), Some(y)) => format!("{:.2} ({:.2})", x[1] / y[1], x[0] / y[0]),
         _ => "—".into(),
@@ -658,10 +662,11 @@ fn report(
     for &n in &opts.sizes {
         let _ = writeln!(
             s,
-            "| {n} | {} | {} | {} | {} | {} | {} |",
+            "| {n} | {} | {} | {} | {} | {} | {} | {} |",
             ratio("eval_many", "buffer_pass", n),
             ratio("python_bezier", "eval_many", n),
             ratio("eval_loop", "eval_many", n),
+            ratio("js_horner", "wasm_simd128_samples", n),
             ratio("js_horner", "wasm_simd128", n),
             ratio("bezier_js", "wasm_simd128", n),
             ratio("wasm_scalar", "wasm_simd128", n),
@@ -693,7 +698,8 @@ fn svg(table: &BTreeMap<(String, usize), [f64; 3]>) -> String {
     const T: f64 = 30.0;
     const B: f64 = 50.0;
     let colors = [
-        "#555555", "#d62728", "#ff7f0e", "#1f77b4", "#17becf", "#2ca02c", "#9467bd", "#8c564b",
+        "#555555", "#d62728", "#ff7f0e", "#1f77b4", "#aec7e8", "#6baed6", "#17becf", "#9edae5",
+        "#2ca02c", "#9467bd", "#8c564b",
     ];
     let (x0, x1) = (2.0_f64, 7.0_f64); // log10 N
     let vals: Vec<f64> = table.values().map(|v| v[0]).filter(|v| *v > 0.0).collect();
