@@ -5,6 +5,8 @@
 //! - classes [`AlphaCurve`], [`BetaCurve`] (the paper's sextic curves) and [`Curve`] (any
 //!   family, degree 1..=24), each holding a 2D or 3D core curve ([`ballcurve::AlphaCurve`],
 //!   [`ballcurve::BetaCurve`], [`ballcurve::Curve`] over `DVec2`/`DVec3`);
+//! - class [`Samples`]: parameter and point buffers in the module's memory, evaluated in place
+//!   by the curves' `evalSamples` / `derivSamples` (batch evaluation with no copy);
 //! - functions `alphaBasis`, `betaBasis`, `alphaMatrix`, `betaMatrix`, `basis`, `basisDeriv`,
 //!   `basisMatrix`, `admissibleInterval`, `alphaGeometry`, `betaGeometry`.
 //!
