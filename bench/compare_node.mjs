@@ -83,13 +83,16 @@ function jsHorner(ts, out) {
 
 // bezier-js costs ~1 µs/point: the harness caps the N it is timed at (BENCH_BEZIER_JS_MAX_N).
 const bezierJsMaxN = Number(process.env.BENCH_BEZIER_JS_MAX_N || Infinity);
-const methods = [['js_horner', (ts, out) => jsHorner(ts, out)]];
-if (mode === 'dump' || n <= bezierJsMaxN) methods.unshift(['bezier_js', (ts, out) => bezierJs(ts, out)]);
+// BENCH_JS_LABEL=L: the JS loop only, reported as `js_horner_L` (the baseline of a run that
+// times another wasm build), no bezier-js.
+const jsLabel = process.env.BENCH_JS_LABEL;
+const methods = [[jsLabel ? `js_horner_${jsLabel}` : 'js_horner', (ts, out) => jsHorner(ts, out)]];
+if (!jsLabel && (mode === 'dump' || n <= bezierJsMaxN)) methods.unshift(['bezier_js', (ts, out) => bezierJs(ts, out)]);
 // In `time` mode every method reads the same parameters and writes the same output buffer,
-// as the native harness's methods do: views of a `Samples` of the simd128 module (the JS
+// as the native harness's methods do: views of a `Samples` of the (first) wasm module (the JS
 // loops and evalManyInto run on them as on any Float64Array; evalSamples on the `Samples`
 // itself, with no copy). Views are taken afresh before each timed call (a growing wasm
-// memory detaches old ones). `dump` mode: plain arrays.
+// memory detaches old ones); the first package given hosts them. `dump` mode: plain arrays.
 let host = null;
 for (const arg of wasmArgs) {
   const [dir, label] = arg.split('=');
@@ -100,7 +103,7 @@ for (const arg of wasmArgs) {
     // of an array of its own), the points read from `samples.points`.
     const samples = new wasm.Samples(n, 2);
     samples.ts.set(ts);
-    if (mode === 'time' && label === 'simd128') host = samples;
+    if (mode === 'time' && !host) host = samples;
     methods.push([`wasm_${label}_samples`, () => (curve.evalSamples(samples), samples.points)]);
   }
   if (typeof curve.evalManyInto === 'function') {
@@ -129,6 +132,9 @@ if (mode === 'dump') {
       const budget = name === 'bezier_js' ? 1_000 : 50_000;
       const inner = Math.max(1, Math.floor(budget / n));
       const [tv, ov] = buffers();
+      // One untimed call first: each method is timed in its own steady state (its buffers
+      // and code as a caller evaluating repeatedly has them), as the native harness does.
+      f(tv, ov);
       const t0 = process.hrtime.bigint();
       for (let i = 0; i < inner; i++) f(tv, ov);
       const dt = Number(process.hrtime.bigint() - t0);

@@ -111,6 +111,10 @@ fn time(n: usize, reps: usize) {
     let rss_growth = peak_rss().saturating_sub(rss_before);
     for _ in 0..reps {
         for ((_, f), s) in methods.iter().zip(&mut samples) {
+            // One untimed call first: each method is timed in its own steady state (its
+            // buffers and code as a caller evaluating repeatedly has them), not in the cache
+            // state the previous method left.
+            f(black_box(&ts), black_box(&mut out));
             let t0 = Instant::now();
             for _ in 0..inner {
                 f(black_box(&ts), black_box(&mut out));

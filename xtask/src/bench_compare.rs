@@ -16,8 +16,13 @@
 //! | `wasm_simd128_samples`, `wasm_scalar_samples` | Node | `evalSamples` on a `Samples` (zero-copy: parameters and points in the module's memory) |
 //!
 //! Each tool interleaves its methods rep by rep and reports the median, min and max ns/point
-//! of `--reps` samples of ~1 ms; ratios are formed between methods measured in the same
-//! invocation. The targets are judged on best-sample ratios (on a shared machine the slow
+//! of `--reps` samples of ~1 ms; before each timed sample the method runs once untimed, so
+//! that it is timed in its own steady state (as a caller evaluating repeatedly sees it; the
+//! Python tool times one method, so its samples follow each other anyway). Ratios are formed
+//! between methods measured in the same invocation. Node runs once per wasm build (simd128
+//! with the peers; scalar with a JS-loop baseline of its own, `js_horner_scalar_run`); in
+//! each, all methods share the same parameter and output buffers (views of the build's
+//! `Samples`). The targets are judged on best-sample ratios (on a shared machine the slow
 //! samples are the preempted ones); median ratios are printed next to them.
 //! Python `bezier` (with its compiled extension) is installed into `target/bench-venv`,
 //! bezier-js into `target/bench-node`, the wasm builds go to `target/bench-wasm/`. Before
@@ -381,21 +386,23 @@ pub fn run(args: &[String]) -> Result<(), String> {
     };
     let node_script = root.join("bench").join("compare_node.mjs");
     let py_script = root.join("bench").join("compare_python.py");
-    let node_cmd = |modules: &Path, mode: &str, n: usize, third: &str| {
-        let mut c = Command::new("node");
-        c.env("NODE_PATH", modules)
-            .arg(&node_script)
-            .arg(mode)
-            .arg(n.to_string())
-            .arg(third)
-            .arg(&curve.bezier)
-            .arg(&curve.points)
-            .arg(&curve.alpha);
-        for (dir, label) in &wasm {
-            c.arg(format!("{}={label}", dir.display()));
-        }
-        c
-    };
+    // `builds`: the wasm packages loaded by this invocation.
+    let node_cmd =
+        |modules: &Path, mode: &str, n: usize, third: &str, builds: &[(PathBuf, &'static str)]| {
+            let mut c = Command::new("node");
+            c.env("NODE_PATH", modules)
+                .arg(&node_script)
+                .arg(mode)
+                .arg(n.to_string())
+                .arg(third)
+                .arg(&curve.bezier)
+                .arg(&curve.points)
+                .arg(&curve.alpha);
+            for (dir, label) in builds {
+                c.arg(format!("{}={label}", dir.display()));
+            }
+            c
+        };
     let bez_args: Vec<String> = curve.bezier.split(',').map(String::from).collect();
 
     // Cross-check: every method's points against eval_many.
@@ -419,7 +426,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
         )?;
     }
     if let Some(m) = &node {
-        output(&mut node_cmd(m, "dump", CHECK_N, &p))?;
+        output(&mut node_cmd(m, "dump", CHECK_N, &p, &wasm))?;
     }
     let reference = read_points(&PathBuf::from(format!("{p}.eval_many.bin")))?;
     let mut methods = vec!["eval_loop".to_string()];
@@ -500,9 +507,19 @@ pub fn run(args: &[String]) -> Result<(), String> {
             collect(&text, &mut table);
         }
         if let Some(m) = &node {
-            let mut c = node_cmd(m, "time", n, &opts.reps.to_string());
+            // One Node process per wasm build (a user loads one of them; two modules with
+            // their buffers in one process compete for the cache): the simd128 build with the
+            // peers, the scalar build with its own JS-loop baseline (`js_horner_scalar_run`).
+            let reps = opts.reps.to_string();
+            let simd: Vec<_> = wasm.iter().filter(|w| w.1 == "simd128").cloned().collect();
+            let mut c = node_cmd(m, "time", n, &reps, &simd);
             c.env("BENCH_BEZIER_JS_MAX_N", BEZIER_JS_MAX_N.to_string());
             collect(&output(&mut c)?, &mut table);
+            for build in wasm.iter().filter(|w| w.1 != "simd128") {
+                let mut c = node_cmd(m, "time", n, &reps, std::slice::from_ref(build));
+                c.env("BENCH_JS_LABEL", format!("{}_run", build.1));
+                collect(&output(&mut c)?, &mut table);
+            }
         }
     }
     let load_after = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
@@ -653,7 +670,7 @@ fn report(
         s,
         "\nRatios, best sample / best sample (median / median in parentheses):\n"
     );
-    let _ = writeln!(s, "| N | eval_many / buffer pass | Python bezier / eval_many | eval loop / eval_many | JS Horner / wasm evalSamples | JS Horner / wasm evalManyInto | bezier-js / wasm evalManyInto | wasm scalar / simd128 (evalManyInto) |");
+    let _ = writeln!(s, "| N | eval_many / buffer pass | Python bezier / eval_many | eval loop / eval_many | JS Horner / wasm evalSamples | JS Horner / wasm evalManyInto | bezier-js / wasm evalManyInto | JS Horner / wasm scalar evalSamples (its run) |");
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|");
     let ratio = |a: &str, b: &str, n: usize| match (get(table, a, n), get(table, b, n)) {
         (Some(x), Some(y)) => format!("{:.2} ({:.2})", x[1] / y[1], x[0] / y[0]),
@@ -669,7 +686,7 @@ fn report(
             ratio("js_horner", "wasm_simd128_samples", n),
             ratio("js_horner", "wasm_simd128", n),
             ratio("bezier_js", "wasm_simd128", n),
-            ratio("wasm_scalar", "wasm_simd128", n),
+            ratio("js_horner_scalar_run", "wasm_scalar_samples", n),
         );
     }
     let _ = writeln!(
