@@ -3,7 +3,7 @@
 
 use ballcurve_wasm::{
     admissible_interval, alpha_basis, alpha_geometry, alpha_matrix, basis, basis_deriv,
-    basis_matrix, beta_basis, beta_matrix, AlphaCurve, BetaCurve, Curve, Error,
+    basis_matrix, beta_basis, beta_matrix, AlphaCurve, BetaCurve, Curve, Error, Samples,
 };
 use js_sys::Reflect;
 use wasm_bindgen::convert::TryFromJsValue;
@@ -475,4 +475,68 @@ fn messages_write_numbers_exactly_as_rust_does() {
             format!("t = {text} is out of range; allowed: a finite number")
         );
     }
+}
+
+/// A copy of a view of the module's memory, made in JavaScript first: `to_vec` on the view
+/// itself would allocate (and may grow the memory, detaching the view) before copying.
+fn snapshot(v: &js_sys::Float64Array) -> Vec<f64> {
+    js_sys::Float64Array::new(v).to_vec()
+}
+
+/// `Samples` in this engine: views of the module's memory, evaluation in place equal to
+/// `evalMany` bit for bit in 2D and 3D, detached views after a memory growth, typed errors.
+#[wasm_bindgen_test]
+fn samples_evaluate_in_place_like_eval_many() {
+    let c3: Vec<f64> = (0..21).map(|k| ((k * 7) % 5) as f64).collect();
+    let ts: Vec<f64> = (0..5000).map(|k| (k as f64 * 0.37) % 1.2 - 0.1).collect();
+    let beta = BetaCurve::new(&arr(&c3), 0.25).unwrap();
+    let alpha = AlphaCurve::new(&arr(&ZIGZAG), 0.5).unwrap();
+    for dim in [2.0, 3.0] {
+        let mut s = Samples::new(ts.len() as f64, Some(dim)).unwrap();
+        assert_eq!(s.dim(), dim as usize);
+        assert!(snapshot(&s.points()).iter().all(|&v| v == 0.0));
+        s.ts().copy_from(&ts);
+        let (many, dmany) = if dim == 2.0 {
+            alpha.eval_samples(&mut s).unwrap();
+            let p = snapshot(&s.points());
+            alpha.deriv_samples(&mut s).unwrap();
+            (p, alpha.deriv_many(&arr(&ts)).unwrap().to_vec())
+        } else {
+            beta.eval_samples(&mut s).unwrap();
+            let p = snapshot(&s.points());
+            beta.deriv_samples(&mut s).unwrap();
+            (p, beta.deriv_many(&arr(&ts)).unwrap().to_vec())
+        };
+        let want = if dim == 2.0 {
+            alpha.eval_many(&arr(&ts)).unwrap().to_vec()
+        } else {
+            beta.eval_many(&arr(&ts)).unwrap().to_vec()
+        };
+        assert_eq!(many, want);
+        assert_eq!(snapshot(&s.points()), dmany);
+    }
+    // A view made before the memory grows is detached; a fresh one sees the same numbers.
+    let s = Samples::new(100.0, None).unwrap();
+    let old = s.ts();
+    old.copy_from(&ts[..100]);
+    let big = Samples::new(4_000_000.0, None).unwrap();
+    assert_eq!(old.length(), 0);
+    assert_eq!(snapshot(&s.ts()), ts[..100].to_vec());
+    drop(big);
+    // Errors: bad length or dim, another dim than the curve's, a non-finite t.
+    assert_range(Samples::new(-1.0, None), "length = -1 is out of range");
+    assert_range(Samples::new(0.5, None), "length = 0.5 is out of range");
+    assert_range(
+        Samples::new(10.0, Some(1.0)),
+        "dim = 1 is out of range; allowed: 2 or 3",
+    );
+    let mut s3 = Samples::new(4.0, Some(3.0)).unwrap();
+    assert_range(
+        alpha.eval_samples(&mut s3),
+        "samples.dim = 3 is out of range",
+    );
+    let mut s2 = Samples::new(4.0, None).unwrap();
+    s2.ts().copy_from(&[0.0, 0.5, f64::NAN, 1.0]);
+    assert_range(alpha.eval_samples(&mut s2), "samples.ts[2] is not finite");
+    assert_eq!(snapshot(&s2.points()), vec![0.0; 8]);
 }
