@@ -20,8 +20,11 @@
 //!
 //! The coefficients `aₖ` are computed (in `f64`, `O(n²)`) by Horner's rule in homogeneous
 //! form on polynomials in `y` (products by `1 ± y` are shifted sums), then one exact scaling
-//! by `2⁻ⁿ`. Evaluation is a Horner loop in `y`
-//! (`n` multiply-adds per coordinate, no division, no branch). On `[0, 1]`, `|y| ≤ 1`, and
+//! by `2⁻ⁿ`. Evaluation is a Horner loop in `u = t − ½ = y/2` on the coefficients
+//! `bₖ = 2ᵏ aₖ` (`n` multiply-adds per coordinate, no division, no branch): scaling by powers
+//! of two is exact, so every Horner step in `u` is the step in `y` times `2ʲ` and the result is
+//! bit for bit that of the loop in `y`, with one operation a point fewer (`t − ½` instead of
+//! `2t − 1`). On `[0, 1]`, `|y| ≤ 1`, and
 //! `Σₖ |aₖ|` is at most `2^⌈n/2⌉·D`-ish (exactly: 2.5 D for n = 3, 8 D for n = 6, 16 D for
 //! n = 8, by maximizing over polygons with `|Vᵢ − r| ≤ D`), so the a-priori Horner error
 //! bound is `≈ 2n·ε·Σₖ|aₖ|` — a few `10⁻¹⁵·D` for the degrees it is used for. The tests
@@ -90,7 +93,7 @@ const RUNTIME: usize = usize::MAX;
 /// Which evaluation scheme a [`Kernel`] holds coefficients for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Scheme {
-    /// `r + Σ aₖ yᵏ`, `y = 2t − 1`.
+    /// `r + Σ bₖ uᵏ`, `u = t − ½` (`bₖ = 2ᵏ aₖ`, `aₖ` the coefficients in `y = 2t − 1`).
     Power,
     /// `r + Σ C(n,i)(Vᵢ − r) tⁱ sⁿ⁻ⁱ` by Volk–Schumaker.
     VolkSchumaker,
@@ -132,10 +135,11 @@ fn hodograph_f64(v: &[[f64; MAX_POINTS]; MAX_DIM], n: usize) -> [[f64; MAX_POINT
     h
 }
 
-/// Centred power coefficients `aₖ` of `Σᵢ dᵢ Bᵢⁿ(t)` in `y = 2t − 1` (module docs):
-/// `2ⁿ Σ aₖ yᵏ = Σᵢ C(n,i) dᵢ uⁱ wⁿ⁻ⁱ` with `u = 1 + y`, `w = 1 − y`, by Horner in homogeneous
-/// form, `S ← S·u + C(n,i) dᵢ·wⁿ⁻ⁱ` for `i = n−1, …, 0` (polynomial products by `1 ± y` are
-/// shifted sums; `wᵐ` has exact integer coefficients), then the exact scaling by `2⁻ⁿ`.
+/// Centred power coefficients `bₖ = 2ᵏ aₖ` of `Σᵢ dᵢ Bᵢⁿ(t)` in `t − ½`, where `aₖ` are its
+/// coefficients in `y = 2t − 1` (module docs): `2ⁿ Σ aₖ yᵏ = Σᵢ C(n,i) dᵢ pⁱ wⁿ⁻ⁱ` with
+/// `p = 1 + y`, `w = 1 − y`, by Horner in homogeneous form, `S ← S·p + C(n,i) dᵢ·wⁿ⁻ⁱ` for
+/// `i = n−1, …, 0` (polynomial products by `1 ± y` are shifted sums; `wᵐ` has exact integer
+/// coefficients), then the exact scalings `bₖ = 2ᵏ⁻ⁿ Sₖ`.
 fn centred_power(d: &[f64; MAX_POINTS], n: usize) -> [f64; MAX_POINTS] {
     let n = n.min(MAX_DEGREE);
     let mut s = [0.0; MAX_POINTS]; // S, degree n − 1 − i after step i
@@ -158,7 +162,8 @@ fn centred_power(d: &[f64; MAX_POINTS], n: usize) -> [f64; MAX_POINTS] {
         scale *= 0.5;
     }
     for sk in s.iter_mut() {
-        *sk *= scale;
+        *sk *= scale; // 2ᵏ⁻ⁿ
+        scale *= 2.0;
     }
     s
 }
@@ -218,10 +223,10 @@ impl<S: Scalar> Kernel<S> {
 
     /// One chunk, power form with the run-time degree: the operations of
     /// [`Kernel::power_points`], with the step `j` as the outer loop so that the
-    /// `DIM·LANES` independent Horner chains are interleaved. Writes `out.len() ≤ LANES`
-    /// points.
+    /// `DIM·LANES` independent Horner chains are interleaved. Writes all `LANES` points of
+    /// `out` (a fixed-size chunk: no per-lane length test).
     #[inline(always)]
-    fn power_chunk<P: Point<Scalar = S>>(&self, t: &[S; LANES], out: &mut [P]) {
+    fn power_chunk<P: Point<Scalar = S>>(&self, t: &[S; LANES], out: &mut [P; LANES]) {
         let n = self.n.min(MAX_DEGREE);
         let v = crate::lanes::power(&self.a, &self.r, n, t, P::DIM);
         write_values(&v, out);
@@ -229,15 +234,15 @@ impl<S: Scalar> Kernel<S> {
 
     /// One chunk, Volk–Schumaker with the direction chosen per lane by selects.
     #[inline(always)]
-    fn vs_chunk<P: Point<Scalar = S>>(&self, t: &[S; LANES], out: &mut [P]) {
+    fn vs_chunk<P: Point<Scalar = S>>(&self, t: &[S; LANES], out: &mut [P; LANES]) {
         let n = self.n.min(MAX_DEGREE);
         let v = crate::lanes::volk_schumaker(&self.a, &self.r, n, t, P::DIM);
         write_values(&v, out);
     }
 
-    /// One chunk of `LANES` parameters into `out[..LANES.min(out.len())]`.
+    /// One chunk of `LANES` parameters into `out`.
     #[inline(always)]
-    fn chunk<P: Point<Scalar = S>, const POWER: bool>(&self, t: &[S; LANES], out: &mut [P]) {
+    fn chunk<P: Point<Scalar = S>, const POWER: bool>(&self, t: &[S; LANES], out: &mut [P; LANES]) {
         if POWER {
             self.power_chunk(t, out);
         } else {
@@ -251,7 +256,7 @@ impl<S: Scalar> Kernel<S> {
     /// round them). One lane-wise test per chunk; the fix-up loop runs only for chunks that
     /// hold an end parameter.
     #[inline(always)]
-    fn fix_ends<P: Point<Scalar = S>>(&self, t: &[S; LANES], out: &mut [P]) {
+    fn fix_ends<P: Point<Scalar = S>>(&self, t: &[S; LANES], out: &mut [P; LANES]) {
         if crate::lanes::has_end(t) {
             self.fix_ends_cold(t, out);
         }
@@ -296,6 +301,9 @@ impl<S: Scalar> Kernel<S> {
             Ok(full) => full,
             Err(_) => tmp,
         };
+        // Opaque to LLVM, which would otherwise merge the two destinations into stores to
+        // `out` guarded lane by lane by `out.len()` (two extra instructions a point on wasm).
+        let dst = core::hint::black_box(dst);
         self.chunk::<P, POWER>(t, dst);
         if short {
             for (o, p) in out.iter_mut().zip(tmp.iter()) {
@@ -305,8 +313,8 @@ impl<S: Scalar> Kernel<S> {
     }
 
     /// Power form of degree `DEG` (fixed at compile time), one point per iteration of a
-    /// plain loop: coordinate `k` of `out[l]` is `r[k] + Σⱼ a[k][j] y_lʲ` with
-    /// `y_l = 2t_l − 1`, by Horner. The Horner steps unroll, and LLVM's loop vectorizer runs
+    /// plain loop: coordinate `k` of `out[l]` is `r[k] + Σⱼ a[k][j] u_lʲ` with
+    /// `u_l = t_l − ½`, by Horner. The Horner steps unroll, and LLVM's loop vectorizer runs
     /// the loop over as many points at once as the vector registers hold (2 `f64` with SSE2
     /// or simd128, 4 with AVX2, 8 with AVX-512). Returns whether some parameter is `0` or `1`
     /// (counted branch-free, so that the loop stays vectorizable; the caller fixes them).
@@ -320,12 +328,12 @@ impl<S: Scalar> Kernel<S> {
         let mut ends = 0_usize;
         for (o, &t) in out.iter_mut().zip(ts) {
             ends += usize::from((t == S::ZERO) | (t == S::ONE));
-            let y = (t + t) - S::ONE;
+            let u = t - S::HALF;
             let mut p = P::ORIGIN;
             for (k, (a, &r)) in self.a.iter().zip(&self.r).enumerate().take(P::DIM) {
                 let mut acc = a[n];
                 for j in (0..n).rev() {
-                    acc = acc * y + a[j];
+                    acc = acc * u + a[j];
                 }
                 p.set_coord(k, r + acc);
             }
@@ -418,9 +426,12 @@ impl<S: Scalar> Kernel<S> {
     }
 }
 
-/// Coordinate `k` of `out[l]` is `v[k][l]` (`out.len() ≤ LANES`).
+/// Coordinate `k` of `out[l]` is `v[k][l]` (a whole chunk: no per-lane length test).
 #[inline(always)]
-fn write_values<S: Scalar, P: Point<Scalar = S>>(v: &crate::lanes::Values<S>, out: &mut [P]) {
+fn write_values<S: Scalar, P: Point<Scalar = S>>(
+    v: &crate::lanes::Values<S>,
+    out: &mut [P; LANES],
+) {
     for (k, v) in v.iter().enumerate().take(P::DIM) {
         for (o, &v) in out.iter_mut().zip(v) {
             o.set_coord(k, v);

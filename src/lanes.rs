@@ -27,8 +27,8 @@ pub(crate) type Coeffs<S> = [[S; MAX_POINTS]; MAX_DIM];
 /// One value per coordinate and lane: `v[k][l]`.
 pub(crate) type Values<S> = [[S; LANES]; MAX_DIM];
 
-/// `v[k][l] = r[k] + Σⱼ a[k][j] y_lʲ` with `y_l = 2t_l − 1` (`j ≤ n`), for the coordinates
-/// `k < dim`, by Horner's rule `acc ← acc·y + a[k][j]`, `j = n − 1, …, 0`; the `dim · LANES`
+/// `v[k][l] = r[k] + Σⱼ a[k][j] u_lʲ` with `u_l = t_l − ½` (`j ≤ n`), for the coordinates
+/// `k < dim`, by Horner's rule `acc ← acc·u + a[k][j]`, `j = n − 1, …, 0`; the `dim · LANES`
 /// chains are interleaved.
 #[inline(always)]
 pub(crate) fn power<S: Scalar>(
@@ -45,7 +45,7 @@ pub(crate) fn power<S: Scalar>(
     let n = n.min(MAX_POINTS - 1);
     let mut y = [S::ZERO; LANES];
     for (y, &t) in y.iter_mut().zip(t) {
-        *y = (t + t) - S::ONE;
+        *y = t - S::HALF;
     }
     let mut acc = [[S::ZERO; LANES]; MAX_DIM];
     for (acc, a) in acc.iter_mut().zip(a).take(dim) {
@@ -127,7 +127,8 @@ pub(crate) fn volk_schumaker<S: Scalar>(
     out
 }
 
-/// Whether some lane is exactly `0` or `1` (branch-free).
+/// Whether some lane is exactly `0` or `1` (branch-free; the wasm `simd128` version may also
+/// answer yes for a lane within 2⁻⁵⁴ of 0, which costs the caller only its exact fix-up loop).
 #[inline(always)]
 pub(crate) fn has_end<S: Scalar>(t: &[S; LANES]) -> bool {
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
@@ -172,7 +173,7 @@ fn from_f64<S: Scalar>(v: Values<f64>) -> Values<S> {
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 mod wasm {
     use core::arch::wasm32::{
-        f64x2, f64x2_add, f64x2_div, f64x2_eq, f64x2_extract_lane, f64x2_le, f64x2_mul,
+        f64x2, f64x2_abs, f64x2_add, f64x2_div, f64x2_eq, f64x2_extract_lane, f64x2_le, f64x2_mul,
         f64x2_splat, f64x2_sub, v128, v128_any_true, v128_bitselect, v128_or,
     };
 
@@ -214,10 +215,10 @@ mod wasm {
         dim: usize,
     ) -> Values<f64> {
         let n = n.min(MAX_POINTS - 1);
-        let one = f64x2_splat(1.0);
+        let half = f64x2_splat(0.5);
         let mut yv = load(t);
         for y in yv.iter_mut() {
-            *y = f64x2_sub(f64x2_add(*y, *y), one);
+            *y = f64x2_sub(*y, half);
         }
         let mut acc: [[v128; V]; MAX_DIM] = [[f64x2_splat(0.0); V]; MAX_DIM];
         for (acc, a) in acc.iter_mut().zip(a).take(dim) {
@@ -297,14 +298,17 @@ mod wasm {
         out
     }
 
-    /// [`super::has_end`]: lane-wise comparisons, one `any_true`.
+    /// [`super::has_end`]: `|t − ½| = ½` lane-wise (`t − ½` is the power kernel's `u`, so
+    /// LLVM computes it once), one `any_true`. True for `t = 0` and `t = 1`; a `t` within
+    /// 2⁻⁵⁴ of 0 also passes (`t − ½` rounds to `−½`): that only sends the chunk to the cold
+    /// fix-up, which tests `t = 0` exactly.
     #[inline(always)]
     pub(super) fn has_end(t: &[f64; LANES]) -> bool {
-        let (zero, one) = (f64x2_splat(0.0), f64x2_splat(1.0));
-        let mut m = f64x2_splat(0.0);
-        for t in load(t) {
-            m = v128_or(m, v128_or(f64x2_eq(t, zero), f64x2_eq(t, one)));
-        }
-        v128_any_true(m)
+        let half = f64x2_splat(0.5);
+        let ends = load(t).map(|t| f64x2_eq(f64x2_abs(f64x2_sub(t, half)), half));
+        v128_any_true(v128_or(
+            v128_or(ends[0], ends[1]),
+            v128_or(ends[2], ends[3]),
+        ))
     }
 }
