@@ -89,15 +89,6 @@ fn ts_arg(ts: &JsValue) -> Result<Float64Array, Error> {
     view.ok_or(Error::ArrayType("ts"))
 }
 
-/// A vector of `len` zeros, allocated fallibly.
-pub(crate) fn zeros(len: usize) -> Result<Vec<f64>, Error> {
-    let mut v = Vec::new();
-    v.try_reserve_exact(len)
-        .map_err(|_| Error::OutOfMemory(len))?;
-    v.resize(len, 0.0);
-    Ok(v)
-}
-
 /// `ts.len() · dim` as a typed-array length.
 fn out_len(len: usize, dim: usize) -> Result<usize, Error> {
     len.checked_mul(dim)
@@ -106,11 +97,11 @@ fn out_len(len: usize, dim: usize) -> Result<usize, Error> {
 }
 
 /// Chunked evaluation of `shape` (or its derivative) at the `ts` into `out`
-/// (`out.length == ts.length · dim`) through the chunk buffers `s` ([`with_chunks`]), each
-/// chunk checked before anything of it is written; with `out = None`, only the check (a
-/// first pass that keeps `out` unchanged on a bad `t`). Nothing here allocates in wasm
-/// memory, so views of it (a `Samples`' `ts` or `points` passed as `ts` or `out`) stay
-/// attached; copies from or to a detached buffer are caught (`TypeError`).
+/// (`out.length == ts.length · dim`) through the chunk buffers `s`, each chunk checked before
+/// anything of it is written; with `out = None`, only the check (a first pass that keeps
+/// `out` unchanged on a bad `t`). Nothing here allocates in wasm memory (the callers take `s`
+/// before they make any view), so views of it (a `Samples`' `ts` or `points` passed as `ts`
+/// or `out`) stay attached; copies from or to a detached buffer are caught (`TypeError`).
 fn fill(
     shape: &Shape,
     derivative: bool,
@@ -140,22 +131,13 @@ fn fill(
 pub(crate) fn many(shape: &Shape, derivative: bool, ts: &JsValue) -> Result<Float64Array, Error> {
     // The chunk buffers first: allocating after the views are made could detach them.
     let mut s = Samples::alloc(CHUNK, shape.dim())?;
-    many_with(shape, derivative, &mut s, ts)
-}
-
-fn many_with(
-    shape: &Shape,
-    derivative: bool,
-    s: &mut Samples,
-    ts: &JsValue,
-) -> Result<Float64Array, Error> {
     let ts = ts_arg(ts)?;
     let total = out_len(ts.length() as usize, shape.dim())?;
     let out: Float64Array = F64Array::zeroed(total as f64)
         .map_err(|_| Error::OutOfMemory(total))?
         .unchecked_into();
     // A refused call throws and drops `out`, so chunks may be checked as they come.
-    fill(shape, derivative, s, &ts, Some(&out))?;
+    fill(shape, derivative, &mut s, &ts, Some(&out))?;
     Ok(out)
 }
 
@@ -170,16 +152,6 @@ pub(crate) fn many_into(
 ) -> Result<(), Error> {
     // The chunk buffers first: allocating after the views are made could detach them.
     let mut s = Samples::alloc(CHUNK, shape.dim())?;
-    many_into_with(shape, derivative, &mut s, ts, out)
-}
-
-fn many_into_with(
-    shape: &Shape,
-    derivative: bool,
-    s: &mut Samples,
-    ts: &JsValue,
-    out: &JsValue,
-) -> Result<(), Error> {
     let ts = ts_arg(ts)?;
     let out = view_of(out).ok_or(Error::OutType)?;
     let len = ts.length() as usize;
@@ -194,7 +166,7 @@ fn many_into_with(
     }
     // One chunk is checked before it is written; longer inputs are checked in a first pass.
     if len > CHUNK {
-        fill(shape, derivative, s, &ts, None)?;
+        fill(shape, derivative, &mut s, &ts, None)?;
     }
-    fill(shape, derivative, s, &ts, Some(&out))
+    fill(shape, derivative, &mut s, &ts, Some(&out))
 }

@@ -26,7 +26,6 @@ use wasm_bindgen::JsCast;
 use crate::args::check_finite_at;
 use crate::error::Error;
 use crate::flat::{Shape, CHUNK};
-use crate::many::zeros;
 
 /// The largest `length` of a `Samples` (2²⁸ parameters: 2 GiB of `f64`s with the points
 /// of a 2D curve; the allocation fails before that on a 4 GiB wasm32 memory).
@@ -34,6 +33,15 @@ const MAX_LENGTH: f64 = (1u64 << 28) as f64;
 
 /// Buffers of freed `Samples`, reused by later ones (see the module docs).
 static SPARE: Mutex<Vec<Vec<f64>>> = Mutex::new(Vec::new());
+
+/// A vector of `len` zeros, allocated fallibly.
+fn zeros(len: usize) -> Result<Vec<f64>, Error> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(len)
+        .map_err(|_| Error::OutOfMemory(len))?;
+    v.resize(len, 0.0);
+    Ok(v)
+}
 
 /// A buffer of `len` numbers (not zeroed when reused): a spare one that holds them, else a
 /// new (zeroed) one.
