@@ -14,8 +14,9 @@
 //! allocates nothing (any heap or stack growth of a page or more would show).
 //!
 //! Ratios are only meaningful between methods of the same run: the methods are interleaved
-//! rep by rep, and the median of the reps is reported, with the min and max (samples are
-//! short, ~1 ms, so that on a loaded machine the min is an unpreempted sample).
+//! rep by rep (each timed sample preceded by one untimed call of its method), and the median
+//! of the reps is reported, with the min and max (samples are short, ~1 ms, so that on a
+//! loaded machine the min is an unpreempted sample).
 
 use std::hint::black_box;
 use std::time::Instant;
