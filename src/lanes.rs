@@ -43,9 +43,9 @@ pub(crate) fn power<S: Scalar>(
         return from_f64(wasm::power(a, r, n, t, dim));
     }
     let n = n.min(MAX_POINTS - 1);
-    let mut y = [S::ZERO; LANES];
-    for (y, &t) in y.iter_mut().zip(t) {
-        *y = t - S::HALF;
+    let mut u = [S::ZERO; LANES];
+    for (u, &t) in u.iter_mut().zip(t) {
+        *u = t - S::HALF;
     }
     let mut acc = [[S::ZERO; LANES]; MAX_DIM];
     for (acc, a) in acc.iter_mut().zip(a).take(dim) {
@@ -54,8 +54,8 @@ pub(crate) fn power<S: Scalar>(
     for j in (0..n).rev() {
         for (acc, a) in acc.iter_mut().zip(a).take(dim) {
             let c = a[j];
-            for (acc, &y) in acc.iter_mut().zip(&y) {
-                *acc = *acc * y + c;
+            for (acc, &u) in acc.iter_mut().zip(&u) {
+                *acc = *acc * u + c;
             }
         }
     }
@@ -216,9 +216,9 @@ mod wasm {
     ) -> Values<f64> {
         let n = n.min(MAX_POINTS - 1);
         let half = f64x2_splat(0.5);
-        let mut yv = load(t);
-        for y in yv.iter_mut() {
-            *y = f64x2_sub(*y, half);
+        let mut uv = load(t);
+        for u in uv.iter_mut() {
+            *u = f64x2_sub(*u, half);
         }
         let mut acc: [[v128; V]; MAX_DIM] = [[f64x2_splat(0.0); V]; MAX_DIM];
         for (acc, a) in acc.iter_mut().zip(a).take(dim) {
@@ -227,8 +227,8 @@ mod wasm {
         for j in (0..n).rev() {
             for (acc, a) in acc.iter_mut().zip(a).take(dim) {
                 let c = f64x2_splat(a[j]);
-                for (acc, &y) in acc.iter_mut().zip(&yv) {
-                    *acc = f64x2_add(f64x2_mul(*acc, y), c);
+                for (acc, &u) in acc.iter_mut().zip(&uv) {
+                    *acc = f64x2_add(f64x2_mul(*acc, u), c);
                 }
             }
         }
