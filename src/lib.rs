@@ -14,6 +14,8 @@
 //! - [`eval`]: the evaluation algorithms (basis sum, de Casteljau, Volk–Schumaker Horner).
 //! - [`algorithms`]: Ball-native evaluation (Wang-Ball in `⌊3n/2⌋` interpolations, Said-Ball,
 //!   α/β as blends), degree elevation and reduction.
+//! - [`geometry`]: bounding box, arc length, area, curvature, nearest point, intersections,
+//!   flattening and cubic export of every curve, with guaranteed tolerances.
 //! - [`construction`]: the paper's geometric drawing method (the de Casteljau triangle),
 //!   splitting, and the geometric meaning of the parameters (paper §2.3, §3.3).
 //!
@@ -53,6 +55,9 @@ pub mod curve;
 pub mod domain;
 mod error;
 pub mod eval;
+#[allow(dead_code)]
+mod float;
+pub mod geometry;
 mod lanes;
 mod math;
 mod point;

@@ -1,0 +1,224 @@
+//! Bézier polygons in `f64`: the one representation every geometry operation computes on.
+//!
+//! `Bez<V>` is a Bézier curve `b(t) = Σ Vᵢ Bᵢⁿ(t)` of degree `n ≤ 24` (any family's curve
+//! reaches it through its cached polygon `V = P·M`), with the operations the toolkit shares:
+//! evaluation (Volk–Schumaker, [`crate::eval`]), hodograph, de Casteljau subdivision,
+//! sub-segments, and the control-polygon bounds behind the convex-hull property.
+
+use super::{GeoPoint, Vector};
+use crate::basis::MAX_POINTS;
+use crate::eval::{hodograph_into, horner_unchecked};
+use crate::point::Point;
+
+/// A Bézier polygon of degree `n` (`n + 1` points, `0 ≤ n ≤ 24`) in `f64`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Bez<V> {
+    n: usize,
+    v: [V; MAX_POINTS],
+}
+
+impl<V: Vector> Bez<V> {
+    /// The polygon of `points` (`1 ≤ len ≤ 25`), widened to `f64`.
+    #[inline]
+    pub(crate) fn from_points<P: GeoPoint<F64 = V>>(points: &[P]) -> Self {
+        let mut v = [V::ORIGIN; MAX_POINTS];
+        let n = points.len().clamp(1, MAX_POINTS) - 1;
+        for (dst, src) in v.iter_mut().zip(points.iter()).take(n + 1) {
+            *dst = src.to_f64v();
+        }
+        Bez { n, v }
+    }
+
+    /// The polygon of `f64` points (`1 ≤ len ≤ 25`).
+    #[inline]
+    pub(crate) fn new(points: &[V]) -> Self {
+        let mut v = [V::ORIGIN; MAX_POINTS];
+        let n = points.len().clamp(1, MAX_POINTS) - 1;
+        v[..=n].copy_from_slice(&points[..=n]);
+        Bez { n, v }
+    }
+
+    /// The degree.
+    #[inline(always)]
+    pub(crate) fn degree(&self) -> usize {
+        self.n
+    }
+
+    /// The `n + 1` control points.
+    #[inline(always)]
+    pub(crate) fn points(&self) -> &[V] {
+        &self.v[..=self.n]
+    }
+
+    /// The first control point `b(0)`.
+    #[inline(always)]
+    pub(crate) fn start(&self) -> V {
+        self.v[0]
+    }
+
+    /// The last control point `b(1)`.
+    #[inline(always)]
+    pub(crate) fn end(&self) -> V {
+        self.v[self.n]
+    }
+
+    /// `b(t)` (Volk–Schumaker).
+    #[inline]
+    pub(crate) fn eval(&self, t: f64) -> V {
+        horner_unchecked(self.points(), t)
+    }
+
+    /// The hodograph `b′` as a polygon of degree `n − 1`: `n (Vᵢ₊₁ − Vᵢ)`; for `n = 0` the
+    /// zero polygon of degree 0.
+    #[inline]
+    pub(crate) fn hodograph(&self) -> Self {
+        let mut v = [V::ORIGIN; MAX_POINTS];
+        if self.n == 0 {
+            return Bez { n: 0, v };
+        }
+        hodograph_into(self.points(), &mut v);
+        Bez { n: self.n - 1, v }
+    }
+
+    /// Splits at `t` (de Casteljau) into the polygons of `[0, t]` and `[t, 1]`.
+    #[inline]
+    pub(crate) fn split(&self, t: f64) -> (Self, Self) {
+        let n = self.n;
+        let mut w = self.v;
+        let mut left = [V::ORIGIN; MAX_POINTS];
+        let mut right = [V::ORIGIN; MAX_POINTS];
+        left[0] = w[0];
+        right[n] = w[n];
+        for level in 1..=n {
+            for i in 0..=n - level {
+                w[i] = w[i].lerp_to(w[i + 1], t);
+            }
+            left[level] = w[0];
+            right[n - level] = w[n - level];
+        }
+        (Bez { n, v: left }, Bez { n, v: right })
+    }
+
+    /// The polygon of the part `[t0, t1]` reparametrised to `[0, 1]` (`t0 < t1`; reversed
+    /// when `t0 > t1`).
+    pub(crate) fn subsegment(&self, t0: f64, t1: f64) -> Self {
+        if t0 > t1 {
+            return self.subsegment(t1, t0).reversed();
+        }
+        let right = if t0 == 0.0 { *self } else { self.split(t0).1 };
+        if t1 >= 1.0 && t0 == 0.0 {
+            return right;
+        }
+        let u = if t0 == 1.0 {
+            0.0
+        } else {
+            (t1 - t0) / (1.0 - t0)
+        };
+        if u >= 1.0 {
+            right
+        } else {
+            right.split(u).0
+        }
+    }
+
+    /// The same curve traversed backwards.
+    #[inline]
+    pub(crate) fn reversed(&self) -> Self {
+        let mut v = [V::ORIGIN; MAX_POINTS];
+        for i in 0..=self.n {
+            v[i] = self.v[self.n - i];
+        }
+        Bez { n: self.n, v }
+    }
+
+    /// Componentwise min and max of the control points: a box containing the curve on
+    /// `[0, 1]` (convex hull property).
+    #[inline]
+    pub(crate) fn control_box(&self) -> (V, V) {
+        let mut lo = self.v[0];
+        let mut hi = self.v[0];
+        for p in &self.v[1..=self.n] {
+            lo = lo.min_v(*p);
+            hi = hi.max_v(*p);
+        }
+        (lo, hi)
+    }
+
+    /// Length of the control polygon `Σ |Vᵢ₊₁ − Vᵢ|` (an upper bound of the arc length).
+    #[inline]
+    pub(crate) fn polygon_length(&self) -> f64 {
+        self.points()
+            .windows(2)
+            .map(|w| (w[1] - w[0]).length())
+            .sum()
+    }
+
+    /// Largest absolute coordinate of the control points (the scale for rounding margins).
+    #[inline]
+    pub(crate) fn max_abs(&self) -> f64 {
+        self.points()
+            .iter()
+            .map(|p| p.max_abs())
+            .fold(0.0, |a, b| if b > a { b } else { a })
+    }
+
+    /// Coordinate `k` of every control point: the scalar Bernstein coefficients of `bₖ(t)`.
+    #[inline]
+    pub(crate) fn coord(&self, k: usize) -> ([f64; MAX_POINTS], usize) {
+        let mut c = [0.0; MAX_POINTS];
+        for (dst, p) in c.iter_mut().zip(self.points()) {
+            *dst = p.coord(k);
+        }
+        (c, self.n)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec2;
+
+    fn sample() -> Bez<DVec2> {
+        Bez::new(&[
+            DVec2::new(0.0, 0.0),
+            DVec2::new(1.0, 3.0),
+            DVec2::new(4.0, -1.0),
+            DVec2::new(6.0, 2.0),
+        ])
+    }
+
+    #[test]
+    fn split_pieces_reproduce_the_curve() {
+        let b = sample();
+        let (l, r) = b.split(0.25);
+        let close = |a: DVec2, b: DVec2| (a - b).length() <= 1e-14;
+        assert!(close(l.eval(0.5), b.eval(0.125)));
+        assert!(close(r.eval(0.5), b.eval(0.625)));
+        assert!(close(l.end(), b.eval(0.25)));
+        assert_eq!(l.end(), r.start());
+    }
+
+    #[test]
+    fn subsegment_and_reverse() {
+        let b = sample();
+        let s = b.subsegment(0.25, 0.75);
+        let close = |a: DVec2, b: DVec2| (a - b).length() <= 1e-14;
+        assert!(close(s.start(), b.eval(0.25)));
+        assert!(close(s.end(), b.eval(0.75)));
+        assert!(close(s.eval(0.5), b.eval(0.5)));
+        let r = b.subsegment(0.75, 0.25);
+        assert_eq!(r.start(), s.end());
+        assert_eq!(b.subsegment(0.0, 1.0), b);
+    }
+
+    #[test]
+    fn hodograph_of_a_cubic() {
+        let h = sample().hodograph();
+        assert_eq!(h.degree(), 2);
+        assert_eq!(h.points()[0], DVec2::new(3.0, 9.0));
+        assert_eq!(
+            sample().control_box(),
+            (DVec2::new(0.0, -1.0), DVec2::new(6.0, 3.0))
+        );
+    }
+}

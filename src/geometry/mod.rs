@@ -1,0 +1,191 @@
+//! Geometry of every curve: bounding box, arc length, area, curvature, nearest point,
+//! intersections, flattening and cubic export — for every [`Family`](crate::Family) and
+//! degree `1 ≤ n ≤ 24`.
+//!
+//! Every operation works on the curve's cached Bézier polygon `V = P·M` (paper eq. 6, 14),
+//! converted once to `f64` ([`GeoPoint::F64`]): the same answers for every family, and the
+//! Bernstein form's convex-hull and subdivision properties for the guarantees. Each operation
+//! is one file; the shared layer below them (Bézier polygons in `f64`, root isolation in
+//! Bernstein form, quadrature) is written once.
+//!
+//! **Tolerances are guarantees**, each documented where it is taken: a distance in length
+//! units (arc length, nearest distance, flattening and cubic-export deviation, intersection
+//! points), never a hint. A tolerance must be finite and `> 0`, otherwise the call returns
+//! [`Error::Range`] naming it.
+//!
+//! Methods are inherent methods of [`Curve`](crate::Curve) for the point types of
+//! [`GeoPoint`] (`DVec2`, `DVec3`, `Vec2`, `Vec3`); the 2D-only ones (area, inflections,
+//! intersections) need [`Planar`]. The sextic [`AlphaCurve`](crate::AlphaCurve) and
+//! [`BetaCurve`](crate::BetaCurve) reach them through `to_curve()`.
+//!
+//! Bounded results come in fixed-capacity [`FixedVec`]s (no allocation; capacity from the
+//! degree bound of the problem), unbounded output (flattening, cubic pieces) through callbacks.
+
+// The shared layer is used by the operations; until each lands, parts of it are unused.
+#[allow(dead_code)]
+pub(crate) mod bezier;
+mod fixed;
+
+pub use fixed::FixedVec;
+
+use glam::{DVec2, DVec3, Vec2, Vec3};
+
+use crate::error::Error;
+use crate::point::Point;
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for glam::DVec2 {}
+    impl Sealed for glam::DVec3 {}
+    impl Sealed for glam::Vec2 {}
+    impl Sealed for glam::Vec3 {}
+}
+
+/// An `f64` vector the geometry computes in: `DVec2` or `DVec3`.
+pub trait Vector: Point<Scalar = f64> + sealed::Sealed {
+    /// Dot product.
+    fn dot(self, other: Self) -> f64;
+    /// The norm of the cross product: `|a × b|` in 3D, `|a.x b.y − a.y b.x|` in 2D.
+    fn cross_norm(self, other: Self) -> f64;
+    /// Euclidean length.
+    #[inline]
+    fn length(self) -> f64 {
+        crate::float::Float::sqrt(self.dot(self))
+    }
+    /// Componentwise minimum.
+    fn min_v(self, other: Self) -> Self;
+    /// Componentwise maximum.
+    fn max_v(self, other: Self) -> Self;
+}
+
+impl Vector for DVec2 {
+    #[inline(always)]
+    fn dot(self, o: Self) -> f64 {
+        self.x * o.x + self.y * o.y
+    }
+    #[inline(always)]
+    fn cross_norm(self, o: Self) -> f64 {
+        let c = self.x * o.y - self.y * o.x;
+        if c < 0.0 {
+            -c
+        } else {
+            c
+        }
+    }
+    #[inline(always)]
+    fn min_v(self, o: Self) -> Self {
+        DVec2::min(self, o)
+    }
+    #[inline(always)]
+    fn max_v(self, o: Self) -> Self {
+        DVec2::max(self, o)
+    }
+}
+
+impl Vector for DVec3 {
+    #[inline(always)]
+    fn dot(self, o: Self) -> f64 {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+    #[inline(always)]
+    fn cross_norm(self, o: Self) -> f64 {
+        let c = self.cross(o);
+        crate::float::Float::sqrt(c.x * c.x + c.y * c.y + c.z * c.z)
+    }
+    #[inline(always)]
+    fn min_v(self, o: Self) -> Self {
+        DVec3::min(self, o)
+    }
+    #[inline(always)]
+    fn max_v(self, o: Self) -> Self {
+        DVec3::max(self, o)
+    }
+}
+
+/// A point type the geometry toolkit takes: `DVec2`, `DVec3` (computed as is) and `Vec2`,
+/// `Vec3` (computed in `f64` and rounded back once at the end, so `f32` curves get the same
+/// guarantees up to that final rounding).
+pub trait GeoPoint: Point + sealed::Sealed {
+    /// The `f64` vector of the same dimension.
+    type F64: Vector;
+    /// Exact widening to `f64`.
+    fn to_f64v(self) -> Self::F64;
+    /// Rounding back from `f64`.
+    fn from_f64v(v: Self::F64) -> Self;
+}
+
+impl GeoPoint for DVec2 {
+    type F64 = DVec2;
+    #[inline(always)]
+    fn to_f64v(self) -> DVec2 {
+        self
+    }
+    #[inline(always)]
+    fn from_f64v(v: DVec2) -> Self {
+        v
+    }
+}
+
+impl GeoPoint for DVec3 {
+    type F64 = DVec3;
+    #[inline(always)]
+    fn to_f64v(self) -> DVec3 {
+        self
+    }
+    #[inline(always)]
+    fn from_f64v(v: DVec3) -> Self {
+        v
+    }
+}
+
+impl GeoPoint for Vec2 {
+    type F64 = DVec2;
+    #[inline(always)]
+    fn to_f64v(self) -> DVec2 {
+        self.as_dvec2()
+    }
+    #[inline(always)]
+    fn from_f64v(v: DVec2) -> Self {
+        v.as_vec2()
+    }
+}
+
+impl GeoPoint for Vec3 {
+    type F64 = DVec3;
+    #[inline(always)]
+    fn to_f64v(self) -> DVec3 {
+        self.as_dvec3()
+    }
+    #[inline(always)]
+    fn from_f64v(v: DVec3) -> Self {
+        v.as_vec3()
+    }
+}
+
+/// A planar point type (`DVec2`, `Vec2`): what area, inflections, signed curvature and
+/// intersections need.
+pub trait Planar: GeoPoint<F64 = DVec2> {}
+impl Planar for DVec2 {}
+impl Planar for Vec2 {}
+
+/// Checks a tolerance: finite and `> 0`, else [`Error::Range`] naming `name`.
+pub(crate) fn check_tol(name: &'static str, tol: f64) -> Result<f64, Error> {
+    if tol.is_finite() && tol > 0.0 {
+        Ok(tol)
+    } else {
+        Err(Error::Range {
+            name,
+            value: tol,
+            allowed: "a finite number > 0",
+        })
+    }
+}
+
+/// Checks that a query point is finite, else [`Error::NonFinite`] naming `name`.
+pub(crate) fn check_point<V: Vector>(name: &'static str, q: V) -> Result<V, Error> {
+    if q.is_finite_point() {
+        Ok(q)
+    } else {
+        Err(Error::NonFinite { name, index: 0 })
+    }
+}
