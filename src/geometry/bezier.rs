@@ -8,7 +8,6 @@
 use super::{GeoPoint, Vector};
 use crate::basis::MAX_POINTS;
 use crate::eval::{hodograph_into, horner_unchecked};
-use crate::point::Point;
 
 /// A Bézier polygon of degree `n` (`n + 1` points, `0 ≤ n ≤ 24`) in `f64`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -125,8 +124,8 @@ impl<V: Vector> Bez<V> {
     #[inline]
     pub(crate) fn reversed(&self) -> Self {
         let mut v = [V::ORIGIN; MAX_POINTS];
-        for i in 0..=self.n {
-            v[i] = self.v[self.n - i];
+        for (dst, src) in v.iter_mut().zip(self.points().iter().rev()) {
+            *dst = *src;
         }
         Bez { n: self.n, v }
     }

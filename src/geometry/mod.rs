@@ -168,6 +168,7 @@ pub trait Planar: GeoPoint<F64 = DVec2> {}
 impl Planar for DVec2 {}
 impl Planar for Vec2 {}
 
+#[allow(dead_code)] // used by the operations as they land
 /// Checks a tolerance: finite and `> 0`, else [`Error::Range`] naming `name`.
 pub(crate) fn check_tol(name: &'static str, tol: f64) -> Result<f64, Error> {
     if tol.is_finite() && tol > 0.0 {
@@ -181,6 +182,7 @@ pub(crate) fn check_tol(name: &'static str, tol: f64) -> Result<f64, Error> {
     }
 }
 
+#[allow(dead_code)] // used by the operations as they land
 /// Checks that a query point is finite, else [`Error::NonFinite`] naming `name`.
 pub(crate) fn check_point<V: Vector>(name: &'static str, q: V) -> Result<V, Error> {
     if q.is_finite_point() {
