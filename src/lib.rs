@@ -53,6 +53,8 @@ pub mod curve;
 pub mod domain;
 mod error;
 pub mod eval;
+#[cfg(any(feature = "approx", feature = "serde"))]
+pub mod interop;
 mod lanes;
 mod math;
 mod point;
