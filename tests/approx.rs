@@ -37,10 +37,30 @@ fn families() {
     // The parameter by f64's own comparison, tolerance boundaries included.
     assert!(abs_diff_eq!(Alpha(0.5), Alpha(0.75), epsilon = 0.25));
     assert!(!abs_diff_eq!(Alpha(0.5), Alpha(0.75), epsilon = 0.249));
-    assert!(relative_eq!(Beta(-1.0), Beta(-1.5), epsilon = 0.0, max_relative = 1.0 / 3.0));
-    assert!(!relative_eq!(Beta(-1.0), Beta(-1.5), epsilon = 0.0, max_relative = 0.33));
-    assert!(ulps_eq!(Beta(0.3), Beta(ulps(0.3, 4)), epsilon = 0.0, max_ulps = 4));
-    assert!(!ulps_eq!(Beta(0.3), Beta(ulps(0.3, 5)), epsilon = 0.0, max_ulps = 4));
+    assert!(relative_eq!(
+        Beta(-1.0),
+        Beta(-1.5),
+        epsilon = 0.0,
+        max_relative = 1.0 / 3.0
+    ));
+    assert!(!relative_eq!(
+        Beta(-1.0),
+        Beta(-1.5),
+        epsilon = 0.0,
+        max_relative = 0.33
+    ));
+    assert!(ulps_eq!(
+        Beta(0.3),
+        Beta(ulps(0.3, 4)),
+        epsilon = 0.0,
+        max_ulps = 4
+    ));
+    assert!(!ulps_eq!(
+        Beta(0.3),
+        Beta(ulps(0.3, 5)),
+        epsilon = 0.0,
+        max_ulps = 4
+    ));
     // Defaults are f64's.
     assert_eq!(Family::default_epsilon(), f64::EPSILON);
 }
@@ -48,12 +68,34 @@ fn families() {
 #[test]
 fn bases() {
     let a = AlphaBasis::new(0.25).unwrap();
-    assert!(ulps_eq!(a, AlphaBasis::new(ulps(0.25, 2)).unwrap(), epsilon = 0.0, max_ulps = 2));
-    assert!(!ulps_eq!(a, AlphaBasis::new(ulps(0.25, 3)).unwrap(), epsilon = 0.0, max_ulps = 2));
-    assert!(abs_diff_eq!(a, AlphaBasis::new(0.3).unwrap(), epsilon = 0.0625));
+    assert!(ulps_eq!(
+        a,
+        AlphaBasis::new(ulps(0.25, 2)).unwrap(),
+        epsilon = 0.0,
+        max_ulps = 2
+    ));
+    assert!(!ulps_eq!(
+        a,
+        AlphaBasis::new(ulps(0.25, 3)).unwrap(),
+        epsilon = 0.0,
+        max_ulps = 2
+    ));
+    assert!(abs_diff_eq!(
+        a,
+        AlphaBasis::new(0.3).unwrap(),
+        epsilon = 0.0625
+    ));
     let b = BetaBasis::new(-1.0).unwrap();
-    assert!(relative_eq!(b, BetaBasis::new(-1.1).unwrap(), max_relative = 0.1));
-    assert!(!relative_eq!(b, BetaBasis::new(-1.1).unwrap(), max_relative = 0.09));
+    assert!(relative_eq!(
+        b,
+        BetaBasis::new(-1.1).unwrap(),
+        max_relative = 0.1
+    ));
+    assert!(!relative_eq!(
+        b,
+        BetaBasis::new(-1.1).unwrap(),
+        max_relative = 0.09
+    ));
 }
 
 #[test]
@@ -92,7 +134,10 @@ fn sextic_curves_agree_with_curve() {
     let mut q = p;
     q[2].x += 1e-3;
     for (x, y) in [(0.25, 0.25), (0.25, 0.2501), (-0.5, 1.0)] {
-        let (a, b) = (AlphaCurve::new(p, x).unwrap(), AlphaCurve::new(q, y).unwrap());
+        let (a, b) = (
+            AlphaCurve::new(p, x).unwrap(),
+            AlphaCurve::new(q, y).unwrap(),
+        );
         for eps in [1e-4, 1e-3, 0.75, 2.0] {
             assert_eq!(
                 abs_diff_eq!(a, b, epsilon = eps),
@@ -114,7 +159,11 @@ fn other_point_types() {
     // 3D f64 points, and f32 points (epsilon f32, widened for the parameter).
     let p3: Vec<DVec3> = pts(4).iter().map(|p| p.extend(1.0)).collect();
     let c3 = Curve::new(Family::Beta(0.5), &p3).unwrap();
-    assert!(ulps_eq!(c3, c3.transform(|p| p * 1.0).unwrap(), max_ulps = 0));
+    assert!(ulps_eq!(
+        c3,
+        c3.transform(|p| p * 1.0).unwrap(),
+        max_ulps = 0
+    ));
     let pf: Vec<Vec2> = pts(3).iter().map(|p| p.as_vec2()).collect();
     let cf = Curve::new(Family::Alpha(0.5), &pf).unwrap();
     let gf = Curve::new(Family::Alpha(0.5 + 1e-7), &pf).unwrap();
@@ -125,7 +174,20 @@ fn other_point_types() {
 fn non_finite_tolerances_and_values() {
     let c = Curve::new(Family::Alpha(0.25), &pts(3)).unwrap();
     // NaN tolerances: every `<=` is false, as for f64 (relative_eq still accepts `==`).
-    assert!(relative_eq!(c, c, epsilon = f64::NAN, max_relative = f64::NAN));
-    assert!(!abs_diff_eq!(c, c.with_parameter(0.5).unwrap(), epsilon = f64::NAN));
-    assert!(abs_diff_eq!(c, c.with_parameter(0.5).unwrap(), epsilon = f64::INFINITY));
+    assert!(relative_eq!(
+        c,
+        c,
+        epsilon = f64::NAN,
+        max_relative = f64::NAN
+    ));
+    assert!(!abs_diff_eq!(
+        c,
+        c.with_parameter(0.5).unwrap(),
+        epsilon = f64::NAN
+    ));
+    assert!(abs_diff_eq!(
+        c,
+        c.with_parameter(0.5).unwrap(),
+        epsilon = f64::INFINITY
+    ));
 }

@@ -30,7 +30,10 @@
 //! degree to check its parameter against; it is checked when a curve is built with it.
 //!
 //! Floats are written as the format writes `f64`: `serde_json` writes the shortest decimal
-//! that reads back to the same `f64`, so a JSON round trip is bit for bit (`tests/serde.rs`).
+//! that reads back to the same `f64`. Reading it back is bit for bit only with serde_json's
+//! **`float_roundtrip`** feature: its default parser is faster but reads some numbers one ulp
+//! off (`937.5245441013425` is read as the next `f64`). With the feature, Rust → JSON → Rust
+//! is exact for every finite `f64` (property test in `tests/serde.rs`).
 //!
 //! ```
 //! use ballcurve::{AlphaCurve, Curve, Family, glam::DVec2};
