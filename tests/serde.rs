@@ -338,11 +338,11 @@ fn families_and_fields_are_checked() {
     let s = format!(r#"{{"family":"beta","parameter":0.5,"points":{p7}}}"#);
     assert!(read::<AlphaCurve<DVec2>>(&s)
         .unwrap_err()
-        .starts_with("family is beta; AlphaCurve needs \"alpha\""));
+        .starts_with(r#"family = "beta" is not supported by AlphaCurve; allowed: "alpha""#));
     let s = format!(r#"{{"family":"said-ball","points":{p7}}}"#);
     assert!(read::<BetaCurve<DVec2>>(&s)
         .unwrap_err()
-        .starts_with("family is said-ball; BetaCurve needs \"beta\""));
+        .starts_with(r#"family = "said-ball" is not supported by BetaCurve; allowed: "beta""#));
     assert!(read::<BetaCurve<DVec2>>(&s.replace("said-ball", "beta")).is_err());
     // A Family alone: the same field rules, no degree (its parameter is checked by a curve).
     assert_eq!(

@@ -245,7 +245,7 @@ macro_rules! impl_deserialize_sextic {
                 match family(raw.family, raw.parameter)? {
                     Family::$variant(p) => $t::new(raw.points.seven()?, p).map_err(refused),
                     f => Err(de::Error::custom(format_args!(
-                        "family is {}; {} needs {}",
+                        "family = \"{}\" is not supported by {}; allowed: \"{}\"",
                         f.name(),
                         stringify!($t),
                         $name
@@ -255,4 +255,4 @@ macro_rules! impl_deserialize_sextic {
         }
     )*};
 }
-impl_deserialize_sextic!(AlphaCurve: Alpha, "\"alpha\""; BetaCurve: Beta, "\"beta\"");
+impl_deserialize_sextic!(AlphaCurve: Alpha, "alpha"; BetaCurve: Beta, "beta");

@@ -9,6 +9,7 @@ use js_sys::{Array, Float64Array};
 use crate::args::{degree_arg, family_arg, numbers};
 use crate::error::Error;
 use crate::flat::Shape;
+use crate::json::{from_json, to_json};
 use crate::many::{many, many_into};
 use crate::samples::{eval_samples, Samples};
 
@@ -117,6 +118,15 @@ macro_rules! curve_methods {
                 self.inner.points()
             }
 
+            /// The curve as a plain object `{family, parameter, points}`: the family name, the
+            /// shape parameter (only for `"alpha"` and `"beta"`) and the control points as
+            /// arrays `[x, y]` or `[x, y, z]` — the JSON shape of the Rust crate's `serde`
+            /// feature. `JSON.stringify(curve)` calls it; `fromJSON` reads it back.
+            #[wasm_bindgen(js_name = toJSON, unchecked_return_type = "CurveJSON")]
+            pub fn to_json(&self) -> Result<JsValue, Error> {
+                to_json(&self.inner)
+            }
+
             /// The dimension of the points: 2 or 3.
             #[wasm_bindgen(getter)]
             pub fn dim(&self) -> usize {
@@ -170,6 +180,21 @@ macro_rules! sextic_class {
             pub fn $set(&mut self, value: f64) -> Result<(), Error> {
                 self.inner = self.inner.with_parameter(value)?;
                 Ok(())
+            }
+
+            /// The curve described by `json`, a `{family, parameter, points}` object as
+            /// `toJSON` returns it, or its JSON text (parsed with `JSON.parse`). Validated like
+            /// the constructor: `family` must be the class's, `points` 7 arrays of 2 or 3
+            /// numbers (all of one length), the parameter in its admissible interval, every
+            /// coordinate finite; no other fields. Throws `TypeError` (a field of the wrong
+            /// type, missing or unknown) or `RangeError` (a wrong value or length) naming the
+            /// field, or the `SyntaxError` of `JSON.parse`.
+            #[wasm_bindgen(js_name = fromJSON)]
+            pub fn from_json(
+                #[wasm_bindgen(unchecked_param_type = "CurveJSON | string")] json: &JsValue,
+            ) -> Result<$class, Error> {
+                let inner = from_json(json, Some((stringify!($class), Family::$variant(0.0))))?;
+                Ok($class { inner })
             }
 
             /// Subdivides at `t` into `[left, right]`, two curves of the same class and
@@ -253,6 +278,21 @@ impl Curve {
         let points = &numbers("points", points)?;
         let family = family_arg(&family, n, parameter)?;
         let inner = Shape::new(family, n, points)?;
+        Ok(Curve { inner })
+    }
+
+    /// The curve described by `json`, a `{family, parameter, points}` object as `toJSON`
+    /// returns it, or its JSON text (parsed with `JSON.parse`). Validated like the
+    /// constructor: a known `family`, `parameter` exactly for `"alpha"` and `"beta"` (in its
+    /// admissible interval), `points` 2..=25 arrays of 2 or 3 numbers (all of one length, all
+    /// finite; the degree is their number minus one); no other fields. Throws `TypeError` (a
+    /// field of the wrong type, missing or unknown) or `RangeError` (a wrong value or length)
+    /// naming the field, or the `SyntaxError` of `JSON.parse`.
+    #[wasm_bindgen(js_name = fromJSON)]
+    pub fn from_json(
+        #[wasm_bindgen(unchecked_param_type = "CurveJSON | string")] json: &JsValue,
+    ) -> Result<Curve, Error> {
+        let inner = from_json(json, None)?;
         Ok(Curve { inner })
     }
 

@@ -50,8 +50,97 @@ pub enum Error {
     NoParameter(&'static str),
     /// An output array of this many numbers could not be allocated.
     OutOfMemory(usize),
+    /// A `fromJSON` argument of the wrong shape.
+    Json(JsonError),
     /// An exception raised by a JavaScript built-in.
     Js(JsValue),
+}
+
+/// What is wrong with the object given to a class's `fromJSON` (beyond what the constructors
+/// check: those errors are the constructors' own).
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum JsonError {
+    /// Neither an object (not an array) nor the JSON text of one.
+    NotAnObject,
+    /// A field other than `family`, `parameter`, `points`.
+    UnknownField(String),
+    /// A sextic class given another family.
+    Family {
+        /// The class: `"AlphaCurve"` or `"BetaCurve"`.
+        class: &'static str,
+        /// The class's family.
+        expected: &'static str,
+        /// The family given.
+        actual: &'static str,
+    },
+    /// `parameter` present but not a number.
+    ParameterType,
+    /// `points` not an array.
+    PointsType,
+    /// `points[i]` not an array.
+    PointType(usize),
+    /// `points[i]` with a length other than 2 or 3 (`expected = 0`), or other than the first
+    /// point's.
+    PointLength {
+        /// The point's index.
+        index: usize,
+        /// Its length.
+        actual: usize,
+        /// The first point's length (0: this is the first point).
+        expected: usize,
+    },
+    /// `points[i][k]` not a number.
+    CoordinateType(usize, usize),
+}
+
+impl From<JsonError> for Error {
+    fn from(e: JsonError) -> Self {
+        Error::Json(e)
+    }
+}
+
+impl fmt::Display for JsonError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            JsonError::NotAnObject => f.write_str(
+                "json must be an object {family, parameter, points} or the JSON text of one",
+            ),
+            JsonError::UnknownField(key) => write!(
+                f,
+                "json has an unknown field \"{key}\"; allowed: \"family\", \"parameter\", \"points\""
+            ),
+            JsonError::Family {
+                class,
+                expected,
+                actual,
+            } => write!(
+                f,
+                "family = \"{actual}\" is not supported by {class}; allowed: \"{expected}\""
+            ),
+            JsonError::ParameterType => f.write_str("parameter must be a number"),
+            JsonError::PointsType => f.write_str(
+                "points must be an array of points, each an array of 2 or 3 numbers",
+            ),
+            JsonError::PointType(i) => {
+                write!(f, "points[{i}] must be an array of 2 or 3 numbers")
+            }
+            JsonError::PointLength {
+                index,
+                actual,
+                expected: 0,
+            } => write!(f, "points[{index}] has length {actual}; expected 2 or 3"),
+            JsonError::PointLength {
+                index,
+                actual,
+                expected,
+            } => write!(
+                f,
+                "points[{index}] has length {actual}; expected {expected} (the length of points[0])"
+            ),
+            JsonError::CoordinateType(i, k) => write!(f, "points[{i}][{k}] must be a number"),
+        }
+    }
 }
 
 impl From<ballcurve::Error> for Error {
@@ -111,6 +200,7 @@ impl fmt::Display for Error {
                 f,
                 "family \"{family}\" has no shape parameter; only \"alpha\" and \"beta\" have one"
             ),
+            Error::Json(e) => e.fmt(f),
             Error::OutOfMemory(len) => {
                 write!(f, "cannot allocate an output array of {len} numbers")
             }
@@ -204,6 +294,8 @@ impl Error {
             | Error::FamilyType
             | Error::MissingParameter { .. }
             | Error::NoParameter(_) => Kind::Type,
+            Error::Json(JsonError::Family { .. } | JsonError::PointLength { .. }) => Kind::Range,
+            Error::Json(_) => Kind::Type,
             _ => Kind::Range,
         }
     }

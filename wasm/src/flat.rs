@@ -152,6 +152,11 @@ impl Shape {
         }
     }
 
+    /// The core curve (a 2D curve with `z = 0`).
+    pub(crate) fn curve(&self) -> &Curve<DVec3> {
+        &self.curve
+    }
+
     /// 2 or 3.
     pub(crate) fn dim(&self) -> usize {
         self.dim

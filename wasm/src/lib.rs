@@ -21,12 +21,13 @@ mod error;
 mod flat;
 mod functions;
 mod interval;
+mod json;
 mod many;
 mod object;
 mod samples;
 
 pub use curves::{AlphaCurve, BetaCurve, Curve};
-pub use error::Error;
+pub use error::{Error, JsonError};
 pub use functions::{
     alpha_basis, alpha_geometry, alpha_matrix, basis, basis_deriv, basis_matrix, beta_basis,
     beta_geometry, beta_matrix,
@@ -50,6 +51,17 @@ const TS_TYPES: &'static str = r#"
 /** A basis family: Bernstein (Bézier), Said-Ball, Wang-Ball, or the paper's shape-parameter
  *  families `"alpha"` ((1 − α)·Wang-Ball + α·Said-Ball) and `"beta"` ((1 − β)·Said-Ball + β·Bernstein). */
 export type Family = "bernstein" | "said-ball" | "wang-ball" | "alpha" | "beta";
+
+/** A curve as `toJSON()` returns it and `fromJSON()` reads it: the JSON shape of the Rust
+ *  crate's `serde` feature, e.g. `{"family": "alpha", "parameter": 0.25, "points": [[0, 0], [1, 2], …]}`. */
+export interface CurveJSON {
+  /** The basis family. */
+  family: Family;
+  /** α or β: present exactly for `"alpha"` and `"beta"`. */
+  parameter?: number;
+  /** The control points, each `[x, y]` or `[x, y, z]` (all of one length). */
+  points: number[][];
+}
 
 /** The admissible shape parameters of a family and degree (see `admissibleInterval`). */
 export interface AdmissibleInterval {
