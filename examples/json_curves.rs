@@ -95,20 +95,25 @@ fn curves() -> Set {
         let p2: Vec<DVec2> = (0..=n)
             .map(|_| DVec2::new(r.coordinate(), r.coordinate()))
             .collect();
-        set.curve2.push(Curve::new(f, &p2).expect("valid by construction"));
+        set.curve2
+            .push(Curve::new(f, &p2).expect("valid by construction"));
         let f = r.family(n);
         let p3: Vec<DVec3> = (0..=n)
             .map(|_| DVec3::new(r.coordinate(), r.coordinate(), r.coordinate()))
             .collect();
-        set.curve3.push(Curve::new(f, &p3).expect("valid by construction"));
+        set.curve3
+            .push(Curve::new(f, &p3).expect("valid by construction"));
     }
     for _ in 0..40 {
         let a = r.parameter(domain::alpha(6));
         let p = core::array::from_fn(|_| DVec2::new(r.coordinate(), r.coordinate()));
-        set.alpha.push(AlphaCurve::new(p, a).expect("valid by construction"));
+        set.alpha
+            .push(AlphaCurve::new(p, a).expect("valid by construction"));
         let b = r.parameter(domain::beta(6));
-        let q = core::array::from_fn(|_| DVec3::new(r.coordinate(), r.coordinate(), r.coordinate()));
-        set.beta.push(BetaCurve::new(q, b).expect("valid by construction"));
+        let q =
+            core::array::from_fn(|_| DVec3::new(r.coordinate(), r.coordinate(), r.coordinate()));
+        set.beta
+            .push(BetaCurve::new(q, b).expect("valid by construction"));
     }
     set
 }
@@ -147,7 +152,11 @@ fn main() -> Result<(), String> {
             let back: Set = serde_json::from_str(&text).map_err(|e| format!("{path}: {e}"))?;
             let (want, got) = (set_bits(&curves()), set_bits(&back));
             if want.len() != got.len() {
-                return Err(format!("{path}: {} curves, expected {}", got.len(), want.len()));
+                return Err(format!(
+                    "{path}: {} curves, expected {}",
+                    got.len(),
+                    want.len()
+                ));
             }
             for (i, (w, g)) in want.iter().zip(&got).enumerate() {
                 if w != g {

@@ -65,6 +65,14 @@ pub fn all() -> Vec<Step> {
             )
         }),
         Step::check("test", |ctx| cargo(ctx, "test --workspace")),
+        // The feature-gated integrations (issue 14): tests/approx.rs, tests/serde.rs (their
+        // `required-features` leave them out of the plain `test`) and the modules' doc tests.
+        Step::check("test:approx+serde", |ctx| {
+            let features = "-p ballcurve --features approx,serde";
+            cargo(ctx, &format!("test {features} --test approx --test serde"))?;
+            cargo(ctx, &format!("test {features} --doc interop"))
+        })
+        .when(has_interop_tests),
         Step::check("no_std:wasm32", |ctx| {
             no_std_build(ctx, "wasm32-unknown-unknown")
         }),
@@ -93,6 +101,8 @@ pub fn all() -> Vec<Step> {
                 .when(move |ctx| has_npm_script(ctx, dir, "test")),
         );
     }
+    // ---- Rust → JSON → the npm package → JSON → Rust, bit for bit (issue 14) ----
+    steps.push(Step::check("json-roundtrip", json_roundtrip).when(has_json_roundtrip));
     steps.extend([
         // ---- slow smoke runs (issues 6, 7) ----
         Step::check("bench-smoke", |ctx| {
@@ -129,6 +139,23 @@ fn has_wasm_bindgen_tests(ctx: &Ctx) -> Gate {
     Gate::when(
         deps,
         "wasm/Cargo.toml has no wasm-bindgen-test dev-dependency yet",
+    )
+}
+
+fn has_interop_tests(ctx: &Ctx) -> Gate {
+    Gate::when(
+        ctx.exists("tests/approx.rs") && ctx.exists("tests/serde.rs"),
+        "no tests/approx.rs, tests/serde.rs yet",
+    )
+}
+
+fn has_json_roundtrip(ctx: &Ctx) -> Gate {
+    if !ctx.exists(JSON_ROUNDTRIP[0]) || !ctx.exists(JSON_ROUNDTRIP[1]) {
+        return Gate::Skip(format!("no {} yet", JSON_ROUNDTRIP.join(", ")));
+    }
+    Gate::when(
+        ctx.exists("wasm/pkg/node.js"),
+        "no wasm/pkg/node.js (npm-build:wasm did not run)",
     )
 }
 
@@ -293,6 +320,34 @@ fn wasm_bindgen_test(ctx: &Ctx) -> Result {
         .args(["test", "-p", &name, "--target", "wasm32-unknown-unknown"])
         .dir(&ctx.root)
         .run()
+}
+
+/// The two halves of the JSON round trip: the Rust example and the Node script.
+const JSON_ROUNDTRIP: [&str; 2] = ["examples/json_curves.rs", "wasm/scripts/json-roundtrip.mjs"];
+
+/// Rust writes a fixed set of curves as JSON (serde), the npm package reads each with
+/// `fromJSON` and writes them back with `JSON.stringify` (`toJSON`), Rust reads that and
+/// compares every coordinate and parameter bit for bit; files in `target/json-roundtrip/`.
+fn json_roundtrip(ctx: &Ctx) -> Result {
+    let dir = ctx.root.join("target").join("json-roundtrip");
+    std::fs::create_dir_all(&dir)?;
+    let (rust, js) = (dir.join("rust.json"), dir.join("js.json"));
+    let _ = std::fs::remove_file(&js);
+    let example = |mode: &str, file: &Path| {
+        Cmd::cargo()
+            .args(["run", "-q", "-p", "ballcurve", "--features", "serde"])
+            .args(["--example", "json_curves", "--", mode])
+            .arg(file)
+            .dir(&ctx.root)
+            .run()
+    };
+    example("write", &rust)?;
+    Cmd::new("node")
+        .arg(ctx.path(JSON_ROUNDTRIP[1]))
+        .args([&rust, &js])
+        .dir(&ctx.root)
+        .run()?;
+    example("check", &js)
 }
 
 /// `rustup run nightly cargo …`: cargo-fuzz needs the nightly toolchain. (`$CARGO` is the
