@@ -60,7 +60,7 @@ pub(crate) fn to_bezier_unchecked<P: Point>(family: Family, points: &[P], out: &
 /// convert::from_bezier(Family::Beta(0.5), &v, &mut p)?;
 /// let mut back = [0.0; 7];
 /// convert::to_bezier(Family::Beta(0.5), &p, &mut back)?;
-/// for (a, b) in back.iter().zip(&v) { assert!((a - b).abs() < 1e-14); }
+/// for (a, b) in back.iter().zip(&v) { approx::assert_abs_diff_eq!(a, b, epsilon = 1e-14); }
 /// # Ok::<(), ballcurve::Error>(())
 /// ```
 pub fn from_bezier<P: Point>(family: Family, bezier: &[P], out: &mut [P]) -> Result<(), Error> {

@@ -25,7 +25,7 @@
 //! assert_eq!(c.eval(0.0), pts[0]);
 //! assert_eq!(c.eval(1.0), pts[6]);
 //! // p'(0) = (2α + 2)(P1 − P0), paper §2.2
-//! assert!((c.deriv(0.0) - 3.0 * (pts[1] - pts[0])).length() < 1e-12);
+//! approx::assert_abs_diff_eq!(c.deriv(0.0).distance(3.0 * (pts[1] - pts[0])), 0.0, epsilon = 1e-12);
 //! # Ok::<(), ballcurve::Error>(())
 //! ```
 //!

@@ -124,7 +124,7 @@ fn measure_counts_ulps() {
     let m = measure(DVec2::new(x, -3.0), &ex, 3.0);
     assert_eq!(m.ulps_result, 5.0);
     // 5 ulps of 0.75 (2⁻⁵³ each) in ulps of ‖P‖ = 3 (ε·3): 5·2⁻⁵³ / (3·2⁻⁵²)
-    assert!((m.ulps_polygon - 5.0 / 6.0).abs() < 1e-12);
+    approx::assert_abs_diff_eq!(m.ulps_polygon, 5.0 / 6.0, epsilon = 1e-12);
     let m = measure(DVec2::new(next_down(0.75), f64::NAN), &ex, 3.0);
     assert!(m.ulps_polygon.is_infinite());
 }

@@ -233,8 +233,11 @@ proptest! {
             let mut out = vec![DVec2::ZERO; ts.len()];
             eval_many(&ts, &mut out).map_err(|e| TestCaseError::fail(e.to_string()))?;
             for (&t, o) in ts.iter().zip(&out) {
-                let d = (*o - eval(t)).abs().max_element();
-                prop_assert!(d <= 1e-13 * s, "t = {t}: {d:e}");
+                prop_assert!(
+                    approx::abs_diff_eq!(*o, eval(t), epsilon = 1e-13 * s),
+                    "t = {t}: {:e}",
+                    (*o - eval(t)).abs().max_element()
+                );
             }
         }
         let v = a.to_bezier();

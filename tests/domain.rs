@@ -159,7 +159,12 @@ fn lower_ends_match_the_sympy_table() {
             );
             let lo = interval(w, n).lo_f64();
             assert!(
-                (lo - num as f64 / den as f64).abs() <= 1e-16 * lo.abs(),
+                approx::relative_eq!(
+                    lo,
+                    num as f64 / den as f64,
+                    epsilon = 0.0,
+                    max_relative = 1e-16
+                ),
                 "{w:?} n={n}"
             );
         }
@@ -203,11 +208,11 @@ fn lower_and_upper_ends_match_a_numerical_threshold_search() {
             let i = interval(w, n);
             let lo = i.lo_f64();
             assert!(
-                (sup_lo - lo).abs() <= 1e-6 * lo.abs(),
+                approx::relative_eq!(sup_lo, lo, epsilon = 0.0, max_relative = 1e-6),
                 "{w:?} n={n}: numerical lower end {sup_lo}, domain says {lo} ({i})"
             );
             assert!(
-                (inf_hi - 1.0).abs() <= 1e-6,
+                approx::abs_diff_eq!(inf_hi, 1.0, epsilon = 1e-6),
                 "{w:?} n={n}: numerical upper end {inf_hi}"
             );
         }

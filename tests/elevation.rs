@@ -240,7 +240,7 @@ proptest! {
             let t = k as f64 / 20.0;
             let a = eval::basis_sum(from, &p, t).unwrap();
             let b = eval::basis_sum(to, &e, t).unwrap();
-            prop_assert!((a - b).abs().max_element() <= 1e-13 * scale,
+            prop_assert!(approx::abs_diff_eq!(a, b, epsilon = 1e-13 * scale),
                 "{from:?} -> {to:?} n={n} t={t}: {a} vs {b} (scale {scale})");
         }
     }
@@ -268,7 +268,7 @@ proptest! {
             // degree n (up to ~6e3 for α near its lower end at n = 20)
             let tol = 1e-13 * size(&p).max(size(&e)) * kappa(f, n);
             for (a, b) in back.iter().zip(&p) {
-                prop_assert!((*a - *b).abs().max_element() <= tol, "{f:?} n={n}: {a} vs {b}");
+                prop_assert!(approx::abs_diff_eq!(*a, *b, epsilon = tol), "{f:?} n={n}: {a} vs {b}");
             }
         }
     }
@@ -288,7 +288,10 @@ proptest! {
         }
         let fact = (1..=n).fold(Q::one(), |a, j| a * q(j as i64, 1));
         let want = (d / fact).to_f64().unwrap();
-        prop_assert!((lead - want).abs() <= 1e-12 * want.abs().max(1.0), "{lead} vs {want}");
+        prop_assert!(
+            approx::relative_eq!(lead, want, epsilon = 1e-12, max_relative = 1e-12),
+            "{lead} vs {want}"
+        );
     }
 }
 
@@ -310,7 +313,7 @@ fn sextic_wang_ball_is_quintic_iff_p3_is_the_midpoint() {
     for d in [1e-9, 0.5, -3.0] {
         p[3] = 2.0 + d;
         let lead = leading_coefficient(Family::WangBall, &p).unwrap();
-        assert!((lead + 8.0 * d).abs() <= 1e-12);
+        approx::assert_abs_diff_eq!(lead, -8.0 * d, epsilon = 1e-12);
         let mut r2 = [7.0; 6];
         assert!(!reduce_exact(Family::WangBall, &p, Family::WangBall, 1e-12, &mut r2).unwrap());
         assert_eq!(r2, [7.0; 6], "out untouched");
@@ -446,22 +449,24 @@ fn best_reduction_is_the_constrained_l2_optimum() {
                 // relative to the terms, or at rounding level when e itself is (a curve that
                 // is nearly of degree n − 1 already)
                 assert!(
-                    dot.abs() <= 1e-9 * mag + 1e-15,
+                    approx::abs_diff_eq!(dot, 0.0, epsilon = 1e-9 * mag + 1e-15),
                     "n={n} j={j}: {dot} vs {mag}"
                 );
             }
             let want = e_norm2.to_f64().unwrap();
             assert!(
-                (err.l2_squared - want).abs() <= 1e-9 * want + 1e-28,
+                approx::relative_eq!(err.l2_squared, want, epsilon = 1e-28, max_relative = 1e-9),
                 "n={n}: {} vs {want}",
                 err.l2_squared
             );
             // the bound bounds the sampled error
             for k in 0..=200 {
                 let t = k as f64 / 200.0;
-                let d =
-                    (eval::de_casteljau(&p, t).unwrap() - eval::de_casteljau(&r, t).unwrap()).abs();
-                assert!(d <= err.bound * (1.0 + 1e-9) + 1e-12);
+                approx::assert_abs_diff_eq!(
+                    eval::de_casteljau(&p, t).unwrap(),
+                    eval::de_casteljau(&r, t).unwrap(),
+                    epsilon = err.bound * (1.0 + 1e-9) + 1e-12
+                );
             }
         }
     }
@@ -484,7 +489,7 @@ fn best_reduction_beats_perturbations() {
             .sum::<f64>()
     };
     let base = l2(&r);
-    assert!((base - best.l2_squared).abs() <= 1e-6 * best.l2_squared);
+    approx::assert_relative_eq!(base, best.l2_squared, epsilon = 0.0, max_relative = 1e-6);
     for i in 1..6 {
         for d in [-1e-2, 1e-2] {
             let mut r2 = r.clone();
@@ -504,7 +509,10 @@ fn best_reduction_of_a_lower_degree_curve_is_exact() {
         let err = reduce_best(Family::SaidBall, &e, Family::Bernstein, &mut r).unwrap();
         assert!(err.l2_squared <= 1e-24 * 121.0, "n={n}: {err:?}");
         for (a, b) in r.iter().zip(&p) {
-            assert!((a - b).abs() <= 1e-12 * 11.0, "n={n}: {a} vs {b}");
+            assert!(
+                approx::abs_diff_eq!(a, b, epsilon = 1e-12 * 11.0),
+                "n={n}: {a} vs {b}"
+            );
         }
     }
 }
@@ -524,7 +532,7 @@ fn reduction_into_other_families_is_the_same_curve() {
         assert_eq!(e, eb);
         for k in 0..=10 {
             let t = k as f64 / 10.0;
-            assert!((r.eval(t) - rb.eval(t)).abs() <= 1e-12);
+            approx::assert_abs_diff_eq!(r.eval(t), rb.eval(t), epsilon = 1e-12);
         }
     }
     // an elevated curve reduces exactly, in any target
@@ -533,7 +541,7 @@ fn reduction_into_other_families_is_the_same_curve() {
         .unwrap()
         .unwrap();
     for (a, b) in down.points().iter().zip(c.points()) {
-        assert!((a - b).abs() <= 1e-12);
+        approx::assert_abs_diff_eq!(a, b, epsilon = 1e-12);
     }
     assert!(reduce_exact_curve(&c, Family::Bernstein, 1e-12)
         .unwrap()

@@ -289,7 +289,7 @@ fn points_strategy() -> impl Strategy<Value = Vec<DVec2>> {
 fn check_close(a: DVec2, b: DVec2, scale: f64, what: &str) -> Result<(), TestCaseError> {
     let tol = 1e-13 * scale.max(f64::MIN_POSITIVE);
     prop_assert!(
-        (a - b).abs().max_element() <= tol,
+        approx::abs_diff_eq!(a, b, epsilon = tol),
         "{what}: {a} vs {b}, diff {} > {tol}",
         (a - b).abs().max_element()
     );
@@ -463,7 +463,10 @@ fn sextic_exact_references() {
             let t = tn as f64 / td as f64;
             let close = |got: f64, exact: &Q, what: &str| {
                 let e = to_f64(exact);
-                assert!((got - e).abs() <= tol, "{what} t={t}: {got} vs {e}");
+                assert!(
+                    approx::abs_diff_eq!(got, e, epsilon = tol),
+                    "{what} t={t}: {got} vs {e}"
+                );
             };
             close(
                 eval_wang_ball(&pf, t).unwrap(),
@@ -526,7 +529,7 @@ fn sextic_exact_derivatives() {
             };
             let e = to_f64(&d);
             assert!(
-                (got - e).abs() <= 1e-13 * 40.0 * 12.0,
+                approx::abs_diff_eq!(got, e, epsilon = 1e-13 * 40.0 * 12.0),
                 "{family:?} t={t}: {got} vs {e}"
             );
         }

@@ -176,7 +176,7 @@ proptest! {
         let (s, ds) = (sc.values(t), sc.derivs(t));
         for i in 0..=n {
             let tol = 4.0 * (n + 2) as f64 * EPS * s[i] + EPS * ds[i];
-            prop_assert!((a[i] - b[n - i]).abs() <= tol, "i={i}: {:e} vs {:e}", a[i], b[n - i]);
+            prop_assert!(approx::abs_diff_eq!(a[i], b[n - i], epsilon = tol), "i={i}: {:e} vs {:e}", a[i], b[n - i]);
         }
     }
 
@@ -189,7 +189,7 @@ proptest! {
         let w = f.blend().iter().map(|(x, _)| x.abs()).sum::<f64>();
         let v0 = basis_values(f, n, 0.0);
         let v1 = basis_values(f, n, 1.0);
-        prop_assert!((v0[0] - 1.0).abs() <= 2.0 * EPS * w && (v1[n] - 1.0).abs() <= 2.0 * EPS * w);
+        prop_assert!(approx::abs_diff_eq!(v0[0], 1.0, epsilon = 2.0 * EPS * w) && approx::abs_diff_eq!(v1[n], 1.0, epsilon = 2.0 * EPS * w));
         for i in 1..=n {
             prop_assert_eq!(v0[i], 0.0);
             prop_assert_eq!(v1[n - i], 0.0);
@@ -199,9 +199,9 @@ proptest! {
         let m = matrix(f, n);
         let tol = 8.0 * n as f64 * EPS * w;
         let slope = n as f64 * (m[0][1] - m[0][0]);
-        prop_assert!((d0[0] - slope).abs() <= tol, "f_0'(0) = {} vs {}", d0[0], slope);
-        prop_assert!((d1[n] + slope).abs() <= tol, "f_n'(1) = {} vs {}", d1[n], -slope);
-        prop_assert!((d0[0] + d0[1]).abs() <= tol && (d1[n] + d1[n - 1]).abs() <= tol);
+        prop_assert!(approx::abs_diff_eq!(d0[0], slope, epsilon = tol), "f_0'(0) = {} vs {}", d0[0], slope);
+        prop_assert!(approx::abs_diff_eq!(d1[n], -slope, epsilon = tol), "f_n'(1) = {} vs {}", d1[n], -slope);
+        prop_assert!(approx::abs_diff_eq!(d0[0], -d0[1], epsilon = tol) && approx::abs_diff_eq!(d1[n], -d1[n - 1], epsilon = tol));
         for i in 2..=n {
             prop_assert_eq!(d0[i], 0.0);
             prop_assert_eq!(d1[n - i], 0.0);
@@ -209,8 +209,8 @@ proptest! {
         if n == 6 {
             // SPEC §2–3: b0'(0) = −(2α + 2), c0'(0) = −(2β + 4).
             match f {
-                Family::Alpha(a) => prop_assert!((d0[0] + 2.0 * a + 2.0).abs() <= tol),
-                Family::Beta(b) => prop_assert!((d0[0] + 2.0 * b + 4.0).abs() <= tol),
+                Family::Alpha(a) => prop_assert!(approx::abs_diff_eq!(d0[0], -(2.0 * a + 2.0), epsilon = tol)),
+                Family::Beta(b) => prop_assert!(approx::abs_diff_eq!(d0[0], -(2.0 * b + 4.0), epsilon = tol)),
                 _ => {}
             }
         }
@@ -253,18 +253,18 @@ proptest! {
         let (s, ds) = (sc.values(t), sc.derivs(t));
         for i in 0..=n {
             let k = 4.0 * (n + 2) as f64 * EPS;
-            prop_assert!((v[i] - w[i]).abs() <= k * s[i], "{:?} f_{}: {:e} vs {:e}", f, i, v[i], w[i]);
-            prop_assert!((dv[i] - dw[i]).abs() <= k * ds[i], "{:?} f_{}': {:e} vs {:e}", f, i, dv[i], dw[i]);
+            prop_assert!(approx::abs_diff_eq!(v[i], w[i], epsilon = k * s[i]), "{:?} f_{}: {:e} vs {:e}", f, i, v[i], w[i]);
+            prop_assert!(approx::abs_diff_eq!(dv[i], dw[i], epsilon = k * ds[i]), "{:?} f_{}': {:e} vs {:e}", f, i, dv[i], dw[i]);
         }
         let (m, mg) = (matrix(f, n), matrix(g, n));
         for i in 0..=n {
             for j in 0..=n {
-                prop_assert!((m[i][j] - mg[i][j]).abs() <= 2.0 * EPS * mg[i][j].abs(), "{:?} M[{}][{}]", f, i, j);
+                prop_assert!(approx::relative_eq!(m[i][j], mg[i][j], epsilon = 0.0, max_relative = 2.0 * EPS), "{:?} M[{}][{}]", f, i, j);
             }
         }
         let pts: Vec<DVec2> = c[..=n].iter().map(|&[x, y]| DVec2::new(x, y)).collect();
         let (cf, cg) = (Curve::new(f, &pts).expect("admissible"), Curve::new(g, &pts).expect("valid"));
-        prop_assert!(dist(cf.eval(t), cg.eval(t)) <= 1e-13 * size(&pts));
+        prop_assert!(approx::abs_diff_eq!(cf.eval(t), cg.eval(t), epsilon = 1e-13 * size(&pts)));
     }
 
     /// `Σ_j M_ij B_j(t) = f_i(t)` within `4(n+2) ε (scale_i + Σ_j |M_ij| B_j(t))`.
@@ -278,7 +278,7 @@ proptest! {
             let mb: f64 = (0..=n).map(|j| m[i][j] * b[j]).sum();
             let mag: f64 = (0..=n).map(|j| (m[i][j] * b[j]).abs()).sum();
             let tol = 4.0 * (n + 2) as f64 * EPS * (s[i] + mag);
-            prop_assert!((mb - v[i]).abs() <= tol, "i={i}: {mb:e} vs {:e}", v[i]);
+            prop_assert!(approx::abs_diff_eq!(mb, v[i], epsilon = tol), "i={i}: {mb:e} vs {:e}", v[i]);
         }
     }
 }
@@ -376,7 +376,7 @@ proptest! {
         let moved = curve.transform(|p| m * p + off).expect("finite");
         let expect = m * curve.eval(t) + off;
         let scale = a.iter().map(|x| x.abs()).sum::<f64>() * size(&pts) + off.abs().max_element();
-        prop_assert!(dist(moved.eval(t), expect) <= 1e-13 * scale, "{:e}", dist(moved.eval(t), expect) / scale);
+        prop_assert!(approx::abs_diff_eq!(moved.eval(t), expect, epsilon = 1e-13 * scale), "{:e}", dist(moved.eval(t), expect) / scale);
         // f32
         let m32 = Mat2::from_cols_array(&a.map(|x| x as f32));
         let o32 = Vec2::new(b[0] as f32, b[1] as f32);
@@ -399,16 +399,16 @@ proptest! {
         convert::from_bezier(f, &v, &mut back).expect("admissible");
         let s = size(&pts);
         for (x, y) in pts.iter().zip(&back) {
-            prop_assert!(dist(*x, *y) <= 1e-9 * s, "{:e}", dist(*x, *y) / s);
+            prop_assert!(approx::abs_diff_eq!(*x, *y, epsilon = 1e-9 * s), "{:e}", dist(*x, *y) / s);
         }
         let curve = Curve::from_bezier(f, &pts).expect("admissible");
         prop_assert_eq!(curve.family(), f);
         for (x, y) in curve.bezier_points().iter().zip(&pts) {
-            prop_assert!(dist(*x, *y) <= 1e-9 * s);
+            prop_assert!(approx::abs_diff_eq!(*x, *y, epsilon = 1e-9 * s));
         }
         // to_family keeps the curve
         let other = curve.to_family(Family::Bernstein).expect("valid");
-        prop_assert!(dist(other.eval(0.3), curve.eval(0.3)) <= 1e-9 * s);
+        prop_assert!(approx::abs_diff_eq!(other.eval(0.3), curve.eval(0.3), epsilon = 1e-9 * s));
     }
 
     /// Split at `t`: the halves meet at the curve point, and `left(u) = c(u t)`,
@@ -424,13 +424,13 @@ proptest! {
         let s = size(&pts);
         let tol = 1e-9 * s;
         let at = curve.eval(t);
-        prop_assert!(dist(l.eval(1.0), at) <= tol && dist(r.eval(0.0), at) <= tol);
-        prop_assert!(dist(l.eval(u), curve.eval(u * t)) <= tol, "left");
-        prop_assert!(dist(r.eval(u), curve.eval(t + u * (1.0 - t))) <= tol, "right");
+        prop_assert!(approx::abs_diff_eq!(l.eval(1.0), at, epsilon = tol) && approx::abs_diff_eq!(r.eval(0.0), at, epsilon = tol));
+        prop_assert!(approx::abs_diff_eq!(l.eval(u), curve.eval(u * t), epsilon = tol), "left");
+        prop_assert!(approx::abs_diff_eq!(r.eval(u), curve.eval(t + u * (1.0 - t)), epsilon = tol), "right");
         // The drawing method's last level is the curve point.
         let k = curve.construction(t);
         prop_assert_eq!(k.point(), k.level(curve.degree())[0]);
-        prop_assert!(dist(k.point(), at) <= 1e-13 * s);
+        prop_assert!(approx::abs_diff_eq!(k.point(), at, epsilon = 1e-13 * s));
         prop_assert_eq!(k.level(0), curve.bezier_points());
     }
 
@@ -442,7 +442,7 @@ proptest! {
         let curve = Curve::new(f, &pts).expect("valid");
         let r = curve.reverse();
         let s = size(&pts);
-        prop_assert!(dist(r.eval(t), curve.eval(1.0 - t)) <= 1e-12 * s);
+        prop_assert!(approx::abs_diff_eq!(r.eval(t), curve.eval(1.0 - t), epsilon = 1e-12 * s));
         let rr = r.reverse();
         prop_assert_eq!(rr.points(), curve.points());
     }
@@ -462,18 +462,18 @@ proptest! {
             .zip(&pts)
             .fold(DVec2::ZERO, |acc, (w, p)| acc + *p * *w);
         let tol = 1e-12 * n as f64 * size(&pts) * (1.0 + f.parameter().unwrap_or(0.0).abs());
-        prop_assert!(dist(h.eval(t), d) <= tol, "hodograph {:e}", dist(h.eval(t), d));
-        prop_assert!(dist(direct, d) <= tol, "basis derivative {:e}", dist(direct, d));
+        prop_assert!(approx::abs_diff_eq!(h.eval(t), d, epsilon = tol), "hodograph {:e}", dist(h.eval(t), d));
+        prop_assert!(approx::abs_diff_eq!(direct, d, epsilon = tol), "basis derivative {:e}", dist(direct, d));
         let v = curve.bezier_points();
         let nn = n as f64;
-        prop_assert!(dist(curve.start_tangent(), (v[1] - v[0]) * nn) <= tol);
-        prop_assert!(dist(curve.end_tangent(), (v[n] - v[n - 1]) * nn) <= tol);
+        prop_assert!(approx::abs_diff_eq!(curve.start_tangent(), (v[1] - v[0]) * nn, epsilon = tol));
+        prop_assert!(approx::abs_diff_eq!(curve.end_tangent(), (v[n] - v[n - 1]) * nn, epsilon = tol));
         // and in terms of the control points: c'(0) = f_1'(0) (P1 − P0)
         let d0 = basis_derivs(f, n, 0.0);
-        prop_assert!(dist(curve.start_tangent(), (pts[1] - pts[0]) * d0[1]) <= tol);
+        prop_assert!(approx::abs_diff_eq!(curve.start_tangent(), (pts[1] - pts[0]) * d0[1], epsilon = tol));
         // endpoint interpolation
-        prop_assert!(dist(curve.eval(0.0), pts[0]) <= 4.0 * EPS * size(&pts));
-        prop_assert!(dist(curve.eval(1.0), pts[n]) <= 4.0 * EPS * size(&pts));
+        prop_assert!(approx::abs_diff_eq!(curve.eval(0.0), pts[0], epsilon = 4.0 * EPS * size(&pts)));
+        prop_assert!(approx::abs_diff_eq!(curve.eval(1.0), pts[n], epsilon = 4.0 * EPS * size(&pts)));
     }
 
     /// Changing the parameter keeps the control points and equals a fresh curve.
@@ -513,13 +513,13 @@ proptest! {
             let c = BetaCurve::new(pts, p).expect("admissible");
             (2.0 * p + 4.0, c.to_curve(), c.start_tangent(), c.end_tangent(), [c.eval(0.0), c.eval(1.0), c.eval(t), c.eval(1.0 - t)], c.reverse().eval(t), c.to_bezier())
         };
-        prop_assert!(dist(e[0], pts[0]) <= tol && dist(e[1], pts[6]) <= tol);
-        prop_assert!(dist(start, (pts[1] - pts[0]) * k) <= tol, "start {:?}", start);
-        prop_assert!(dist(end, (pts[6] - pts[5]) * k) <= tol, "end {:?}", end);
+        prop_assert!(approx::abs_diff_eq!(e[0], pts[0], epsilon = tol) && approx::abs_diff_eq!(e[1], pts[6], epsilon = tol));
+        prop_assert!(approx::abs_diff_eq!(start, (pts[1] - pts[0]) * k, epsilon = tol), "start {:?}", start);
+        prop_assert!(approx::abs_diff_eq!(end, (pts[6] - pts[5]) * k, epsilon = tol), "end {:?}", end);
         prop_assert_eq!(curve.eval(t), e[2]);
         prop_assert_eq!(curve.bezier_points(), &bez[..]);
         // reversing the polygon reverses the curve
-        prop_assert!(dist(rev, e[3]) <= 1e-12 * s, "reverse {:e}", dist(rev, e[3]) / s);
+        prop_assert!(approx::abs_diff_eq!(rev, e[3], epsilon = 1e-12 * s), "reverse {:e}", dist(rev, e[3]) / s);
     }
 
     /// The sextic curves' split, reverse, hodograph and drawing method (`DVec3`, `Vec2`).
@@ -532,15 +532,15 @@ proptest! {
             ($c:expr) => {{
                 let c = $c;
                 let (l, r) = c.split(t).expect("finite");
-                prop_assert!(dist(l.eval(u), c.eval(u * t)) <= tol);
-                prop_assert!(dist(r.eval(u), c.eval(t + u * (1.0 - t))) <= tol);
-                prop_assert!(dist(c.reverse().eval(u), c.eval(1.0 - u)) <= 1e-12 * s);
-                prop_assert!(dist(c.hodograph().eval(u), c.deriv(u)) <= 1e-12 * s);
+                prop_assert!(approx::abs_diff_eq!(l.eval(u), c.eval(u * t), epsilon = tol));
+                prop_assert!(approx::abs_diff_eq!(r.eval(u), c.eval(t + u * (1.0 - t)), epsilon = tol));
+                prop_assert!(approx::abs_diff_eq!(c.reverse().eval(u), c.eval(1.0 - u), epsilon = 1e-12 * s));
+                prop_assert!(approx::abs_diff_eq!(c.hodograph().eval(u), c.deriv(u), epsilon = 1e-12 * s));
                 let k = c.construction(t);
                 prop_assert_eq!(k.points().len(), 28);
                 prop_assert_eq!(k.level(0), &c.to_bezier()[..]);
-                prop_assert!(dist(k.point(), c.eval(t)) <= 1e-13 * s);
-                prop_assert!(dist(c.eval_basis_sum(t), c.eval(t)) <= 1e-13 * s);
+                prop_assert!(approx::abs_diff_eq!(k.point(), c.eval(t), epsilon = 1e-13 * s));
+                prop_assert!(approx::abs_diff_eq!(c.eval_basis_sum(t), c.eval(t), epsilon = 1e-13 * s));
             }};
         }
         if is_alpha {
@@ -578,24 +578,24 @@ proptest! {
             let v = c.to_bezier();
             let g = alpha_geometry(&pts, p);
             prop_assert_eq!(c.geometry(), g);
-            prop_assert!(dist(g.v1, v[1]) <= tol && dist(g.v5, v[5]) <= tol && dist(g.v3, v[3]) <= 4.0 * tol);
+            prop_assert!(approx::abs_diff_eq!(g.v1, v[1], epsilon = tol) && approx::abs_diff_eq!(g.v5, v[5], epsilon = tol) && approx::abs_diff_eq!(g.v3, v[3], epsilon = 4.0 * tol));
             prop_assert_eq!(g.ratio, (1.0 + p, 2.0 - p));
-            prop_assert!(dist(g.q1, (pts[0] + pts[6]) * 0.5) <= tol && dist(g.q2, (pts[1] + pts[5]) * 0.5) <= tol);
+            prop_assert!(approx::abs_diff_eq!(g.q1, (pts[0] + pts[6]) * 0.5, epsilon = tol) && approx::abs_diff_eq!(g.q2, (pts[1] + pts[5]) * 0.5, epsilon = tol));
             // |P0 V1| : |V1 P1| = (1+α) : (2−α), as vectors: (2−α)(V1 − P0) = (1+α)(P1 − V1)
             let r = 8.0 * tol;
-            prop_assert!(dist((v[1] - pts[0]) * (2.0 - p), (pts[1] - v[1]) * (1.0 + p)) <= r);
-            prop_assert!(dist((v[5] - pts[5]) * (1.0 + p), (pts[6] - v[5]) * (2.0 - p)) <= r);
+            prop_assert!(approx::abs_diff_eq!((v[1] - pts[0]) * (2.0 - p), (pts[1] - v[1]) * (1.0 + p), epsilon = r));
+            prop_assert!(approx::abs_diff_eq!((v[5] - pts[5]) * (1.0 + p), (pts[6] - v[5]) * (2.0 - p), epsilon = r));
         } else {
             let c = BetaCurve::new(pts, p).expect("admissible");
             let v = c.to_bezier();
             let g = beta_geometry(&pts, p);
             prop_assert_eq!(c.geometry(), g);
-            prop_assert!(dist(g.v1, v[1]) <= tol && dist(g.v5, v[5]) <= tol);
-            prop_assert!(dist(g.v2, v[2]) <= 4.0 * tol && dist(g.v4, v[4]) <= 4.0 * tol);
+            prop_assert!(approx::abs_diff_eq!(g.v1, v[1], epsilon = tol) && approx::abs_diff_eq!(g.v5, v[5], epsilon = tol));
+            prop_assert!(approx::abs_diff_eq!(g.v2, v[2], epsilon = 4.0 * tol) && approx::abs_diff_eq!(g.v4, v[4], epsilon = 4.0 * tol));
             prop_assert_eq!(g.ratio, (2.0 + p, 1.0 - p));
             let r = 8.0 * tol;
-            prop_assert!(dist((v[1] - pts[0]) * (1.0 - p), (pts[1] - v[1]) * (2.0 + p)) <= r);
-            prop_assert!(dist((v[5] - pts[5]) * (2.0 + p), (pts[6] - v[5]) * (1.0 - p)) <= r);
+            prop_assert!(approx::abs_diff_eq!((v[1] - pts[0]) * (1.0 - p), (pts[1] - v[1]) * (2.0 + p), epsilon = r));
+            prop_assert!(approx::abs_diff_eq!((v[5] - pts[5]) * (2.0 + p), (pts[6] - v[5]) * (1.0 - p), epsilon = r));
         }
     }
 }
@@ -616,7 +616,10 @@ fn sextic_partition_of_unity_4_eps() {
                 let sum: f64 = basis_values(f, 6, t).iter().sum();
                 let e = (sum - 1.0).abs() / EPS;
                 worst = worst.max(e);
-                assert!(e <= 4.0, "{f:?} t={t}: |sum - 1| = {e} eps");
+                assert!(
+                    approx::abs_diff_eq!(sum, 1.0, epsilon = 4.0 * EPS),
+                    "{f:?} t={t}: |sum - 1| = {e} eps"
+                );
             }
         }
     }

@@ -196,11 +196,11 @@ fn evaluation_takes_any_t() {
         let d = eval::de_casteljau(c.bezier_points(), t).unwrap();
         let scale = h.abs().max_element().max(1.0);
         assert!(
-            (h - s).abs().max_element() <= 1e-9 * scale,
+            approx::abs_diff_eq!(h, s, epsilon = 1e-9 * scale),
             "t={t}: {h} vs {s}"
         );
         assert!(
-            (h - d).abs().max_element() <= 1e-9 * scale,
+            approx::abs_diff_eq!(h, d, epsilon = 1e-9 * scale),
             "t={t}: {h} vs {d}"
         );
     }
@@ -209,7 +209,7 @@ fn evaluation_takes_any_t() {
     basis::eval(Family::Beta(0.5), 6, f64::NAN, &mut out).unwrap();
     assert!(out.iter().all(|x| x.is_nan()));
     basis::eval(Family::Beta(0.5), 6, 3.0, &mut out).unwrap();
-    assert!((out.iter().sum::<f64>() - 1.0).abs() < 1e-9); // partition of unity everywhere
+    approx::assert_abs_diff_eq!(out.iter().sum::<f64>(), 1.0, epsilon = 1e-9); // partition of unity everywhere
 }
 
 #[test]
@@ -220,8 +220,10 @@ fn split_and_transform_refuse_non_finite() {
     }
     // Any finite t splits, also outside [0, 1]: the pieces are extrapolations.
     let (l, r) = c.split(2.0).unwrap();
-    assert!((l.eval(1.0) - c.eval(2.0)).length() < 1e-9 * c.eval(2.0).length().max(1.0));
-    assert!((r.eval(0.0) - c.eval(2.0)).length() < 1e-9 * c.eval(2.0).length().max(1.0));
+    // Euclidean distance, relative to |c(2)| (at least 1).
+    let tol = 1e-9 * c.eval(2.0).length().max(1.0);
+    approx::assert_abs_diff_eq!(l.eval(1.0).distance(c.eval(2.0)), 0.0, epsilon = tol);
+    approx::assert_abs_diff_eq!(r.eval(0.0).distance(c.eval(2.0)), 0.0, epsilon = tol);
     // A split whose pieces overflow is refused, not returned with infinities.
     let big: Vec<DVec2> = (0..=24)
         .map(|i| DVec2::splat(1e300 * (i as f64 - 12.0)))

@@ -124,7 +124,7 @@ pub fn elevate_said_ball<P: Point>(points: &[P], out: &mut [P]) -> Result<(), Er
 /// algorithms::elevate(Family::Alpha(0.5), &p, Family::Beta(0.25), &mut q)?;
 /// let (a, b) = (eval::basis_sum(Family::Alpha(0.5), &p, 0.3)?,
 ///               eval::basis_sum(Family::Beta(0.25), &q, 0.3)?);
-/// assert!((a - b).abs() < 1e-13);
+/// approx::assert_abs_diff_eq!(a, b, epsilon = 1e-13);
 /// # Ok::<(), ballcurve::Error>(())
 /// ```
 pub fn elevate<P: Point>(
@@ -169,7 +169,7 @@ pub fn elevate<P: Point>(
 /// let c = AlphaCurve::new(p, 0.5)?.to_curve();
 /// let e = algorithms::elevate_curve(&c, Family::WangBall)?;
 /// assert_eq!(e.degree(), 7);
-/// assert!((e.eval(0.6) - c.eval(0.6)).abs() < 1e-13);
+/// approx::assert_abs_diff_eq!(e.eval(0.6), c.eval(0.6), epsilon = 1e-13);
 /// # Ok::<(), ballcurve::Error>(())
 /// ```
 pub fn elevate_curve<P: Point>(curve: &Curve<P>, target: Family) -> Result<Curve<P>, Error> {

@@ -63,7 +63,7 @@ fn classic_deriv_unchecked<P: Point>(basis: Classic, points: &[P], t: P::Scalar)
 /// let p = [0.0_f64, 3.0, -1.0, 2.0, 5.0, 1.0, 4.0];
 /// let native = algorithms::eval_native(Family::Alpha(0.25), &p, 0.4)?;
 /// let cached = AlphaCurve::new(p, 0.25)?.eval(0.4);     // convert once, then Horner
-/// assert!((native - cached).abs() < 1e-13);
+/// approx::assert_abs_diff_eq!(native, cached, epsilon = 1e-13);
 /// # Ok::<(), ballcurve::Error>(())
 /// ```
 pub fn eval_native<P: Point>(family: Family, points: &[P], t: P::Scalar) -> Result<P, Error> {
@@ -95,7 +95,7 @@ pub(crate) fn native_unchecked<P: Point>(family: Family, points: &[P], t: P::Sca
 /// let p = [0.0_f64, 1.0, 2.0, 0.0, 1.0, 1.0, 0.0];
 /// // p'(0) = (2α + 2)(P1 − P0), paper §2.2
 /// let d = algorithms::deriv_native(Family::Alpha(0.5), &p, 0.0)?;
-/// assert!((d - 3.0).abs() < 1e-14);
+/// approx::assert_abs_diff_eq!(d, 3.0, epsilon = 1e-14);
 /// # Ok::<(), ballcurve::Error>(())
 /// ```
 pub fn deriv_native<P: Point>(family: Family, points: &[P], t: P::Scalar) -> Result<P, Error> {

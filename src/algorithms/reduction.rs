@@ -235,7 +235,7 @@ pub fn reduce_exact<P: Point>(
 /// let mut r = [1.0_f64; 2];
 /// let e = algorithms::reduce_best(Family::Bernstein, &[0.0, 1.0, 0.0], Family::Bernstein, &mut r)?;
 /// assert_eq!(r, [0.0, 0.0]);
-/// assert!((e.l2_squared - 2.0 / 15.0).abs() < 1e-15);
+/// approx::assert_abs_diff_eq!(e.l2_squared, 2.0 / 15.0, epsilon = 1e-15);
 /// # Ok::<(), ballcurve::Error>(())
 /// ```
 pub fn reduce_best<P: Point>(
@@ -286,7 +286,7 @@ pub fn reduce_best<P: Point>(
 /// use ballcurve::{algorithms, Curve, Family};
 /// let c = Curve::wang_ball(&[0.0_f64, 3.0, -1.0, 2.0, 5.0, 1.0, 4.0])?;
 /// let r = algorithms::reduce_exact_curve(&c, Family::Bernstein, 1e-14)?.expect("quintic");
-/// assert!((r.eval(0.3) - c.eval(0.3)).abs() < 1e-13);
+/// approx::assert_abs_diff_eq!(r.eval(0.3), c.eval(0.3), epsilon = 1e-13);
 /// # Ok::<(), ballcurve::Error>(())
 /// ```
 pub fn reduce_exact_curve<P: Point>(

@@ -99,7 +99,7 @@ pub(crate) fn scheme<I: Interp>(n: usize, p: impl Fn(usize) -> I, t: I::S) -> I 
 /// use ballcurve::{algorithms, eval, Family};
 /// let p = [0.0_f64, 3.0, -1.0, 2.0, 5.0, 1.0, 4.0];
 /// let v = algorithms::eval_said_ball(&p, 0.7)?;
-/// assert!((v - eval::basis_sum(Family::SaidBall, &p, 0.7)?).abs() < 1e-14);
+/// approx::assert_abs_diff_eq!(v, eval::basis_sum(Family::SaidBall, &p, 0.7)?, epsilon = 1e-14);
 /// # Ok::<(), ballcurve::Error>(())
 /// ```
 pub fn eval_said_ball<P: Point>(points: &[P], t: P::Scalar) -> Result<P, Error> {
@@ -123,7 +123,7 @@ pub(crate) fn eval_unchecked<P: Point>(points: &[P], t: P::Scalar) -> P {
 /// let p = [0.0_f64, 1.0, 2.0, 0.0, 1.0, 1.0, 0.0];
 /// let (v, d) = algorithms::deriv_said_ball(&p, 0.0)?;
 /// assert_eq!(v, 0.0);
-/// assert!((d - 4.0).abs() < 1e-14);
+/// approx::assert_abs_diff_eq!(d, 4.0, epsilon = 1e-14);
 /// # Ok::<(), ballcurve::Error>(())
 /// ```
 pub fn deriv_said_ball<P: Point>(points: &[P], t: P::Scalar) -> Result<(P, P), Error> {

@@ -57,7 +57,7 @@ pub(crate) fn scheme<I: Interp>(n: usize, p: impl Fn(usize) -> I, t: I::S) -> I 
 /// let p = [0.0_f64, 3.0, -1.0, 2.0, 5.0, 1.0, 4.0];
 /// let w = algorithms::eval_wang_ball(&p, 0.3)?;
 /// let r = eval::basis_sum(Family::WangBall, &p, 0.3)?;
-/// assert!((w - r).abs() < 1e-14);
+/// approx::assert_abs_diff_eq!(w, r, epsilon = 1e-14);
 /// # Ok::<(), ballcurve::Error>(())
 /// ```
 pub fn eval_wang_ball<P: Point>(points: &[P], t: P::Scalar) -> Result<P, Error> {

@@ -79,9 +79,9 @@ sextic_basis!(
     /// use ballcurve::AlphaBasis;
     /// let b = AlphaBasis::new(0.25)?;
     /// let v: [f64; 7] = b.eval(0.5);
-    /// assert!((v.iter().sum::<f64>() - 1.0).abs() < 1e-15);
+    /// approx::assert_abs_diff_eq!(v.iter().sum::<f64>(), 1.0, epsilon = 1e-15);
     /// let m = b.bernstein_matrix();
-    /// assert!((m[2][2] - (4.0 + 6.0 * 0.25) / 15.0).abs() < 1e-16);
+    /// approx::assert_abs_diff_eq!(m[2][2], (4.0 + 6.0 * 0.25) / 15.0, epsilon = 1e-16);
     /// assert!(AlphaBasis::new(-0.7).is_err());
     /// # Ok::<(), ballcurve::Error>(())
     /// ```

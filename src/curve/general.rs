@@ -18,7 +18,8 @@ use crate::point::{Point, Scalar};
 /// assert_eq!(c.degree(), 8);
 /// assert_eq!(c.eval(1.0), pts[8]);
 /// let w = Curve::wang_ball(&pts)?;
-/// assert!((w.eval(0.3) - Curve::new(Family::Alpha(0.0), &pts)?.eval(0.3)).length() < 1e-14);
+/// let a0 = Curve::new(Family::Alpha(0.0), &pts)?;
+/// approx::assert_abs_diff_eq!(w.eval(0.3).distance(a0.eval(0.3)), 0.0, epsilon = 1e-14);
 /// # Ok::<(), ballcurve::Error>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]

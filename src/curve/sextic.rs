@@ -200,9 +200,9 @@ sextic_curve!(
     /// let p = [0., 1., 2., 3., 4., 5., 6.].map(|x| DVec2::new(x, x * x));
     /// let c = AlphaCurve::new(p, 0.25)?;
     /// // p'(0) = (2α + 2)(P1 − P0)
-    /// assert!((c.start_tangent() - 2.5 * (p[1] - p[0])).length() < 1e-13);
+    /// approx::assert_abs_diff_eq!(c.start_tangent().distance(2.5 * (p[1] - p[0])), 0.0, epsilon = 1e-13);
     /// let v = c.to_bezier();                                  // V = P·M(α), eq. 6
-    /// assert!((v[1] - ((4.0 - 0.5) * p[0] + (2.0 + 0.5) * p[1]) / 6.0).length() < 1e-15);
+    /// approx::assert_abs_diff_eq!(v[1].distance(((4.0 - 0.5) * p[0] + (2.0 + 0.5) * p[1]) / 6.0), 0.0, epsilon = 1e-15);
     /// # Ok::<(), ballcurve::Error>(())
     /// ```
     AlphaCurve,

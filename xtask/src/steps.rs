@@ -70,7 +70,10 @@ pub fn all() -> Vec<Step> {
         Step::check("test:approx+serde", |ctx| {
             let features = "-p ballcurve --features approx,serde";
             cargo(ctx, &format!("test {features} --test approx --test serde"))?;
-            cargo(ctx, &format!("test {features} --doc interop"))
+            cargo(
+                ctx,
+                &format!("test {features} --doc -- interop ReadmeDoctests"),
+            )
         })
         .when(has_interop_tests),
         Step::check("no_std:wasm32", |ctx| {
