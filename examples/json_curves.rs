@@ -15,6 +15,8 @@
 
 use ballcurve::glam::{DVec2, DVec3};
 use ballcurve::{domain, AlphaCurve, BetaCurve, Curve, Family, Point, Scalar};
+use proptest::prelude::Rng as _;
+use proptest::test_runner::{RngAlgorithm, TestRng};
 use serde::{Deserialize, Serialize};
 
 /// The four lists, one per class and dimension the JavaScript side reads.
@@ -26,16 +28,13 @@ struct Set {
     beta: Vec<BetaCurve<DVec3>>,
 }
 
-/// SplitMix64: a fixed sequence of 64-bit values.
-struct Rng(u64);
+/// A fixed sequence of 64-bit values (proptest's deterministic ChaCha generator), and the
+/// curves' numbers drawn from it.
+struct Rng(TestRng);
 
 impl Rng {
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     /// A finite, non-(−0) f64: a random bit pattern, or (one in four) a short decimal.
@@ -82,7 +81,7 @@ impl Rng {
 
 /// The fixed set of curves.
 fn curves() -> Set {
-    let mut r = Rng(14);
+    let mut r = Rng(TestRng::deterministic_rng(RngAlgorithm::ChaCha));
     let mut set = Set {
         curve2: Vec::new(),
         curve3: Vec::new(),
