@@ -22,7 +22,7 @@
 //!
 //! **Validation**: reading runs the constructor ([`Curve::new`], [`AlphaCurve::new`],
 //! [`BetaCurve::new`]), so a value read is a value the constructor accepts, and a refused one
-//! is a deserialization error whose message is the constructor's [`Error`](crate::Error)
+//! is a deserialization error whose message is the constructor's [`Error`]
 //! message: a parameter outside the admissible interval of the degree (or NaN/±∞), a
 //! non-finite coordinate (possible in formats that carry NaN; JSON has no NaN, and
 //! `null`, strings or `1e999` are refused by the number parser first), no points or more than
