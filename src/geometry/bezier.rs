@@ -8,7 +8,6 @@
 use super::{GeoPoint, Vector};
 use crate::basis::MAX_POINTS;
 use crate::eval::{hodograph_into, horner_unchecked};
-use crate::point::Point;
 
 /// A Bézier polygon of degree `n` (`n + 1` points, `0 ≤ n ≤ 24`) in `f64`.
 #[derive(Clone, Copy, Debug, PartialEq)]

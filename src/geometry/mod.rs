@@ -25,7 +25,14 @@
 #[allow(dead_code)]
 pub(crate) mod bezier;
 mod fixed;
+pub(crate) mod roots;
 
+mod bbox;
+mod inflection;
+mod intersect;
+mod nearest;
+
+pub use bbox::EXTREMA_CAPACITY;
 pub use fixed::FixedVec;
 
 use glam::{DVec2, DVec3, Vec2, Vec3};

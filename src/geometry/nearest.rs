@@ -1,0 +1,147 @@
+//! Nearest point: the global minimum of the distance from a query point to the curve, by
+//! branch and bound over the Bernstein form of the squared distance.
+
+use super::bezier::Bez;
+use super::roots::{Bernstein, Class, BUDGET, MIN_WIDTH, U};
+use super::{check_point, check_tol, GeoPoint, Vector};
+use crate::curve::Curve;
+use crate::error::Error;
+use crate::float::Float;
+
+/// `D(t) = |b(t) − q|²` as a Bernstein polynomial of degree `2n`: the sum over coordinates of
+/// the squares (products) of `bₖ(t) − qₖ` (coefficients `Vᵢ,ₖ − qₖ`, one rounding each).
+fn squared_distance<V: Vector>(b: &Bez<V>, q: V) -> Bernstein {
+    let n = b.degree();
+    let v = b.points();
+    let mut d = Bernstein::new(&[0.0], 0.0);
+    for k in 0..V::DIM {
+        let a = Bernstein::from_fn(n, |i| {
+            let x = v[i].coord(k) - q.coord(k);
+            (x, U * x.abs())
+        });
+        let sq = a.mul(&a);
+        d = if k == 0 { sq } else { d.add_scaled(&sq, 1.0) };
+    }
+    d
+}
+
+/// The branch and bound state: the best `(t, |b(t) − q|)` so far.
+struct Search<'a, V> {
+    b: &'a Bez<V>,
+    q: V,
+    tol: f64,
+    best: (f64, f64),
+    visits: usize,
+}
+
+impl<V: Vector> Search<'_, V> {
+    /// Measures the distance at `t` on the curve itself (not from `D`'s coefficients).
+    fn candidate(&mut self, t: f64) {
+        let d = (self.b.eval(t) - self.q).length();
+        if d < self.best.1 {
+            self.best = (t, d);
+        }
+    }
+
+    /// `D ≥ minᵢ dᵢ − err` on the interval (convex hull); prune when that lower bound cannot
+    /// beat the best distance by more than `tol`.
+    fn prunable(&self, dp: &Bernstein) -> bool {
+        let lb = (dp.min_coeff() - dp.err()).max(0.0);
+        Float::sqrt(lb) >= self.best.1 - self.tol
+    }
+
+    /// `dp` is `D` on `[lo, hi]`; the sign of `D′ ∝ (b − q)·b′` decides where its minimum is.
+    fn visit(&mut self, dp: &Bernstein, lo: f64, hi: f64) {
+        self.visits += 1;
+        let f = dp.deriv();
+        let mid = 0.5 * (lo + hi);
+        match f.classify() {
+            // D increasing: the minimum is at lo; decreasing: at hi.
+            Class::Positive => self.candidate(lo),
+            Class::Negative => self.candidate(hi),
+            Class::OneRoot => {
+                if f.coeffs()[0] < 0.0 {
+                    // − to +: a local minimum inside.
+                    self.candidate(lo + (hi - lo) * f.refine_root());
+                } else {
+                    self.candidate(lo);
+                    self.candidate(hi);
+                }
+            }
+            Class::Flat => self.candidate(mid),
+            Class::Unknown => {
+                if hi - lo <= MIN_WIDTH || self.visits >= BUDGET {
+                    self.candidate(mid);
+                    return;
+                }
+                let (l, r) = dp.split_half();
+                let (first, second) = if l.min_coeff() <= r.min_coeff() {
+                    ((l, lo, mid), (r, mid, hi))
+                } else {
+                    ((r, mid, hi), (l, lo, mid))
+                };
+                for (p, a, b) in [first, second] {
+                    if !self.prunable(&p) {
+                        self.visit(&p, a, b);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The global nearest point `(t, |b(t) − q|)` of `b` to `q` (finite), with the distance within
+/// `tol > 0` of the true minimum ([`Curve::nearest`]).
+pub(crate) fn nearest_bez<V: Vector>(b: &Bez<V>, q: V, tol: f64) -> (f64, f64) {
+    let mut s = Search {
+        b,
+        q,
+        tol,
+        best: (0.0, (b.start() - q).length()),
+        visits: 0,
+    };
+    s.candidate(1.0);
+    let d = squared_distance(b, q);
+    if !s.prunable(&d) {
+        s.visit(&d, 0.0, 1.0);
+    }
+    s.best
+}
+
+impl<P: GeoPoint> Curve<P> {
+    /// The globally nearest point of the curve to `q` over `t ∈ [0, 1]`: `(t, distance)`.
+    ///
+    /// **Tolerance**: `tol` (a distance, in the units of the points; finite, `> 0`) bounds the
+    /// distance error: the returned distance `d = |p(t) − q|` (measured at the returned `t`,
+    /// so the returned point is at that distance up to the rounding of evaluation) satisfies
+    /// `d − tol ≤ min_{s∈[0,1]} |p(s) − q| ≤ d`. It is never a local minimum that is farther
+    /// than the global one by more than `tol`.
+    ///
+    /// **Method**: `D(t) = |p(t) − q|²` in Bernstein form (degree `2n`, from the Bézier polygon
+    /// `V = P·M`); its derivative `D′ = 2 (p − q)·p′` (degree `2n − 1`) vanishes at every
+    /// interior local extremum. Branch and bound over `[0, 1]`: an interval whose lower bound
+    /// `minᵢ dᵢ` (convex hull, minus the rounding bound of the coefficients) cannot beat the best
+    /// distance found so far by more than `tol` is pruned; otherwise the variation-diminishing
+    /// sign test on `D′` proves `D` monotone (minimum at an end), isolates one root (refined by
+    /// safeguarded Newton), or halves the interval (the half with the smaller bound first). The
+    /// end points are candidates too. Query points on the curve, at a cusp, and zero-length
+    /// curves need no special case.
+    ///
+    /// Errors: [`Error::Range`] for a `tol` that is not finite and `> 0`,
+    /// [`Error::NonFinite`] for a non-finite `q`.
+    ///
+    /// ```
+    /// use ballcurve::{Curve, glam::DVec2};
+    /// // y = 4t(1 − t) over x = t: the top (½, 1) is nearest to (½, 2), at distance 1.
+    /// let c = Curve::bezier(&[DVec2::new(0.0, 0.0), DVec2::new(0.5, 2.0), DVec2::new(1.0, 0.0)])?;
+    /// let (t, d) = c.nearest(DVec2::new(0.5, 2.0), 1e-12)?;
+    /// assert!((t - 0.5).abs() < 1e-9 && (d - 1.0).abs() <= 1e-12);
+    /// assert!(c.nearest(DVec2::new(0.5, 2.0), 0.0).is_err());
+    /// # Ok::<(), ballcurve::Error>(())
+    /// ```
+    pub fn nearest(&self, q: P, tol: f64) -> Result<(f64, f64), Error> {
+        let tol = check_tol("tol", tol)?;
+        let q = check_point("q", q.to_f64v())?;
+        Ok(nearest_bez(&Bez::from_points(self.bezier_points()), q, tol))
+    }
+}

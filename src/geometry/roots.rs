@@ -1,0 +1,650 @@
+//! The shared root finder: scalar polynomials in Bernstein form on `[0, 1]`, root isolation by
+//! subdivision with the variation-diminishing sign test, and a safeguarded Newton refinement.
+//!
+//! Every geometry operation that needs the zeros of a polynomial (extrema: a hodograph
+//! coordinate; inflections: `x′y″ − y′x″`; nearest point: `(p − q)·p′`; line crossings: the
+//! signed distance) builds a [`Bernstein`] polynomial — products, sums, derivatives are exact
+//! in form, and each carries a **running bound `err` on the absolute error of its
+//! coefficients** — and calls [`roots`].
+//!
+//! **Isolation** (Lane–Riesenfeld subdivision): `p(t) = Σ cᵢ Bᵢᵏ(t)` on an interval lies in the
+//! convex hull of its coefficients, and has at most as many roots in the open interval as the
+//! sequence `cᵢ` has sign changes (Descartes' rule in Bernstein form, the variation-diminishing
+//! property). A coefficient is *certain* when `|cᵢ| > err`: then its sign is that of the exact
+//! polynomial's coefficient. An interval is
+//! - discarded when every coefficient is certain with one sign (no root, even for the exact
+//!   polynomial);
+//! - *isolating* when every coefficient is certain with exactly one sign change: exactly one
+//!   simple root, refined by Newton's method safeguarded by bisection on the bracket;
+//! - *flat* when every coefficient is within `err` of 0: `|p| ≤ err` on the whole interval, so
+//!   every point of it is a root within rounding (a cluster);
+//! - otherwise halved (de Casteljau at ½), down to a width of `2⁻⁴⁴`, below which it is a
+//!   cluster too.
+//!
+//! A coefficient `c₀` (or `cₖ`) within `err` of 0 at an end of an interval, with all the others
+//! clearly nonzero (beyond `(k + 1)·err`), is a simple root at that end within rounding: it is reported and divided out
+//! (`p = t·q`, *deflation*), so simple roots at `0`, `1` and the split points cost nothing
+//! extra (a multiple root there has `c₁` uncertain too and is found as a cluster). Adjacent clusters merge; each cluster
+//! reports one parameter, the point of smallest `|p|` among its ends, its middle and the root
+//! of `p′` in it (a double root is found as the simple root of `p′`).
+//!
+//! **Guarantee**: every root of the exact polynomial in `[0, 1]` lies in a discarded-free part,
+//! so it is reported — as an isolated root (refined to a few ulps), or inside a cluster whose
+//! reported parameter is within the cluster's width of it (a cluster is where `|p|` is below the
+//! rounding bound `err`: roots closer together than that are not distinguishable from the
+//! coefficients and come out once). A polynomial with every coefficient within `err` of 0
+//! *vanishes* ([`RootSet::vanishes`]); no roots are listed for it.
+
+use super::fixed::FixedVec;
+
+/// Largest number of coefficients (degree `≤ 48`: `|p(t) − q|²` of a degree-24 curve).
+pub(crate) const MAX_COEFFS: usize = 49;
+
+/// Unit roundoff `2⁻⁵³`.
+pub(crate) const U: f64 = f64::EPSILON * 0.5;
+
+/// Subdivision stops at this interval width (`2⁻⁴⁴ ≈ 5.7e−14`); narrower undecided intervals
+/// are clusters.
+pub(crate) const MIN_WIDTH: f64 = 1.0 / (1u64 << 44) as f64;
+
+/// At most this many intervals are visited per call; after that, undecided intervals are
+/// clusters (a guard against pathological inputs; ordinary inputs visit far fewer).
+pub(crate) const BUDGET: usize = 4096;
+
+/// A polynomial `p(t) = Σᵢ cᵢ Bᵢᵏ(t)` of degree `k ≤ 48` in Bernstein form, with a bound `err` on
+/// the absolute error of every coefficient (the exact polynomial has coefficients within `err`
+/// of `cᵢ`).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Bernstein {
+    k: usize,
+    c: [f64; MAX_COEFFS],
+    err: f64,
+}
+
+/// How the sign test classifies an interval.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Class {
+    /// Every coefficient certainly `> 0`: `p > 0`.
+    Positive,
+    /// Every coefficient certainly `< 0`: `p < 0`.
+    Negative,
+    /// Every coefficient certain, exactly one sign change: exactly one simple root inside.
+    OneRoot,
+    /// Every coefficient within `err` of 0: `|p| ≤ err`.
+    Flat,
+    /// None of the above: subdivide.
+    Unknown,
+}
+
+/// `C(k, i)`, `i = 0..=k`, exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`).
+#[inline]
+fn binomials(k: usize) -> [f64; MAX_COEFFS] {
+    let mut b = [0.0; MAX_COEFFS];
+    let mut c: u64 = 1;
+    for (i, x) in b.iter_mut().enumerate().take(k + 1) {
+        *x = c as f64;
+        c = c * (k - i) as u64 / (i as u64 + 1);
+    }
+    b
+}
+
+/// `γ(m) = m·u/(1 − m·u)`, rounded up generously.
+#[inline]
+fn gamma(m: usize) -> f64 {
+    1.01 * m as f64 * U
+}
+
+impl Bernstein {
+    /// The polynomial with coefficients `c` (`1 ≤ len ≤ 49`) and coefficient error bound `err`.
+    #[inline]
+    pub(crate) fn new(c: &[f64], err: f64) -> Self {
+        let len = c.len().clamp(1, MAX_COEFFS);
+        let mut a = [0.0; MAX_COEFFS];
+        a[..len.min(c.len())].copy_from_slice(&c[..len.min(c.len())]);
+        Bernstein {
+            k: len - 1,
+            c: a,
+            err,
+        }
+    }
+
+    /// The polynomial from a closure `i ↦ (cᵢ, error bound of cᵢ)`, `i = 0..=k`.
+    #[inline]
+    pub(crate) fn from_fn(k: usize, mut f: impl FnMut(usize) -> (f64, f64)) -> Self {
+        let k = k.min(MAX_COEFFS - 1);
+        let mut c = [0.0; MAX_COEFFS];
+        let mut err: f64 = 0.0;
+        for (i, x) in c.iter_mut().enumerate().take(k + 1) {
+            let (v, e) = f(i);
+            *x = v;
+            err = err.max(e);
+        }
+        Bernstein { k, c, err }
+    }
+
+    /// The degree `k`.
+    #[inline(always)]
+    pub(crate) fn degree(&self) -> usize {
+        self.k
+    }
+
+    /// The `k + 1` coefficients.
+    #[inline(always)]
+    pub(crate) fn coeffs(&self) -> &[f64] {
+        &self.c[..=self.k]
+    }
+
+    /// The coefficient error bound.
+    #[inline(always)]
+    pub(crate) fn err(&self) -> f64 {
+        self.err
+    }
+
+    /// `maxᵢ |cᵢ|` (a bound of `|p|` on `[0, 1]`, convex hull property).
+    #[inline]
+    pub(crate) fn max_abs(&self) -> f64 {
+        self.coeffs().iter().fold(0.0, |m: f64, x| m.max(x.abs()))
+    }
+
+    /// `minᵢ cᵢ` (a lower bound of `p` on `[0, 1]`).
+    #[inline]
+    pub(crate) fn min_coeff(&self) -> f64 {
+        self.coeffs().iter().fold(f64::INFINITY, |m: f64, &x| m.min(x))
+    }
+
+    /// `p(t)` (Volk–Schumaker Horner, `O(k)`).
+    #[inline]
+    pub(crate) fn eval(&self, t: f64) -> f64 {
+        crate::eval::horner_unchecked(self.coeffs(), t)
+    }
+
+    /// `(p(t), p′(t))` by de Casteljau (the last level's two values give the derivative).
+    pub(crate) fn eval_with_deriv(&self, t: f64) -> (f64, f64) {
+        let k = self.k;
+        if k == 0 {
+            return (self.c[0], 0.0);
+        }
+        let mut w = self.c;
+        for level in 1..k {
+            for i in 0..=k - level {
+                w[i] += t * (w[i + 1] - w[i]);
+            }
+        }
+        (w[0] + t * (w[1] - w[0]), k as f64 * (w[1] - w[0]))
+    }
+
+    /// The derivative `p′ = k Σ (cᵢ₊₁ − cᵢ) Bᵢᵏ⁻¹` (degree `k − 1`; the zero constant for `k = 0`).
+    pub(crate) fn deriv(&self) -> Self {
+        let k = self.k;
+        if k == 0 {
+            return Bernstein::new(&[0.0], 0.0);
+        }
+        let kf = k as f64;
+        let mut c = [0.0; MAX_COEFFS];
+        for (i, x) in c.iter_mut().enumerate().take(k) {
+            *x = kf * (self.c[i + 1] - self.c[i]);
+        }
+        let d = Bernstein {
+            k: k - 1,
+            c,
+            err: 0.0,
+        };
+        // Each input error enters twice, times k; a subtraction and a product round.
+        let err = 2.0 * kf * self.err + gamma(2) * d.max_abs();
+        Bernstein { err, ..d }
+    }
+
+    /// The product `p·q` (degree `k + l ≤ 48`): `(pq)ₘ = Σ_{i+j=m} C(k,i)C(l,j)/C(k+l,m) pᵢ qⱼ`.
+    /// The weights of each `m` are positive and sum to 1, so the error is at most
+    /// `‖p‖·err_q + ‖q‖·err_p + err_p·err_q` plus `γ(k+l+4)·‖p‖·‖q‖` of rounding.
+    pub(crate) fn mul(&self, o: &Self) -> Self {
+        let (k, l) = (self.k, o.k);
+        let m = (k + l).min(MAX_COEFFS - 1);
+        let (bk, bl, bm) = (binomials(k), binomials(l), binomials(k + l));
+        let mut c = [0.0; MAX_COEFFS];
+        for i in 0..=k {
+            let a = self.c[i] * bk[i];
+            for j in 0..=l.min(m - i) {
+                c[i + j] += a * o.c[j] * bl[j];
+            }
+        }
+        for (x, b) in c.iter_mut().zip(bm.iter()).take(m + 1) {
+            *x /= *b;
+        }
+        let (pa, pb) = (self.max_abs(), o.max_abs());
+        // The weighted sums above are formed as Σ (C(k,i)pᵢ)(C(l,j)qⱼ) / C(k+l,m): the same
+        // terms, so the same relative rounding bound (the binomials are exact).
+        let err = pa * o.err + pb * self.err + self.err * o.err + gamma(m + 4) * pa * pb;
+        Bernstein { k: m, c, err }
+    }
+
+    /// `p + s·q` for polynomials of the same degree (`s = ±1` or any factor).
+    pub(crate) fn add_scaled(&self, o: &Self, s: f64) -> Self {
+        debug_assert_eq!(self.k, o.k);
+        let mut c = self.c;
+        for (x, y) in c.iter_mut().zip(o.c.iter()).take(self.k + 1) {
+            *x += s * *y;
+        }
+        let sa = s.abs();
+        let err = self.err + sa * o.err + gamma(2) * (self.max_abs() + sa * o.max_abs());
+        Bernstein {
+            k: self.k,
+            c,
+            err,
+        }
+    }
+
+    /// The two halves on `[0, ½]` and `[½, 1]`, each reparametrised to `[0, 1]` (de Casteljau
+    /// at ½: each level's values are midpoints, one rounding of at most `u·max|c|` each).
+    #[inline]
+    pub(crate) fn split_half(&self) -> (Self, Self) {
+        let k = self.k;
+        let mut w = self.c;
+        let mut left = [0.0; MAX_COEFFS];
+        let mut right = [0.0; MAX_COEFFS];
+        left[0] = w[0];
+        right[k] = w[k];
+        for level in 1..=k {
+            for i in 0..=k - level {
+                w[i] = 0.5 * (w[i] + w[i + 1]);
+            }
+            left[level] = w[0];
+            right[k - level] = w[k - level];
+        }
+        let err = self.err + gamma(k) * (self.max_abs() + self.err);
+        (
+            Bernstein { k, c: left, err },
+            Bernstein { k, c: right, err },
+        )
+    }
+
+    /// Divides out a root at 0: with `c₀` replaced by 0 (a change of at most `|c₀|`, within
+    /// `err` when the caller checked), `p = t·q`, `qᵢ = cᵢ₊₁·k/(i + 1)`.
+    fn deflate_start(&self) -> Self {
+        let k = self.k;
+        let kf = k as f64;
+        let mut c = [0.0; MAX_COEFFS];
+        for (i, x) in c.iter_mut().enumerate().take(k) {
+            *x = self.c[i + 1] * (kf / (i + 1) as f64);
+        }
+        let q = Bernstein {
+            k: k - 1,
+            c,
+            err: 0.0,
+        };
+        let err = kf * self.err + gamma(2) * q.max_abs();
+        Bernstein { err, ..q }
+    }
+
+    /// Divides out a root at 1: `p = (1 − t)·q`, `qᵢ = cᵢ·k/(k − i)`.
+    fn deflate_end(&self) -> Self {
+        let k = self.k;
+        let kf = k as f64;
+        let mut c = [0.0; MAX_COEFFS];
+        for (i, x) in c.iter_mut().enumerate().take(k) {
+            *x = self.c[i] * (kf / (k - i) as f64);
+        }
+        let q = Bernstein {
+            k: k - 1,
+            c,
+            err: 0.0,
+        };
+        let err = kf * self.err + gamma(2) * q.max_abs();
+        Bernstein { err, ..q }
+    }
+
+    /// The sign test (module docs).
+    pub(crate) fn classify(&self) -> Class {
+        let e = self.err;
+        let (mut pos, mut neg, mut changes) = (0usize, 0usize, 0usize);
+        let mut last = 0i8;
+        for &x in self.coeffs() {
+            let s = if x > e {
+                1
+            } else if x < -e {
+                -1
+            } else if x.is_nan() {
+                return Class::Unknown;
+            } else {
+                0
+            };
+            match s {
+                1 => pos += 1,
+                -1 => neg += 1,
+                _ => {}
+            }
+            if s != 0 {
+                if last != 0 && s != last {
+                    changes += 1;
+                }
+                last = s;
+            }
+        }
+        let len = self.k + 1;
+        if pos == len {
+            Class::Positive
+        } else if neg == len {
+            Class::Negative
+        } else if pos + neg == 0 {
+            Class::Flat
+        } else if pos + neg == len && changes == 1 {
+            Class::OneRoot
+        } else {
+            Class::Unknown
+        }
+    }
+
+    /// The root in `(0, 1)` of a polynomial with `c₀` and `cₖ` of certain opposite signs
+    /// ([`Class::OneRoot`]): Newton's method from the crossing of the chord `c₀ → cₖ`,
+    /// safeguarded by the bracket (a step outside it, or three steps that fail to halve it,
+    /// are replaced by bisection), until the step or the bracket is below a few ulps of `t`.
+    pub(crate) fn refine_root(&self) -> f64 {
+        let k = self.k;
+        let neg_at_a = self.c[0] < 0.0;
+        let (mut a, mut b) = (0.0f64, 1.0f64);
+        let (c0, ck) = (self.c[0], self.c[k]);
+        let mut x = c0 / (c0 - ck);
+        if !(x > 0.0 && x < 1.0) {
+            x = 0.5;
+        }
+        let mut width = 1.0;
+        let mut stall = 0;
+        for _ in 0..128 {
+            let (f, df) = self.eval_with_deriv(x);
+            if f == 0.0 {
+                return x;
+            }
+            if (f < 0.0) == neg_at_a {
+                a = x;
+            } else {
+                b = x;
+            }
+            let small = 2.0 * f64::EPSILON * x.abs().max(f64::MIN_POSITIVE);
+            if b - a <= small {
+                return 0.5 * (a + b);
+            }
+            let mut nx = x - f / df;
+            if b - a > 0.5 * width {
+                stall += 1;
+            } else {
+                stall = 0;
+                width = b - a;
+            }
+            if !(nx > a && nx < b) || stall >= 3 {
+                nx = 0.5 * (a + b);
+                stall = 0;
+                width = b - a;
+            }
+            if (nx - x).abs() <= small {
+                return nx;
+            }
+            x = nx;
+        }
+        x
+    }
+}
+
+/// The sign change of `f` in `[a, b]` (`f(a) < 0` when `neg_at_a`) by bisection, to adjacent
+/// floats.
+fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, neg_at_a: bool) -> f64 {
+    for _ in 0..128 {
+        let m = 0.5 * (a + b);
+        if m <= a || m >= b {
+            break;
+        }
+        let v = f(m);
+        if v == 0.0 {
+            return m;
+        }
+        if (v < 0.0) == neg_at_a {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    0.5 * (a + b)
+}
+
+/// The roots of a polynomial on `[0, 1]` ([`roots`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RootSet {
+    /// Ascending, in `[0, 1]`, end points included when they are roots.
+    pub(crate) roots: FixedVec<f64, MAX_COEFFS>,
+    /// The polynomial is within its error bound of 0 on all of `[0, 1]` (no roots listed).
+    pub(crate) vanishes: bool,
+}
+
+/// The collector of [`roots`]: isolated roots and merged clusters, in ascending order.
+struct Collector {
+    out: FixedVec<f64, MAX_COEFFS>,
+    /// The whole polynomial on `[0, 1]`, and its derivative.
+    poly: Bernstein,
+    deriv: Bernstein,
+    /// A pending cluster `(lo, hi, best t, |p(best t)|)`.
+    cluster: Option<(f64, f64, f64, f64)>,
+    visits: usize,
+}
+
+impl Collector {
+    fn push(&mut self, t: f64) {
+        if self.out.last() != Some(&t) {
+            self.out.push(t);
+        }
+    }
+
+    /// Ends the pending cluster `[a, b]`: its parameter is — when the derivative of the whole
+    /// polynomial changes sign across it — the root of `p′` there (by bisection on `p′`, well
+    /// conditioned at a double root of `p`), else — when `p` changes sign across it (an odd
+    /// multiplicity) — a sign change of `p` (bisection), else the best point found in it.
+    fn flush(&mut self) {
+        if let Some((a, b, t, _)) = self.cluster.take() {
+            let (da, db) = (self.deriv.eval(a), self.deriv.eval(b));
+            let (pa, pb) = (self.poly.eval(a), self.poly.eval(b));
+            let t = if b > a && da * db < 0.0 {
+                bisect(|x| self.deriv.eval(x), a, b, da < 0.0)
+            } else if b > a && pa * pb < 0.0 {
+                bisect(|x| self.poly.eval(x), a, b, pa < 0.0)
+            } else {
+                t
+            };
+            self.push(t);
+        }
+    }
+
+    fn root(&mut self, t: f64) {
+        self.flush();
+        self.push(t);
+    }
+
+    fn cluster(&mut self, lo: f64, hi: f64, t: f64, v: f64) {
+        match &mut self.cluster {
+            Some(c) if c.1 >= lo => {
+                c.1 = c.1.max(hi);
+                if v < c.3 {
+                    c.2 = t;
+                    c.3 = v;
+                }
+            }
+            _ => {
+                self.flush();
+                self.cluster = Some((lo, hi, t, v));
+            }
+        }
+    }
+
+    /// Reports the cluster `[lo, hi]` of `p` (local parameter on `[0, 1]`).
+    fn cluster_of(&mut self, p: &Bernstein, lo: f64, hi: f64) {
+        let w = hi - lo;
+        let k = p.degree();
+        let mut best = (lo, p.coeffs()[0].abs());
+        let mut consider = |s: f64, v: f64| {
+            if v < best.1 {
+                best = (lo + w * s, v);
+            }
+        };
+        consider(1.0, p.coeffs()[k].abs());
+        consider(0.5, p.eval(0.5).abs());
+        if k >= 2 {
+            let d = p.deriv();
+            if d.classify() == Class::OneRoot {
+                let s = d.refine_root();
+                consider(s, p.eval(s).abs());
+            }
+        }
+        self.cluster(lo, hi, best.0, best.1);
+    }
+
+    fn visit(&mut self, p: &Bernstein, lo: f64, hi: f64) {
+        self.visits += 1;
+        let mut p = *p;
+        // Roots at the ends (within rounding): report and divide out.
+        let mut end_roots = 0;
+        let mut start_root = false;
+        while p.k >= 1 {
+            let (e, k) = (p.err, p.k);
+            // Every other coefficient beyond (k + 1)·err: the quotient is certain everywhere
+            // (its coefficients are cᵢ₊₁·k/(i + 1), its error bound k·err).
+            let clear = |r: core::ops::Range<usize>| {
+                p.c[r].iter().all(|x| x.abs() > (k + 1) as f64 * e)
+            };
+            if p.c[0].abs() <= e && clear(1..k + 1) {
+                if !start_root {
+                    self.cluster(lo, lo, lo, 0.0);
+                    start_root = true;
+                }
+                p = p.deflate_start();
+            } else if p.c[k].abs() <= e && clear(0..k) {
+                end_roots += 1;
+                p = p.deflate_end();
+            } else {
+                break;
+            }
+        }
+        match p.classify() {
+            Class::Positive | Class::Negative => {}
+            Class::Flat => self.cluster_of(&p, lo, hi),
+            Class::OneRoot => {
+                let s = p.refine_root();
+                self.root(lo + (hi - lo) * s);
+            }
+            Class::Unknown => {
+                if hi - lo <= MIN_WIDTH || self.visits >= BUDGET {
+                    self.cluster_of(&p, lo, hi);
+                } else {
+                    let mid = 0.5 * (lo + hi);
+                    let (l, r) = p.split_half();
+                    self.visit(&l, lo, mid);
+                    self.visit(&r, mid, hi);
+                }
+            }
+        }
+        if end_roots > 0 {
+            self.cluster(hi, hi, hi, 0.0);
+        }
+    }
+}
+
+/// Every root of `p` in `[0, 1]`, ascending (module docs: isolation, clusters, guarantee).
+pub(crate) fn roots(p: &Bernstein) -> RootSet {
+    let mut c = Collector {
+        out: FixedVec::new(),
+        poly: *p,
+        deriv: p.deriv(),
+        cluster: None,
+        visits: 0,
+    };
+    if p.classify() == Class::Flat {
+        return RootSet {
+            roots: c.out,
+            vanishes: true,
+        };
+    }
+    c.visit(p, 0.0, 1.0);
+    c.flush();
+    RootSet {
+        roots: c.out,
+        vanishes: false,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `Π (t − rᵢ)` in Bernstein form, as a product of exact linear factors.
+    fn product(rs: &[f64]) -> Bernstein {
+        rs.iter().fold(Bernstein::new(&[1.0], 0.0), |p, &r| {
+            p.mul(&Bernstein::new(&[-r, 1.0 - r], 0.0))
+        })
+    }
+
+    fn found(p: &Bernstein) -> Vec<f64> {
+        roots(p).roots.to_vec()
+    }
+
+    #[test]
+    fn simple_roots_of_a_product() {
+        let rs = [0.1, 0.25, 0.5, 0.9];
+        let got = found(&product(&rs));
+        assert_eq!(got.len(), 4, "{got:?}");
+        for (g, r) in got.iter().zip(rs) {
+            assert!((g - r).abs() < 1e-15, "{g} vs {r}");
+        }
+    }
+
+    #[test]
+    fn double_root_once() {
+        let got = found(&product(&[0.3, 0.3]));
+        assert_eq!(got.len(), 1, "{got:?}");
+        assert!((got[0] - 0.3).abs() < 1e-12, "{got:?}");
+    }
+
+    #[test]
+    fn roots_at_and_near_the_ends() {
+        let got = found(&product(&[0.0, 1.0]));
+        assert_eq!(got, vec![0.0, 1.0]);
+        let got = found(&product(&[1e-12, 1.0 - 1e-12]));
+        assert_eq!(got.len(), 2, "{got:?}");
+        assert!((got[0] - 1e-12).abs() < 1e-24, "{got:?}");
+        assert!((got[1] - (1.0 - 1e-12)).abs() < 2e-16, "{got:?}");
+    }
+
+    #[test]
+    fn clustered_double_and_triple_roots() {
+        // A double root at a split point, and one next to a simple root.
+        let got = found(&product(&[0.5, 0.5]));
+        assert_eq!(got.len(), 1, "{got:?}");
+        assert!((got[0] - 0.5).abs() < 1e-12, "{got:?}");
+        // Two roots 1e-9 apart: below the rounding resolution of the coefficients, one
+        // parameter within 1e-9 of both, or both to 1e-12.
+        let (a, b) = (0.5, 0.5 + 1e-9);
+        let got = found(&product(&[a, b]));
+        match got.len() {
+            1 => assert!((got[0] - a).abs() <= 1e-9 && (got[0] - b).abs() <= 1e-9, "{got:?}"),
+            2 => assert!((got[0] - a).abs() < 1e-12 && (got[1] - b).abs() < 1e-12, "{got:?}"),
+            _ => panic!("{got:?}"),
+        }
+        let got = found(&product(&[0.2, 0.7, 0.7, 0.7]));
+        assert_eq!(got.len(), 2, "{got:?}");
+        assert!((got[0] - 0.2).abs() < 1e-14 && (got[1] - 0.7).abs() < 1e-5, "{got:?}");
+    }
+
+    #[test]
+    fn wilkinson_like() {
+        // Π (t − j/21), j = 1..=20: 20 simple, evenly spaced roots (degree 20).
+        let rs: Vec<f64> = (1..=20).map(|j| j as f64 / 21.0).collect();
+        let got = found(&product(&rs));
+        assert_eq!(got.len(), 20, "{got:?}");
+        for (g, r) in got.iter().zip(&rs) {
+            assert!((g - r).abs() < 1e-10, "{g} vs {r}");
+        }
+    }
+
+    #[test]
+    fn vanishing_and_rootless() {
+        assert!(roots(&Bernstein::new(&[0.0, 0.0, 0.0], 0.0)).vanishes);
+        let r = roots(&Bernstein::new(&[1.0, -0.5, 1.0], 0.0));
+        assert!(!r.vanishes);
+        assert!(r.roots.is_empty());
+    }
+}
