@@ -115,7 +115,9 @@ impl<P: GeoPoint> Curve<P> {
     /// distance error: the returned distance `d = |p(t) − q|` (measured at the returned `t`,
     /// so the returned point is at that distance up to the rounding of evaluation) satisfies
     /// `d − tol ≤ min_{s∈[0,1]} |p(s) − q| ≤ d`. It is never a local minimum that is farther
-    /// than the global one by more than `tol`.
+    /// than the global one by more than `tol`. The parameter is what achieves that distance:
+    /// near a minimum the distance is flat, so `t` itself is only as close to the exact
+    /// minimizer as `|d(t) − d(t*)| ≤ tol` implies (about `√(2·tol/d″)`).
     ///
     /// **Method**: `D(t) = |p(t) − q|²` in Bernstein form (degree `2n`, from the Bézier polygon
     /// `V = P·M`); its derivative `D′ = 2 (p − q)·p′` (degree `2n − 1`) vanishes at every
@@ -135,7 +137,7 @@ impl<P: GeoPoint> Curve<P> {
     /// // y = 4t(1 − t) over x = t: the top (½, 1) is nearest to (½, 2), at distance 1.
     /// let c = Curve::bezier(&[DVec2::new(0.0, 0.0), DVec2::new(0.5, 2.0), DVec2::new(1.0, 0.0)])?;
     /// let (t, d) = c.nearest(DVec2::new(0.5, 2.0), 1e-12)?;
-    /// assert!((t - 0.5).abs() < 1e-9 && (d - 1.0).abs() <= 1e-12);
+    /// assert!((d - 1.0).abs() <= 1e-12 && (t - 0.5).abs() < 1e-5);
     /// assert!(c.nearest(DVec2::new(0.5, 2.0), 0.0).is_err());
     /// # Ok::<(), ballcurve::Error>(())
     /// ```
