@@ -30,7 +30,7 @@ pub(crate) fn hodograph_coord<V: Vector>(b: &Bez<V>, k: usize) -> Option<Bernste
 
 /// The parameters in `(0, 1)` where coordinate `k`'s derivative vanishes (ascending; none for a
 /// constant coordinate).
-fn coord_extrema<V: Vector>(b: &Bez<V>, k: usize, mut f: impl FnMut(f64)) {
+pub(crate) fn coord_extrema<V: Vector>(b: &Bez<V>, k: usize, mut f: impl FnMut(f64)) {
     if let Some(h) = hodograph_coord(b, k) {
         let r = roots(&h);
         if !r.vanishes {

@@ -1,0 +1,496 @@
+//! Intersections of planar curves: with a line (roots of the signed distance), with another
+//! curve and with itself (subdivision of x/y-monotone pieces with a Newton finish).
+
+use glam::DVec2;
+
+use super::bbox::coord_extrema;
+use super::bezier::Bez;
+use super::nearest::nearest_bez;
+use super::roots::{roots, Bernstein, U};
+use super::{check_point, check_tol, FixedVec, Planar};
+use crate::curve::Curve;
+use crate::error::Error;
+
+/// Capacity of [`Curve::intersect_line`]: a degree-`n` curve meets a line at most `n ≤ 24`
+/// times (or lies on it).
+pub const LINE_CAPACITY: usize = 24;
+
+/// Capacity of [`Curve::intersect`]: two curves of degrees `n, m ≤ 24` meet at most `n·m ≤ 576`
+/// times (Bézout) unless they overlap.
+pub const INTERSECTION_CAPACITY: usize = 576;
+
+/// Capacity of [`Curve::self_intersections`]: a degree-`n` curve has at most
+/// `(n − 1)(n − 2)/2 ≤ 253` double points.
+pub const SELF_INTERSECTION_CAPACITY: usize = 256;
+
+/// Pairs of pieces are subdivided until both control boxes are below
+/// `max(tol/2, 2⁻²⁰·size)` (then a Newton finish), at most this deep.
+const MAX_DEPTH: u32 = 160;
+/// Relative leaf size (of the larger curve's box diagonal).
+const LEAF_LEVEL: f64 = 1.0 / (1u64 << 20) as f64;
+/// A pair of pieces with more leaves than this shares a piece of positive length (overlap).
+const LEAF_BUDGET: usize = 2048;
+/// Parameter window within which two solutions may be one (see [`Search::same`]).
+const SAME_WINDOW: f64 = 1.0 / (1u64 << 16) as f64;
+
+// ------------------------------------------------------------------------------------------
+// Line
+// ------------------------------------------------------------------------------------------
+
+/// The signed distance to the line through `a` with direction `d`, times `|d|`:
+/// `d × (Vᵢ − a)` as a Bernstein polynomial of the curve's degree. Rounding: the differences,
+/// the direction, the two products and their difference, at most `5u·(|dₓ||wᵧ| + |dᵧ||wₓ|)`.
+fn line_distance(b: &Bez<DVec2>, a: DVec2, d: DVec2) -> Bernstein {
+    let v = b.points();
+    Bernstein::from_fn(b.degree(), |i| {
+        let w = v[i] - a;
+        let c = d.x * w.y - d.y * w.x;
+        (c, 5.05 * U * (d.x.abs() * w.y.abs() + d.y.abs() * w.x.abs()))
+    })
+}
+
+// ------------------------------------------------------------------------------------------
+// Curve–curve
+// ------------------------------------------------------------------------------------------
+
+/// A solution `(t, u, |p(t) − r(u)|)`.
+type Hit = (f64, f64, f64);
+
+/// The split parameters of `b` into x- and y-monotone pieces: `0`, the extrema, `1`.
+fn monotone_cuts(b: &Bez<DVec2>) -> FixedVec<f64, 50> {
+    let mut cuts: FixedVec<f64, 50> = FixedVec::new();
+    cuts.push(0.0);
+    for k in 0..2 {
+        coord_extrema(b, k, |t| {
+            cuts.push(t);
+        });
+    }
+    cuts.push(1.0);
+    cuts.as_mut_slice().sort_unstable_by(f64::total_cmp);
+    let mut last = f64::NEG_INFINITY;
+    cuts.retain(|&t| {
+        let keep = t - last > 1e-12 || t == 1.0 && last < 1.0;
+        if keep {
+            last = t;
+        }
+        keep
+    });
+    if cuts.len() >= 2 {
+        let n = cuts.len();
+        cuts.as_mut_slice()[n - 1] = 1.0;
+    }
+    cuts
+}
+
+/// At most one intersection of the two pieces: every hodograph difference of one crosses every
+/// one of the other with the same strict sign. Then `p′ × r′` never vanishes, no chord of one
+/// is parallel to a chord of the other, and two intersection points would give a common chord.
+fn at_most_one(pa: &Bez<DVec2>, pb: &Bez<DVec2>) -> bool {
+    let (va, vb) = (pa.points(), pb.points());
+    let mut sign = 0.0;
+    for wa in va.windows(2) {
+        let da = wa[1] - wa[0];
+        for wb in vb.windows(2) {
+            let db = wb[1] - wb[0];
+            let c = da.x * db.y - da.y * db.x;
+            let bound = 4.0 * U * (da.x.abs() * db.y.abs() + da.y.abs() * db.x.abs());
+            if !(c.abs() > bound) {
+                return false;
+            }
+            let s = c.signum();
+            if sign == 0.0 {
+                sign = s;
+            } else if s != sign {
+                return false;
+            }
+        }
+    }
+    sign != 0.0
+}
+
+/// The search over pairs of pieces of `a` and `b` (equal for self-intersections).
+struct Search<'a> {
+    a: &'a Bez<DVec2>,
+    b: &'a Bez<DVec2>,
+    ha: Bez<DVec2>,
+    hb: Bez<DVec2>,
+    tol: f64,
+    /// Rounding margin of the box test.
+    margin: f64,
+    /// Box size at which a pair is a leaf.
+    leaf: f64,
+    leaves: usize,
+    overlap: bool,
+    out: FixedVec<Hit, INTERSECTION_CAPACITY>,
+}
+
+impl<'a> Search<'a> {
+    fn new(a: &'a Bez<DVec2>, b: &'a Bez<DVec2>, tol: f64) -> Self {
+        let scale = a.max_abs().max(b.max_abs());
+        let diag = |c: &Bez<DVec2>| {
+            let (lo, hi) = c.control_box();
+            (hi - lo).length()
+        };
+        let size = diag(a).max(diag(b));
+        let deg = (a.degree() + b.degree() + 2) as f64;
+        Search {
+            a,
+            b,
+            ha: a.hodograph(),
+            hb: b.hodograph(),
+            tol,
+            margin: 4.0 * deg * MAX_DEPTH as f64 * U * scale,
+            leaf: (0.5 * tol).max(LEAF_LEVEL * size),
+            leaves: 0,
+            overlap: false,
+            out: FixedVec::new(),
+        }
+    }
+
+    /// `|p(t) − r(u)|`.
+    fn gap(&self, t: f64, u: f64) -> f64 {
+        (self.a.eval(t) - self.b.eval(u)).length()
+    }
+
+    /// Newton's method on `p(t) − r(u) = 0` from `(t, u)`, kept inside the rectangle `ta × tb`
+    /// widened by a quarter on each side: the iterate of smallest gap, if that is `≤ tol`.
+    fn newton(&self, mut t: f64, mut u: f64, ta: (f64, f64), tb: (f64, f64)) -> Option<Hit> {
+        let (wa, wb) = (0.25 * (ta.1 - ta.0), 0.25 * (tb.1 - tb.0));
+        let (t_lo, t_hi) = ((ta.0 - wa).max(0.0), (ta.1 + wa).min(1.0));
+        let (u_lo, u_hi) = ((tb.0 - wb).max(0.0), (tb.1 + wb).min(1.0));
+        let mut best: Option<Hit> = None;
+        let mut last = false;
+        for _ in 0..48 {
+            let f = self.a.eval(t) - self.b.eval(u);
+            let g = f.length();
+            if best.is_none_or(|b| g < b.2) {
+                best = Some((t, u, g));
+            }
+            if g == 0.0 || last {
+                break;
+            }
+            let (pa, rb) = (self.ha.eval(t), self.hb.eval(u));
+            // [p′  −r′] (dt, du) = −f, by Cramer's rule.
+            let det = rb.x * pa.y - pa.x * rb.y;
+            if det == 0.0 || !det.is_finite() {
+                break;
+            }
+            let dt = (f.x * rb.y - rb.x * f.y) / det;
+            let du = (pa.y * f.x - pa.x * f.y) / det;
+            t += dt;
+            u += du;
+            if !(t >= t_lo && t <= t_hi && u >= u_lo && u <= u_hi) {
+                break;
+            }
+            last = dt.abs() <= 4.0 * f64::EPSILON && du.abs() <= 4.0 * f64::EPSILON;
+        }
+        best.filter(|b| b.2 <= self.tol)
+    }
+
+    /// Two solutions are one when their parameters are within [`SAME_WINDOW`] and the gap
+    /// stays `≤ tol` along the straight parameter segment between them (seven samples): e.g.
+    /// the points a tangency's leaves converge to.
+    fn same(&self, x: &Hit, y: &Hit) -> bool {
+        if (x.0 - y.0).abs() > SAME_WINDOW || (x.1 - y.1).abs() > SAME_WINDOW {
+            return false;
+        }
+        (1..8).all(|k| {
+            let s = k as f64 / 8.0;
+            self.gap(x.0 + s * (y.0 - x.0), x.1 + s * (y.1 - x.1)) <= self.tol
+        })
+    }
+
+    fn push(&mut self, x: Hit) {
+        let mut dup = None;
+        for (i, y) in self.out.iter().enumerate() {
+            if self.same(&x, y) {
+                dup = Some(i);
+                break;
+            }
+        }
+        match dup {
+            Some(i) => {
+                let y = &mut self.out.as_mut_slice()[i];
+                if x.2 < y.2 {
+                    *y = x;
+                }
+            }
+            None => {
+                self.out.push(x);
+            }
+        }
+    }
+
+    /// Subdivision of the pair `pa` (parameters `ta` of `a`) × `pb` (`tb` of `b`).
+    fn visit(&mut self, pa: &Bez<DVec2>, ta: (f64, f64), pb: &Bez<DVec2>, tb: (f64, f64), depth: u32) {
+        if self.overlap {
+            return;
+        }
+        let ((alo, ahi), (blo, bhi)) = (pa.control_box(), pb.control_box());
+        let m = self.margin;
+        if alo.x > bhi.x + m || blo.x > ahi.x + m || alo.y > bhi.y + m || blo.y > ahi.y + m {
+            return;
+        }
+        let (sa, sb) = ((ahi - alo).length(), (bhi - blo).length());
+        let mid = |r: (f64, f64)| 0.5 * (r.0 + r.1);
+        let small = sa.max(sb) <= self.leaf || depth >= MAX_DEPTH;
+        if at_most_one(pa, pb) {
+            if let Some(x) = self.newton(mid(ta), mid(tb), ta, tb) {
+                self.push(x);
+                return;
+            }
+            if small {
+                return;
+            }
+        } else if small {
+            self.leaves += 1;
+            if self.leaves > LEAF_BUDGET {
+                self.overlap = true;
+                return;
+            }
+            if let Some(x) = self.newton(mid(ta), mid(tb), ta, tb) {
+                self.push(x);
+            }
+            return;
+        }
+        if sa >= sb {
+            let (l, r) = pa.split(0.5);
+            let tm = mid(ta);
+            self.visit(&l, (ta.0, tm), pb, tb, depth + 1);
+            self.visit(&r, (tm, ta.1), pb, tb, depth + 1);
+        } else {
+            let (l, r) = pb.split(0.5);
+            let um = mid(tb);
+            self.visit(pa, ta, &l, (tb.0, um), depth + 1);
+            self.visit(pa, ta, &r, (um, tb.1), depth + 1);
+        }
+    }
+
+    /// The overlap of the pieces `ta` of `a` and `tb` of `b`, which share a piece of positive
+    /// length: its end points are end points of the pieces lying on the other piece (within
+    /// `tol`); those are the solutions reported.
+    fn overlap_ends(&mut self, ta: (f64, f64), tb: (f64, f64)) {
+        let (pa, pb) = (self.a.subsegment(ta.0, ta.1), self.b.subsegment(tb.0, tb.1));
+        for (s, t) in [(0.0, ta.0), (1.0, ta.1)] {
+            let (v, d) = nearest_bez(&pb, pa.eval(s), 0.25 * self.tol);
+            if d <= self.tol {
+                self.push((t, tb.0 + v * (tb.1 - tb.0), d));
+            }
+        }
+        for (s, u) in [(0.0, tb.0), (1.0, tb.1)] {
+            let (v, d) = nearest_bez(&pa, pb.eval(s), 0.25 * self.tol);
+            if d <= self.tol {
+                self.push((ta.0 + v * (ta.1 - ta.0), u, d));
+            }
+        }
+    }
+
+    /// One pair of pieces: subdivision, or its overlap's end points.
+    fn pieces(&mut self, ta: (f64, f64), tb: (f64, f64)) {
+        let (pa, pb) = (self.a.subsegment(ta.0, ta.1), self.b.subsegment(tb.0, tb.1));
+        let before = self.out.len();
+        self.leaves = 0;
+        self.overlap = false;
+        self.visit(&pa, ta, &pb, tb, 0);
+        if self.overlap {
+            self.out.truncate(before);
+            self.overlap_ends(ta, tb);
+        }
+    }
+
+    /// The solutions, sorted by `t`, then `u`.
+    fn sorted(mut self) -> FixedVec<(f64, f64), INTERSECTION_CAPACITY> {
+        self.out
+            .as_mut_slice()
+            .sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)));
+        let mut r = FixedVec::new();
+        for x in self.out.iter() {
+            r.push((x.0, x.1));
+        }
+        r
+    }
+}
+
+/// Every intersection of `a` and `b` ([`Curve::intersect`]).
+pub(crate) fn intersect_bez(
+    a: &Bez<DVec2>,
+    b: &Bez<DVec2>,
+    tol: f64,
+) -> FixedVec<(f64, f64), INTERSECTION_CAPACITY> {
+    let (ca, cb) = (monotone_cuts(a), monotone_cuts(b));
+    let mut s = Search::new(a, b, tol);
+    for wa in ca.windows(2) {
+        for wb in cb.windows(2) {
+            s.pieces((wa[0], wa[1]), (wb[0], wb[1]));
+        }
+    }
+    s.sorted()
+}
+
+/// Every self-intersection of `a` ([`Curve::self_intersections`]).
+pub(crate) fn self_intersections_bez(
+    a: &Bez<DVec2>,
+    tol: f64,
+) -> FixedVec<(f64, f64), SELF_INTERSECTION_CAPACITY> {
+    let cuts = monotone_cuts(a);
+    let mut s = Search::new(a, a, tol);
+    let k = cuts.len().saturating_sub(1);
+    for i in 0..k {
+        for j in i + 1..k {
+            s.pieces((cuts[i], cuts[i + 1]), (cuts[j], cuts[j + 1]));
+        }
+    }
+    // Drop the trivial solutions t ≈ u (the joints of adjacent pieces, cusps, loops within
+    // tol): those whose arc between t and u stays within tol of p(t).
+    let tol2 = tol;
+    let trivial = |x: &Hit| {
+        let (t, u) = (x.0.min(x.1), x.0.max(x.1));
+        let p = a.eval(t);
+        (u - t) <= SAME_WINDOW
+            && (1..=8).all(|k| (a.eval(t + (u - t) * k as f64 / 8.0) - p).length() <= 2.0 * tol2)
+    };
+    let mut out = FixedVec::new();
+    for (t, u) in s.sorted().iter() {
+        let (t, u) = (t.min(*u), t.max(*u));
+        if !trivial(&(t, u, 0.0)) {
+            out.push((t, u));
+        }
+    }
+    out.as_mut_slice()
+        .sort_unstable_by(|x: &(f64, f64), y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)));
+    out
+}
+
+impl<P: Planar> Curve<P> {
+    /// Every parameter `t ∈ [0, 1]` where the curve meets the infinite line through `a` and
+    /// `b`, ascending.
+    ///
+    /// The roots of the signed distance `(b − a) × (p(t) − a)`, a polynomial of the curve's
+    /// degree `n` in Bernstein form (over the Bézier polygon `V = P·M`), from the shared root
+    /// isolation: transversal crossings are refined to a few ulps; a tangential touching (a
+    /// double root) is listed once. A curve lying on the line (within the rounding bound of
+    /// the polynomial's coefficients) returns `[0, 1]`, the ends of the overlap.
+    ///
+    /// Errors: [`Error::NonFinite`] for a non-finite `a` or `b`; [`Error::Range`] (named
+    /// `b - a`) for `a == b`, which define no line.
+    ///
+    /// ```
+    /// use ballcurve::{Curve, glam::DVec2};
+    /// // y = 4t(1 − t) meets y = ¾ at t = ¼ and ¾, and touches y = 1 at t = ½.
+    /// let c = Curve::bezier(&[DVec2::new(0.0, 0.0), DVec2::new(0.5, 2.0), DVec2::new(1.0, 0.0)])?;
+    /// let ts = c.intersect_line(DVec2::new(0.0, 0.75), DVec2::new(1.0, 0.75))?;
+    /// assert_eq!(ts.len(), 2);
+    /// assert!((ts[0] - 0.25).abs() < 1e-15 && (ts[1] - 0.75).abs() < 1e-15);
+    /// let touch = c.intersect_line(DVec2::new(0.0, 1.0), DVec2::new(1.0, 1.0))?;
+    /// assert_eq!(touch.len(), 1);
+    /// assert!((touch[0] - 0.5).abs() < 1e-12);
+    /// assert!(c.intersect_line(DVec2::ONE, DVec2::ONE).is_err());
+    /// # Ok::<(), ballcurve::Error>(())
+    /// ```
+    pub fn intersect_line(&self, a: P, b: P) -> Result<FixedVec<f64, LINE_CAPACITY>, Error> {
+        let a = check_point("a", a.to_f64v())?;
+        let b = check_point("b", b.to_f64v())?;
+        // Half the direction: the same line, and no overflow for finite a, b.
+        let d = 0.5 * b - 0.5 * a;
+        if d == DVec2::ZERO {
+            return Err(Error::Range {
+                name: "b - a",
+                value: 0.0,
+                allowed: "a nonzero vector (a and b must be distinct points)",
+            });
+        }
+        let bez = Bez::from_points(self.bezier_points());
+        let r = roots(&line_distance(&bez, a, d));
+        let mut out = FixedVec::new();
+        if r.vanishes {
+            out.push(0.0);
+            out.push(1.0);
+        } else {
+            for &t in r.roots.iter() {
+                out.push(t);
+            }
+        }
+        Ok(out)
+    }
+
+    /// Every intersection `(t, u)`, `p(t) = r(u)`, of this curve `p` with `other` `r` (any
+    /// families and degrees), sorted by `t`, then `u`.
+    ///
+    /// **Method**: each curve is cut at its extrema ([`extrema`](Self::extrema)) into x- and
+    /// y-monotone pieces; each pair of pieces whose control boxes meet is subdivided (the
+    /// larger piece halved, de Casteljau) until the pair provably has at most one intersection
+    /// (every pair of hodograph edges crosses with one strict sign) and Newton's method on
+    /// `p(t) − r(u) = 0` converges inside it, or until both boxes are below
+    /// `max(tol/2, 2⁻²⁰·size)` (a tangential or clustered leaf: Newton from its middle).
+    ///
+    /// **Guarantees** (`tol` a distance in the units of the points, finite and `> 0`): every
+    /// returned pair satisfies `|p(t) − r(u)| ≤ tol`, measured. Pruning uses only the convex
+    /// hull property (with a rounding margin), so every transversal intersection is found, to
+    /// Newton's accuracy (ulps); solutions within `2⁻¹⁶` in both parameters with a gap `≤ tol`
+    /// all along between them are one (a tangency's cluster comes out once, at the best point).
+    /// A tangency where the curves come within `tol` but do not meet is reported as a touching.
+    ///
+    /// **Overlap**: two curves sharing a piece of positive length (e.g. one is a sub-curve of
+    /// the other) have infinitely many intersections; for each pair of monotone pieces that
+    /// overlap, the result holds the end points of the overlap — the pairs `(t, u)` where an
+    /// end point of one piece lies on the other within `tol` — instead of the points between.
+    ///
+    /// Errors: [`Error::Range`] for a `tol` that is not finite and `> 0`.
+    ///
+    /// ```
+    /// use ballcurve::{Curve, glam::DVec2};
+    /// let p = Curve::bezier(&[DVec2::new(0.0, 0.0), DVec2::new(0.5, 2.0), DVec2::new(1.0, 0.0)])?;
+    /// // The mirror image y = 1 − 4t(1 − t) crosses it where 4t(1 − t) = ½.
+    /// let r = Curve::bezier(&[DVec2::new(0.0, 1.0), DVec2::new(0.5, -1.0), DVec2::new(1.0, 1.0)])?;
+    /// let tu = r.intersect(&p, 1e-12)?;
+    /// assert_eq!(tu.len(), 2);
+    /// let t0 = 0.5 - 0.5_f64.sqrt() / 2.0;
+    /// assert!((tu[0].0 - t0).abs() < 1e-12 && (tu[0].1 - t0).abs() < 1e-12);
+    /// # Ok::<(), ballcurve::Error>(())
+    /// ```
+    pub fn intersect<Q: Planar>(
+        &self,
+        other: &Curve<Q>,
+        tol: f64,
+    ) -> Result<FixedVec<(f64, f64), INTERSECTION_CAPACITY>, Error> {
+        let tol = check_tol("tol", tol)?;
+        let a = Bez::from_points(self.bezier_points());
+        let b = Bez::from_points(other.bezier_points());
+        Ok(intersect_bez(&a, &b, tol))
+    }
+
+    /// Every self-intersection: the pairs `t < u` with `p(t) = p(u)`, sorted.
+    ///
+    /// The curve is cut into x- and y-monotone pieces (which cannot cross themselves) and
+    /// every pair of distinct pieces is intersected as in [`intersect`](Self::intersect), with
+    /// the same guarantees (`|p(t) − p(u)| ≤ tol`). The trivial solutions `t ≈ u` are dropped:
+    /// those whose arc from `t` to `u` stays within `2·tol` of `p(t)` — the joints of the
+    /// pieces, **cusps** (a cusp is not a double point), and loops smaller than `tol`. A
+    /// curve that retraces itself (overlap) reports the end points of the retraced part.
+    ///
+    /// Errors: [`Error::Range`] for a `tol` that is not finite and `> 0`.
+    ///
+    /// ```
+    /// use ballcurve::{Curve, glam::DVec2};
+    /// // A loop, symmetric about x = ½ (x(t) + x(1 − t) = 1): its double point has t + u = 1.
+    /// let c = Curve::bezier(&[
+    ///     DVec2::new(0.0, 0.0), DVec2::new(2.0, 1.0), DVec2::new(-1.0, 1.0), DVec2::new(1.0, 0.0),
+    /// ])?;
+    /// let s = c.self_intersections(1e-12)?;
+    /// assert_eq!(s.len(), 1);
+    /// let (t, u) = s[0];
+    /// assert!(t < u && (c.eval(t) - c.eval(u)).length() <= 1e-12);
+    /// assert!((t + u - 1.0).abs() < 1e-12); // symmetric
+    /// # Ok::<(), ballcurve::Error>(())
+    /// ```
+    pub fn self_intersections(
+        &self,
+        tol: f64,
+    ) -> Result<FixedVec<(f64, f64), SELF_INTERSECTION_CAPACITY>, Error> {
+        let tol = check_tol("tol", tol)?;
+        Ok(self_intersections_bez(
+            &Bez::from_points(self.bezier_points()),
+            tol,
+        ))
+    }
+}
