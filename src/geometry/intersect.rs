@@ -10,6 +10,7 @@ use super::roots::{roots, Bernstein, U};
 use super::{check_point, check_tol, FixedVec, Planar};
 use crate::curve::Curve;
 use crate::error::Error;
+use crate::float::Float;
 
 /// Capacity of [`Curve::intersect_line`]: a degree-`n` curve meets a line at most `n ≤ 24`
 /// times (or lies on it).
@@ -160,7 +161,7 @@ impl<'a> Search<'a> {
         let (u_lo, u_hi) = ((tb.0 - wb).max(0.0), (tb.1 + wb).min(1.0));
         let mut best: Option<Hit> = None;
         let mut last = false;
-        for _ in 0..48 {
+        for iter in 0..48 {
             let f = self.a.eval(t) - self.b.eval(u);
             let g = f.length();
             if best.is_none_or(|b| g < b.2) {
@@ -170,13 +171,20 @@ impl<'a> Search<'a> {
                 break;
             }
             let (pa, rb) = (self.ha.eval(t), self.hb.eval(u));
-            // [p′  −r′] (dt, du) = −f, by Cramer's rule.
+            // [p′  −r′] (dt, du) = −f, by Cramer's rule; with (nearly) parallel or vanishing
+            // tangents, a projection step onto one curve instead (alternating, towards the
+            // faster one first): a zero-length curve, a cusp, a tangency.
             let det = rb.x * pa.y - pa.x * rb.y;
-            if det == 0.0 || !det.is_finite() {
+            let (na, nb) = (pa.dot(pa), rb.dot(rb));
+            let (dt, du) = if det.abs() > 1e-10 * Float::sqrt(na * nb) && det.is_finite() {
+                ((f.x * rb.y - rb.x * f.y) / det, (pa.y * f.x - pa.x * f.y) / det)
+            } else if nb > 0.0 && (iter % 2 == 0 || na == 0.0) {
+                (0.0, f.dot(rb) / nb)
+            } else if na > 0.0 {
+                (-f.dot(pa) / na, 0.0)
+            } else {
                 break;
-            }
-            let dt = (f.x * rb.y - rb.x * f.y) / det;
-            let du = (pa.y * f.x - pa.x * f.y) / det;
+            };
             t += dt;
             u += du;
             if !(t >= t_lo && t <= t_hi && u >= u_lo && u <= u_hi) {

@@ -50,6 +50,32 @@ impl<V: Vector> Search<'_, V> {
         Float::sqrt(lb) >= self.best.1 - self.tol
     }
 
+    /// Where `D′` is below its rounding bound (a flat minimum: a cusp, `q` at a centre of
+    /// curvature) the squared distance cannot locate the minimum to better than `√err`: branch
+    /// and bound on the piece `sub` of the curve itself, with the distance from `q` to its
+    /// control box as the lower bound (convex hull), halving until that bound cannot beat the
+    /// best by more than `tol` or the box is below `tol`.
+    fn geometric(&mut self, sub: &Bez<V>, lo: f64, hi: f64, depth: u32) {
+        let mid = 0.5 * (lo + hi);
+        self.candidate(mid);
+        let (blo, bhi) = sub.control_box();
+        if (bhi - blo).length() <= self.tol || depth >= 64 {
+            return;
+        }
+        let (l, r) = sub.split(0.5);
+        let (bl, br) = (box_distance(&l, self.q), box_distance(&r, self.q));
+        let (first, second) = if bl <= br {
+            ((l, bl, lo, mid), (r, br, mid, hi))
+        } else {
+            ((r, br, mid, hi), (l, bl, lo, mid))
+        };
+        for (p, b, a, c) in [first, second] {
+            if b < self.best.1 - self.tol {
+                self.geometric(&p, a, c, depth + 1);
+            }
+        }
+    }
+
     /// `dp` is `D` on `[lo, hi]`; the sign of `D′ ∝ (b − q)·b′` decides where its minimum is.
     fn visit(&mut self, dp: &Bernstein, lo: f64, hi: f64) {
         self.visits += 1;
@@ -68,10 +94,10 @@ impl<V: Vector> Search<'_, V> {
                     self.candidate(hi);
                 }
             }
-            Class::Flat => self.candidate(mid),
+            Class::Flat => self.geometric(&self.b.subsegment(lo, hi), lo, hi, 0),
             Class::Unknown => {
                 if hi - lo <= MIN_WIDTH || self.visits >= BUDGET {
-                    self.candidate(mid);
+                    self.geometric(&self.b.subsegment(lo, hi), lo, hi, 0);
                     return;
                 }
                 let (l, r) = dp.split_half();
@@ -88,6 +114,14 @@ impl<V: Vector> Search<'_, V> {
             }
         }
     }
+}
+
+/// The distance from `q` to the control box of `b` (a lower bound of its distance to `b`).
+fn box_distance<V: Vector>(b: &Bez<V>, q: V) -> f64 {
+    let (lo, hi) = b.control_box();
+    let below = lo - q;
+    let above = q - hi;
+    below.max_v(above).max_v(V::ORIGIN).length()
 }
 
 /// The global nearest point `(t, |b(t) − q|)` of `b` to `q` (finite), with the distance within
@@ -126,7 +160,9 @@ impl<P: GeoPoint> Curve<P> {
     /// distance found so far by more than `tol` is pruned; otherwise the variation-diminishing
     /// sign test on `D′` proves `D` monotone (minimum at an end), isolates one root (refined by
     /// safeguarded Newton), or halves the interval (the half with the smaller bound first). The
-    /// end points are candidates too. Query points on the curve, at a cusp, and zero-length
+    /// end points are candidates too. Where `D′` is flat within its rounding bound (a cusp, `q`
+    /// at a centre of curvature) the squared distance is too coarse, and the search continues
+    /// on the curve's own sub-polygons with the distance to their control boxes as the bound. Query points on the curve, at a cusp, and zero-length
     /// curves need no special case.
     ///
     /// Errors: [`Error::Range`] for a `tol` that is not finite and `> 0`,
