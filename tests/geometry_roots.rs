@@ -45,7 +45,12 @@ fn twin(f: Family) -> Fam {
 /// A curve with integer points in `[−10, 10]²` and its exact coordinate polynomials.
 fn exact_case(f: Family, rng: &mut Rng) -> (Curve<DVec2>, Vec<Poly>) {
     let pts: Vec<DVec2> = (0..7)
-        .map(|_| DVec2::new(rng.uniform(-10.0, 10.0).round(), rng.uniform(-10.0, 10.0).round()))
+        .map(|_| {
+            DVec2::new(
+                rng.uniform(-10.0, 10.0).round(),
+                rng.uniform(-10.0, 10.0).round(),
+            )
+        })
         .collect();
     let c = Curve::new(f, &pts).unwrap();
     let qpts: Vec<Vec<Q>> = pts.iter().map(|p| common::dvec2_q(*p)).collect();
@@ -75,21 +80,37 @@ fn exact_extrema_and_bounding_boxes_of_sextics() {
             for p in &xy {
                 let r = roots_open(&p.deriv());
                 // The coordinate's exact min and max over {0, 1} ∪ its extrema.
-                let mut vals = vec![p.eval(&Q::from_integer(0.into())), p.eval(&Q::from_integer(1.into()))];
+                let mut vals = vec![
+                    p.eval(&Q::from_integer(0.into())),
+                    p.eval(&Q::from_integer(1.into())),
+                ];
                 vals.extend(r.iter().map(|r| p.eval(&r.mid())));
                 let min = vals.iter().min().unwrap().clone();
                 let max = vals.iter().max().unwrap().clone();
                 lo_hi.push((min, max));
                 ex.extend(r);
             }
-            ex.sort_by(|a, b| a.mid().cmp(&b.mid()));
-            assert_roots(&c.extrema(), &ex, 1e-13, &format!("extrema {f:?} {:?}", c.points()));
+            ex.sort_by_key(Root::mid);
+            assert_roots(
+                &c.extrema(),
+                &ex,
+                1e-13,
+                &format!("extrema {f:?} {:?}", c.points()),
+            );
             let [lo, hi] = c.bounding_box();
-            for k in 0..2 {
+            for (k, (el, eh)) in lo_hi.iter().enumerate() {
                 let (l, h) = (lo.to_array()[k], hi.to_array()[k]);
                 let tol = f64_to_q(1e-13);
-                assert!((f64_to_q(l) - &lo_hi[k].0).abs() <= tol, "box {f:?} lo[{k}] {l} vs {}", q_to_f64(&lo_hi[k].0));
-                assert!((f64_to_q(h) - &lo_hi[k].1).abs() <= tol, "box {f:?} hi[{k}] {h} vs {}", q_to_f64(&lo_hi[k].1));
+                assert!(
+                    (f64_to_q(l) - el).abs() <= tol,
+                    "box {f:?} lo[{k}] {l} vs {}",
+                    q_to_f64(el)
+                );
+                assert!(
+                    (f64_to_q(h) - eh).abs() <= tol,
+                    "box {f:?} hi[{k}] {h} vs {}",
+                    q_to_f64(eh)
+                );
             }
         }
     }
@@ -107,10 +128,18 @@ fn exact_inflections_of_sextics() {
             let k = &(&x1 * &y2) - &(&y1 * &x2);
             let exact: Vec<Root> = roots_open(&k).into_iter().filter(|r| r.odd).collect();
             total += exact.len();
-            assert_roots(&c.inflections(), &exact, 1e-13, &format!("inflections {f:?} {:?}", c.points()));
+            assert_roots(
+                &c.inflections(),
+                &exact,
+                1e-13,
+                &format!("inflections {f:?} {:?}", c.points()),
+            );
         }
     }
-    assert!(total > 10, "the cases have inflections to compare ({total})");
+    assert!(
+        total > 10,
+        "the cases have inflections to compare ({total})"
+    );
 }
 
 #[test]
@@ -120,17 +149,34 @@ fn exact_line_crossings_of_sextics() {
     for f in sextic_families() {
         for _ in 0..6 {
             let (c, xy) = exact_case(f, &mut rng);
-            let a = DVec2::new(rng.uniform(-4.0, 4.0).round(), rng.uniform(-4.0, 4.0).round());
-            let b = a + DVec2::new(rng.uniform(-5.0, 5.0).round(), rng.uniform(-5.0, 5.0).round());
+            let a = DVec2::new(
+                rng.uniform(-4.0, 4.0).round(),
+                rng.uniform(-4.0, 4.0).round(),
+            );
+            let b = a + DVec2::new(
+                rng.uniform(-5.0, 5.0).round(),
+                rng.uniform(-5.0, 5.0).round(),
+            );
             if a == b {
                 continue;
             }
-            let (ax, ay, dx, dy) = (f64_to_q(a.x), f64_to_q(a.y), f64_to_q(b.x - a.x), f64_to_q(b.y - a.y));
-            let dist = &(&xy[1] - &Poly::constant(ay)).scale(&dx) - &(&xy[0] - &Poly::constant(ax)).scale(&dy);
+            let (ax, ay, dx, dy) = (
+                f64_to_q(a.x),
+                f64_to_q(a.y),
+                f64_to_q(b.x - a.x),
+                f64_to_q(b.y - a.y),
+            );
+            let dist = &(&xy[1] - &Poly::constant(ay)).scale(&dx)
+                - &(&xy[0] - &Poly::constant(ax)).scale(&dy);
             let exact = roots01(&dist);
             total += exact.len();
             let got = c.intersect_line(a, b).unwrap();
-            assert_roots(&got, &exact, 1e-13, &format!("line {f:?} {:?} through {a} {b}", c.points()));
+            assert_roots(
+                &got,
+                &exact,
+                1e-13,
+                &format!("line {f:?} {:?} through {a} {b}", c.points()),
+            );
         }
     }
     assert!(total > 20, "the cases have crossings to compare ({total})");
@@ -192,7 +238,10 @@ fn second_derivative_bound<P: ballcurve::Point<Scalar = f64>>(c: &Curve<P>) -> f
     if n < 2 {
         return 0.0;
     }
-    let m = v.windows(3).map(|w| (w[2] - w[1] - (w[1] - w[0])).max_abs()).fold(0.0, f64::max);
+    let m = v
+        .windows(3)
+        .map(|w| (w[2] - w[1] - (w[1] - w[0])).max_abs())
+        .fold(0.0, f64::max);
     (n * (n - 1)) as f64 * m
 }
 
@@ -200,15 +249,28 @@ fn check_box<P: ballcurve::Point<Scalar = f64>>(c: &Curve<P>, lo: P, hi: P) {
     let m = 10_001;
     let s = samples(c, m);
     let h = 1.0 / (m - 1) as f64;
-    let slack = 1e-12 * c.bezier_points().iter().map(|p| p.max_abs()).fold(1.0, f64::max);
+    let slack = 1e-12
+        * c.bezier_points()
+            .iter()
+            .map(|p| p.max_abs())
+            .fold(1.0, f64::max);
     // Between samples a coordinate exceeds the sampled extreme by at most |x″|·h²/8.
     let face = second_derivative_bound(c) * h * h / 8.0 + slack;
     for k in 0..P::DIM {
         let (l, u) = (lo.coord(k), hi.coord(k));
         let smin = s.iter().map(|p| p.coord(k)).fold(f64::INFINITY, f64::min);
-        let smax = s.iter().map(|p| p.coord(k)).fold(f64::NEG_INFINITY, f64::max);
-        assert!(smin >= l - slack && smax <= u + slack, "coord {k}: samples [{smin}, {smax}] outside [{l}, {u}]");
-        assert!(smin - l <= face && u - smax <= face, "coord {k}: face not touched: [{l}, {u}] vs samples [{smin}, {smax}] (slack {face})");
+        let smax = s
+            .iter()
+            .map(|p| p.coord(k))
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!(
+            smin >= l - slack && smax <= u + slack,
+            "coord {k}: samples [{smin}, {smax}] outside [{l}, {u}]"
+        );
+        assert!(
+            smin - l <= face && u - smax <= face,
+            "coord {k}: face not touched: [{l}, {u}] vs samples [{smin}, {smax}] (slack {face})"
+        );
     }
 }
 
@@ -371,7 +433,10 @@ fn closed_form_crossings_of_two_parabolas() {
     let t0 = 0.5 - 2f64.sqrt() / 4.0;
     assert_eq!(tu.len(), 2, "{tu:?}");
     for (&(t, u), e) in tu.iter().zip([t0, 1.0 - t0]) {
-        assert!((t - e).abs() < 1e-14 && (u - e).abs() < 1e-14, "({t}, {u}) vs {e}");
+        assert!(
+            (t - e).abs() < 1e-14 && (u - e).abs() < 1e-14,
+            "({t}, {u}) vs {e}"
+        );
     }
 }
 
@@ -385,23 +450,50 @@ fn tangent_line_and_tangent_curves_touch_once() {
     let r = Curve::bezier(&[v(0.0, 2.0), v(0.5, 0.0), v(1.0, 2.0)]).unwrap();
     let tu = p.intersect(&r, 1e-10).unwrap();
     assert_eq!(tu.len(), 1, "{tu:?}");
-    assert!((tu[0].0 - 0.5).abs() < 1e-4 && (tu[0].1 - 0.5).abs() < 1e-4, "{tu:?}");
+    assert!(
+        (tu[0].0 - 0.5).abs() < 1e-4 && (tu[0].1 - 0.5).abs() < 1e-4,
+        "{tu:?}"
+    );
 }
 
 #[test]
 fn overlapping_curves_report_the_ends_of_the_overlap() {
-    let c = Curve::new(Family::Alpha(0.5), &[v(0.0, 0.0), v(1.0, 3.0), v(2.0, -1.0), v(4.0, 2.0), v(5.0, 0.0)]).unwrap();
+    let c = Curve::new(
+        Family::Alpha(0.5),
+        &[
+            v(0.0, 0.0),
+            v(1.0, 3.0),
+            v(2.0, -1.0),
+            v(4.0, 2.0),
+            v(5.0, 0.0),
+        ],
+    )
+    .unwrap();
     let (left, _) = c.split(0.5).unwrap();
     let tu = c.intersect(&left, 1e-9).unwrap();
     // The overlap is c([0, ½]) = left([0, 1]): its ends are (0, 0) and (½, 1).
-    assert!(tu.iter().any(|&(t, u)| t.abs() < 1e-6 && u.abs() < 1e-6), "{tu:?}");
-    assert!(tu.iter().any(|&(t, u)| (t - 0.5).abs() < 1e-6 && (u - 1.0).abs() < 1e-6), "{tu:?}");
+    assert!(
+        tu.iter().any(|&(t, u)| t.abs() < 1e-6 && u.abs() < 1e-6),
+        "{tu:?}"
+    );
+    assert!(
+        tu.iter()
+            .any(|&(t, u)| (t - 0.5).abs() < 1e-6 && (u - 1.0).abs() < 1e-6),
+        "{tu:?}"
+    );
     for &(t, u) in tu.iter() {
         assert!((c.eval(t) - left.eval(u)).length() <= 1e-9);
     }
     let same = c.intersect(&c, 1e-9).unwrap();
-    assert!(same.iter().any(|&(t, u)| t == 0.0 && u.abs() < 1e-6), "{same:?}");
-    assert!(same.iter().any(|&(t, u)| t == 1.0 && (u - 1.0).abs() < 1e-6), "{same:?}");
+    assert!(
+        same.iter().any(|&(t, u)| t == 0.0 && u.abs() < 1e-6),
+        "{same:?}"
+    );
+    assert!(
+        same.iter()
+            .any(|&(t, u)| t == 1.0 && (u - 1.0).abs() < 1e-6),
+        "{same:?}"
+    );
 }
 
 #[test]
@@ -417,9 +509,16 @@ fn loops_cusps_and_straight_curves() {
     let (t, d) = cusp.nearest(cusp.eval(0.5), 1e-12).unwrap();
     assert!(d <= 1e-12 && (cusp.eval(t) - cusp.eval(0.5)).length() <= 1e-12);
     // Straight curve: no inflections, lies on its line.
-    let line = Curve::new(Family::Beta(0.5), &[v(0.0, 0.0), v(1.0, 1.0), v(3.0, 3.0), v(4.0, 4.0)]).unwrap();
+    let line = Curve::new(
+        Family::Beta(0.5),
+        &[v(0.0, 0.0), v(1.0, 1.0), v(3.0, 3.0), v(4.0, 4.0)],
+    )
+    .unwrap();
     assert!(line.inflections().is_empty());
-    assert_eq!(&line.intersect_line(v(0.0, 0.0), v(1.0, 1.0)).unwrap()[..], &[0.0, 1.0]);
+    assert_eq!(
+        &line.intersect_line(v(0.0, 0.0), v(1.0, 1.0)).unwrap()[..],
+        &[0.0, 1.0]
+    );
     // Zero-length curve.
     let dot = Curve::bezier(&[v(1.0, 2.0); 5]).unwrap();
     assert_eq!(dot.bounding_box(), [v(1.0, 2.0), v(1.0, 2.0)]);
@@ -440,27 +539,57 @@ fn loops_cusps_and_straight_curves() {
 fn errors_name_the_argument() {
     let c = Curve::bezier(&[v(0.0, 0.0), v(0.5, 2.0), v(1.0, 0.0)]).unwrap();
     for tol in [0.0, -1.0, f64::NAN, f64::INFINITY] {
-        assert!(matches!(c.nearest(v(0.0, 0.0), tol), Err(Error::Range { name: "tol", .. })));
-        assert!(matches!(c.intersect(&c, tol), Err(Error::Range { name: "tol", .. })));
-        assert!(matches!(c.self_intersections(tol), Err(Error::Range { name: "tol", .. })));
+        assert!(matches!(
+            c.nearest(v(0.0, 0.0), tol),
+            Err(Error::Range { name: "tol", .. })
+        ));
+        assert!(matches!(
+            c.intersect(&c, tol),
+            Err(Error::Range { name: "tol", .. })
+        ));
+        assert!(matches!(
+            c.self_intersections(tol),
+            Err(Error::Range { name: "tol", .. })
+        ));
     }
-    assert!(matches!(c.nearest(v(f64::NAN, 0.0), 1e-9), Err(Error::NonFinite { name: "q", .. })));
-    assert!(matches!(c.intersect_line(v(f64::INFINITY, 0.0), v(1.0, 1.0)), Err(Error::NonFinite { name: "a", .. })));
-    assert!(matches!(c.intersect_line(v(0.0, 0.0), v(0.0, f64::NAN)), Err(Error::NonFinite { name: "b", .. })));
+    assert!(matches!(
+        c.nearest(v(f64::NAN, 0.0), 1e-9),
+        Err(Error::NonFinite { name: "q", .. })
+    ));
+    assert!(matches!(
+        c.intersect_line(v(f64::INFINITY, 0.0), v(1.0, 1.0)),
+        Err(Error::NonFinite { name: "a", .. })
+    ));
+    assert!(matches!(
+        c.intersect_line(v(0.0, 0.0), v(0.0, f64::NAN)),
+        Err(Error::NonFinite { name: "b", .. })
+    ));
     let e = c.intersect_line(v(1.0, 1.0), v(1.0, 1.0)).unwrap_err();
     assert!(matches!(e, Error::Range { name: "b - a", .. }));
     assert!(e.to_string().contains("distinct"), "{e}");
     // Huge but finite: no overflow of b − a, no panic.
-    assert!(c.intersect_line(v(-f64::MAX, 0.0), v(f64::MAX, 1.0)).is_ok());
+    assert!(c
+        .intersect_line(v(-f64::MAX, 0.0), v(f64::MAX, 1.0))
+        .is_ok());
 }
 
 #[test]
 fn f32_curves() {
     use ballcurve::glam::Vec2;
-    let c = Curve::bezier(&[Vec2::new(0.0, 0.0), Vec2::new(0.5, 2.0), Vec2::new(1.0, 0.0)]).unwrap();
+    let c = Curve::bezier(&[
+        Vec2::new(0.0, 0.0),
+        Vec2::new(0.5, 2.0),
+        Vec2::new(1.0, 0.0),
+    ])
+    .unwrap();
     let [_, hi] = c.bounding_box();
     assert!((hi.y - 1.0).abs() < 1e-7);
     let (_, d) = c.nearest(Vec2::new(0.5, 2.0), 1e-9).unwrap();
     assert!((d - 1.0).abs() < 1e-9);
-    assert_eq!(c.intersect_line(Vec2::new(0.0, 0.75), Vec2::new(1.0, 0.75)).unwrap().len(), 2);
+    assert_eq!(
+        c.intersect_line(Vec2::new(0.0, 0.75), Vec2::new(1.0, 0.75))
+            .unwrap()
+            .len(),
+        2
+    );
 }

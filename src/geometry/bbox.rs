@@ -34,7 +34,10 @@ pub(crate) fn coord_extrema<V: Vector>(b: &Bez<V>, k: usize, mut f: impl FnMut(f
     if let Some(h) = hodograph_coord(b, k) {
         let r = roots(&h);
         if !r.vanishes {
-            r.roots.iter().filter(|&&t| t > 0.0 && t < 1.0).for_each(|&t| f(t));
+            r.roots
+                .iter()
+                .filter(|&&t| t > 0.0 && t < 1.0)
+                .for_each(|&t| f(t));
         }
     }
 }

@@ -46,7 +46,10 @@ fn line_distance(b: &Bez<DVec2>, a: DVec2, d: DVec2) -> Bernstein {
     Bernstein::from_fn(b.degree(), |i| {
         let w = v[i] - a;
         let c = d.x * w.y - d.y * w.x;
-        (c, 5.05 * U * (d.x.abs() * w.y.abs() + d.y.abs() * w.x.abs()))
+        (
+            c,
+            5.05 * U * (d.x.abs() * w.y.abs() + d.y.abs() * w.x.abs()),
+        )
     })
 }
 
@@ -95,7 +98,7 @@ fn at_most_one(pa: &Bez<DVec2>, pb: &Bez<DVec2>) -> bool {
             let db = wb[1] - wb[0];
             let c = da.x * db.y - da.y * db.x;
             let bound = 4.0 * U * (da.x.abs() * db.y.abs() + da.y.abs() * db.x.abs());
-            if !(c.abs() > bound) {
+            if c.abs() <= bound || c.is_nan() {
                 return false;
             }
             let s = c.signum();
@@ -177,7 +180,10 @@ impl<'a> Search<'a> {
             let det = rb.x * pa.y - pa.x * rb.y;
             let (na, nb) = (pa.dot(pa), rb.dot(rb));
             let (dt, du) = if det.abs() > 1e-10 * Float::sqrt(na * nb) && det.is_finite() {
-                ((f.x * rb.y - rb.x * f.y) / det, (pa.y * f.x - pa.x * f.y) / det)
+                (
+                    (f.x * rb.y - rb.x * f.y) / det,
+                    (pa.y * f.x - pa.x * f.y) / det,
+                )
             } else if nb > 0.0 && (iter % 2 == 0 || na == 0.0) {
                 (0.0, f.dot(rb) / nb)
             } else if na > 0.0 {
@@ -230,7 +236,14 @@ impl<'a> Search<'a> {
     }
 
     /// Subdivision of the pair `pa` (parameters `ta` of `a`) × `pb` (`tb` of `b`).
-    fn visit(&mut self, pa: &Bez<DVec2>, ta: (f64, f64), pb: &Bez<DVec2>, tb: (f64, f64), depth: u32) {
+    fn visit(
+        &mut self,
+        pa: &Bez<DVec2>,
+        ta: (f64, f64),
+        pb: &Bez<DVec2>,
+        tb: (f64, f64),
+        depth: u32,
+    ) {
         if self.overlap {
             return;
         }

@@ -33,9 +33,9 @@ mod intersect;
 mod nearest;
 
 pub use bbox::EXTREMA_CAPACITY;
+pub use fixed::FixedVec;
 pub use inflection::INFLECTION_CAPACITY;
 pub use intersect::{INTERSECTION_CAPACITY, LINE_CAPACITY, SELF_INTERSECTION_CAPACITY};
-pub use fixed::FixedVec;
 
 use glam::{DVec2, DVec3, Vec2, Vec3};
 

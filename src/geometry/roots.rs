@@ -149,7 +149,9 @@ impl Bernstein {
     /// `minᵢ cᵢ` (a lower bound of `p` on `[0, 1]`).
     #[inline]
     pub(crate) fn min_coeff(&self) -> f64 {
-        self.coeffs().iter().fold(f64::INFINITY, |m: f64, &x| m.min(x))
+        self.coeffs()
+            .iter()
+            .fold(f64::INFINITY, |m: f64, &x| m.min(x))
     }
 
     /// `p(t)` (Volk–Schumaker Horner, `O(k)`).
@@ -227,11 +229,7 @@ impl Bernstein {
         }
         let sa = s.abs();
         let err = self.err + sa * o.err + gamma(2) * (self.max_abs() + sa * o.max_abs());
-        Bernstein {
-            k: self.k,
-            c,
-            err,
-        }
+        Bernstein { k: self.k, c, err }
     }
 
     /// The two halves on `[0, ½]` and `[½, 1]`, each reparametrised to `[0, 1]` (de Casteljau
@@ -504,9 +502,8 @@ impl Collector {
             let (e, k) = (p.err, p.k);
             // Every other coefficient beyond (k + 1)·err: the quotient is certain everywhere
             // (its coefficients are cᵢ₊₁·k/(i + 1), its error bound k·err).
-            let clear = |r: core::ops::Range<usize>| {
-                p.c[r].iter().all(|x| x.abs() > (k + 1) as f64 * e)
-            };
+            let clear =
+                |r: core::ops::Range<usize>| p.c[r].iter().all(|x| x.abs() > (k + 1) as f64 * e);
             if p.c[0].abs() <= e && clear(1..k + 1) {
                 if !start_root {
                     self.cluster(lo, lo, lo, 0.0);
@@ -620,13 +617,22 @@ mod tests {
         let (a, b) = (0.5, 0.5 + 1e-9);
         let got = found(&product(&[a, b]));
         match got.len() {
-            1 => assert!((got[0] - a).abs() <= 1e-9 && (got[0] - b).abs() <= 1e-9, "{got:?}"),
-            2 => assert!((got[0] - a).abs() < 1e-12 && (got[1] - b).abs() < 1e-12, "{got:?}"),
+            1 => assert!(
+                (got[0] - a).abs() <= 1e-9 && (got[0] - b).abs() <= 1e-9,
+                "{got:?}"
+            ),
+            2 => assert!(
+                (got[0] - a).abs() < 1e-12 && (got[1] - b).abs() < 1e-12,
+                "{got:?}"
+            ),
             _ => panic!("{got:?}"),
         }
         let got = found(&product(&[0.2, 0.7, 0.7, 0.7]));
         assert_eq!(got.len(), 2, "{got:?}");
-        assert!((got[0] - 0.2).abs() < 1e-14 && (got[1] - 0.7).abs() < 1e-5, "{got:?}");
+        assert!(
+            (got[0] - 0.2).abs() < 1e-14 && (got[1] - 0.7).abs() < 1e-5,
+            "{got:?}"
+        );
     }
 
     #[test]

@@ -98,7 +98,11 @@ pub fn isolate(p: &Poly, a: &Q, b: &Q) -> Vec<Root> {
         if k == 1 {
             let (plo, phi) = (p.eval(&lo), p.eval(&hi));
             if phi.is_zero() {
-                out.push(Root { lo: hi.clone(), hi, odd: true });
+                out.push(Root {
+                    lo: hi.clone(),
+                    hi,
+                    odd: true,
+                });
                 continue;
             }
             if (&plo * &phi).is_negative() {
@@ -119,7 +123,11 @@ pub fn isolate(p: &Poly, a: &Q, b: &Q) -> Vec<Root> {
                         b = m;
                     }
                 }
-                out.push(Root { lo: a, hi: b, odd: true });
+                out.push(Root {
+                    lo: a,
+                    hi: b,
+                    odd: true,
+                });
                 continue;
             }
             if &hi - &lo <= width {
