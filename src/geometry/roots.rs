@@ -88,6 +88,21 @@ fn binomials(k: usize) -> [f64; MAX_COEFFS] {
     b
 }
 
+/// The root in `[0, 1]` of `c₀(1 − t)² + 2c₁t(1 − t) + c₂t²` when `c₀`, `c₂` have opposite
+/// signs (then exactly one): `At² + Bt + C` with `A = c₀ − 2c₁ + c₂`, `B = 2(c₁ − c₀)`,
+/// `C = c₀`, by the cancellation-free form of the quadratic formula.
+fn quadratic_root(c0: f64, c1: f64, c2: f64) -> f64 {
+    let (a, b, c) = (c0 - 2.0 * c1 + c2, 2.0 * (c1 - c0), c0);
+    let disc = (b * b - 4.0 * a * c).max(0.0);
+    let q = -0.5 * (b + b.signum() * crate::float::Float::sqrt(disc));
+    let (r1, r2) = (q / a, c / q);
+    if (0.0..=1.0).contains(&r1) {
+        r1
+    } else {
+        r2
+    }
+}
+
 /// `γ(m) = m·u/(1 − m·u)`, rounded up generously.
 #[inline]
 fn gamma(m: usize) -> f64 {
@@ -160,19 +175,48 @@ impl Bernstein {
         crate::eval::horner_unchecked(self.coeffs(), t)
     }
 
-    /// `(p(t), p′(t))` by de Casteljau (the last level's two values give the derivative).
+    /// `(p(t), p′(t))`, `t ∈ [0, 1]`, by two Volk–Schumaker Horner passes (`p` on the
+    /// coefficients, `p′` on their differences), in `O(k)` without copying.
     pub(crate) fn eval_with_deriv(&self, t: f64) -> (f64, f64) {
         let k = self.k;
+        let c = &self.c[..=k];
         if k == 0 {
-            return (self.c[0], 0.0);
+            return (c[0], 0.0);
         }
-        let mut w = self.c;
-        for level in 1..k {
-            for i in 0..=k - level {
-                w[i] += t * (w[i + 1] - w[i]);
+        let s = 1.0 - t;
+        let d = |i: usize| c[i + 1] - c[i];
+        // Binomials C(k, i) and C(k − 1, i), updated incrementally (exact integers).
+        let (mut bk, mut bd): (u64, u64) = (1, 1);
+        if t <= 0.5 {
+            let u = t / s;
+            let (mut p, mut q) = (c[k], d(k - 1));
+            let mut sn = 1.0;
+            for i in (0..k).rev() {
+                bk = bk * (i as u64 + 1) / (k - i) as u64;
+                p = p * u + c[i] * bk as f64;
+                if i < k - 1 {
+                    bd = bd * (i as u64 + 1) / (k - 1 - i) as u64;
+                    q = q * u + d(i) * bd as f64;
+                }
+                sn *= s;
             }
+            // sn = s^k; p′ carries s^(k−1) = s^k / s (s ≥ ½ here).
+            (p * sn, k as f64 * q * (sn / s))
+        } else {
+            let v = s / t;
+            let (mut p, mut q) = (c[0], d(0));
+            let mut tn = 1.0;
+            for i in 1..=k {
+                bk = bk * (k - i + 1) as u64 / i as u64;
+                p = p * v + c[i] * bk as f64;
+                if i < k {
+                    bd = bd * (k - i) as u64 / i as u64;
+                    q = q * v + d(i) * bd as f64;
+                }
+                tn *= t;
+            }
+            (p * tn, k as f64 * q * (tn / t))
         }
-        (w[0] + t * (w[1] - w[0]), k as f64 * (w[1] - w[0]))
     }
 
     /// The derivative `p′ = k Σ (cᵢ₊₁ − cᵢ) Bᵢᵏ⁻¹` (degree `k − 1`; the zero constant for `k = 0`).
@@ -333,24 +377,34 @@ impl Bernstein {
     }
 
     /// The root in `(0, 1)` of a polynomial with `c₀` and `cₖ` of certain opposite signs
-    /// ([`Class::OneRoot`]): Newton's method from the crossing of the chord `c₀ → cₖ`,
-    /// safeguarded by the bracket (a step outside it, or three steps that fail to halve it,
-    /// are replaced by bisection), until the step or the bracket is below a few ulps of `t`.
+    /// ([`Class::OneRoot`]): Newton's method from the crossing of the chord `c₀ → cₖ` (for
+    /// `k = 2` from the closed form, so that one step polishes it),
+    /// safeguarded by the bracket (a step outside it, or one not at most half the previous
+    /// step, is replaced by bisection), until `|p|` is below its rounding bound (then one last
+    /// step) or the step or the bracket is below a few ulps of `t`.
     pub(crate) fn refine_root(&self) -> f64 {
         let k = self.k;
         let neg_at_a = self.c[0] < 0.0;
         let (mut a, mut b) = (0.0f64, 1.0f64);
         let (c0, ck) = (self.c[0], self.c[k]);
-        let mut x = c0 / (c0 - ck);
+        let mut x = if k == 2 {
+            quadratic_root(c0, self.c[1], ck)
+        } else {
+            c0 / (c0 - ck)
+        };
         if !(x > 0.0 && x < 1.0) {
             x = 0.5;
         }
-        let mut width = 1.0;
-        let mut stall = 0;
+        // |p(x)| below this is at the rounding floor of the evaluation (the coefficients are
+        // taken as given: Newton converges to the root of the computed polynomial).
+        let noise = gamma(4 * (k + 1)) * self.max_abs();
+        let mut prev_step = f64::INFINITY;
         for _ in 0..128 {
             let (f, df) = self.eval_with_deriv(x);
-            if f == 0.0 {
-                return x;
+            if f.abs() <= noise {
+                // One more Newton step from a root within rounding, if it stays in the bracket.
+                let nx = x - f / df;
+                return if nx > a && nx < b { nx } else { x };
             }
             if (f < 0.0) == neg_at_a {
                 a = x;
@@ -361,25 +415,23 @@ impl Bernstein {
             if b - a <= small {
                 return 0.5 * (a + b);
             }
-            let mut nx = x - f / df;
-            if b - a > 0.5 * width {
-                stall += 1;
+            let step = f / df;
+            let nx = x - step;
+            // Newton while it stays in the bracket and its steps at least halve; else bisect.
+            if nx > a && nx < b && step.abs() <= 0.5 * prev_step {
+                if step.abs() <= small {
+                    return nx;
+                }
+                prev_step = step.abs();
+                x = nx;
             } else {
-                stall = 0;
-                width = b - a;
+                x = 0.5 * (a + b);
+                prev_step = b - a;
             }
-            if !(nx > a && nx < b) || stall >= 3 {
-                nx = 0.5 * (a + b);
-                stall = 0;
-                width = b - a;
-            }
-            if (nx - x).abs() <= small {
-                return nx;
-            }
-            x = nx;
         }
         x
     }
+
 }
 
 /// The sign change of `f` in `[a, b]` (`f(a) < 0` when `neg_at_a`) by bisection, to adjacent
@@ -413,17 +465,16 @@ pub(crate) struct RootSet {
 }
 
 /// The collector of [`roots`]: isolated roots and merged clusters, in ascending order.
-struct Collector {
+struct Collector<'a> {
     out: FixedVec<f64, MAX_COEFFS>,
-    /// The whole polynomial on `[0, 1]`, and its derivative.
-    poly: Bernstein,
-    deriv: Bernstein,
+    /// The whole polynomial on `[0, 1]`.
+    poly: &'a Bernstein,
     /// A pending cluster `(lo, hi, best t, |p(best t)|)`.
     cluster: Option<(f64, f64, f64, f64)>,
     visits: usize,
 }
 
-impl Collector {
+impl Collector<'_> {
     fn push(&mut self, t: f64) {
         if self.out.last() != Some(&t) {
             self.out.push(t);
@@ -436,10 +487,11 @@ impl Collector {
     /// multiplicity) — a sign change of `p` (bisection), else the best point found in it.
     fn flush(&mut self) {
         if let Some((a, b, t, _)) = self.cluster.take() {
-            let (da, db) = (self.deriv.eval(a), self.deriv.eval(b));
+            let deriv = self.poly.deriv();
+            let (da, db) = (deriv.eval(a), deriv.eval(b));
             let (pa, pb) = (self.poly.eval(a), self.poly.eval(b));
             let t = if b > a && da * db < 0.0 {
-                bisect(|x| self.deriv.eval(x), a, b, da < 0.0)
+                bisect(|x| deriv.eval(x), a, b, da < 0.0)
             } else if b > a && pa * pb < 0.0 {
                 bisect(|x| self.poly.eval(x), a, b, pa < 0.0)
             } else {
@@ -492,9 +544,11 @@ impl Collector {
         self.cluster(lo, hi, best.0, best.1);
     }
 
-    fn visit(&mut self, p: &Bernstein, lo: f64, hi: f64) {
+    fn visit(&mut self, input: &Bernstein, lo: f64, hi: f64) {
         self.visits += 1;
-        let mut p = *p;
+        // The deflated quotient, when there is one (no copy otherwise).
+        let mut quotient: Bernstein;
+        let mut p = input;
         // Roots at the ends (within rounding): report and divide out.
         let mut end_roots = 0;
         let mut start_root = false;
@@ -509,24 +563,26 @@ impl Collector {
                     self.cluster(lo, lo, lo, 0.0);
                     start_root = true;
                 }
-                p = p.deflate_start();
+                quotient = p.deflate_start();
+                p = &quotient;
             } else if p.c[k].abs() <= e && clear(0..k) {
                 end_roots += 1;
-                p = p.deflate_end();
+                quotient = p.deflate_end();
+                p = &quotient;
             } else {
                 break;
             }
         }
         match p.classify() {
             Class::Positive | Class::Negative => {}
-            Class::Flat => self.cluster_of(&p, lo, hi),
+            Class::Flat => self.cluster_of(p, lo, hi),
             Class::OneRoot => {
                 let s = p.refine_root();
                 self.root(lo + (hi - lo) * s);
             }
             Class::Unknown => {
                 if hi - lo <= MIN_WIDTH || self.visits >= BUDGET {
-                    self.cluster_of(&p, lo, hi);
+                    self.cluster_of(p, lo, hi);
                 } else {
                     let mid = 0.5 * (lo + hi);
                     let (l, r) = p.split_half();
@@ -545,8 +601,7 @@ impl Collector {
 pub(crate) fn roots(p: &Bernstein) -> RootSet {
     let mut c = Collector {
         out: FixedVec::new(),
-        poly: *p,
-        deriv: p.deriv(),
+        poly: p,
         cluster: None,
         visits: 0,
     };
