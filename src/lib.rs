@@ -33,6 +33,21 @@
 //!
 //! On x86-64, `std` also enables run-time CPU-feature dispatch of the batch kernels to AVX2
 //! ([`batch`], *Vectorization*); the opt-in `avx512` feature adds AVX-512 (Rust ≥ 1.89).
+//!
+//! ## Figures
+//!
+//! The paper's Figures 2 and 5, drawn by this crate (`cargo xtask figures`; the SVG files
+//! `docs/fig2.svg` and `docs/fig5.svg` ship in the package and are embedded here inline, so
+//! they show on docs.rs and offline).
+//!
+//! **Figure 2**: α-B curves ([`AlphaCurve`]) for α = 0, 1/4, 2/4, 3/4, 1 — as α grows the curve
+//! approaches its control polygon.
+//!
+#![doc = include_str!("../docs/fig2.svg")]
+//!
+//! **Figure 5**: β-B curves ([`BetaCurve`]) for β = 0, 1/3, 2/3, 1.
+//!
+#![doc = include_str!("../docs/fig5.svg")]
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]

@@ -1,9 +1,8 @@
 //! The documented error bounds of ACCURACY.md, enforced on a fixed-seed sample against the
-//! exact reference of `xtask/src/exact.rs` (the same code `cargo xtask accuracy` runs on 10⁵
+//! exact reference of `crates/exact` (`ballcurve_exact::dyadic`, the same code `cargo xtask accuracy` runs on 10⁵
 //! cases per row), and the reference itself checked exactly against the paper.
 
-#[path = "../xtask/src/exact.rs"]
-mod exact;
+use ballcurve_exact::dyadic as exact;
 
 use ballcurve::glam::DVec2;
 use ballcurve::Family;

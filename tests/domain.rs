@@ -10,7 +10,7 @@
 //! - nonsingularity: the exact determinant of the conversion matrix is nonzero at many
 //!   rational parameters inside, and zero at the open lower end.
 
-mod common;
+use ballcurve_exact::rational as common;
 
 use ballcurve::basis::{self, Family};
 use ballcurve::domain::{self, Bound, Interval, Ratio};

@@ -2,7 +2,7 @@
 //! argument, its value and what is allowed. Plus the documented non-errors: `eval` at NaN
 //! gives NaN, outside `[0, 1]` it extrapolates the polynomial, and huge `t` never panics.
 
-mod common;
+use ballcurve_exact::rational as common;
 
 use ballcurve::basis::{self, Family};
 use ballcurve::domain;

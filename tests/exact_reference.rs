@@ -12,7 +12,7 @@
 //! of the absolute values of the terms a floating-point evaluation adds up (exact), so the
 //! bounds are relative to the condition of the quantity, not to a fudge factor.
 
-mod common;
+use ballcurve_exact::rational as common;
 
 use ballcurve::basis::{self, Family};
 use ballcurve::glam::{DVec2, DVec3, Vec2};

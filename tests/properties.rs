@@ -10,7 +10,7 @@
 //! quantity; "size" is the polygon size `max_i ‖P_i‖_∞`. For `f32` points (`Vec2`) the
 //! tolerances use `ε₃₂ = 2⁻²³` instead.
 
-mod common;
+use ballcurve_exact::rational as common;
 
 use ballcurve::basis::{self, Family};
 use ballcurve::construction::{alpha_geometry, beta_geometry};

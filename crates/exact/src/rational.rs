@@ -4,8 +4,8 @@
 //! conversion matrices obtained by *solving* the change of basis from the power basis (not
 //! from the crate's closed form), exact determinants, and exact conversion of `f64` inputs.
 //!
-//! Every test binary uses a different subset of this module.
-#![allow(dead_code)]
+//! The classic bases come from [`crate::closed_forms`]; every test binary uses a different
+//! subset of this module.
 
 use core::cmp::Ordering;
 use core::ops::{Add, Mul, Neg, Sub};
@@ -13,6 +13,10 @@ use core::ops::{Add, Mul, Neg, Sub};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
+
+use crate::closed_forms::f64_parts;
+pub use crate::closed_forms::{binom, terms, Classic as Kind, Term};
+pub use crate::Rng;
 
 /// An exact rational number.
 pub type Q = BigRational;
@@ -33,28 +37,13 @@ pub fn eps_q() -> Q {
 }
 
 /// The exact value of a finite `f64`: every finite double is `±mant · 2^e` (a dyadic
-/// rational). Decoded from the IEEE-754 bits. Panics on NaN/∞ (test helper).
+/// rational), [`f64_parts`]. Panics on NaN/∞ (test helper).
 pub fn f64_to_q(x: f64) -> Q {
-    assert!(x.is_finite(), "f64_to_q({x})");
-    let bits = x.to_bits();
-    let neg = bits >> 63 == 1;
-    let exp = ((bits >> 52) & 0x7ff) as i64;
-    let frac = bits & ((1u64 << 52) - 1);
-    let (mant, e) = if exp == 0 {
-        (frac, -1074)
-    } else {
-        (frac | (1u64 << 52), exp - 1075)
-    };
-    let m = BigInt::from(mant);
-    let v = if e >= 0 {
+    let (m, e) = f64_parts(x);
+    if e >= 0 {
         Q::from_integer(m << (e as usize))
     } else {
         Q::new(m, BigInt::one() << ((-e) as usize))
-    };
-    if neg {
-        -v
-    } else {
-        v
     }
 }
 
@@ -66,18 +55,6 @@ pub fn f32_to_q(x: f32) -> Q {
 /// Nearest-ish `f64` of an exact rational (for messages and tolerances only).
 pub fn q_to_f64(x: &Q) -> f64 {
     x.to_f64().unwrap_or(f64::NAN)
-}
-
-/// `C(n, k)` as a big integer (product formula), 0 for `k > n`.
-pub fn binom(n: usize, k: usize) -> BigInt {
-    if k > n {
-        return BigInt::zero();
-    }
-    let mut r = BigInt::one();
-    for i in 0..k {
-        r = r * BigInt::from(n - i) / BigInt::from(i + 1);
-    }
-    r
 }
 
 /// `C(n, k)` as a rational.
@@ -264,53 +241,10 @@ pub fn monomial(coeff: Q, a: usize, b: usize) -> Poly {
 // The classic bases (SPEC §1), written from the closed forms
 // ---------------------------------------------------------------------------------------------
 
-/// One classic basis function as written in SPEC §1: `coeff · t^a · s^b`.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Term {
-    /// Integer coefficient.
-    pub coeff: BigInt,
-    /// Power of `t`.
-    pub a: usize,
-    /// Power of `s = 1 − t`.
-    pub b: usize,
-}
-
 impl Term {
-    fn new(coeff: BigInt, a: usize, b: usize) -> Term {
-        Term { coeff, a, b }
-    }
-    /// The mirror image `f(1 − t)`.
-    pub fn mirror(&self) -> Term {
-        Term::new(self.coeff.clone(), self.b, self.a)
-    }
     /// As a power-basis polynomial.
     pub fn poly(&self) -> Poly {
         monomial(Q::from_integer(self.coeff.clone()), self.a, self.b)
-    }
-    /// `c · t^a · (1−t)^b` in `f64` (for numerical searches, not for reference values).
-    pub fn value_f64(&self, t: f64) -> f64 {
-        let c = q_to_f64(&Q::from_integer(self.coeff.clone()));
-        c * t.powi(self.a as i32) * (1.0 - t).powi(self.b as i32)
-    }
-    /// `|c| · |t|^a · |1−t|^b`: the magnitude scale of the value (for error bounds; `f64`
-    /// is accurate enough for a tolerance).
-    pub fn value_scale(&self, t: f64) -> f64 {
-        let c = q_to_f64(&Q::from_integer(self.coeff.abs()));
-        c * t.abs().powi(self.a as i32) * (1.0 - t).abs().powi(self.b as i32)
-    }
-    /// `|c| (a |t|^(a−1) |s|^b + b |t|^a |s|^(b−1))`: the magnitude scale of the derivative.
-    pub fn deriv_scale(&self, t: f64) -> f64 {
-        let c = q_to_f64(&Q::from_integer(self.coeff.abs()));
-        let (ta, sa) = (t.abs(), (1.0 - t).abs());
-        let (a, b) = (self.a as i32, self.b as i32);
-        let mut r = 0.0;
-        if a > 0 {
-            r += a as f64 * ta.powi(a - 1) * sa.powi(b);
-        }
-        if b > 0 {
-            r += b as f64 * ta.powi(a) * sa.powi(b - 1);
-        }
-        c * r
     }
 }
 
@@ -323,68 +257,19 @@ pub fn pow_q(x: &Q, k: usize) -> Q {
     r
 }
 
-/// Fills the upper half `f_{n−i} = f_i(1 − t)` of a basis given its first `lower.len()`
-/// functions.
-fn by_symmetry(n: usize, mut lower: Vec<Term>) -> Vec<Term> {
-    for i in lower.len()..=n {
-        let m = lower[n - i].mirror();
-        lower.push(m);
-    }
-    lower
-}
-
-/// A classic basis.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kind {
-    /// Bernstein.
-    Bernstein,
-    /// Said-Ball.
-    Said,
-    /// Wang-Ball.
-    Wang,
-}
-
 /// Bernstein `B_i = C(n,i) t^i s^(n−i)`.
 pub fn bernstein_terms(n: usize) -> Vec<Term> {
-    (0..=n).map(|i| Term::new(binom(n, i), i, n - i)).collect()
+    terms(Kind::Bernstein, n)
 }
 
-/// Said-Ball (SPEC §1): lower half `0 ≤ i ≤ ⌈n/2⌉ − 1`: `C(m+i, i) t^i s^(m+1)`; even `n`:
-/// middle `C(n, m) t^m s^m`; upper half by symmetry.
+/// Said-Ball (SPEC §1), [`crate::closed_forms::term`].
 pub fn said_terms(n: usize) -> Vec<Term> {
-    let m = n / 2;
-    let up = n.div_ceil(2);
-    let mut v: Vec<Term> = (0..up)
-        .map(|i| Term::new(binom(m + i, i), i, m + 1))
-        .collect();
-    if n % 2 == 0 {
-        v.push(Term::new(binom(n, m), m, m));
-    }
-    by_symmetry(n, v)
+    terms(Kind::Said, n)
 }
 
-/// Wang-Ball (SPEC §1): lower half `0 ≤ i ≤ m − 1`: `(2t)^i s^(i+2)`; middle
-/// `W_m = (2t)^m s^⌈n/2⌉` and `W_⌈n/2⌉ = (2s)^m t^⌈n/2⌉` (one function for even `n`); upper
-/// half by symmetry.
+/// Wang-Ball (SPEC §1), [`crate::closed_forms::term`].
 pub fn wang_terms(n: usize) -> Vec<Term> {
-    let m = n / 2;
-    let up = n.div_ceil(2);
-    let two_pow = |k: usize| BigInt::one() << k;
-    let mut v: Vec<Term> = (0..m).map(|i| Term::new(two_pow(i), i, i + 2)).collect();
-    v.push(Term::new(two_pow(m), m, up));
-    if up != m {
-        v.push(Term::new(two_pow(m), up, m));
-    }
-    by_symmetry(n, v)
-}
-
-/// The terms of a classic basis.
-pub fn terms(kind: Kind, n: usize) -> Vec<Term> {
-    match kind {
-        Kind::Bernstein => bernstein_terms(n),
-        Kind::Said => said_terms(n),
-        Kind::Wang => wang_terms(n),
-    }
+    terms(Kind::Wang, n)
 }
 
 /// A classic basis as polynomials.
@@ -669,26 +554,6 @@ pub fn dvec2_q(p: ballcurve::glam::DVec2) -> QPoint {
 /// The exact value of a glam `DVec3` as a point.
 pub fn dvec3_q(p: ballcurve::glam::DVec3) -> QPoint {
     vec![f64_to_q(p.x), f64_to_q(p.y), f64_to_q(p.z)]
-}
-
-/// A small deterministic pseudo-random generator (SplitMix64) for the exact tests, which
-/// iterate over fixed grids rather than proptest.
-pub struct Rng(pub u64);
-
-impl Rng {
-    /// Next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in `[lo, hi)`.
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        let u = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * u
-    }
 }
 
 /// The exact classic bases of one degree and their exact Bernstein matrices, computed once
