@@ -1,29 +1,26 @@
-//! A small static file server for the demo (std only).
+//! The demo's static file server, on [`tiny_http`] (HTTP parsing, keep-alive, chunking and
+//! `HEAD` are the crate's; what is left here is the mapping of a URL to a file).
 //!
-//! GET and HEAD of files under one directory, one request per connection
-//! (`Connection: close`), a thread per connection. `/` and directories serve their
-//! `index.html`; a directory without the trailing slash is redirected to it. Paths are
-//! percent-decoded and any `..` segment, backslash or NUL is refused, so nothing outside the
-//! directory can be named (symbolic links inside it are followed, as the assembler's
-//! choice). Unknown files are 404, other methods 405.
+//! GET and HEAD of files under one directory, a thread per request. `/` and directories serve
+//! their `index.html`; a directory without the trailing slash is redirected to it. Paths are
+//! percent-decoded (`percent-encoding`) and any `..` segment, backslash or NUL is refused, so
+//! nothing outside the directory can be named (symbolic links inside it are followed, as the
+//! assembler's choice). Unknown files are 404, other methods 405.
 //!
 //! Tests (and other tools) bind port 0 with [`Server::bind`], read [`Server::url`], and
 //! drive it with [`Server::serve_one`] or run it in the background with [`Server::spawn`].
 
-use std::io::{self, BufRead, BufReader, Read, Write};
-use std::net::{Ipv4Addr, SocketAddr, TcpListener, TcpStream};
+use std::io::{self, Write};
+use std::net::{Ipv4Addr, SocketAddr};
 use std::path::{Path, PathBuf};
 use std::thread::JoinHandle;
-use std::time::Duration;
+
+use tiny_http::{Header, Method, Request, Response, StatusCode};
 
 use crate::Result;
 
-/// The largest request head accepted.
-const MAX_HEAD: usize = 16 * 1024;
-/// How long a connection may stay silent.
-const TIMEOUT: Duration = Duration::from_secs(10);
-
-/// The `Content-Type` for a file, from its extension (case-insensitive).
+/// The `Content-Type` for a file, from its extension (case-insensitive): the types the demo
+/// and the consumer apps serve, text with its charset.
 pub fn mime_type(path: &Path) -> &'static str {
     let ext = path
         .extension()
@@ -49,24 +46,6 @@ pub fn mime_type(path: &Path) -> &'static str {
     }
 }
 
-/// Decodes `%XX` escapes; `None` if an escape is malformed or the result is not UTF-8.
-fn percent_decode(s: &str) -> Option<String> {
-    let bytes = s.as_bytes();
-    let mut out = Vec::with_capacity(bytes.len());
-    let mut i = 0;
-    while i < bytes.len() {
-        if bytes[i] == b'%' {
-            let hex = s.get(i + 1..i + 3)?;
-            out.push(u8::from_str_radix(hex, 16).ok()?);
-            i += 3;
-        } else {
-            out.push(bytes[i]);
-            i += 1;
-        }
-    }
-    String::from_utf8(out).ok()
-}
-
 /// The relative file path a request target names, or `None` if it is malformed or tries to
 /// leave the served directory. The query and fragment are ignored.
 pub fn url_to_relative(target: &str) -> Option<PathBuf> {
@@ -74,8 +53,11 @@ pub fn url_to_relative(target: &str) -> Option<PathBuf> {
     if !path.starts_with('/') {
         return None;
     }
-    let decoded = percent_decode(path)?;
-    if decoded.contains(['\\', '\0']) {
+    let decoded = percent_encoding::percent_decode_str(path)
+        .decode_utf8()
+        .ok()?;
+    // A `%` not followed by two hex digits is kept literally by the decoder: refuse it.
+    if decoded.contains(['\\', '\0', '%']) {
         return None;
     }
     let mut rel = PathBuf::new();
@@ -92,25 +74,27 @@ pub fn url_to_relative(target: &str) -> Option<PathBuf> {
 
 /// A bound, not yet serving, static file server.
 pub struct Server {
-    listener: TcpListener,
+    http: tiny_http::Server,
     root: PathBuf,
 }
 
 impl Server {
     /// Binds `127.0.0.1:port` (0 = any free port) to serve `root`.
     pub fn bind(root: &Path, port: u16) -> io::Result<Server> {
-        let listener = TcpListener::bind((Ipv4Addr::LOCALHOST, port))?;
+        let http =
+            tiny_http::Server::http((Ipv4Addr::LOCALHOST, port)).map_err(io::Error::other)?;
         Ok(Server {
-            listener,
+            http,
             root: root.to_path_buf(),
         })
     }
 
     /// The bound address (with the real port when bound to port 0).
     pub fn addr(&self) -> SocketAddr {
-        self.listener
-            .local_addr()
-            .unwrap_or_else(|_| SocketAddr::from((Ipv4Addr::LOCALHOST, 0)))
+        self.http
+            .server_addr()
+            .to_ip()
+            .unwrap_or_else(|| SocketAddr::from((Ipv4Addr::LOCALHOST, 0)))
     }
 
     /// `http://127.0.0.1:PORT/`.
@@ -118,25 +102,18 @@ impl Server {
         format!("http://{}/", self.addr())
     }
 
-    /// Accepts one connection and answers its request, on this thread.
+    /// Answers one request, on this thread.
     pub fn serve_one(&self) -> io::Result<()> {
-        let (stream, _) = self.listener.accept()?;
-        handle(stream, &self.root)
+        let request = self.http.recv()?;
+        respond(request, &self.root)
     }
 
-    /// Serves until the process ends, a thread per connection.
+    /// Serves until the process ends, a thread per request.
     pub fn serve_forever(self) -> io::Result<()> {
-        for stream in self.listener.incoming() {
-            let stream = match stream {
-                Ok(s) => s,
-                Err(e) => {
-                    eprintln!("serve: accept failed: {e}");
-                    continue;
-                }
-            };
+        for request in self.http.incoming_requests() {
             let root = self.root.clone();
             std::thread::spawn(move || {
-                if let Err(e) = handle(stream, &root) {
+                if let Err(e) = respond(request, &root) {
                     if !matches!(
                         e.kind(),
                         io::ErrorKind::BrokenPipe | io::ErrorKind::ConnectionReset
@@ -170,117 +147,66 @@ pub fn serve_dir(dir: &Path, port: u16) -> Result {
     Ok(())
 }
 
-struct Response {
-    status: &'static str,
-    headers: Vec<(&'static str, String)>,
-    body: Body,
+fn header(name: &str, value: &str) -> Header {
+    Header::from_bytes(name.as_bytes(), value.as_bytes()).expect("ASCII header")
 }
 
-enum Body {
-    Text(String),
-    File(std::fs::File, u64),
+fn text(status: u16, message: String) -> Response<io::Cursor<Vec<u8>>> {
+    Response::from_string(message + "\n")
+        .with_status_code(StatusCode(status))
+        .with_header(header("Content-Type", "text/plain; charset=utf-8"))
 }
 
-impl Response {
-    fn text(status: &'static str, message: String) -> Response {
-        Response {
-            status,
-            headers: vec![("Content-Type", "text/plain; charset=utf-8".into())],
-            body: Body::Text(message + "\n"),
-        }
+/// Answers `request` from the files under `root`.
+fn respond(request: Request, root: &Path) -> io::Result<()> {
+    let common = [
+        header("Cache-Control", "no-cache"),
+        header("X-Content-Type-Options", "nosniff"),
+    ];
+    let target = request.url().to_string();
+    if !matches!(request.method(), Method::Get | Method::Head) {
+        let r = text(405, format!("{} not allowed", request.method()))
+            .with_header(header("Allow", "GET, HEAD"));
+        return request.respond(common.into_iter().fold(r, Response::with_header));
     }
-}
-
-fn respond(root: &Path, method: &str, target: &str) -> Response {
-    if method != "GET" && method != "HEAD" {
-        let mut r = Response::text("405 Method Not Allowed", format!("{method} not allowed"));
-        r.headers.push(("Allow", "GET, HEAD".into()));
-        return r;
-    }
-    let Some(rel) = url_to_relative(target) else {
-        return Response::text("400 Bad Request", format!("bad path {target:?}"));
+    let Some(rel) = url_to_relative(&target) else {
+        let r = text(400, format!("bad path {target:?}"));
+        return request.respond(common.into_iter().fold(r, Response::with_header));
     };
     let mut path = root.join(&rel);
     if path.is_dir() {
         let raw_path = target.split(['?', '#']).next().unwrap_or("/");
         if !raw_path.ends_with('/') {
-            let mut r = Response::text("301 Moved Permanently", "see the trailing slash".into());
-            r.headers.push(("Location", format!("{raw_path}/")));
-            return r;
+            let r = text(301, "see the trailing slash".into())
+                .with_header(header("Location", &format!("{raw_path}/")));
+            return request.respond(common.into_iter().fold(r, Response::with_header));
         }
         path.push("index.html");
     }
     let file = std::fs::File::open(&path).and_then(|f| {
-        let meta = f.metadata()?;
-        if meta.is_file() {
-            Ok((f, meta.len()))
+        if f.metadata()?.is_file() {
+            Ok(f)
         } else {
             Err(io::ErrorKind::NotFound.into())
         }
     });
     match file {
-        Ok((f, len)) => Response {
-            status: "200 OK",
-            headers: vec![("Content-Type", mime_type(&path).into())],
-            body: Body::File(f, len),
-        },
-        Err(_) => Response::text("404 Not Found", format!("not found: {target}")),
-    }
-}
-
-/// Reads the request head (up to the blank line) and returns the request line.
-fn read_request_line(stream: &TcpStream) -> io::Result<String> {
-    let mut reader = BufReader::new(stream.take(MAX_HEAD as u64));
-    let mut request_line = String::new();
-    reader.read_line(&mut request_line)?;
-    let mut line = String::new();
-    loop {
-        line.clear();
-        if reader.read_line(&mut line)? == 0 || line == "\r\n" || line == "\n" {
-            break;
+        Ok(f) => {
+            let r = Response::from_file(f).with_header(header("Content-Type", mime_type(&path)));
+            request.respond(common.into_iter().fold(r, Response::with_header))
+        }
+        Err(_) => {
+            let r = text(404, format!("not found: {target}"));
+            request.respond(common.into_iter().fold(r, Response::with_header))
         }
     }
-    Ok(request_line)
-}
-
-fn handle(mut stream: TcpStream, root: &Path) -> io::Result<()> {
-    stream.set_read_timeout(Some(TIMEOUT))?;
-    stream.set_write_timeout(Some(TIMEOUT))?;
-    let request_line = read_request_line(&stream)?;
-    let mut parts = request_line.split_whitespace();
-    let (method, target) = (parts.next().unwrap_or(""), parts.next().unwrap_or(""));
-    let response = if method.is_empty() || target.is_empty() || parts.next().is_none() {
-        Response::text("400 Bad Request", "malformed request line".into())
-    } else {
-        respond(root, method, target)
-    };
-    let len = match &response.body {
-        Body::Text(t) => t.len() as u64,
-        Body::File(_, len) => *len,
-    };
-    let mut head = format!("HTTP/1.1 {}\r\n", response.status);
-    for (k, v) in &response.headers {
-        head.push_str(&format!("{k}: {v}\r\n"));
-    }
-    head.push_str(&format!(
-        "Content-Length: {len}\r\nCache-Control: no-cache\r\n\
-         X-Content-Type-Options: nosniff\r\nConnection: close\r\n\r\n"
-    ));
-    stream.write_all(head.as_bytes())?;
-    if method != "HEAD" {
-        match response.body {
-            Body::Text(t) => stream.write_all(t.as_bytes())?,
-            Body::File(mut f, _) => {
-                io::copy(&mut f, &mut stream)?;
-            }
-        }
-    }
-    stream.flush()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::io::Read;
+    use std::net::TcpStream;
     use std::sync::atomic::{AtomicUsize, Ordering};
 
     /// A fresh directory `…/site` with a secret file next to it (outside the served root).
@@ -333,7 +259,10 @@ mod tests {
     }
 
     fn get(url: &str, path: &str) -> Reply {
-        request(url, &format!("GET {path} HTTP/1.1\r\nHost: x\r\n\r\n"))
+        request(
+            url,
+            &format!("GET {path} HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n"),
+        )
     }
 
     fn spawn() -> String {
@@ -403,11 +332,17 @@ mod tests {
         let r = get(&url, "/sub");
         assert_eq!(r.status, 301);
         assert_eq!(r.header("location"), Some("/sub/"));
-        let r = request(&url, "HEAD /index.html HTTP/1.1\r\n\r\n");
+        let r = request(
+            &url,
+            "HEAD /index.html HTTP/1.1\r\nConnection: close\r\n\r\n",
+        );
         assert_eq!(r.status, 200);
         assert_eq!(r.header("content-length"), Some("11"));
         assert!(r.body.is_empty());
-        let r = request(&url, "POST / HTTP/1.1\r\nContent-Length: 0\r\n\r\n");
+        let r = request(
+            &url,
+            "POST / HTTP/1.1\r\nContent-Length: 0\r\nConnection: close\r\n\r\n",
+        );
         assert_eq!(r.status, 405);
         assert_eq!(request(&url, "garbage\r\n\r\n").status, 400);
     }

@@ -35,6 +35,9 @@ pub const NPM_DIRS: [&str; 2] = ["wasm", "demo"];
 /// Executions per fuzz target in the smoke run.
 pub const FUZZ_SMOKE_RUNS: u32 = 20_000;
 
+/// The no_std target the MSRV toolchain also builds for.
+const MSRV_NO_STD_TARGET: &str = "x86_64-unknown-none";
+
 const CHROMIUM: &str = "/usr/bin/chromium";
 const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
 
@@ -45,6 +48,7 @@ pub fn all() -> Vec<Step> {
         Step::install("rustup", |_| install_rustup_parts()),
         Step::install("wasm-bindgen-cli", |_| install_wasm_bindgen()),
         Step::install("chromium", |_| install_chromium()),
+        Step::install("rust-msrv", install_msrv_toolchain).when(has_msrv),
         Step::install("cargo-fuzz", |_| install_cargo_fuzz()).when(has_fuzz),
     ];
     for dir in NPM_DIRS {
@@ -71,6 +75,24 @@ pub fn all() -> Vec<Step> {
         Step::check("no_std:x86_64-none", |ctx| {
             no_std_build(ctx, "x86_64-unknown-none")
         }),
+        // ---- the published crate (issue 14) ----
+        // rustdoc with every feature, warnings denied (what docs.rs builds).
+        Step::check("doc", |ctx| {
+            Cmd::cargo()
+                .env("RUSTDOCFLAGS", "-D warnings")
+                .args(["doc", "-p", "ballcurve", "--no-deps", "--all-features"])
+                .dir(&ctx.root)
+                .run()
+        }),
+        // The stated `rust-version`: the core (default features) and its no_std build with
+        // that toolchain, in a target directory of its own.
+        Step::check("msrv", msrv_build).when(has_msrv),
+        // `cargo package` builds the packaged crate (only what `include` lists) on its own;
+        // `package-test` runs the tests shipped in it, outside the workspace.
+        Step::check("package", |ctx| {
+            cargo(ctx, "package -p ballcurve --allow-dirty")
+        }),
+        Step::check("package-test", package_test).slow(),
         Step::check("bench-build", |ctx| {
             cargo(ctx, "bench -p ballcurve --no-run")
         })
@@ -129,6 +151,15 @@ fn has_wasm_bindgen_tests(ctx: &Ctx) -> Gate {
     Gate::when(
         deps,
         "wasm/Cargo.toml has no wasm-bindgen-test dev-dependency yet",
+    )
+}
+
+fn has_msrv(ctx: &Ctx) -> Gate {
+    Gate::when(
+        ctx.read("Cargo.toml")
+            .and_then(|m| rust_version(&m))
+            .is_some(),
+        "no rust-version in Cargo.toml",
     )
 }
 
@@ -225,6 +256,30 @@ fn install_chromium() -> Result {
     ])
 }
 
+/// The toolchain of the stated `rust-version` (minimal profile) with the no_std target.
+fn install_msrv_toolchain(ctx: &Ctx) -> Result {
+    let version = msrv(ctx)?;
+    let toolchains = Cmd::new("rustup")
+        .args(["toolchain", "list"])
+        .read()
+        .unwrap_or_default();
+    let installed = toolchains
+        .lines()
+        .any(|l| l.starts_with(&format!("{version}-")));
+    let targets = Cmd::new("rustup")
+        .args(["target", "list", "--installed", "--toolchain", &version])
+        .read()
+        .unwrap_or_default();
+    if installed && targets.lines().any(|l| l.trim() == MSRV_NO_STD_TARGET) {
+        println!("Rust {version} (with {MSRV_NO_STD_TARGET}) already installed");
+        return Ok(());
+    }
+    Cmd::new("rustup")
+        .args(["toolchain", "install", &version, "--profile", "minimal"])
+        .args(["--target", MSRV_NO_STD_TARGET])
+        .run()
+}
+
 fn install_cargo_fuzz() -> Result {
     if Cmd::cargo().args(["fuzz", "--version"]).read().is_some() {
         println!("cargo-fuzz already installed");
@@ -268,6 +323,69 @@ fn no_std_build(ctx: &Ctx, target: &str) -> Result {
         ctx,
         &format!("build -p ballcurve {features} --target {target}"),
     )
+}
+
+/// The `rust-version` of the workspace manifest.
+fn msrv(ctx: &Ctx) -> Result<String> {
+    ctx.read("Cargo.toml")
+        .and_then(|m| rust_version(&m))
+        .ok_or_else(|| "no rust-version in Cargo.toml".into())
+}
+
+/// `cargo build -p ballcurve` (default features: the features other issues add stay out of
+/// the MSRV promise unless they build) and the no_std build, with the `rust-version`
+/// toolchain.
+fn msrv_build(ctx: &Ctx) -> Result {
+    let version = msrv(ctx)?;
+    let target_dir = ctx.path("target").join("msrv");
+    let build = |extra: &[&str]| {
+        Cmd::new("rustup")
+            .args(["run", &version, "cargo", "build", "-p", "ballcurve"])
+            .args(extra)
+            .env("CARGO_TARGET_DIR", &target_dir)
+            .dir(&ctx.root)
+            .run()
+    };
+    build(&[])?;
+    build(&[
+        "--no-default-features",
+        "--features",
+        "libm",
+        "--target",
+        MSRV_NO_STD_TARGET,
+    ])
+}
+
+/// Unpacks the `.crate` that the `package` step wrote into a temporary directory outside the
+/// workspace and runs `cargo test` there: the shipped tests and doc tests, on the shipped
+/// files only. Shares the workspace's target directory (its dependencies are built already).
+fn package_test(ctx: &Ctx) -> Result {
+    let manifest = ctx.read("Cargo.toml").unwrap_or_default();
+    let version = workspace_version(&manifest).ok_or("no version in Cargo.toml")?;
+    let name = format!("ballcurve-{version}");
+    let krate = ctx
+        .path("target")
+        .join("package")
+        .join(format!("{name}.crate"));
+    if !krate.exists() {
+        cargo(ctx, "package -p ballcurve --allow-dirty --no-verify")?;
+    }
+    let dir = std::env::temp_dir().join(format!("ballcurve-package-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir)?;
+    let result = Cmd::new("tar")
+        .arg("-xzf")
+        .arg(&krate)
+        .dir(&dir)
+        .run()
+        .and_then(|()| {
+            Cmd::cargo()
+                .args(["test", "--locked"])
+                .env("CARGO_TARGET_DIR", ctx.path("target"))
+                .dir(dir.join(&name))
+                .run()
+        });
+    let _ = std::fs::remove_dir_all(&dir);
+    result
 }
 
 /// `npm ARGS` in `root/dir`; `args` is split on whitespace.
@@ -326,21 +444,44 @@ fn fuzz_smoke(ctx: &Ctx) -> Result {
 
 // ---------------------------------------------------------------- tiny parsers
 
-/// The `name` in the `[package]` table of a Cargo manifest.
-pub fn package_name(manifest: &str) -> Option<String> {
-    let mut in_package = false;
+/// The string value of `key = "…"` in the first of `tables` (e.g. `"[package]"`) of a Cargo
+/// manifest that sets it.
+fn manifest_value(manifest: &str, tables: &[&str], key: &str) -> Option<String> {
+    let mut found: Vec<(usize, String)> = Vec::new();
+    let mut table = None;
     for line in manifest.lines().map(str::trim) {
         if line.starts_with('[') {
-            in_package = line == "[package]";
-        } else if in_package {
-            if let Some((key, value)) = line.split_once('=') {
-                if key.trim() == "name" {
-                    return Some(value.trim().trim_matches('"').to_string());
-                }
+            table = tables.iter().position(|t| *t == line);
+        } else if let (Some(rank), Some((k, v))) = (table, line.split_once('=')) {
+            let v = v.trim();
+            if k.trim() == key && v.starts_with('"') {
+                found.push((rank, v.trim_matches('"').to_string()));
             }
         }
     }
-    None
+    found
+        .into_iter()
+        .min_by_key(|(rank, _)| *rank)
+        .map(|(_, v)| v)
+}
+
+/// The `name` in the `[package]` table of a Cargo manifest.
+pub fn package_name(manifest: &str) -> Option<String> {
+    manifest_value(manifest, &["[package]"], "name")
+}
+
+/// The `rust-version` of a Cargo manifest (workspace-wide or the package's own).
+pub fn rust_version(manifest: &str) -> Option<String> {
+    manifest_value(
+        manifest,
+        &["[workspace.package]", "[package]"],
+        "rust-version",
+    )
+}
+
+/// The `version` of a Cargo manifest (workspace-wide or the package's own).
+pub fn workspace_version(manifest: &str) -> Option<String> {
+    manifest_value(manifest, &["[workspace.package]", "[package]"], "version")
 }
 
 /// Whether the `"scripts"` object of a `package.json` has the key `script`.
@@ -411,6 +552,18 @@ mod tests {
                         name = \"ballcurve-wasm\"\n[dependencies]\nname = \"no\"\n";
         assert_eq!(package_name(manifest).as_deref(), Some("ballcurve-wasm"));
         assert_eq!(package_name("[workspace]\n"), None);
+    }
+
+    #[test]
+    fn reads_rust_version_and_version() {
+        let manifest = "[workspace]\nmembers = []\n[workspace.package]\nversion = \"0.3.1\"\n\
+                        rust-version = \"1.85\"\n[package]\nname = \"x\"\nversion.workspace = true\n";
+        assert_eq!(rust_version(manifest).as_deref(), Some("1.85"));
+        assert_eq!(workspace_version(manifest).as_deref(), Some("0.3.1"));
+        let own = "[package]\nname = \"x\"\nversion = \"2.0.0\"\nrust-version = \"1.70\"\n";
+        assert_eq!(rust_version(own).as_deref(), Some("1.70"));
+        assert_eq!(workspace_version(own).as_deref(), Some("2.0.0"));
+        assert_eq!(rust_version("[package]\nname = \"x\"\n"), None);
     }
 
     #[test]
