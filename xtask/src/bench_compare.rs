@@ -112,36 +112,36 @@ fn parse(args: &[String]) -> Result<Options, String> {
         svg: None,
         strict: false,
     };
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        let mut value = |name: &str| {
-            it.next()
-                .cloned()
-                .ok_or_else(|| format!("{name} needs a value"))
-        };
-        match a.as_str() {
-            "--quick" => {
+    use lexopt::prelude::*;
+    let err = |e: lexopt::Error| format!("bench-compare: {e}");
+    let mut parser = lexopt::Parser::from_args(args);
+    let value = |parser: &mut lexopt::Parser| -> Result<String, String> {
+        parser.value().map_err(err)?.string().map_err(err)
+    };
+    while let Some(arg) = parser.next().map_err(err)? {
+        match arg {
+            Long("quick") => {
                 o.sizes = vec![1_000, 1_000_000];
                 o.reps = 7;
             }
-            "--reps" => {
-                o.reps = value("--reps")?
+            Long("reps") => {
+                o.reps = value(&mut parser)?
                     .parse()
                     .map_err(|e| format!("--reps: {e}"))?;
             }
-            "--sizes" => {
-                o.sizes = value("--sizes")?
+            Long("sizes") => {
+                o.sizes = value(&mut parser)?
                     .split(',')
                     .map(|s| s.trim().parse::<usize>())
                     .collect::<Result<_, _>>()
                     .map_err(|e| format!("--sizes: {e}"))?;
             }
-            "--no-python" => o.python = false,
-            "--no-node" => o.node = false,
-            "--no-wasm" => o.wasm = false,
-            "--svg" => o.svg = Some(PathBuf::from(value("--svg")?)),
-            "--strict" => o.strict = true,
-            other => return Err(format!("bench-compare: unknown option {other}")),
+            Long("no-python") => o.python = false,
+            Long("no-node") => o.node = false,
+            Long("no-wasm") => o.wasm = false,
+            Long("svg") => o.svg = Some(PathBuf::from(value(&mut parser)?)),
+            Long("strict") => o.strict = true,
+            _ => return Err(err(arg.unexpected())),
         }
     }
     if o.reps == 0 || o.sizes.iter().any(|&n| n < 2) {

@@ -1,6 +1,10 @@
-//! A tiny hand-written argument parser (no dependencies).
+//! The command line of `cargo xtask`, parsed with `lexopt` (a small, dependency-free
+//! parser: the option syntax, `--name=value` and the error messages are its).
 
 use std::path::PathBuf;
+
+use lexopt::prelude::*;
+use lexopt::Parser;
 
 use crate::Result;
 
@@ -67,33 +71,6 @@ impl Default for DemoOptions {
     }
 }
 
-/// Splits `--name=value` into `("--name", Some("value"))`.
-fn split_flag(arg: &str) -> (&str, Option<&str>) {
-    match arg.split_once('=') {
-        Some((flag, value)) if flag.starts_with("--") => (flag, Some(value)),
-        _ => (arg, None),
-    }
-}
-
-/// The value of a flag: the `=value` part or the next argument.
-fn value(
-    flag: &str,
-    inline: Option<&str>,
-    rest: &mut impl Iterator<Item = String>,
-) -> Result<String> {
-    match inline {
-        Some(v) => Ok(v.to_string()),
-        None => rest
-            .next()
-            .ok_or_else(|| format!("{flag} needs a value").into()),
-    }
-}
-
-fn port(flag: &str, text: &str) -> Result<u16> {
-    text.parse()
-        .map_err(|_| format!("{flag}: expected a port number 0..=65535, got {text:?}").into())
-}
-
 fn names(text: &str) -> impl Iterator<Item = String> + '_ {
     text.split(',')
         .map(str::trim)
@@ -101,53 +78,74 @@ fn names(text: &str) -> impl Iterator<Item = String> + '_ {
         .map(String::from)
 }
 
-/// Parses the arguments after `cargo xtask`.
+/// The value of the option just read, as a string.
+fn string(parser: &mut Parser) -> Result<String> {
+    Ok(parser.value()?.string()?)
+}
+
+/// The value of `--port`: a port number.
+fn port(parser: &mut Parser) -> Result<u16> {
+    let text = string(parser)?;
+    text.parse()
+        .map_err(|_| format!("--port: expected a port number 0..=65535, got {text:?}").into())
+}
+
+/// Parses the arguments after `cargo xtask` (with `lexopt`: `--name value` and
+/// `--name=value`, an error for an unknown argument or a value given to a switch).
 pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command> {
-    let mut args = args.into_iter();
-    let Some(command) = args.next() else {
-        return Ok(Command::Help);
+    let mut parser = Parser::from_args(args);
+    let command = match parser.next()? {
+        None | Some(Long("help") | Short('h')) => return Ok(Command::Help),
+        Some(Value(command)) => command.string()?,
+        Some(other) => return Err(other.unexpected().into()),
+    };
+    let rest = |parser: &mut Parser| -> Result<Vec<String>> {
+        Ok(parser
+            .raw_args()?
+            .map(|a| a.to_string_lossy().into_owned())
+            .collect())
     };
     match command.as_str() {
-        "help" | "-h" | "--help" => Ok(Command::Help),
-        "bench-compare" => Ok(Command::BenchCompare(args.collect())),
-        "accuracy" => Ok(Command::Accuracy(args.collect())),
+        "help" => Ok(Command::Help),
+        "bench-compare" => Ok(Command::BenchCompare(rest(&mut parser)?)),
+        "accuracy" => Ok(Command::Accuracy(rest(&mut parser)?)),
         "test" => {
             let mut opts = TestOptions::default();
-            while let Some(arg) = args.next() {
-                match split_flag(&arg) {
-                    ("--quick", None) => opts.quick = true,
-                    ("--no-install", None) => opts.no_install = true,
-                    ("--list", None) => opts.list = true,
-                    ("--only", v) => opts.only.extend(names(&value("--only", v, &mut args)?)),
-                    ("--skip", v) => opts.skip.extend(names(&value("--skip", v, &mut args)?)),
-                    _ => return Err(format!("test: unknown argument {arg:?}").into()),
+            while let Some(arg) = parser.next()? {
+                match arg {
+                    Long("quick") => opts.quick = true,
+                    Long("no-install") => opts.no_install = true,
+                    Long("list") => opts.list = true,
+                    Long("only") => opts.only.extend(names(&string(&mut parser)?)),
+                    Long("skip") => opts.skip.extend(names(&string(&mut parser)?)),
+                    _ => return Err(format!("test: {}", arg.unexpected()).into()),
                 }
             }
             Ok(Command::Test(opts))
         }
         "demo" => {
             let mut opts = DemoOptions::default();
-            while let Some(arg) = args.next() {
-                match split_flag(&arg) {
-                    ("--port", v) => opts.port = port("--port", &value("--port", v, &mut args)?)?,
-                    ("--no-build", None) => opts.no_build = true,
-                    ("--build-only", None) => opts.build_only = true,
-                    _ => return Err(format!("demo: unknown argument {arg:?}").into()),
+            while let Some(arg) = parser.next()? {
+                match arg {
+                    Long("port") => opts.port = port(&mut parser)?,
+                    Long("no-build") => opts.no_build = true,
+                    Long("build-only") => opts.build_only = true,
+                    _ => return Err(format!("demo: {}", arg.unexpected()).into()),
                 }
             }
             Ok(Command::Demo(opts))
         }
-        "figures" => match args.next() {
+        "figures" => match parser.next()? {
             None => Ok(Command::Figures),
-            Some(arg) => Err(format!("figures: unknown argument {arg:?}").into()),
+            Some(arg) => Err(format!("figures: {}", arg.unexpected()).into()),
         },
         "serve" => {
             let (mut dir, mut p) = (None, DEFAULT_PORT);
-            while let Some(arg) = args.next() {
-                match split_flag(&arg) {
-                    ("--port", v) => p = port("--port", &value("--port", v, &mut args)?)?,
-                    ("--dir", v) => dir = Some(PathBuf::from(value("--dir", v, &mut args)?)),
-                    _ => return Err(format!("serve: unknown argument {arg:?}").into()),
+            while let Some(arg) = parser.next()? {
+                match arg {
+                    Long("port") => p = port(&mut parser)?,
+                    Long("dir") => dir = Some(PathBuf::from(parser.value()?)),
+                    _ => return Err(format!("serve: {}", arg.unexpected()).into()),
                 }
             }
             Ok(Command::Serve { dir, port: p })
@@ -217,6 +215,20 @@ mod tests {
         assert!(p(&["test", "--quick=yes"]).is_err());
         assert!(p(&["figures", "x"]).is_err());
         assert!(p(&["frobnicate"]).is_err());
+        assert!(p(&["test", "extra"]).is_err());
+        assert!(p(&["--bogus"]).is_err());
+    }
+
+    #[test]
+    fn rest_goes_to_the_subcommand() {
+        assert_eq!(
+            p(&["accuracy", "--cases", "10", "--check-only"]).unwrap(),
+            Command::Accuracy(vec!["--cases".into(), "10".into(), "--check-only".into()])
+        );
+        assert_eq!(
+            p(&["bench-compare", "--quick"]).unwrap(),
+            Command::BenchCompare(vec!["--quick".into()])
+        );
     }
 
     #[test]
