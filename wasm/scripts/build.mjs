@@ -146,6 +146,9 @@ const pkgJson = {
   repository: core.repository ?? undefined,
   keywords: ['ball-curve', 'bezier', 'cad', 'geometry', 'wasm', 'webassembly'],
   type: 'module',
+  // No module of the package runs for its effects alone: node.js initialises the wasm for its
+  // own exports, so a bundler that keeps any of them keeps it. Bundlers may drop the rest.
+  sideEffects: false,
   main: `./cjs/${outName}.js`,
   module: `./web/${outName}.js`,
   types: webTypes,

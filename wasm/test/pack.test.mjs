@@ -10,6 +10,7 @@ import { createServer } from 'node:http';
 import { tmpdir } from 'node:os';
 import { extname, join, normalize, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
 import { chromium } from 'playwright-core';
 
 const pkgDir = fileURLToPath(new URL('../pkg/', import.meta.url));
@@ -54,6 +55,10 @@ test('the tarball holds the package files and nothing else', () => {
   assert.equal(meta.name, 'ballcurve');
   assert.match(meta.version, /^\d+\.\d+\.\d+/);
   assert.equal(meta.license, 'MIT OR Apache-2.0');
+  assert.equal(meta.sideEffects, false);
+  assert.ok(meta.keywords.includes('webassembly') && meta.keywords.includes('bezier'), `${meta.keywords}`);
+  assert.match(meta.engines.node, /^>=\d+$/);
+  assert.equal(meta.repository, undefined, 'no invented repository URL');
   for (const types of [meta.types, meta.exports['.'].types, meta.exports['.'].node.require.types]) {
     assert.ok(existsSync(join(project, 'node_modules/ballcurve', types)), types);
   }
@@ -144,4 +149,16 @@ test('browser: the web ES module from <script type="module"> in headless Chromiu
     await browser.close();
     server.close();
   }
+});
+
+test('wasm/README.md quotes the size of the built .wasm', () => {
+  // The default build (simd128, opt-level 3) is what the README describes; other builds
+  // (BALLCURVE_WASM_SIMD=0, BALLCURVE_WASM_OPT_LEVEL) skip this check.
+  if (process.env.BALLCURVE_WASM_SIMD === '0' || process.env.BALLCURVE_WASM_OPT_LEVEL) return;
+  const bytes = readFileSync(join(pkgDir, 'web', 'ballcurve_bg.wasm'));
+  const gzip = gzipSync(bytes, { level: 9 }).length;
+  const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8').replace(/\s+/g, ' ');
+  const group = (n) => String(n).replace(/\B(?=(\d{3})+(?!\d))/g, ' ');
+  const quoted = `The \`.wasm\` is ${group(bytes.length)} bytes raw, ${group(gzip)} gzipped`;
+  assert.ok(readme.includes(quoted), `wasm/README.md should say "${quoted}" (Performance)`);
 });

@@ -32,6 +32,9 @@ pub const RUST_TARGETS: [&str; 2] = ["wasm32-unknown-unknown", "x86_64-unknown-n
 /// Directories with a `package.json` whose npm dependencies, `build` and `test` scripts are
 /// installed and run (in this order) when the `package.json` exists.
 pub const NPM_DIRS: [&str; 2] = ["wasm", "demo"];
+/// The consumer apps of the npm package (its own `package.json` and lockfile): installed with
+/// the other npm directories, tested after the package is built.
+pub const CONSUMER_DIR: &str = "wasm/consumer";
 /// Executions per fuzz target in the smoke run.
 pub const FUZZ_SMOKE_RUNS: u32 = 20_000;
 
@@ -51,7 +54,7 @@ pub fn all() -> Vec<Step> {
         Step::install("rust-msrv", install_msrv_toolchain).when(has_msrv),
         Step::install("cargo-fuzz", |_| install_cargo_fuzz()).when(has_fuzz),
     ];
-    for dir in NPM_DIRS {
+    for dir in NPM_DIRS.into_iter().chain([CONSUMER_DIR]) {
         steps.push(
             Step::install(format!("npm-install:{dir}"), move |ctx| {
                 npm_install(&ctx.path(dir))
@@ -113,6 +116,16 @@ pub fn all() -> Vec<Step> {
         steps.push(
             Step::check(format!("npm-test:{dir}"), move |ctx| npm(ctx, dir, "test"))
                 .when(move |ctx| has_npm_script(ctx, dir, "test")),
+        );
+    }
+    // ---- the npm package as a new user meets it (issue 14): its packed tarball in a Vite
+    // production build loaded in headless Chromium, and under `tsc --strict` ----
+    for (name, script) in [("consumer-vite", "test:vite"), ("consumer-tsc", "test:tsc")] {
+        steps.push(
+            Step::check(name, move |ctx| {
+                npm(ctx, CONSUMER_DIR, &format!("run {script}"))
+            })
+            .when(move |ctx| has_npm_script(ctx, CONSUMER_DIR, script)),
         );
     }
     steps.extend([

@@ -69,6 +69,7 @@ test('the built page computes the curves in headless Chromium', async () => {
     const wasmTypes = [];
     page.on('response', (r) => {
       if (new URL(r.url()).origin !== origin) problems.push(`request outside the server: ${r.url()}`);
+      if (r.status() >= 400) problems.push(`${r.status()} for ${r.url()}`);
       if (r.url().endsWith('.wasm')) wasmTypes.push(r.headers()['content-type']);
     });
     await page.goto(url);
