@@ -65,8 +65,8 @@ fn run<S: Scalar>(inp: &mut Input, n: usize, family: Family, t: S) {
     }
     // The helpers without a `Result`: total functions (NaN or `Monomial::ZERO` out of their
     // contract), so any degree, index and table length.
-    // (Not `usize::MAX`: `eval_unchecked(usize::MAX, …)` overflows `n + 1`, ACCURACY.md
-    // finding 4.)
+    // (Short of `usize::MAX`, a guard from before `eval_unchecked` saturated `n + 1`;
+    // ACCURACY.md finding 4.)
     let nn = if inp.byte() % 4 == 0 {
         inp.u64() as usize
     } else {
@@ -81,8 +81,8 @@ fn run<S: Scalar>(inp: &mut Input, n: usize, family: Family, t: S) {
     } else {
         inp.byte() as usize % (n.min(64) + 1)
     };
-    // (Not near `usize::MAX`: `Monomial::bernstein_coefficient(n, j)` overflows `j + b` there,
-    // ACCURACY.md finding 4.)
+    // (Short of `usize::MAX`, a guard from before `Monomial::bernstein_coefficient(n, j)`
+    // saturated `j + b`; ACCURACY.md finding 4.)
     let j = if inp.byte() % 4 == 0 {
         (inp.u64() >> 1) as usize
     } else {
