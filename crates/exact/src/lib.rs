@@ -5,7 +5,8 @@
 //!
 //! - [`rational`]: polynomials in `t` with `BigRational` coefficients, Bernstein matrices
 //!   solved from the power basis, exact determinants and sign tests — the integration tests'
-//!   reference (`use ballcurve_exact::rational as common;` in `tests/*.rs`).
+//!   reference (`use ballcurve_exact::rational as common;` in `tests/*.rs`; default feature
+//!   `rational`).
 //! - [`dyadic`]: exact dyadic numbers `m · 2^e` (every `f64` and every value the accuracy
 //!   reference needs is one), the random cases and the evaluation paths of the accuracy study
 //!   — used by `cargo xtask accuracy` and `tests/accuracy.rs`.
@@ -15,6 +16,7 @@
 
 pub mod closed_forms;
 pub mod dyadic;
+#[cfg(feature = "rational")]
 pub mod rational;
 mod rng;
 

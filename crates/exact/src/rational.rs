@@ -603,13 +603,15 @@ impl Degree {
             .collect()
     }
 
+    /// The family's two weights, each with its classic basis's matrix.
+    fn weighted_matrices(&self, fam: &Fam) -> [(Q, &Vec<Vec<Q>>); 2] {
+        fam.parts()
+            .map(|(w, k)| (w, &self.matrices()[kind_index(k)]))
+    }
+
     /// The family's Bernstein matrix.
     pub fn matrix(&self, fam: &Fam) -> Vec<Vec<Q>> {
-        let [(w0, k0), (w1, k1)] = fam.parts();
-        let (a, b) = (
-            &self.matrices()[kind_index(k0)],
-            &self.matrices()[kind_index(k1)],
-        );
+        let [(w0, a), (w1, b)] = self.weighted_matrices(fam);
         a.iter()
             .zip(b)
             .map(|(x, y)| x.iter().zip(y).map(|(u, v)| u * &w0 + v * &w1).collect())
@@ -618,11 +620,7 @@ impl Degree {
 
     /// Error scale of each matrix entry: `|w0| |K0_ij| + |w1| |K1_ij|`.
     pub fn matrix_scale(&self, fam: &Fam) -> Vec<Vec<f64>> {
-        let [(w0, k0), (w1, k1)] = fam.parts();
-        let (a, b) = (
-            &self.matrices()[kind_index(k0)],
-            &self.matrices()[kind_index(k1)],
-        );
+        let [(w0, a), (w1, b)] = self.weighted_matrices(fam);
         a.iter()
             .zip(b)
             .map(|(x, y)| {
