@@ -1,5 +1,5 @@
-//! Degree elevation and reduction, checked against exact rational evaluation of the bases as
-//! typed from SPEC §1 (independently of the library's tables).
+//! Degree elevation and reduction, checked against exact rational evaluation of the bases
+//! from the closed forms of SPEC §1 in `crates/exact` (independently of the library's tables).
 
 use ballcurve::algorithms::{
     elevate, elevate_bezier, elevate_curve, elevate_said_ball, elevate_wang_ball,
@@ -8,6 +8,8 @@ use ballcurve::algorithms::{
 use ballcurve::basis::MAX_DEGREE;
 use ballcurve::glam::DVec2;
 use ballcurve::{domain, eval, Curve, Error, Family};
+use ballcurve_exact::closed_forms::{term, Term};
+use ballcurve_exact::rational::{self as common, Kind};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
@@ -27,62 +29,31 @@ fn pw(x: &Q, k: usize) -> Q {
     (0..k).fold(Q::one(), |acc, _| acc * x)
 }
 
-/// `C(n, k)` from Pascal's triangle (cached; `n ≤ 60`).
+/// `C(n, k)`.
 fn binom(n: usize, k: usize) -> Q {
-    thread_local! {
-        static PASCAL: Vec<Vec<BigInt>> = {
-            let mut rows: Vec<Vec<BigInt>> = vec![vec![BigInt::one()]];
-            for r in 1..=60 {
-                let prev = &rows[r - 1];
-                let row = (0..=r)
-                    .map(|k| {
-                        let a = if k > 0 { prev[k - 1].clone() } else { BigInt::zero() };
-                        let b = if k < r { prev[k].clone() } else { BigInt::zero() };
-                        a + b
-                    })
-                    .collect();
-                rows.push(row);
-            }
-            rows
-        };
-    }
-    if k > n {
-        return Q::zero();
-    }
-    PASCAL.with(|p| Q::from_integer(p[n][k].clone()))
+    common::binom_q(n, k)
 }
 
-/// Wang-Ball `W^n_i(t)` from SPEC §1.
+/// Basis function `i` of a classic basis at `t`, from the closed forms of SPEC §1
+/// (`ballcurve_exact::closed_forms`): `c · tᵃ · (1 − t)ᵇ`.
+fn classic(kind: Kind, n: usize, i: usize, t: &Q) -> Q {
+    let Term { coeff, a, b } = term(kind, n, i);
+    Q::from_integer(coeff) * pw(t, a) * pw(&(Q::one() - t), b)
+}
+
+/// Wang-Ball `W^n_i(t)`.
 fn wang(n: usize, i: usize, t: &Q) -> Q {
-    let s = Q::one() - t;
-    let (m, up) = (n / 2, n.div_ceil(2));
-    let two = q(2, 1);
-    if i < m {
-        pw(&two, i) * pw(t, i) * pw(&s, i + 2)
-    } else if i == m {
-        pw(&two, m) * pw(t, m) * pw(&s, up)
-    } else if i == up {
-        pw(&two, m) * pw(&s, m) * pw(t, up)
-    } else {
-        wang(n, n - i, &s)
-    }
+    classic(Kind::Wang, n, i, t)
 }
 
-/// Said-Ball `S^n_i(t)` from SPEC §1.
+/// Said-Ball `S^n_i(t)`.
 fn said(n: usize, i: usize, t: &Q) -> Q {
-    let s = Q::one() - t;
-    let m = n / 2;
-    if i < n.div_ceil(2) {
-        binom(m + i, i) * pw(t, i) * pw(&s, m + 1)
-    } else if 2 * i == n {
-        binom(n, m) * pw(t, m) * pw(&s, m)
-    } else {
-        said(n, n - i, &s)
-    }
+    classic(Kind::Said, n, i, t)
 }
 
+/// Bernstein `B^n_i(t)`.
 fn bern(n: usize, i: usize, t: &Q) -> Q {
-    binom(n, i) * pw(t, i) * pw(&(Q::one() - t), n - i)
+    classic(Kind::Bernstein, n, i, t)
 }
 
 /// Exact value of the curve `Σ P_i f_i(t)` for a family (blends typed from SPEC §2, §3, §6).
