@@ -8,9 +8,10 @@
 //! * `cargo xtask serve [--dir DIR] [--port N]` — serves a directory (port 0 = any free port;
 //!   the first line printed is `Serving DIR at URL`).
 //!
-//! Besides the core crate (for the figures) only `std` is used, so the xtask compiles in
-//! seconds. The library half exists so that tests (and other tools) can reach the pieces,
-//! e.g. [`serve::Server`].
+//! Dependencies: the core crate (figures), `ballcurve-exact` (the accuracy study's exact
+//! reference), `lexopt` (the command line), `tiny_http` and `percent-encoding` (`serve`);
+//! few and small, because CI builds the xtask from scratch. The library half exists so that
+//! tests (and other tools) can reach the pieces, e.g. [`serve::Server`].
 
 pub mod accuracy;
 pub mod bench_compare;
