@@ -3,7 +3,7 @@
 //! (Sturm-sequence root isolation of the exact polynomials of sextic α/β curves with rational
 //! points and parameters) and proptest properties over every family and degree.
 
-mod common;
+use ballcurve_exact::rational as common;
 mod geometry_support;
 
 use ballcurve::domain::{self, Interval};
