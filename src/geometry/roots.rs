@@ -431,7 +431,6 @@ impl Bernstein {
         }
         x
     }
-
 }
 
 /// The sign change of `f` in `[a, b]` (`f(a) < 0` when `neg_at_a`) by bisection, to adjacent
