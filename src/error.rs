@@ -56,6 +56,60 @@ pub enum Error {
         /// Human-readable allowed range.
         allowed: &'static str,
     },
+    /// An argument of a kind the operation does not accept (e.g. a classic family where a
+    /// shape-parameter family is needed, or a continuity an operation does not construct).
+    Unsupported {
+        /// The argument's name.
+        name: &'static str,
+        /// What was given.
+        given: &'static str,
+        /// Human-readable list of what is accepted.
+        allowed: &'static str,
+    },
+    /// An optimal shape parameter does not exist: the objective's minimizer (the vertex of the
+    /// quadratic) lies at or beyond the open lower end of the admissible interval, so the
+    /// infimum is not attained (`vertex: Some(v)`), or the objective does not depend on the
+    /// parameter at all, so every parameter is optimal (`vertex: None`).
+    NoOptimum {
+        /// `"alpha"` or `"beta"`.
+        name: &'static str,
+        /// The degree.
+        degree: usize,
+        /// The unconstrained minimizer, if the objective has one.
+        vertex: Option<f64>,
+        /// The admissible interval for that degree.
+        interval: Interval,
+    },
+    /// A point equals the one before it (`data[index] == data[index − 1]`), where
+    /// consecutive points must differ.
+    Repeated {
+        /// The argument's name.
+        name: &'static str,
+        /// Index of the repeated point.
+        index: usize,
+    },
+    /// An element differs from the first in a property they must share (e.g. a spline
+    /// segment of another degree or family).
+    Mismatch {
+        /// The argument's name.
+        name: &'static str,
+        /// Index of the first element that differs.
+        index: usize,
+        /// What differs (`"degree"`, `"family"`).
+        what: &'static str,
+    },
+    /// Two spline segments do not join with the required continuity.
+    Continuity {
+        /// The join: between segment `join` and segment `join + 1` (for a closed spline, the
+        /// last join is between the last and the first segment).
+        join: usize,
+        /// The continuity required (`"G0"`, `"G1"`, `"C1"`, `"G2"`, `"C2"`).
+        continuity: &'static str,
+        /// The measured relative mismatch (see [`crate::spline`]).
+        mismatch: f64,
+        /// The relative tolerance it exceeds.
+        tolerance: f64,
+    },
 }
 
 impl fmt::Display for Error {
@@ -123,6 +177,57 @@ impl Error {
                 write!(f, "{name} = ")?;
                 num(f, value)?;
                 write!(f, " is out of range; allowed: {allowed}")
+            }
+            Error::Unsupported {
+                name,
+                given,
+                allowed,
+            } => write!(f, "{name} = {given} is not supported here; allowed: {allowed}"),
+            Error::NoOptimum {
+                name,
+                degree,
+                vertex,
+                interval,
+            } => match vertex {
+                Some(v) => {
+                    write!(f, "the objective is smallest at {name} = ")?;
+                    num(f, v)?;
+                    write!(
+                        f,
+                        ", at or beyond the open end of the admissible interval {interval} \
+                         for degree {degree}: no admissible {name} attains the minimum"
+                    )
+                }
+                None => write!(
+                    f,
+                    "the objective does not depend on {name} for these points (degree \
+                     {degree}): every {name} in {interval} is optimal"
+                ),
+            },
+            Error::Repeated { name, index } => write!(
+                f,
+                "{name}[{index}] equals {name}[{}]; consecutive points must differ",
+                index.wrapping_sub(1)
+            ),
+            Error::Mismatch { name, index, what } => write!(
+                f,
+                "{name}[{index}] has another {what} than {name}[0]; all must have the same {what}"
+            ),
+            Error::Continuity {
+                join,
+                continuity,
+                mismatch,
+                tolerance,
+            } => {
+                write!(
+                    f,
+                    "segments {join} and {} do not join with {continuity} continuity: relative \
+                     mismatch ",
+                    join.wrapping_add(1)
+                )?;
+                num(f, mismatch)?;
+                write!(f, " > tolerance ")?;
+                num(f, tolerance)
             }
         }
     }

@@ -16,6 +16,10 @@
 //!   α/β as blends), degree elevation and reduction.
 //! - [`construction`]: the paper's geometric drawing method (the de Casteljau triangle),
 //!   splitting, and the geometric meaning of the parameters (paper §2.3, §3.3).
+//! - [`fit`]: bending/jerk energy in closed form, the exactly optimal shape parameter
+//!   (energy or least squares), and (feature `std`) curve and spline fitting.
+//! - `spline` (feature `std`): joined curves with G⁰/G¹/C¹/G²/C² continuity, local tension,
+//!   interpolation.
 //!
 //! ```
 //! use ballcurve::{AlphaCurve, glam::DVec2};
@@ -53,9 +57,14 @@ pub mod curve;
 pub mod domain;
 mod error;
 pub mod eval;
+pub mod fit;
 mod lanes;
 mod math;
 mod point;
+#[cfg(feature = "std")]
+mod solve;
+#[cfg(feature = "std")]
+pub mod spline;
 
 pub use basis::{AlphaBasis, BetaBasis, Family};
 pub use construction::Construction;

@@ -48,6 +48,18 @@ pub enum Family {
     Beta(f64),
 }
 
+impl From<Classic> for Family {
+    /// The classic basis as a family without a shape parameter.
+    #[inline]
+    fn from(k: Classic) -> Family {
+        match k {
+            Classic::Bernstein => Family::Bernstein,
+            Classic::SaidBall => Family::SaidBall,
+            Classic::WangBall => Family::WangBall,
+        }
+    }
+}
+
 impl Family {
     /// The family as a blend `w₀·K₀ + w₁·K₁` of classic bases: this is the one place where the
     /// paper's families are defined (`b = (1−α)W + αS`, `c = (1−β)S + βB`).

@@ -1,0 +1,326 @@
+//! Least-squares fitting of one curve to a point sequence (feature `std`).
+//!
+//! The fit interpolates the first and last data point and chooses the other control points
+//! to minimize `Σⱼ |p(tⱼ) − dⱼ|² + λ·∫|p″|²` (with `λ = 10⁻⁸·N`, `N` data points: a
+//! regularization that only decides among curves the data leave undetermined, e.g. a piece
+//! with fewer points than unknowns), with the parameters `tⱼ`:
+//!
+//! 1. start from chord-length parameters;
+//! 2. solve the linear least-squares problem for the Bézier polygon (normal equations,
+//!    Cholesky), then convert to the requested family;
+//! 3. refine every `tⱼ` by one safeguarded Newton step on `|p(t) − dⱼ|²`
+//!    (`t ← t − (p − d)·p′ / (|p′|² + (p − d)·p″)`, clamped to `[0, 1]`, kept only if the
+//!    distance decreases);
+//! 4. repeat from 2 until the largest `|p(tⱼ) − dⱼ|` is ≤ `tol` or 12 rounds have run, and
+//!    return the best round.
+//!
+//! `|p(tⱼ) − dⱼ|` is the distance from `dⱼ` to *one* point of the curve, hence an upper bound
+//! of the distance from `dⱼ` to the curve: `max_error ≤ tol` is a sound certificate that every
+//! data point lies within `tol` of the curve.
+//!
+//! The shape parameter of `family` is used as given: the least-squares optimum over free
+//! control points is the same curve for every admissible parameter (the family spans all
+//! polynomials of the degree; see [`fit`](super)), and
+//! [`best_parameter`](super::best_parameter) of the result returns the same parameter.
+
+use super::energy::{dot, energy_matrix};
+use crate::basis::{Family, MAX_POINTS};
+use crate::error::Error;
+use crate::point::{Point, Scalar};
+use crate::solve::Envelope;
+use crate::spline::check_data;
+use crate::Curve;
+
+/// Rounds of least squares and Newton reparametrization.
+const ROUNDS: usize = 12;
+
+/// The result of [`fit_curve`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct CurveFit<P> {
+    /// The fitted curve.
+    pub curve: Curve<P>,
+    /// `maxⱼ |curve(tⱼ) − dⱼ|`: an upper bound of every data point's distance to the curve.
+    pub max_error: f64,
+    /// The parameters `tⱼ` of the data points on the curve.
+    pub parameters: Vec<f64>,
+}
+
+/// Fits one curve of `family` and `degree` to `data` (first and last point interpolated)
+/// by least squares with Newton reparametrization (module docs); stops as soon as every
+/// point is within `tol`. Whether it got there is `max_error ≤ tol`.
+///
+/// Errors: fewer than two points ([`Error::Length`]), non-finite data ([`Error::NonFinite`]),
+/// repeated consecutive points ([`Error::Repeated`]), `tol` not finite and positive
+/// ([`Error::Range`]), an inadmissible degree or parameter.
+///
+/// ```
+/// use ballcurve::{fit, Family, glam::DVec2};
+/// let data: Vec<DVec2> = (0..=20).map(|i| i as f64 / 20.0)
+///     .map(|x| DVec2::new(x, (3.0 * x).sin())).collect();
+/// let f = fit::fit_curve(&data, Family::Alpha(0.5), 6, 1e-4)?;
+/// assert!(f.max_error <= 1e-4);
+/// # Ok::<(), ballcurve::Error>(())
+/// ```
+pub fn fit_curve<P: Point>(
+    data: &[P],
+    family: Family,
+    degree: usize,
+    tol: f64,
+) -> Result<CurveFit<P>, Error> {
+    check_inputs(data, family, degree, tol)?;
+    let f = fit_bezier(data, degree, None, tol)?;
+    Ok(CurveFit {
+        curve: Curve::from_bezier(family, &f.bezier[..=degree])?,
+        max_error: f.max_error,
+        parameters: f.parameters,
+    })
+}
+
+/// The checks shared by the fitting entry points.
+pub(crate) fn check_inputs<P: Point>(
+    data: &[P],
+    family: Family,
+    degree: usize,
+    tol: f64,
+) -> Result<(), Error> {
+    family.validate(degree)?;
+    check_data("data", data, 2)?;
+    if !(tol > 0.0 && tol.is_finite()) {
+        return Err(Error::Range {
+            name: "tol",
+            value: tol,
+            allowed: "a finite number > 0",
+        });
+    }
+    Ok(())
+}
+
+/// A fitted Bézier polygon.
+pub(crate) struct BezierFit<P> {
+    pub bezier: [P; MAX_POINTS],
+    pub max_error: f64,
+    /// Index (into the data) of the largest error.
+    pub worst: usize,
+    pub parameters: Vec<f64>,
+}
+
+fn norm<P: Point>(p: P) -> f64 {
+    dot(p, p).sqrt()
+}
+
+/// Chord-length parameters of `data` in `[0, 1]`.
+fn chord_parameters<P: Point>(data: &[P]) -> Vec<f64> {
+    let mut t = Vec::with_capacity(data.len());
+    let mut acc = 0.0;
+    t.push(0.0);
+    for w in data.windows(2) {
+        acc += norm(w[1] - w[0]);
+        t.push(acc);
+    }
+    let total = acc;
+    for x in t.iter_mut() {
+        *x /= total;
+    }
+    if let Some(last) = t.last_mut() {
+        *last = 1.0;
+    }
+    t
+}
+
+/// Fits a degree-`n` Bézier polygon to `data` (ends interpolated). With `dirs = Some((u₀, u₁))`
+/// the end tangents are constrained to the directions `u₀` at the start and `u₁` at the end
+/// (`V₁ = V₀ + τ₀u₀`, `Vₙ₋₁ = Vₙ − τ₁u₁`, `τ > 0`; `n ≥ 3`): the G¹ joins of
+/// [`fit_spline`](super::fit_spline).
+pub(crate) fn fit_bezier<P: Point>(
+    data: &[P],
+    n: usize,
+    dirs: Option<(P, P)>,
+    tol: f64,
+) -> Result<BezierFit<P>, Error> {
+    let mut t = chord_parameters(data);
+    let mut best: Option<BezierFit<P>> = None;
+    for _ in 0..ROUNDS {
+        let bezier = least_squares(data, &t, n, dirs)?;
+        let c = Curve::new_unchecked(Family::Bernstein, &bezier[..=n]);
+        let hodo = c.hodograph();
+        let (mut max_error, mut worst) = (0.0, 0);
+        for (j, (tj, d)) in t.iter_mut().zip(data).enumerate() {
+            *tj = newton_step(&c, &hodo, *tj, *d);
+            let e = norm(c.eval(P::Scalar::from_f64(*tj)) - *d);
+            if e > max_error {
+                (max_error, worst) = (e, j);
+            }
+        }
+        if !max_error.is_finite() {
+            return Err(Error::Range {
+                name: "data",
+                value: max_error,
+                allowed: "points whose fit stays finite (moderate coordinates)",
+            });
+        }
+        if best.as_ref().is_none_or(|b| max_error < b.max_error) {
+            best = Some(BezierFit {
+                bezier,
+                max_error,
+                worst,
+                parameters: t.clone(),
+            });
+        }
+        if max_error <= tol {
+            break;
+        }
+    }
+    best.ok_or(Error::Length {
+        name: "data",
+        expected: 2,
+        actual: data.len(),
+    })
+}
+
+/// One safeguarded Newton step for the parameter of the point of `c` nearest to `d`.
+fn newton_step<P: Point>(c: &Curve<P>, hodo: &Curve<P>, t: f64, d: P) -> f64 {
+    let s = P::Scalar::from_f64;
+    let r = c.eval(s(t)) - d;
+    let d1 = hodo.eval(s(t));
+    let d2 = hodo.deriv(s(t));
+    let den = dot(d1, d1) + dot(r, d2);
+    if den.is_nan() || den <= 0.0 {
+        return t;
+    }
+    let u = (t - dot(r, d1) / den).clamp(0.0, 1.0);
+    if norm(c.eval(s(u)) - d) < norm(r) {
+        u
+    } else {
+        t
+    }
+}
+
+/// The regularized linear least-squares polygon for fixed parameters (module docs).
+fn least_squares<P: Point>(
+    data: &[P],
+    t: &[f64],
+    n: usize,
+    dirs: Option<(P, P)>,
+) -> Result<[P; MAX_POINTS], Error> {
+    let (first, last) = (data[0], data[data.len() - 1]);
+    let chord = norm(last - first).max(f64::MIN_POSITIVE);
+    let mut tau = [f64::NAN; 2];
+    loop {
+        let v = solve_polygon(data, t, n, dirs, tau, first, last)?;
+        let Some((u0, u1)) = dirs else {
+            return Ok(v);
+        };
+        // τ must be positive (a G¹ join keeps the tangent's direction): if the free
+        // solution reverses a tangent, fix both lengths to chord/n and solve again.
+        let t0 = dot(v[1] - first, u0) / dot(u0, u0);
+        let t1 = dot(last - v[n - 1], u1) / dot(u1, u1);
+        let ok = |x: f64| x > 1e-9 * chord / norm(u0).max(norm(u1));
+        if (ok(t0) && ok(t1)) || !tau[0].is_nan() {
+            return Ok(v);
+        }
+        tau = [chord / n as f64 / norm(u0), chord / n as f64 / norm(u1)];
+    }
+}
+
+/// Solves the normal equations for the free coordinates of the polygon.
+fn solve_polygon<P: Point>(
+    data: &[P],
+    t: &[f64],
+    n: usize,
+    dirs: Option<(P, P)>,
+    tau: [f64; 2],
+    first: P,
+    last: P,
+) -> Result<[P; MAX_POINTS], Error> {
+    let s = P::Scalar::from_f64;
+    let unit = |k: usize| {
+        let mut e = P::ORIGIN;
+        e.set_coord(k, P::Scalar::ONE);
+        e
+    };
+    // V_i = c_i + Σ_u J[i][u]·x_u with point-valued J.
+    let mut c = [P::ORIGIN; MAX_POINTS];
+    let mut jac: Vec<Vec<(usize, P)>> = vec![Vec::new(); n + 1];
+    let mut count = 0;
+    c[0] = first;
+    c[n] = last;
+    let free_lo = match dirs {
+        Some((u0, u1)) if n >= 3 => {
+            c[1] = first;
+            c[n - 1] = last;
+            if tau[0].is_nan() {
+                jac[1].push((count, u0));
+                jac[n - 1].push((count + 1, u1 * s(-1.0)));
+                count += 2;
+            } else {
+                c[1] = first + u0 * s(tau[0]);
+                c[n - 1] = last - u1 * s(tau[1]);
+            }
+            2
+        }
+        _ => 1,
+    };
+    let free_hi = if free_lo == 2 { n - 2 } else { n - 1 };
+    for (i, j) in jac.iter_mut().enumerate().take(free_hi + 1).skip(free_lo) {
+        for k in 0..P::DIM {
+            j.push((count, unit(k)));
+            count += 1;
+        }
+        c[i] = P::ORIGIN;
+    }
+    if count == 0 {
+        return Ok(c);
+    }
+    let mut a = Envelope::new(vec![0; count]);
+    let mut rhs = vec![0.0; count];
+    let mut b = [0.0; MAX_POINTS];
+    let mut row: Vec<P> = vec![P::ORIGIN; count];
+    for (tj, d) in t.iter().zip(data) {
+        Family::Bernstein.eval_unchecked(n, *tj, &mut b);
+        row.iter_mut().for_each(|r| *r = P::ORIGIN);
+        let mut fixed = P::ORIGIN;
+        for i in 0..=n {
+            fixed = fixed + c[i] * s(b[i]);
+            for &(u, e) in &jac[i] {
+                row[u] = row[u] + e * s(b[i]);
+            }
+        }
+        let r = *d - fixed;
+        for u in 0..count {
+            rhs[u] += dot(row[u], r);
+            for v in 0..=u {
+                a.add(u, v, dot(row[u], row[v]));
+            }
+        }
+    }
+    let lambda = 1e-8 * data.len() as f64;
+    let mut q = [[0.0f64; MAX_POINTS]; MAX_POINTS];
+    energy_matrix(n, 2, &mut q);
+    for i in 0..=n {
+        for k in 0..=n {
+            let w = lambda * q[i][k];
+            for &(u, e) in &jac[i] {
+                rhs[u] -= w * dot(e, c[k]);
+                for &(v, f) in &jac[k] {
+                    if u >= v {
+                        a.add(u, v, w * dot(e, f));
+                    }
+                }
+            }
+        }
+    }
+    a.factor().map_err(|_| Error::Range {
+        name: "data",
+        value: f64::NAN,
+        allowed: "points whose least-squares system is numerically positive definite \
+                  (finite, moderate coordinates)",
+    })?;
+    a.solve(&mut rhs);
+    let mut v = c;
+    for i in 0..=n {
+        for &(u, e) in &jac[i] {
+            v[i] = v[i] + e * s(rhs[u]);
+        }
+    }
+    Ok(v)
+}
