@@ -89,7 +89,7 @@ impl Envelope {
                 }
                 if j < i {
                     s /= self.rows[j][j - fj];
-                } else if s.is_nan() || s <= 1e-14 {
+                } else if !(s.is_finite() && s > 0.0) {
                     return Err(NotPositiveDefinite);
                 } else {
                     s = s.sqrt();

@@ -1,18 +1,19 @@
 //! Least-squares fitting of one curve to a point sequence (feature `std`).
 //!
 //! The fit interpolates the first and last data point and chooses the other control points
-//! to minimize `Σⱼ |p(tⱼ) − dⱼ|² + λ·∫|p″|²` (with `λ = 10⁻⁸·N`, `N` data points: a
-//! regularization that only decides among curves the data leave undetermined, e.g. a piece
-//! with fewer points than unknowns), with the parameters `tⱼ`:
+//! to minimize `Σⱼ |p(tⱼ) − dⱼ|² + λ·∫|p″|²` with the parameters `tⱼ`, where
+//! `λ = 10⁻⁴·N·(tol/L)²/(n²(n−1)²)` (`N` data points, `L` the chord): a regularization that
+//! decides among curves the data leave undetermined (e.g. a piece with fewer points than
+//! unknowns) and is small against `N·tol²` elsewhere:
 //!
 //! 1. start from chord-length parameters;
 //! 2. solve the linear least-squares problem for the Bézier polygon (normal equations,
 //!    Cholesky), then convert to the requested family;
-//! 3. refine every `tⱼ` by one safeguarded Newton step on `|p(t) − dⱼ|²`
+//! 3. refine every `tⱼ` by four safeguarded Newton steps on `|p(t) − dⱼ|²`
 //!    (`t ← t − (p − d)·p′ / (|p′|² + (p − d)·p″)`, clamped to `[0, 1]`, kept only if the
 //!    distance decreases);
-//! 4. repeat from 2 until the largest `|p(tⱼ) − dⱼ|` is ≤ `tol` or 12 rounds have run, and
-//!    return the best round.
+//! 4. repeat from 2 until the largest `|p(tⱼ) − dⱼ|` is ≤ `tol`, improves by less than 0.1 %
+//!    in a round, or 48 rounds have run, and return the best round.
 //!
 //! `|p(tⱼ) − dⱼ|` is the distance from `dⱼ` to *one* point of the curve, hence an upper bound
 //! of the distance from `dⱼ` to the curve: `max_error ≤ tol` is a sound certificate that every
@@ -31,8 +32,17 @@ use crate::solve::Envelope;
 use crate::spline::check_data;
 use crate::Curve;
 
+/// The regularization weight: `λ = 10⁻⁴ · N · (tol/L)² / (n²(n−1)²)`, `L` the chord.
+const REGULARIZATION: f64 = 1e-4;
+
 /// Rounds of least squares and Newton reparametrization.
-const ROUNDS: usize = 12;
+const ROUNDS: usize = 48;
+
+/// The rounds stop early when the largest error improves by less than this fraction.
+const STALL: f64 = 1e-3;
+
+/// Newton steps per round.
+const STEPS: usize = 4;
 
 /// The result of [`fit_curve`].
 #[derive(Clone, Debug, PartialEq)]
@@ -99,8 +109,6 @@ pub(crate) fn check_inputs<P: Point>(
 pub(crate) struct BezierFit<P> {
     pub bezier: [P; MAX_POINTS],
     pub max_error: f64,
-    /// Index (into the data) of the largest error.
-    pub worst: usize,
     pub parameters: Vec<f64>,
 }
 
@@ -140,16 +148,15 @@ pub(crate) fn fit_bezier<P: Point>(
     let mut t = chord_parameters(data);
     let mut best: Option<BezierFit<P>> = None;
     for _ in 0..ROUNDS {
-        let bezier = least_squares(data, &t, n, dirs)?;
+        let bezier = least_squares(data, &t, n, dirs, tol)?;
         let c = Curve::new_unchecked(Family::Bernstein, &bezier[..=n]);
         let hodo = c.hodograph();
-        let (mut max_error, mut worst) = (0.0, 0);
-        for (j, (tj, d)) in t.iter_mut().zip(data).enumerate() {
-            *tj = newton_step(&c, &hodo, *tj, *d);
-            let e = norm(c.eval(P::Scalar::from_f64(*tj)) - *d);
-            if e > max_error {
-                (max_error, worst) = (e, j);
+        let mut max_error: f64 = 0.0;
+        for (tj, d) in t.iter_mut().zip(data) {
+            for _ in 0..STEPS {
+                *tj = newton_step(&c, &hodo, *tj, *d);
             }
+            max_error = max_error.max(norm(c.eval(P::Scalar::from_f64(*tj)) - *d));
         }
         if !max_error.is_finite() {
             return Err(Error::Range {
@@ -158,15 +165,17 @@ pub(crate) fn fit_bezier<P: Point>(
                 allowed: "points whose fit stays finite (moderate coordinates)",
             });
         }
+        let stalled = best
+            .as_ref()
+            .is_some_and(|b| max_error >= b.max_error * (1.0 - STALL));
         if best.as_ref().is_none_or(|b| max_error < b.max_error) {
             best = Some(BezierFit {
                 bezier,
                 max_error,
-                worst,
                 parameters: t.clone(),
             });
         }
-        if max_error <= tol {
+        if max_error <= tol || stalled {
             break;
         }
     }
@@ -201,12 +210,13 @@ fn least_squares<P: Point>(
     t: &[f64],
     n: usize,
     dirs: Option<(P, P)>,
+    tol: f64,
 ) -> Result<[P; MAX_POINTS], Error> {
     let (first, last) = (data[0], data[data.len() - 1]);
     let chord = norm(last - first).max(f64::MIN_POSITIVE);
     let mut tau = [f64::NAN; 2];
     loop {
-        let v = solve_polygon(data, t, n, dirs, tau, first, last)?;
+        let v = solve_polygon(data, t, n, dirs, tau, (first, last), (chord, tol))?;
         let Some((u0, u1)) = dirs else {
             return Ok(v);
         };
@@ -229,8 +239,8 @@ fn solve_polygon<P: Point>(
     n: usize,
     dirs: Option<(P, P)>,
     tau: [f64; 2],
-    first: P,
-    last: P,
+    (first, last): (P, P),
+    (chord, tol): (f64, f64),
 ) -> Result<[P; MAX_POINTS], Error> {
     let s = P::Scalar::from_f64;
     let unit = |k: usize| {
@@ -293,7 +303,8 @@ fn solve_polygon<P: Point>(
             }
         }
     }
-    let lambda = 1e-8 * data.len() as f64;
+    let nf = n as f64;
+    let lambda = REGULARIZATION * data.len() as f64 * (tol / chord).powi(2) / (nf * nf * (nf - 1.0) * (nf - 1.0)).max(1.0);
     let mut q = [[0.0f64; MAX_POINTS]; MAX_POINTS];
     energy_matrix(n, 2, &mut q);
     for i in 0..=n {

@@ -5,10 +5,13 @@
 //! squares and Newton reparametrization) whose end tangents are constrained to directions
 //! estimated from the data — the chord to the neighbour at the two ends of the data, the
 //! central difference `dᵢ₊₁ − dᵢ₋₁` at a split point — so that adjacent pieces share their
-//! tangent direction (G¹). If some point is farther than `tol` (by the Newton-refined bound
-//! `|p(tⱼ) − dⱼ|`), the range is split at the worst point and both halves are fitted again.
-//! A range of two points is met exactly, so the recursion ends; the pieces are returned in
-//! order on the knots `0, 1, …, k`.
+//! tangent direction (G¹). A range *fits* when every point is within `tol` by the
+//! Newton-refined bound `|p(tⱼ) − dⱼ|`. Segmentation is greedy: from the current start, the
+//! range is doubled until it no longer fits and then bisected to the longest range that does
+//! (Schneider splits at the worst point instead, which for constrained end tangents tends to
+//! cut short pieces near the ends; the greedy longest fit needs fewer pieces on the same
+//! data). A range of two points is met exactly, so every step advances; the pieces are
+//! returned in order on the knots `0, 1, …, k`.
 
 use super::curve_fit::{check_inputs, fit_bezier};
 use crate::basis::Family;
@@ -59,22 +62,41 @@ pub fn fit_spline<P: Point>(
             }
         }
     };
+    let fit = |a: usize, b: usize| {
+        fit_bezier(&data[a..=b], degree, Some((direction(a), direction(b))), tol)
+    };
     let mut segments = Vec::new();
-    let mut pending = vec![(0, last)];
-    while let Some((a, b)) = pending.pop() {
-        let f = fit_bezier(
-            &data[a..=b],
-            degree,
-            Some((direction(a), direction(b))),
-            tol,
-        )?;
-        if f.max_error <= tol || b - a <= 1 {
-            segments.push(Curve::from_bezier(family, &f.bezier[..=degree])?);
-        } else {
-            let s = (a + f.worst).clamp(a + 1, b - 1);
-            pending.push((s, b));
-            pending.push((a, s));
+    let mut a = 0;
+    while a < last {
+        // The longest range [a, b] that fits: double the length until a fit fails, then
+        // bisect between the last success and the failure. [a, a + 1] always fits.
+        let mut good = (a + 1, fit(a, a + 1)?);
+        let mut bad = None;
+        let mut len = 2;
+        while good.0 < last {
+            let b = (a + len).min(last);
+            let f = fit(a, b)?;
+            if f.max_error <= tol {
+                good = (b, f);
+                len *= 2;
+            } else {
+                bad = Some(b);
+                break;
+            }
         }
+        if let Some(mut hi) = bad {
+            while hi - good.0 > 1 {
+                let mid = good.0 + (hi - good.0) / 2;
+                let f = fit(a, mid)?;
+                if f.max_error <= tol {
+                    good = (mid, f);
+                } else {
+                    hi = mid;
+                }
+            }
+        }
+        segments.push(Curve::from_bezier(family, &good.1.bezier[..=degree])?);
+        a = good.0;
     }
     let knots = (0..=segments.len()).map(|i| i as f64).collect();
     Spline::with_knots(segments, knots, Continuity::G1)
