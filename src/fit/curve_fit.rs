@@ -12,8 +12,17 @@
 //! 3. refine every `tⱼ` by four safeguarded Newton steps on `|p(t) − dⱼ|²`
 //!    (`t ← t − (p − d)·p′ / (|p′|² + (p − d)·p″)`, clamped to `[0, 1]`, kept only if the
 //!    distance decreases);
-//! 4. repeat from 2 until the largest `|p(tⱼ) − dⱼ|` is ≤ `tol`, improves by less than 0.1 %
-//!    in a round, or 48 rounds have run, and return the best round.
+//! 4. repeat from 2 until the largest `|p(tⱼ) − dⱼ|` is ≤ `tol`, has not improved by 0.1 % on
+//!    the best round for 4 rounds, or 48 rounds have run, and return the best round.
+//!
+//! From the second round on, the residuals are weighted `|r|² − (1 − μ)(r·T)²` with `T` the
+//! unit tangent of the previous curve at the point's parameter: the normal component of the
+//! error counts fully and the tangential one (which the next reparametrization removes
+//! anyway) with weight `μ` — the tangent-distance minimization of Wang, Pottmann & Liu (ACM
+//! TOG 25, 2006), a Gauss–Newton step for the distances, much faster than plain alternation.
+//! `μ` is adapted like a Levenberg–Marquardt damping: it starts at 0.1, drops tenfold after
+//! a round that improves the largest error (down to 10⁻⁶) and grows tenfold (up to 1, plain
+//! alternation) after one that does not, which restarts from the best round's parameters.
 //!
 //! `|p(tⱼ) − dⱼ|` is the distance from `dⱼ` to *one* point of the curve, hence an upper bound
 //! of the distance from `dⱼ` to the curve: `max_error ≤ tol` is a sound certificate that every
@@ -35,11 +44,18 @@ use crate::Curve;
 /// The regularization weight: `λ = 10⁻⁴ · N · (tol/L)² / (n²(n−1)²)`, `L` the chord.
 const REGULARIZATION: f64 = 1e-4;
 
+/// Range of the weight μ of the tangential component of the residuals (adapted per round).
+const TANGENTIAL: (f64, f64) = (1e-6, 1.0);
+
 /// Rounds of least squares and Newton reparametrization.
 const ROUNDS: usize = 48;
 
-/// The rounds stop early when the largest error improves by less than this fraction.
+/// The rounds stop early when the largest error has not improved by this fraction on the
+/// best one for [`PATIENCE`] rounds in a row.
 const STALL: f64 = 1e-3;
+
+/// See [`STALL`].
+const PATIENCE: usize = 4;
 
 /// Newton steps per round.
 const STEPS: usize = 4;
@@ -105,6 +121,16 @@ pub(crate) fn check_inputs<P: Point>(
     Ok(())
 }
 
+/// The data with their current parameters and the unit tangents of the current curve there
+/// (empty in the first round).
+#[derive(Clone, Copy)]
+struct Samples<'a, P> {
+    data: &'a [P],
+    t: &'a [f64],
+    tangents: &'a [P],
+    mu: f64,
+}
+
 /// A fitted Bézier polygon.
 pub(crate) struct BezierFit<P> {
     pub bezier: [P; MAX_POINTS],
@@ -146,9 +172,18 @@ pub(crate) fn fit_bezier<P: Point>(
     tol: f64,
 ) -> Result<BezierFit<P>, Error> {
     let mut t = chord_parameters(data);
+    let mut tangents: Vec<P> = Vec::new();
     let mut best: Option<BezierFit<P>> = None;
+    let mut idle = 0;
+    let mut mu = 0.1;
     for _ in 0..ROUNDS {
-        let bezier = least_squares(data, &t, n, dirs, tol)?;
+        let samples = Samples {
+            data,
+            t: &t,
+            tangents: &tangents,
+            mu,
+        };
+        let bezier = least_squares(samples, n, dirs, tol)?;
         let c = Curve::new_unchecked(Family::Bernstein, &bezier[..=n]);
         let hodo = c.hodograph();
         let mut max_error: f64 = 0.0;
@@ -156,8 +191,12 @@ pub(crate) fn fit_bezier<P: Point>(
             for _ in 0..STEPS {
                 *tj = newton_step(&c, &hodo, *tj, *d);
             }
-            max_error = max_error.max(norm(c.eval(P::Scalar::from_f64(*tj)) - *d));
+            let e = norm(c.eval(P::Scalar::from_f64(*tj)) - *d);
+            if e.is_nan() || e > max_error {
+                max_error = e; // NaN stays (e > NaN is false), and is refused below
+            }
         }
+        tangents = unit_tangents(&hodo, &t);
         if !max_error.is_finite() {
             return Err(Error::Range {
                 name: "data",
@@ -165,17 +204,25 @@ pub(crate) fn fit_bezier<P: Point>(
                 allowed: "points whose fit stays finite (moderate coordinates)",
             });
         }
-        let stalled = best
+        let improved = best
             .as_ref()
-            .is_some_and(|b| max_error >= b.max_error * (1.0 - STALL));
+            .is_none_or(|b| max_error < b.max_error * (1.0 - STALL));
+        idle = if improved { 0 } else { idle + 1 };
         if best.as_ref().is_none_or(|b| max_error < b.max_error) {
             best = Some(BezierFit {
                 bezier,
                 max_error,
                 parameters: t.clone(),
             });
+            mu = (mu * 0.1).max(TANGENTIAL.0);
+        } else if let Some(b) = &best {
+            // A worse round: back to the best parameters, with more tangential damping.
+            t.clone_from(&b.parameters);
+            let c = Curve::new_unchecked(Family::Bernstein, &b.bezier[..=n]);
+            tangents = unit_tangents(&c.hodograph(), &t);
+            mu = (mu * 10.0).min(TANGENTIAL.1);
         }
-        if max_error <= tol || stalled {
+        if max_error <= tol || idle >= PATIENCE {
             break;
         }
     }
@@ -184,6 +231,22 @@ pub(crate) fn fit_bezier<P: Point>(
         expected: 2,
         actual: data.len(),
     })
+}
+
+/// The unit tangents of the curve with hodograph `hodo` at the parameters `t` (0 where the
+/// derivative vanishes).
+fn unit_tangents<P: Point>(hodo: &Curve<P>, t: &[f64]) -> Vec<P> {
+    t.iter()
+        .map(|&tj| {
+            let d = hodo.eval(P::Scalar::from_f64(tj));
+            let l = norm(d);
+            if l > 0.0 {
+                d * P::Scalar::from_f64(1.0 / l)
+            } else {
+                P::ORIGIN
+            }
+        })
+        .collect()
 }
 
 /// One safeguarded Newton step for the parameter of the point of `c` nearest to `d`.
@@ -206,17 +269,17 @@ fn newton_step<P: Point>(c: &Curve<P>, hodo: &Curve<P>, t: f64, d: P) -> f64 {
 
 /// The regularized linear least-squares polygon for fixed parameters (module docs).
 fn least_squares<P: Point>(
-    data: &[P],
-    t: &[f64],
+    samples: Samples<'_, P>,
     n: usize,
     dirs: Option<(P, P)>,
     tol: f64,
 ) -> Result<[P; MAX_POINTS], Error> {
+    let data = samples.data;
     let (first, last) = (data[0], data[data.len() - 1]);
     let chord = norm(last - first).max(f64::MIN_POSITIVE);
     let mut tau = [f64::NAN; 2];
     loop {
-        let v = solve_polygon(data, t, n, dirs, tau, (first, last), (chord, tol))?;
+        let v = solve_polygon(samples, n, dirs, tau, (first, last), (chord, tol))?;
         let Some((u0, u1)) = dirs else {
             return Ok(v);
         };
@@ -234,8 +297,7 @@ fn least_squares<P: Point>(
 
 /// Solves the normal equations for the free coordinates of the polygon.
 fn solve_polygon<P: Point>(
-    data: &[P],
-    t: &[f64],
+    samples: Samples<'_, P>,
     n: usize,
     dirs: Option<(P, P)>,
     tau: [f64; 2],
@@ -281,11 +343,21 @@ fn solve_polygon<P: Point>(
     if count == 0 {
         return Ok(c);
     }
+    let Samples {
+        data,
+        t,
+        tangents,
+        mu,
+    } = samples;
     let mut a = Envelope::new(vec![0; count]);
     let mut rhs = vec![0.0; count];
     let mut b = [0.0; MAX_POINTS];
     let mut row: Vec<P> = vec![P::ORIGIN; count];
-    for (tj, d) in t.iter().zip(data) {
+    for (j, (tj, d)) in t.iter().zip(data).enumerate() {
+        // Squared distance weighted `|r|² − (1 − μ)(r·T)²`: the normal component in full,
+        // the tangential one with weight μ (module docs).
+        let tan = tangents.get(j).copied().unwrap_or(P::ORIGIN);
+        let wdot = |x: P, y: P| dot(x, y) - (1.0 - mu) * dot(x, tan) * dot(y, tan);
         Family::Bernstein.eval_unchecked(n, *tj, &mut b);
         row.iter_mut().for_each(|r| *r = P::ORIGIN);
         let mut fixed = P::ORIGIN;
@@ -297,9 +369,9 @@ fn solve_polygon<P: Point>(
         }
         let r = *d - fixed;
         for u in 0..count {
-            rhs[u] += dot(row[u], r);
+            rhs[u] += wdot(row[u], r);
             for v in 0..=u {
-                a.add(u, v, dot(row[u], row[v]));
+                a.add(u, v, wdot(row[u], row[v]));
             }
         }
     }
@@ -334,4 +406,33 @@ fn solve_polygon<P: Point>(
         }
     }
     Ok(v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec2;
+
+    #[test]
+    fn exact_parameters_reproduce_the_curve() {
+        let v = [
+            DVec2::new(0., 0.),
+            DVec2::new(0.3, 1.),
+            DVec2::new(0.7, 1.2),
+            DVec2::new(1., 0.),
+        ];
+        let c = Curve::bezier(&v).unwrap();
+        let t: Vec<f64> = (0..=20).map(|i| i as f64 / 20.0).collect();
+        let data: Vec<DVec2> = t.iter().map(|&t| c.eval(t)).collect();
+        let samples = Samples {
+            data: &data,
+            t: &t,
+            tangents: &[],
+            mu: 1.0,
+        };
+        let w = least_squares(samples, 3, None, 1e-9).unwrap();
+        for i in 0..4 {
+            assert!((w[i] - v[i]).length() < 1e-12, "{i}: {:?} {:?}", w[i], v[i]);
+        }
+    }
 }

@@ -116,3 +116,26 @@ pub(crate) fn end_derivatives<P: Point>(curve: &Curve<P>, at_end: bool) -> EndDe
     }
     EndDerivatives { d1, d2, mag1, mag2 }
 }
+
+/// `(p′(0), p″(0))` of `curve` by the closed forms of the module docs (no evaluation of the
+/// curve: a fixed combination of at most four control points).
+///
+/// ```
+/// use ballcurve::{Curve, Family, glam::DVec2, spline::derivatives_at_start};
+/// let p: Vec<DVec2> = (0..7).map(|i| DVec2::new(i as f64, (i * i) as f64)).collect();
+/// let c = Curve::new(Family::Alpha(0.0), &p)?;       // sextic Wang-Ball
+/// let (d1, d2) = derivatives_at_start(&c);
+/// assert_eq!(d1, 2.0 * (p[1] - p[0]));
+/// assert_eq!(d2, 2.0 * p[0] - 12.0 * p[1] + 8.0 * p[2] + 2.0 * p[6]);
+/// # Ok::<(), ballcurve::Error>(())
+/// ```
+pub fn derivatives_at_start<P: Point>(curve: &Curve<P>) -> (P, P) {
+    let d = end_derivatives(curve, false);
+    (d.d1, d.d2)
+}
+
+/// `(p′(1), p″(1))` of `curve` by the closed forms of the module docs.
+pub fn derivatives_at_end<P: Point>(curve: &Curve<P>) -> (P, P) {
+    let d = end_derivatives(curve, true);
+    (d.d1, d.d2)
+}

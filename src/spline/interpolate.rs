@@ -10,7 +10,7 @@
 //! `V₀ = dⱼ, V₁ = dⱼ + Tⱼ/n, V₂ = dⱼ + 2Tⱼ/n + Aⱼ/(n(n−1))` and mirrored at the segment end
 //! (`Vₙ = dⱼ₊₁, Vₙ₋₁ = dⱼ₊₁ − Tⱼ₊₁/n, Vₙ₋₂ = dⱼ₊₁ − 2Tⱼ₊₁/n + Aⱼ₊₁/(n(n−1))`).
 //!
-//! - **C²** (`n ≥ 5`): unknowns `Tⱼ, Aⱼ` and the inner points `V₃ … Vₙ₋₃` of every segment;
+//! - **C²** (`n ≥ 3`; computed at degree 5 and reduced for `n = 3, 4`): unknowns `Tⱼ, Aⱼ` and the inner points `V₃ … Vₙ₋₃` of every segment;
 //!   the energy is a positive definite quadratic in them (it vanishes only for a straight
 //!   spline, which cannot interpolate zero perturbations unless it is zero), so the minimizer
 //!   solves one symmetric banded system (bandwidth `n + 1`; Cholesky on its envelope).
@@ -19,6 +19,16 @@
 //!   points `V₂ … Vₙ₋₂` of each segment minimize its own energy (a small system per segment).
 //! - **G⁰**: straight segments (energy 0, the minimizer).
 //! - G¹ and G² requests are met by the C¹ and C² constructions (which imply them).
+//!
+//! **What the minimizer is.** By Holladay's theorem the natural cubic spline minimizes
+//! `∫|s″|²` among *all* C² (indeed H²) interpolants, and the cubic Hermite segment minimizes
+//! it among all curves with given end points and end derivatives. Both are representable at
+//! every degree `n ≥ 3` (degree elevation keeps C²), so the least-energy spline of degree `n`
+//! *is* the cubic one elevated: natural/clamped/periodic cubic spline for C², cubic Hermite
+//! with the Bessel tangents for C¹ (the tests check this against an exact rational cubic
+//! spline). The higher degree adds no lower energy here; it pays off where the points are
+//! held fixed and the shape parameter is the handle ([`Spline::set_parameter`]), and in
+//! fitting.
 //!
 //! Ends ([`Ends`]): `Natural` leaves `T₀, A₀, T_k, A_k` free — the energy minimizer then
 //! satisfies the natural end conditions of the variational problem by itself (for C¹:
@@ -36,6 +46,7 @@
 //! [`Spline::set_parameter`], which keeps the continuity.)
 
 use super::{check_data, Continuity, Spline};
+use crate::algorithms::reduce_best;
 use crate::basis::{Family, MAX_POINTS};
 use crate::error::{check_finite, Error};
 use crate::fit::energy::energy_matrix;
@@ -141,7 +152,7 @@ impl<P: Point> Spline<P> {
         let min = match continuity {
             Continuity::G0 => 1,
             Continuity::G1 | Continuity::C1 => 3,
-            Continuity::G2 | Continuity::C2 => 5,
+            Continuity::G2 | Continuity::C2 => 3,
         };
         if n < min {
             return Err(Error::Degree {
@@ -151,8 +162,10 @@ impl<P: Point> Spline<P> {
             });
         }
         let k = if periodic { d.len() } else { d.len() - 1 };
+        let c2 = matches!(continuity, Continuity::G2 | Continuity::C2);
         let polygons = match continuity {
             Continuity::G0 => straight(&d, k, n),
+            _ if c2 && n < 5 => reduced(least_energy(&d, k, 5, continuity, ends)?, n)?,
             _ => least_energy(&d, k, n, continuity, ends)?,
         };
         let segments = polygons
@@ -165,6 +178,22 @@ impl<P: Point> Spline<P> {
 }
 
 type Polygon<P> = [P; MAX_POINTS];
+
+/// The degree-5 polygons reduced to degree `n < 5` by best reduction (exact here: the pieces
+/// are cubic, module docs).
+fn reduced<P: Point>(polygons: Vec<Polygon<P>>, n: usize) -> Result<Vec<Polygon<P>>, Error> {
+    polygons
+        .into_iter()
+        .map(|mut v| {
+            for deg in (n + 1..=5).rev() {
+                let mut r = [P::ORIGIN; MAX_POINTS];
+                reduce_best(Family::Bernstein, &v[..=deg], Family::Bernstein, &mut r[..deg])?;
+                v = r;
+            }
+            Ok(v)
+        })
+        .collect()
+}
 
 /// Straight segments from `d[j]` to `d[j + 1]` (cyclically).
 fn straight<P: Point>(d: &[P], k: usize, n: usize) -> Vec<Polygon<P>> {

@@ -38,6 +38,7 @@ mod interpolate;
 mod tension;
 
 pub use continuity::JOIN_TOLERANCE;
+pub use ends::{derivatives_at_end, derivatives_at_start};
 pub use interpolate::Ends;
 
 use core::mem::discriminant;
