@@ -135,6 +135,7 @@ mod tests {
     use super::*;
 
     #[test]
+    #[allow(clippy::needless_range_loop)] // a dense reference matrix, indexed as in the math
     fn banded_and_wrapped_systems() {
         // A = tridiagonal(−1, 4, −1) with a wrap-around entry (0, n−1): periodic Laplacian-like.
         let n = 7;

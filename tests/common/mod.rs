@@ -837,3 +837,37 @@ impl ErrorTracker {
         assert!(self.count > 0, "{}: nothing compared", self.name);
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Energies (for tests/fit.rs, tests/spline.rs): exact integrals of exact polynomials
+// ---------------------------------------------------------------------------------------------
+
+/// `∫₀¹ p(t) dt = Σ c_k / (k + 1)`, monomial by monomial.
+pub fn integrate01(p: &Poly) -> Q {
+    (0..=p.degree()).fold(Q::zero(), |acc, k| acc + p.coeff(k) / qi(k as i64 + 1))
+}
+
+/// The coordinates of `Σ P_i f_i(t)` as exact polynomials (one per coordinate).
+pub fn curve_coords(basis: &[Poly], points: &[QPoint]) -> Vec<Poly> {
+    let d = points[0].len();
+    (0..d)
+        .map(|k| {
+            basis.iter().zip(points).fold(Poly::zero(), |acc, (f, p)| {
+                &acc + &f.scale(&p[k])
+            })
+        })
+        .collect()
+}
+
+/// `∫₀¹ u⁽ʳ⁾(t)·v⁽ʳ⁾(t) dt` for exact curves given by coordinate polynomials: the product
+/// expanded and integrated monomial by monomial.
+pub fn inner_derivative(u: &[Poly], v: &[Poly], r: usize) -> Q {
+    u.iter().zip(v).fold(Q::zero(), |acc, (a, b)| {
+        let (mut a, mut b) = (a.clone(), b.clone());
+        for _ in 0..r {
+            a = a.deriv();
+            b = b.deriv();
+        }
+        acc + integrate01(&(&a * &b))
+    })
+}
