@@ -23,7 +23,6 @@ fn fam(f: Family) -> Fam {
         Family::WangBall => Fam::Classic(Kind::Wang),
         Family::Alpha(a) => Fam::Alpha(f64_to_q(a)),
         Family::Beta(b) => Fam::Beta(f64_to_q(b)),
-        _ => unreachable!(),
     }
 }
 
@@ -187,32 +186,46 @@ proptest! {
         }
         let got = fit::best_parameter(family, &pts, &samples);
         if den.is_zero() {
-            prop_assert!(matches!(got, Err(Error::NoOptimum { vertex: None, .. })));
+            let degenerate = matches!(got, Err(Error::NoOptimum { vertex: None, .. }));
+            prop_assert!(degenerate, "{:?}", got);
         } else {
             let v = num / den;
             let interval = if alpha { domain::alpha(6) } else { domain::beta(6) };
             match expected(interval, &v) {
                 Some(e) => assert_within(got.unwrap(), &e, &((e.abs() + qi(1)) * f64_to_q(1e-11)), "best"),
-                None => prop_assert!(matches!(got, Err(Error::NoOptimum { vertex: Some(_), .. }))),
+                None => {
+                    let open_end = matches!(got, Err(Error::NoOptimum { vertex: Some(_), .. }));
+                    prop_assert!(open_end, "{:?}", got);
+                }
             }
         }
     }
 }
 
 /// Every branch of the restriction is reached on fixed polygons (decided exactly above):
-/// the zig-zag of the crate docs (inside for α), and searches over a deterministic sequence.
+/// a deterministic sequence of grid polygons reaches the inside, the closed upper end and the
+/// open lower end.
 #[test]
 fn every_end_case_occurs() {
     let mut rng = Rng(7);
     let mut seen = std::collections::BTreeSet::new();
-    for _ in 0..400 {
+    for i in 0..400 {
+        // every other polygon collinear (on the x axis): there the Said-Ball end (α = 1) is
+        // often the smoothest
+        let mut grid = || (rng.uniform(-8.0, 8.0) * 8.0).round() / 8.0;
         let pts: Vec<DVec2> = (0..7)
-            .map(|_| DVec2::new((rng.uniform(-8.0, 8.0) * 8.0).round() / 8.0, (rng.uniform(-8.0, 8.0) * 8.0).round() / 8.0))
+            .map(|_| DVec2::new(grid(), if i % 2 == 0 { grid() } else { 0.0 }))
             .collect();
         for family in [Family::Alpha(0.0), Family::Beta(0.0)] {
             seen.insert((family.name(), check_optimum(family, &pts, Energy::Bending)));
         }
     }
+    // a collinear polygon found by a search (its vertex is decided exactly by check_optimum)
+    let upper: Vec<DVec2> = [-8.0, -7.375, -7.875, 0.0, -1.375, 2.625, 4.5]
+        .iter()
+        .map(|&x| DVec2::new(x, 0.0))
+        .collect();
+    seen.insert(("alpha", check_optimum(Family::Alpha(0.0), &upper, Energy::Bending)));
     for case in [("alpha", "inside"), ("beta", "inside"), ("alpha", "upper end"), ("alpha", "open end")] {
         assert!(seen.contains(&case), "{case:?} not reached: {seen:?}");
     }
