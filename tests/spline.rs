@@ -255,10 +255,11 @@ fn set_parameter_keeps_continuity() {
                 }
                 assert!(s.check(cont).is_ok());
                 assert_eq!(s.segments()[0], before.segments()[0]);
-                let moved = (s.eval(1.5) - before.eval(1.5)).length();
-                if n == 5 && cont == Continuity::C2 {
-                    // the four moved points are fixed by the end data: the quintic Hermite
-                    // curve, whatever the parameter
+                let moved = (s.eval(1.3) - before.eval(1.3)).length();
+                let beta = matches!(family, Family::Beta(_));
+                if cont == Continuity::C2 && (n == 5 || (n == 6 && beta)) {
+                    // the end data fix the curve: at n = 5 every inner point, at n = 6 for β
+                    // all but the t³s³ coefficient, which is b₃·20 t³s³ for every β
                     assert!(moved < 1e-12, "{moved}");
                 } else if n >= 6 {
                     assert!(moved > 1e-6, "the shape changed: {family:?} {cont:?} n={n} {moved}");

@@ -19,10 +19,12 @@ impl<P: Point> Spline<P> {
     ///   coefficients `c′` (including the far end point for the α family), and likewise
     ///   `bₙ₋₂` (degree `n ≥ 5`, so that the four moved points are distinct).
     ///
-    /// The segment's shape changes only where points are left free: at degree 5 under G²/C²
-    /// (and degree 3 under G¹/C¹) the end data fix every inner point, so the curve stays the
-    /// same Hermite curve and only its control points and parameter change; use a degree
-    /// above these for a visible tension handle.
+    /// The segment's shape changes only through the points left in place, and only if their
+    /// basis functions depend on the parameter: at degree 5 under G²/C² (and degree 3 under
+    /// G¹/C¹) the end data fix every inner point, and for the sextic β family under G²/C²
+    /// the one point left, `b₃`, multiplies `20t³s³` for every β — in these cases the curve
+    /// stays the same Hermite curve and only its control points and parameter change. Use a
+    /// higher degree (or the α family at degree 6) for a visible tension handle.
     ///
     /// Errors: `index` out of range ([`Error::Range`]); a classic family
     /// ([`Error::Unsupported`]); an inadmissible parameter ([`Error::Parameter`]); a degree
