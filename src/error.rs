@@ -182,7 +182,10 @@ impl Error {
                 name,
                 given,
                 allowed,
-            } => write!(f, "{name} = {given} is not supported here; allowed: {allowed}"),
+            } => write!(
+                f,
+                "{name} = {given} is not supported here; allowed: {allowed}"
+            ),
             Error::NoOptimum {
                 name,
                 degree,

@@ -52,7 +52,10 @@ fn curve_case() -> impl Strategy<Value = (Family, Vec<DVec2>)> {
 /// the terms of the Gram sum (the energy is a sum of `(n+1)²` products of Bézier points times
 /// Gram entries times `n²(n−1)²`).
 fn energy_tol(n: usize, pts: &[DVec2]) -> Q {
-    let m = pts.iter().map(|p| p.abs().max_element()).fold(1.0, f64::max);
+    let m = pts
+        .iter()
+        .map(|p| p.abs().max_element())
+        .fold(1.0, f64::max);
     let nf = n as f64;
     f64_to_q(1e-13 * nf.powi(4) * m * m * (nf + 1.0).powi(2))
 }
@@ -110,11 +113,18 @@ fn check_optimum(family: Family, pts: &[DVec2], energy: Energy) -> &'static str 
     let (b, c) = exact_quadratic(family, pts, energy.order());
     let got = fit::min_energy_parameter(family, pts, energy);
     if c.is_zero() {
-        assert!(matches!(got, Err(Error::NoOptimum { vertex: None, .. })), "{got:?}");
+        assert!(
+            matches!(got, Err(Error::NoOptimum { vertex: None, .. })),
+            "{got:?}"
+        );
         return "constant";
     }
     let v = -b / &c;
-    let interval = if matches!(family, Family::Alpha(_)) { domain::alpha(n) } else { domain::beta(n) };
+    let interval = if matches!(family, Family::Alpha(_)) {
+        domain::alpha(n)
+    } else {
+        domain::beta(n)
+    };
     match expected(interval, &v) {
         Some(e) => {
             let got = got.unwrap_or_else(|e| panic!("{e}"));
@@ -122,11 +132,17 @@ fn check_optimum(family: Family, pts: &[DVec2], energy: Energy) -> &'static str 
             // Gram-weighted products, each accurate to a few ulps of its terms)
             let tol = (e.abs() + qi(1)) * f64_to_q(1e-11);
             assert_within(got, &e, &tol, "optimal parameter");
-            if e == qi(1) { "upper end" } else { "inside" }
+            if e == qi(1) {
+                "upper end"
+            } else {
+                "inside"
+            }
         }
         None => {
             match got {
-                Err(Error::NoOptimum { vertex: Some(x), .. }) => {
+                Err(Error::NoOptimum {
+                    vertex: Some(x), ..
+                }) => {
                     assert_within(x, &v, &((v.abs() + qi(1)) * f64_to_q(1e-11)), "vertex");
                 }
                 other => panic!("expected NoOptimum at the open end, got {other:?}"),
@@ -225,23 +241,60 @@ fn every_end_case_occurs() {
         .iter()
         .map(|&x| DVec2::new(x, 0.0))
         .collect();
-    seen.insert(("alpha", check_optimum(Family::Alpha(0.0), &upper, Energy::Bending)));
-    for case in [("alpha", "inside"), ("beta", "inside"), ("alpha", "upper end"), ("alpha", "open end")] {
+    seen.insert((
+        "alpha",
+        check_optimum(Family::Alpha(0.0), &upper, Energy::Bending),
+    ));
+    for case in [
+        ("alpha", "inside"),
+        ("beta", "inside"),
+        ("alpha", "upper end"),
+        ("alpha", "open end"),
+    ] {
         assert!(seen.contains(&case), "{case:?} not reached: {seen:?}");
     }
 }
 
 #[test]
 fn with_min_energy_on_every_curve_type() {
-    let p = [(0., 0.), (1., 2.), (2., 0.), (3., 2.), (4., 0.), (5., 2.), (6., 0.)].map(|(x, y)| DVec2::new(x, y));
+    let p = [
+        (0., 0.),
+        (1., 2.),
+        (2., 0.),
+        (3., 2.),
+        (4., 0.),
+        (5., 2.),
+        (6., 0.),
+    ]
+    .map(|(x, y)| DVec2::new(x, y));
     let a = fit::min_energy_parameter(Family::Alpha(0.9), &p, Energy::Bending).unwrap();
     let b = fit::min_energy_parameter(Family::Beta(0.9), &p, Energy::Bending).unwrap();
-    assert_eq!(AlphaCurve::new(p, 0.2).unwrap().with_min_energy().unwrap().alpha(), a);
-    assert_eq!(BetaCurve::new(p, 0.2).unwrap().with_min_energy().unwrap().beta(), b);
-    let c = Curve::new(Family::Alpha(0.4), &p).unwrap().with_min_energy().unwrap();
+    assert_eq!(
+        AlphaCurve::new(p, 0.2)
+            .unwrap()
+            .with_min_energy()
+            .unwrap()
+            .alpha(),
+        a
+    );
+    assert_eq!(
+        BetaCurve::new(p, 0.2)
+            .unwrap()
+            .with_min_energy()
+            .unwrap()
+            .beta(),
+        b
+    );
+    let c = Curve::new(Family::Alpha(0.4), &p)
+        .unwrap()
+        .with_min_energy()
+        .unwrap();
     assert_eq!(c.family(), Family::Alpha(a));
     // the parameter value of the family argument is ignored
-    assert_eq!(fit::min_energy_parameter(Family::Alpha(-0.5), &p, Energy::Bending).unwrap(), a);
+    assert_eq!(
+        fit::min_energy_parameter(Family::Alpha(-0.5), &p, Energy::Bending).unwrap(),
+        a
+    );
     // the energy really is smallest there among nearby admissible parameters
     let e = |x: f64| fit::bending_energy(&Curve::new(Family::Alpha(x), &p).unwrap());
     assert!(e(a) <= e(a + 1e-4) && e(a) <= e(a - 1e-4));
@@ -249,156 +302,251 @@ fn with_min_energy_on_every_curve_type() {
 
 #[test]
 fn parameter_errors() {
-    let p = [DVec2::ZERO, DVec2::X, DVec2::Y, DVec2::ONE, DVec2::new(2.0, 0.0), DVec2::new(3.0, 1.0), DVec2::new(4.0, 0.0)];
+    let p = [
+        DVec2::ZERO,
+        DVec2::X,
+        DVec2::Y,
+        DVec2::ONE,
+        DVec2::new(2.0, 0.0),
+        DVec2::new(3.0, 1.0),
+        DVec2::new(4.0, 0.0),
+    ];
     let e = fit::min_energy_parameter(Family::Bernstein, &p, Energy::Bending).unwrap_err();
-    assert!(matches!(e, Error::Unsupported { name: "family", .. }), "{e}");
+    assert!(
+        matches!(e, Error::Unsupported { name: "family", .. }),
+        "{e}"
+    );
     assert!(e.to_string().contains("family"), "{e}");
     let e = fit::min_energy_parameter(Family::Alpha(0.0), &p[..4], Energy::Bending).unwrap_err();
-    assert!(matches!(e, Error::NoOptimum { vertex: None, degree: 3, .. }), "{e}");
+    assert!(
+        matches!(
+            e,
+            Error::NoOptimum {
+                vertex: None,
+                degree: 3,
+                ..
+            }
+        ),
+        "{e}"
+    );
     assert!(e.to_string().contains("does not depend on alpha"), "{e}");
     let none: [DVec2; 0] = [];
-    assert!(matches!(fit::min_energy_parameter(Family::Beta(0.0), &none, Energy::Jerk), Err(Error::Length { .. })));
+    assert!(matches!(
+        fit::min_energy_parameter(Family::Beta(0.0), &none, Energy::Jerk),
+        Err(Error::Length { .. })
+    ));
     let mut bad = p;
     bad[3].x = f64::NAN;
-    assert!(matches!(fit::min_energy_parameter(Family::Beta(0.0), &bad, Energy::Bending), Err(Error::NonFinite { index: 3, .. })));
-    assert!(matches!(fit::best_parameter(Family::Beta(0.0), &p, &[]), Err(Error::Length { name: "samples", .. })));
-    assert!(matches!(fit::best_parameter(Family::Beta(0.0), &p, &[(f64::INFINITY, DVec2::ZERO)]), Err(Error::NonFinite { name: "samples", .. })));
-    assert!(matches!(fit::best_parameter(Family::SaidBall, &p, &[(0.5, DVec2::ZERO)]), Err(Error::Unsupported { .. })));
+    assert!(matches!(
+        fit::min_energy_parameter(Family::Beta(0.0), &bad, Energy::Bending),
+        Err(Error::NonFinite { index: 3, .. })
+    ));
+    assert!(matches!(
+        fit::best_parameter(Family::Beta(0.0), &p, &[]),
+        Err(Error::Length {
+            name: "samples",
+            ..
+        })
+    ));
+    assert!(matches!(
+        fit::best_parameter(Family::Beta(0.0), &p, &[(f64::INFINITY, DVec2::ZERO)]),
+        Err(Error::NonFinite {
+            name: "samples",
+            ..
+        })
+    ));
+    assert!(matches!(
+        fit::best_parameter(Family::SaidBall, &p, &[(0.5, DVec2::ZERO)]),
+        Err(Error::Unsupported { .. })
+    ));
     // D(t) = 0 at the ends: samples only there leave the parameter free
-    assert!(matches!(fit::best_parameter(Family::Alpha(0.0), &p, &[(0.0, DVec2::ONE), (1.0, DVec2::ONE)]), Err(Error::NoOptimum { vertex: None, .. })));
+    assert!(matches!(
+        fit::best_parameter(
+            Family::Alpha(0.0),
+            &p,
+            &[(0.0, DVec2::ONE), (1.0, DVec2::ONE)]
+        ),
+        Err(Error::NoOptimum { vertex: None, .. })
+    ));
 }
 
 // ---------------------------------------------------------------------------------------------
 // Fitting
 // ---------------------------------------------------------------------------------------------
 
-/// The committed data sets: `name, points` (x y per line).
-fn data_sets() -> Vec<(String, Vec<DVec2>)> {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
-    let mut v: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "txt"))
-        .map(|p| {
-            let text = std::fs::read_to_string(&p).unwrap();
-            let pts = text
-                .lines()
-                .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-                .map(|l| {
-                    let mut it = l.split_whitespace().map(|x| x.parse::<f64>().unwrap());
-                    DVec2::new(it.next().unwrap(), it.next().unwrap())
-                })
-                .collect();
-            (p.file_stem().unwrap().to_string_lossy().into_owned(), pts)
-        })
-        .collect();
-    v.sort_by(|a, b| a.0.cmp(&b.0));
-    assert!(v.len() >= 4, "tests/data has the data sets");
-    v
-}
+#[cfg(feature = "std")] // fitting needs the `std` feature
+mod fitting {
+    use super::*;
 
-/// Samples per segment of the distance check.
-const SAMPLES: usize = 256;
+    /// The committed data sets: `name, points` (x y per line).
+    fn data_sets() -> Vec<(String, Vec<DVec2>)> {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
+        let mut v: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|e| e == "txt"))
+            .map(|p| {
+                let text = std::fs::read_to_string(&p).unwrap();
+                let pts = text
+                    .lines()
+                    .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+                    .map(|l| {
+                        let mut it = l.split_whitespace().map(|x| x.parse::<f64>().unwrap());
+                        DVec2::new(it.next().unwrap(), it.next().unwrap())
+                    })
+                    .collect();
+                (p.file_stem().unwrap().to_string_lossy().into_owned(), pts)
+            })
+            .collect();
+        v.sort_by(|a, b| a.0.cmp(&b.0));
+        assert!(v.len() >= 4, "tests/data has the data sets");
+        v
+    }
 
-/// An upper bound of the distance from `d` to the spline, computed here independently of the
-/// crate's fitting: the nearest of 64 samples per segment, refined by Newton steps on the
-/// segment, halving a step until it improves (each iterate is a point of the curve, so its distance bounds the true one).
-fn distance_bound(s: &ballcurve::spline::Spline<DVec2>, d: DVec2) -> f64 {
-    let mut best = f64::INFINITY;
-    for c in s.segments() {
-        let h = c.hodograph();
-        let (mut t, mut e) = (0.0, f64::INFINITY);
-        for i in 0..=SAMPLES {
-            let u = i as f64 / SAMPLES as f64;
-            let x = (c.eval(u) - d).length();
-            if x < e {
-                (t, e) = (u, x);
-            }
-        }
-        for _ in 0..30 {
-            let r = c.eval(t) - d;
-            let (d1, d2) = (h.eval(t), h.deriv(t));
-            let den = d1.dot(d1) + r.dot(d2);
-            let mut step = if den > 0.0 { r.dot(d1) / den } else { 0.0 };
-            let mut moved = false;
-            for _ in 0..30 {
-                let u = (t - step).clamp(0.0, 1.0);
+    /// Samples per segment of the distance check.
+    const SAMPLES: usize = 256;
+
+    /// An upper bound of the distance from `d` to the spline, computed here independently of the
+    /// crate's fitting: the nearest of 64 samples per segment, refined by Newton steps on the
+    /// segment, halving a step until it improves (each iterate is a point of the curve, so its distance bounds the true one).
+    fn distance_bound(s: &ballcurve::spline::Spline<DVec2>, d: DVec2) -> f64 {
+        let mut best = f64::INFINITY;
+        for c in s.segments() {
+            let h = c.hodograph();
+            let (mut t, mut e) = (0.0, f64::INFINITY);
+            for i in 0..=SAMPLES {
+                let u = i as f64 / SAMPLES as f64;
                 let x = (c.eval(u) - d).length();
                 if x < e {
-                    (t, e, moved) = (u, x, true);
+                    (t, e) = (u, x);
+                }
+            }
+            for _ in 0..30 {
+                let r = c.eval(t) - d;
+                let (d1, d2) = (h.eval(t), h.deriv(t));
+                let den = d1.dot(d1) + r.dot(d2);
+                let mut step = if den > 0.0 { r.dot(d1) / den } else { 0.0 };
+                let mut moved = false;
+                for _ in 0..30 {
+                    let u = (t - step).clamp(0.0, 1.0);
+                    let x = (c.eval(u) - d).length();
+                    if x < e {
+                        (t, e, moved) = (u, x, true);
+                        break;
+                    }
+                    step *= 0.5;
+                }
+                if !moved {
                     break;
                 }
-                step *= 0.5;
             }
-            if !moved {
-                break;
-            }
+            best = best.min(e);
         }
-        best = best.min(e);
+        best
     }
-    best
-}
 
-fn size(data: &[DVec2]) -> f64 {
-    let (lo, hi) = data.iter().fold((data[0], data[0]), |(a, b), &p| (a.min(p), b.max(p)));
-    (hi - lo).max_element()
-}
+    fn size(data: &[DVec2]) -> f64 {
+        let (lo, hi) = data
+            .iter()
+            .fold((data[0], data[0]), |(a, b), &p| (a.min(p), b.max(p)));
+        (hi - lo).max_element()
+    }
 
-#[test]
-fn fit_spline_is_within_tolerance_on_every_data_set() {
-    for (name, data) in data_sets() {
-        for rel in [1e-2, 1e-3] {
-            let tol = rel * size(&data);
-            for (family, n) in [(Family::Alpha(0.5), 6), (Family::Beta(0.5), 6), (Family::Bernstein, 3)] {
-                let s = fit::fit_spline(&data, family, n, tol).unwrap_or_else(|e| panic!("{name}: {e}"));
-                let worst = data.iter().map(|&d| distance_bound(&s, d)).fold(0.0, f64::max);
-                assert!(worst <= tol, "{name} {family:?} n={n} tol={tol:e}: worst {worst:e}");
-                // G¹ at every join, measured with Horner derivatives (not the closed forms)
-                for w in s.segments().windows(2) {
-                    let (a, b) = (w[0].deriv(1.0).normalize(), w[1].deriv(0.0).normalize());
-                    assert!((a - b).length() <= 1e-9, "{name}: tangents {a} {b}");
-                    assert!((w[0].eval(1.0) - w[1].eval(0.0)).length() <= 1e-12 * size(&data));
+    #[test]
+    fn fit_spline_is_within_tolerance_on_every_data_set() {
+        for (name, data) in data_sets() {
+            for rel in [1e-2, 1e-3] {
+                let tol = rel * size(&data);
+                for (family, n) in [
+                    (Family::Alpha(0.5), 6),
+                    (Family::Beta(0.5), 6),
+                    (Family::Bernstein, 3),
+                ] {
+                    let s = fit::fit_spline(&data, family, n, tol)
+                        .unwrap_or_else(|e| panic!("{name}: {e}"));
+                    let worst = data
+                        .iter()
+                        .map(|&d| distance_bound(&s, d))
+                        .fold(0.0, f64::max);
+                    assert!(
+                        worst <= tol,
+                        "{name} {family:?} n={n} tol={tol:e}: worst {worst:e}"
+                    );
+                    // G¹ at every join, measured with Horner derivatives (not the closed forms)
+                    for w in s.segments().windows(2) {
+                        let (a, b) = (w[0].deriv(1.0).normalize(), w[1].deriv(0.0).normalize());
+                        assert!((a - b).length() <= 1e-9, "{name}: tangents {a} {b}");
+                        assert!((w[0].eval(1.0) - w[1].eval(0.0)).length() <= 1e-12 * size(&data));
+                    }
                 }
             }
         }
     }
-}
 
-#[test]
-fn fit_curve_certificate_and_parameter_independence() {
-    let (_, data) = data_sets().into_iter().find(|(n, _)| n == "spiral").unwrap();
-    let part = &data[..40];
-    let f = fit::fit_curve(part, Family::Alpha(0.2), 6, 1e-6).unwrap();
-    for (t, d) in f.parameters.iter().zip(part) {
-        assert!((f.curve.eval(*t) - *d).length() <= f.max_error * (1.0 + 1e-12));
+    #[test]
+    fn fit_curve_certificate_and_parameter_independence() {
+        let (_, data) = data_sets()
+            .into_iter()
+            .find(|(n, _)| n == "spiral")
+            .unwrap();
+        let part = &data[..40];
+        let f = fit::fit_curve(part, Family::Alpha(0.2), 6, 1e-6).unwrap();
+        for (t, d) in f.parameters.iter().zip(part) {
+            assert!((f.curve.eval(*t) - *d).length() <= f.max_error * (1.0 + 1e-12));
+        }
+        assert_eq!(f.curve.eval(0.0), part[0]);
+        assert!((f.curve.eval(1.0) - part[39]).length() < 1e-12);
+        // free control points: the same curve whatever the parameter (module docs)
+        let g = fit::fit_curve(part, Family::Alpha(0.9), 6, 1e-6).unwrap();
+        for i in 0..=16 {
+            let t = i as f64 / 16.0;
+            assert!((f.curve.eval(t) - g.curve.eval(t)).length() < 1e-9);
+        }
     }
-    assert_eq!(f.curve.eval(0.0), part[0]);
-    assert!((f.curve.eval(1.0) - part[39]).length() < 1e-12);
-    // free control points: the same curve whatever the parameter (module docs)
-    let g = fit::fit_curve(part, Family::Alpha(0.9), 6, 1e-6).unwrap();
-    for i in 0..=16 {
-        let t = i as f64 / 16.0;
-        assert!((f.curve.eval(t) - g.curve.eval(t)).length() < 1e-9);
-    }
-}
 
-#[test]
-fn fitting_errors() {
-    let d = [DVec2::ZERO, DVec2::X, DVec2::ONE];
-    let f = Family::Alpha(0.5);
-    assert!(matches!(fit::fit_spline(&d[..1], f, 6, 0.1), Err(Error::Length { expected: 2, actual: 1, .. })));
-    assert!(matches!(fit::fit_curve(&[DVec2::ZERO, DVec2::X, DVec2::X], f, 6, 0.1), Err(Error::Repeated { index: 2, .. })));
-    assert!(matches!(fit::fit_spline(&[DVec2::ZERO, DVec2::NAN], f, 6, 0.1), Err(Error::NonFinite { index: 1, .. })));
-    for tol in [0.0, -1.0, f64::NAN, f64::INFINITY] {
-        let e = fit::fit_spline(&d, f, 6, tol).unwrap_err();
-        assert!(matches!(e, Error::Range { name: "tol", .. }), "{e}");
-    }
-    assert!(matches!(fit::fit_spline(&d, f, 2, 0.1), Err(Error::Degree { min: 3, .. })));
-    assert!(matches!(fit::fit_curve(&d, Family::Alpha(2.0), 6, 0.1), Err(Error::Parameter { .. })));
-    assert!(matches!(fit::fit_curve(&d, f, 25, 0.1), Err(Error::Degree { .. })));
-    // huge coordinates: an error or a finite fit, no panic
-    let big = [DVec2::ZERO, DVec2::splat(1e300), DVec2::new(-1e300, 1e300)];
-    if let Ok(s) = fit::fit_spline(&big, f, 6, 1.0) {
-        assert!(s.segments().iter().all(|c| c.points().iter().all(|p| p.is_finite())));
+    #[test]
+    fn fitting_errors() {
+        let d = [DVec2::ZERO, DVec2::X, DVec2::ONE];
+        let f = Family::Alpha(0.5);
+        assert!(matches!(
+            fit::fit_spline(&d[..1], f, 6, 0.1),
+            Err(Error::Length {
+                expected: 2,
+                actual: 1,
+                ..
+            })
+        ));
+        assert!(matches!(
+            fit::fit_curve(&[DVec2::ZERO, DVec2::X, DVec2::X], f, 6, 0.1),
+            Err(Error::Repeated { index: 2, .. })
+        ));
+        assert!(matches!(
+            fit::fit_spline(&[DVec2::ZERO, DVec2::NAN], f, 6, 0.1),
+            Err(Error::NonFinite { index: 1, .. })
+        ));
+        for tol in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            let e = fit::fit_spline(&d, f, 6, tol).unwrap_err();
+            assert!(matches!(e, Error::Range { name: "tol", .. }), "{e}");
+        }
+        assert!(matches!(
+            fit::fit_spline(&d, f, 2, 0.1),
+            Err(Error::Degree { min: 3, .. })
+        ));
+        assert!(matches!(
+            fit::fit_curve(&d, Family::Alpha(2.0), 6, 0.1),
+            Err(Error::Parameter { .. })
+        ));
+        assert!(matches!(
+            fit::fit_curve(&d, f, 25, 0.1),
+            Err(Error::Degree { .. })
+        ));
+        // huge coordinates: an error or a finite fit, no panic
+        let big = [DVec2::ZERO, DVec2::splat(1e300), DVec2::new(-1e300, 1e300)];
+        if let Ok(s) = fit::fit_spline(&big, f, 6, 1.0) {
+            assert!(s
+                .segments()
+                .iter()
+                .all(|c| c.points().iter().all(|p| p.is_finite())));
+        }
     }
 }

@@ -1,6 +1,7 @@
 //! Splines: closed-form end derivatives against exact polynomials, continuity at every join
 //! (measured with Horner derivatives, not the closed forms), least-energy interpolation
 //! against an exact rational cubic spline, local tension, split, errors.
+#![cfg(feature = "std")] // splines need the `std` feature
 
 mod common;
 
@@ -26,7 +27,10 @@ fn grid_point() -> impl Strategy<Value = DVec2> {
 }
 
 fn family_for(n: usize) -> impl Strategy<Value = Family> {
-    let (alo, blo) = (domain::alpha(n).lo_f64().max(-3.0), domain::beta(n).lo_f64().max(-3.0));
+    let (alo, blo) = (
+        domain::alpha(n).lo_f64().max(-3.0),
+        domain::beta(n).lo_f64().max(-3.0),
+    );
     prop_oneof![
         Just(Family::Bernstein),
         Just(Family::SaidBall),
@@ -81,7 +85,11 @@ fn jumps(s: &Spline<DVec2>, floor: f64) -> [f64; 3] {
         let (ha, hb) = (h[j], h[(j + 1) % k]);
         worst[0] = worst[0].max(rel(a.eval(1.0), b.eval(0.0), floor));
         worst[1] = worst[1].max(rel(a.deriv(1.0) / ha, b.deriv(0.0) / hb, floor));
-        worst[2] = worst[2].max(rel(second(a, 1.0) / (ha * ha), second(b, 0.0) / (hb * hb), floor));
+        worst[2] = worst[2].max(rel(
+            second(a, 1.0) / (ha * ha),
+            second(b, 0.0) / (hb * hb),
+            floor,
+        ));
     }
     worst
 }
@@ -137,11 +145,22 @@ proptest! {
 
 /// The exact natural (or clamped) cubic spline through `d` on knots 0..k at `u = j + t`:
 /// second derivatives from the tridiagonal system, solved in rationals.
-fn exact_cubic_spline(d: &[DVec2], clamped: Option<(DVec2, DVec2)>, coord: usize, j: usize, t: &Q) -> Q {
+fn exact_cubic_spline(
+    d: &[DVec2],
+    clamped: Option<(DVec2, DVec2)>,
+    coord: usize,
+    j: usize,
+    t: &Q,
+) -> Q {
     let k = d.len() - 1;
     let y: Vec<Q> = d.iter().map(|p| f64_to_q(p[coord])).collect();
     // rows: a_i M_{i−1} + b_i M_i + c_i M_{i+1} = r_i, i = 0..=k
-    let (mut a, mut b, mut c, mut r) = (vec![Q::zero(); k + 1], vec![Q::zero(); k + 1], vec![Q::zero(); k + 1], vec![Q::zero(); k + 1]);
+    let (mut a, mut b, mut c, mut r) = (
+        vec![Q::zero(); k + 1],
+        vec![Q::zero(); k + 1],
+        vec![Q::zero(); k + 1],
+        vec![Q::zero(); k + 1],
+    );
     for i in 1..k {
         a[i] = qi(1);
         b[i] = qi(4);
@@ -174,7 +193,8 @@ fn exact_cubic_spline(d: &[DVec2], clamped: Option<(DVec2, DVec2)>, coord: usize
     }
     let s = qi(1) - t;
     let six = qi(6);
-    &m[j] * &s * &s * &s / &six + &m[j + 1] * t * t * t / &six
+    &m[j] * &s * &s * &s / &six
+        + &m[j + 1] * t * t * t / &six
         + (&y[j] - &m[j] / &six) * &s
         + (&y[j + 1] - &m[j + 1] / &six) * t
 }
@@ -183,21 +203,41 @@ fn exact_cubic_spline(d: &[DVec2], clamped: Option<(DVec2, DVec2)>, coord: usize
 /// degree: the degree-6 α spline equals the exact rational natural/clamped cubic spline.
 #[test]
 fn least_energy_spline_is_the_exact_cubic_spline() {
-    let data: Vec<DVec2> = [(0., 0.), (1., 2.), (2.5, 1.), (3., -1.), (5., 0.), (6., 2.), (6.5, 3.)]
-        .iter()
-        .map(|&(x, y)| DVec2::new(x, y))
-        .collect();
+    let data: Vec<DVec2> = [
+        (0., 0.),
+        (1., 2.),
+        (2.5, 1.),
+        (3., -1.),
+        (5., 0.),
+        (6., 2.),
+        (6.5, 3.),
+    ]
+    .iter()
+    .map(|&(x, y)| DVec2::new(x, y))
+    .collect();
     for (ends, clamped) in [
         (Ends::Natural, None),
-        (Ends::Clamped(DVec2::new(1.0, 0.0), DVec2::new(0.0, 1.0)), Some((DVec2::new(1.0, 0.0), DVec2::new(0.0, 1.0)))),
+        (
+            Ends::Clamped(DVec2::new(1.0, 0.0), DVec2::new(0.0, 1.0)),
+            Some((DVec2::new(1.0, 0.0), DVec2::new(0.0, 1.0))),
+        ),
     ] {
-        for (family, n) in [(Family::Alpha(0.5), 6), (Family::Beta(-0.5), 7), (Family::Bernstein, 3), (Family::WangBall, 4)] {
+        for (family, n) in [
+            (Family::Alpha(0.5), 6),
+            (Family::Beta(-0.5), 7),
+            (Family::Bernstein, 3),
+            (Family::WangBall, 4),
+        ] {
             let s = Spline::interpolate(family, n, &data, Continuity::C2, ends).unwrap();
             for j in 0..data.len() - 1 {
                 for i in 0..=8 {
                     let t = q(i, 8);
                     let u = j as f64 + i as f64 / 8.0;
-                    let p = if i == 8 { s.segments()[j].eval(1.0) } else { s.eval(u) };
+                    let p = if i == 8 {
+                        s.segments()[j].eval(1.0)
+                    } else {
+                        s.eval(u)
+                    };
                     for k in 0..2 {
                         let e = exact_cubic_spline(&data, clamped, k, j, &t);
                         assert_within(p[k], &e, &f64_to_q(1e-12 * 8.0), "cubic spline");
@@ -211,11 +251,17 @@ fn least_energy_spline_is_the_exact_cubic_spline() {
 /// The held-out call: α = 0.5, sextic, C², natural ends.
 #[test]
 fn sextic_c2_natural() {
-    let data: Vec<DVec2> = (0..9).map(|i| DVec2::new(i as f64, ((i * i) % 5) as f64 - 2.0)).collect();
-    let s = Spline::interpolate(Family::Alpha(0.5), 6, &data, Continuity::C2, Ends::Natural).unwrap();
+    let data: Vec<DVec2> = (0..9)
+        .map(|i| DVec2::new(i as f64, ((i * i) % 5) as f64 - 2.0))
+        .collect();
+    let s =
+        Spline::interpolate(Family::Alpha(0.5), 6, &data, Continuity::C2, Ends::Natural).unwrap();
     assert_eq!(s.len(), 8);
     assert_eq!(s.knots(), &[0., 1., 2., 3., 4., 5., 6., 7., 8.]);
-    assert!(s.segments().iter().all(|c| c.family() == Family::Alpha(0.5) && c.degree() == 6));
+    assert!(s
+        .segments()
+        .iter()
+        .all(|c| c.family() == Family::Alpha(0.5) && c.degree() == 6));
     for (j, d) in data.iter().enumerate() {
         assert!((s.eval(j as f64) - *d).length() < 1e-12);
     }
@@ -238,8 +284,13 @@ fn sextic_c2_natural() {
 /// only that segment.
 #[test]
 fn set_parameter_keeps_continuity() {
-    let data: Vec<DVec2> = (0..6).map(|i| DVec2::new(i as f64, if i % 2 == 0 { 0.0 } else { 1.5 })).collect();
-    for (family, values) in [(Family::Alpha(0.5), [0.95, -0.25, 0.0]), (Family::Beta(0.5), [1.0, -0.7, 0.2])] {
+    let data: Vec<DVec2> = (0..6)
+        .map(|i| DVec2::new(i as f64, if i % 2 == 0 { 0.0 } else { 1.5 }))
+        .collect();
+    for (family, values) in [
+        (Family::Alpha(0.5), [0.95, -0.25, 0.0]),
+        (Family::Beta(0.5), [1.0, -0.7, 0.2]),
+    ] {
         for cont in [Continuity::C2, Continuity::C1] {
             for n in [5, 6, 9] {
                 let mut s = Spline::interpolate(family, n, &data, cont, Ends::Natural).unwrap();
@@ -262,23 +313,43 @@ fn set_parameter_keeps_continuity() {
                     // all but the t³s³ coefficient, which is b₃·20 t³s³ for every β
                     assert!(moved < 1e-12, "{moved}");
                 } else if n >= 6 {
-                    assert!(moved > 1e-6, "the shape changed: {family:?} {cont:?} n={n} {moved}");
+                    assert!(
+                        moved > 1e-6,
+                        "the shape changed: {family:?} {cont:?} n={n} {moved}"
+                    );
                 }
             }
         }
     }
-    let mut s = Spline::interpolate(Family::Alpha(0.5), 4, &data, Continuity::C2, Ends::Natural).unwrap();
-    assert!(matches!(s.set_parameter(0, 0.2), Err(Error::Degree { min: 5, .. })));
-    assert!(matches!(s.set_parameter(9, 0.2), Err(Error::Range { name: "index", .. })));
-    assert!(matches!(s.set_parameter(0, 2.0), Err(Error::Parameter { .. })));
-    let mut b = Spline::interpolate(Family::Bernstein, 6, &data, Continuity::C2, Ends::Natural).unwrap();
-    assert!(matches!(b.set_parameter(0, 0.2), Err(Error::Unsupported { .. })));
+    let mut s =
+        Spline::interpolate(Family::Alpha(0.5), 4, &data, Continuity::C2, Ends::Natural).unwrap();
+    assert!(matches!(
+        s.set_parameter(0, 0.2),
+        Err(Error::Degree { min: 5, .. })
+    ));
+    assert!(matches!(
+        s.set_parameter(9, 0.2),
+        Err(Error::Range { name: "index", .. })
+    ));
+    assert!(matches!(
+        s.set_parameter(0, 2.0),
+        Err(Error::Parameter { .. })
+    ));
+    let mut b =
+        Spline::interpolate(Family::Bernstein, 6, &data, Continuity::C2, Ends::Natural).unwrap();
+    assert!(matches!(
+        b.set_parameter(0, 0.2),
+        Err(Error::Unsupported { .. })
+    ));
 }
 
 #[test]
 fn new_checks_every_join() {
-    let data: Vec<DVec2> = (0..5).map(|i| DVec2::new(i as f64, (i % 2) as f64)).collect();
-    let s = Spline::interpolate(Family::Alpha(0.3), 6, &data, Continuity::C2, Ends::Natural).unwrap();
+    let data: Vec<DVec2> = (0..5)
+        .map(|i| DVec2::new(i as f64, (i % 2) as f64))
+        .collect();
+    let s =
+        Spline::interpolate(Family::Alpha(0.3), 6, &data, Continuity::C2, Ends::Natural).unwrap();
     let segs = s.segments().to_vec();
     assert!(Spline::new(segs.clone(), Continuity::C2).is_ok());
     // perturb one inner point next to join 2 (between segments 2 and 3)
@@ -287,7 +358,17 @@ fn new_checks_every_join() {
     let mut broken = segs.clone();
     broken[3] = Curve::new(Family::Alpha(0.3), &p).unwrap();
     let e = Spline::new(broken.clone(), Continuity::C1).unwrap_err();
-    assert!(matches!(e, Error::Continuity { join: 2, continuity: "C1", .. }), "{e}");
+    assert!(
+        matches!(
+            e,
+            Error::Continuity {
+                join: 2,
+                continuity: "C1",
+                ..
+            }
+        ),
+        "{e}"
+    );
     assert!(Spline::new(broken.clone(), Continuity::G0).is_ok());
     // the same tangent direction, another length: G¹ but not C¹
     let mut g = segs[3].points().to_vec();
@@ -299,22 +380,55 @@ fn new_checks_every_join() {
     // other degree, other family, knots
     let mut d = segs.clone();
     d[1] = Curve::new(Family::Alpha(0.3), &segs[1].points()[..6]).unwrap();
-    assert!(matches!(Spline::new(d, Continuity::G0), Err(Error::Mismatch { index: 1, what: "degree", .. })));
+    assert!(matches!(
+        Spline::new(d, Continuity::G0),
+        Err(Error::Mismatch {
+            index: 1,
+            what: "degree",
+            ..
+        })
+    ));
     let mut f = segs.clone();
     f[2] = segs[2].to_family(Family::Beta(0.3)).unwrap();
-    assert!(matches!(Spline::new(f, Continuity::G0), Err(Error::Mismatch { index: 2, what: "family", .. })));
-    assert!(matches!(Spline::<DVec2>::new(vec![], Continuity::G0), Err(Error::Length { .. })));
-    assert!(matches!(Spline::with_knots(segs.clone(), vec![0.0, 1.0, 1.0, 2.0, 3.0], Continuity::G0), Err(Error::Range { name: "knots", .. })));
-    assert!(matches!(Spline::with_knots(segs.clone(), vec![0.0, 1.0], Continuity::G0), Err(Error::Length { .. })));
-    assert!(matches!(Spline::with_knots(segs.clone(), vec![0.0, 1.0, f64::NAN, 2.0, 3.0], Continuity::G0), Err(Error::NonFinite { .. })));
+    assert!(matches!(
+        Spline::new(f, Continuity::G0),
+        Err(Error::Mismatch {
+            index: 2,
+            what: "family",
+            ..
+        })
+    ));
+    assert!(matches!(
+        Spline::<DVec2>::new(vec![], Continuity::G0),
+        Err(Error::Length { .. })
+    ));
+    assert!(matches!(
+        Spline::with_knots(segs.clone(), vec![0.0, 1.0, 1.0, 2.0, 3.0], Continuity::G0),
+        Err(Error::Range { name: "knots", .. })
+    ));
+    assert!(matches!(
+        Spline::with_knots(segs.clone(), vec![0.0, 1.0], Continuity::G0),
+        Err(Error::Length { .. })
+    ));
+    assert!(matches!(
+        Spline::with_knots(
+            segs.clone(),
+            vec![0.0, 1.0, f64::NAN, 2.0, 3.0],
+            Continuity::G0
+        ),
+        Err(Error::NonFinite { .. })
+    ));
     // non-uniform knots: C¹ scales with the interval lengths
     assert!(Spline::with_knots(segs, vec![0.0, 2.0, 3.0, 4.0, 5.0], Continuity::C1).is_err());
 }
 
 #[test]
 fn split_keeps_the_curve() {
-    let data: Vec<DVec2> = (0..6).map(|i| DVec2::new(i as f64, ((i * 7) % 3) as f64)).collect();
-    let s = Spline::interpolate(Family::Beta(0.4), 6, &data, Continuity::C2, Ends::Natural).unwrap();
+    let data: Vec<DVec2> = (0..6)
+        .map(|i| DVec2::new(i as f64, ((i * 7) % 3) as f64))
+        .collect();
+    let s =
+        Spline::interpolate(Family::Beta(0.4), 6, &data, Continuity::C2, Ends::Natural).unwrap();
     for u in [0.5, 2.0, 3.7] {
         let (l, r) = s.split(u).unwrap();
         assert_eq!(l.knots().last(), Some(&u));
@@ -334,18 +448,61 @@ fn split_keeps_the_curve() {
 fn interpolation_errors() {
     let f = Family::Alpha(0.5);
     let d = [DVec2::ZERO, DVec2::X, DVec2::ONE];
-    assert!(matches!(Spline::interpolate(f, 6, &d[..1], Continuity::C2, Ends::Natural), Err(Error::Length { .. })));
-    assert!(matches!(Spline::interpolate(f, 6, &[DVec2::ZERO, DVec2::ZERO], Continuity::C2, Ends::Natural), Err(Error::Repeated { index: 1, .. })));
-    assert!(matches!(Spline::interpolate(f, 6, &[DVec2::ZERO, DVec2::INFINITY], Continuity::C1, Ends::Natural), Err(Error::NonFinite { .. })));
-    assert!(matches!(Spline::interpolate(f, 6, &d, Continuity::C2, Ends::Clamped(DVec2::NAN, DVec2::X)), Err(Error::NonFinite { name: "ends", .. })));
-    assert!(matches!(Spline::interpolate(f, 2, &d, Continuity::C1, Ends::Natural), Err(Error::Degree { min: 3, .. })));
-    assert!(matches!(Spline::interpolate(Family::Alpha(-0.9), 6, &d, Continuity::C1, Ends::Natural), Err(Error::Parameter { .. })));
+    assert!(matches!(
+        Spline::interpolate(f, 6, &d[..1], Continuity::C2, Ends::Natural),
+        Err(Error::Length { .. })
+    ));
+    assert!(matches!(
+        Spline::interpolate(
+            f,
+            6,
+            &[DVec2::ZERO, DVec2::ZERO],
+            Continuity::C2,
+            Ends::Natural
+        ),
+        Err(Error::Repeated { index: 1, .. })
+    ));
+    assert!(matches!(
+        Spline::interpolate(
+            f,
+            6,
+            &[DVec2::ZERO, DVec2::INFINITY],
+            Continuity::C1,
+            Ends::Natural
+        ),
+        Err(Error::NonFinite { .. })
+    ));
+    assert!(matches!(
+        Spline::interpolate(
+            f,
+            6,
+            &d,
+            Continuity::C2,
+            Ends::Clamped(DVec2::NAN, DVec2::X)
+        ),
+        Err(Error::NonFinite { name: "ends", .. })
+    ));
+    assert!(matches!(
+        Spline::interpolate(f, 2, &d, Continuity::C1, Ends::Natural),
+        Err(Error::Degree { min: 3, .. })
+    ));
+    assert!(matches!(
+        Spline::interpolate(Family::Alpha(-0.9), 6, &d, Continuity::C1, Ends::Natural),
+        Err(Error::Parameter { .. })
+    ));
     // G⁰: straight segments
     let s = Spline::interpolate(f, 6, &d, Continuity::G0, Ends::Natural).unwrap();
     assert!((s.eval(0.5) - DVec2::new(0.5, 0.0)).length() < 1e-15);
     // periodic: closed, a repeated first point at the end is the same closed curve
     let p = Spline::interpolate(f, 6, &d, Continuity::C2, Ends::Periodic).unwrap();
-    let q2 = Spline::interpolate(f, 6, &[d[0], d[1], d[2], d[0]], Continuity::C2, Ends::Periodic).unwrap();
+    let q2 = Spline::interpolate(
+        f,
+        6,
+        &[d[0], d[1], d[2], d[0]],
+        Continuity::C2,
+        Ends::Periodic,
+    )
+    .unwrap();
     assert!(p.is_closed() && p.len() == 3 && q2.len() == 3);
     assert!((p.eval(3.0) - d[0]).length() < 1e-12);
     assert!(rel(p.deriv(0.0), p.deriv(3.0), 1.0) < 1e-12);

@@ -376,7 +376,8 @@ fn solve_polygon<P: Point>(
         }
     }
     let nf = n as f64;
-    let lambda = REGULARIZATION * data.len() as f64 * (tol / chord).powi(2) / (nf * nf * (nf - 1.0) * (nf - 1.0)).max(1.0);
+    let lambda = REGULARIZATION * data.len() as f64 * (tol / chord).powi(2)
+        / (nf * nf * (nf - 1.0) * (nf - 1.0)).max(1.0);
     let mut q = [[0.0f64; MAX_POINTS]; MAX_POINTS];
     energy_matrix(n, 2, &mut q);
     for i in 0..=n {

@@ -16,16 +16,16 @@
 //! ([`Spline::interpolate`](crate::spline::Spline::interpolate)) and fitting optimize the
 //! points for the given parameter (and would find the same curve for any other).
 
+#[cfg(feature = "std")]
+mod curve_fit;
 pub mod energy;
 pub mod parameter;
 #[cfg(feature = "std")]
-mod curve_fit;
-#[cfg(feature = "std")]
 mod spline_fit;
 
-pub use energy::{bending_energy, jerk_energy, Energy};
-pub use parameter::{best_parameter, min_energy_parameter};
 #[cfg(feature = "std")]
 pub use curve_fit::{fit_curve, CurveFit};
+pub use energy::{bending_energy, jerk_energy, Energy};
+pub use parameter::{best_parameter, min_energy_parameter};
 #[cfg(feature = "std")]
 pub use spline_fit::fit_spline;

@@ -63,7 +63,12 @@ pub fn fit_spline<P: Point>(
         }
     };
     let fit = |a: usize, b: usize| {
-        fit_bezier(&data[a..=b], degree, Some((direction(a), direction(b))), tol)
+        fit_bezier(
+            &data[a..=b],
+            degree,
+            Some((direction(a), direction(b))),
+            tol,
+        )
     };
     let mut segments = Vec::new();
     let mut a = 0;

@@ -187,7 +187,12 @@ fn reduced<P: Point>(polygons: Vec<Polygon<P>>, n: usize) -> Result<Vec<Polygon<
         .map(|mut v| {
             for deg in (n + 1..=5).rev() {
                 let mut r = [P::ORIGIN; MAX_POINTS];
-                reduce_best(Family::Bernstein, &v[..=deg], Family::Bernstein, &mut r[..deg])?;
+                reduce_best(
+                    Family::Bernstein,
+                    &v[..=deg],
+                    Family::Bernstein,
+                    &mut r[..deg],
+                )?;
                 v = r;
             }
             Ok(v)
@@ -222,9 +227,14 @@ fn local_tangents<P: Point>(d: &[P], periodic: bool, ends: Ends<P>) -> Vec<P> {
                 (0, Ends::Clamped(a, _)) => a,
                 (j, Ends::Clamped(_, b)) if j == m - 1 => b,
                 _ if m == 2 => d[1] - d[0],
-                (0, _) => (d[1] * P::Scalar::from_f64(4.0) - d[0] * P::Scalar::from_f64(3.0) - d[2]) * half,
+                (0, _) => {
+                    (d[1] * P::Scalar::from_f64(4.0) - d[0] * P::Scalar::from_f64(3.0) - d[2])
+                        * half
+                }
                 (j, _) if j == m - 1 => {
-                    (d[j] * P::Scalar::from_f64(3.0) - d[j - 1] * P::Scalar::from_f64(4.0) + d[j - 2]) * half
+                    (d[j] * P::Scalar::from_f64(3.0) - d[j - 1] * P::Scalar::from_f64(4.0)
+                        + d[j - 2])
+                        * half
                 }
                 (j, _) => (d[j + 1] - d[j - 1]) * half,
             }

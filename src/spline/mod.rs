@@ -364,7 +364,11 @@ fn second_derivative<P: Point>(bezier: &[P], t: P::Scalar) -> P {
 
 /// Checks interpolation data: at least `min` points, all finite, no point equal to its
 /// predecessor.
-pub(crate) fn check_data<P: Point>(name: &'static str, data: &[P], min: usize) -> Result<(), Error> {
+pub(crate) fn check_data<P: Point>(
+    name: &'static str,
+    data: &[P],
+    min: usize,
+) -> Result<(), Error> {
     if data.len() < min {
         return Err(Error::Length {
             name,
@@ -374,10 +378,7 @@ pub(crate) fn check_data<P: Point>(name: &'static str, data: &[P], min: usize) -
     }
     check_finite(name, data)?;
     if let Some(i) = data.windows(2).position(|w| w[0] == w[1]) {
-        return Err(Error::Repeated {
-            name,
-            index: i + 1,
-        });
+        return Err(Error::Repeated { name, index: i + 1 });
     }
     Ok(())
 }

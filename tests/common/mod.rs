@@ -852,9 +852,10 @@ pub fn curve_coords(basis: &[Poly], points: &[QPoint]) -> Vec<Poly> {
     let d = points[0].len();
     (0..d)
         .map(|k| {
-            basis.iter().zip(points).fold(Poly::zero(), |acc, (f, p)| {
-                &acc + &f.scale(&p[k])
-            })
+            basis
+                .iter()
+                .zip(points)
+                .fold(Poly::zero(), |acc, (f, p)| &acc + &f.scale(&p[k]))
         })
         .collect()
 }
