@@ -219,15 +219,13 @@ fn main() {
             let tol = rel * size;
             print!("| {name} | {} | {rel:e} |", data.len());
             for (_, family, n) in fits {
-                let t = std::time::Instant::now();
                 let s = fit::fit_spline(&data, family, n, tol).unwrap();
-                let ms = t.elapsed().as_secs_f64() * 1e3;
                 let worst = data
                     .iter()
                     .map(|&d| distance_bound(&s, d))
                     .fold(0.0, f64::max);
                 assert!(worst <= tol, "{name}: {worst} > {tol}");
-                print!(" {} ({ms:.0} ms) |", s.len());
+                print!(" {} |", s.len());
             }
             println!();
         }
