@@ -9,6 +9,8 @@
 //! symmetrically to a unit diagonal before factoring (Jacobi scaling), which makes the result
 //! independent of the units of the unknowns (positions, tangents, second derivatives).
 
+use crate::error::Error;
+
 /// A symmetric matrix by its lower envelope.
 pub(crate) struct Envelope {
     first: Vec<usize>,
@@ -16,9 +18,16 @@ pub(crate) struct Envelope {
     scale: Vec<f64>,
 }
 
-/// The factorization failed: the matrix is not (numerically) positive definite.
-#[derive(Debug)]
-pub(crate) struct NotPositiveDefinite;
+/// The factorization failed: the matrix is not (numerically) positive definite, which for
+/// the systems of fitting and interpolation happens only when their data overflow.
+fn not_positive_definite() -> Error {
+    Error::Range {
+        name: "data",
+        value: f64::NAN,
+        allowed: "points whose linear system is numerically positive definite (finite, \
+                  moderate coordinates)",
+    }
+}
 
 impl Envelope {
     /// A zero matrix whose row `i` may hold entries in columns `first[i]..=i`.
@@ -63,12 +72,12 @@ impl Envelope {
     }
 
     /// Replaces the matrix by its scaled Cholesky factor.
-    pub(crate) fn factor(&mut self) -> Result<(), NotPositiveDefinite> {
+    pub(crate) fn factor(&mut self) -> Result<(), Error> {
         let n = self.len();
         for i in 0..n {
             let d = self.get(i, i);
             if !(d.is_finite() && d > 0.0) {
-                return Err(NotPositiveDefinite);
+                return Err(not_positive_definite());
             }
             self.scale[i] = 1.0 / d.sqrt();
         }
@@ -90,7 +99,7 @@ impl Envelope {
                 if j < i {
                     s /= self.rows[j][j - fj];
                 } else if !(s.is_finite() && s > 0.0) {
-                    return Err(NotPositiveDefinite);
+                    return Err(not_positive_definite());
                 } else {
                     s = s.sqrt();
                 }

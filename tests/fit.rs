@@ -7,41 +7,13 @@ use ballcurve::domain;
 use ballcurve::fit::{self, Energy};
 use ballcurve::glam::DVec2;
 use ballcurve::{AlphaCurve, BetaCurve, Curve, Error, Family};
+use common::strategies::{family_for, grid_point};
 use common::*;
 use num_traits::{Signed, Zero};
 use proptest::prelude::*;
 
 fn qpoints(p: &[DVec2]) -> Vec<QPoint> {
     p.iter().map(|&x| dvec2_q(x)).collect()
-}
-
-/// The exact family of `f` (its `f64` parameter taken exactly).
-fn fam(f: Family) -> Fam {
-    match f {
-        Family::Bernstein => Fam::Classic(Kind::Bernstein),
-        Family::SaidBall => Fam::Classic(Kind::Said),
-        Family::WangBall => Fam::Classic(Kind::Wang),
-        Family::Alpha(a) => Fam::Alpha(f64_to_q(a)),
-        Family::Beta(b) => Fam::Beta(f64_to_q(b)),
-    }
-}
-
-/// Points on a 1/8 grid in [−8, 8]: exact in `f64`.
-fn grid_point() -> impl Strategy<Value = DVec2> {
-    (-64i32..=64, -64i32..=64).prop_map(|(x, y)| DVec2::new(x as f64 / 8.0, y as f64 / 8.0))
-}
-
-fn family_for(n: usize) -> impl Strategy<Value = Family> {
-    let a = domain::alpha(n);
-    let b = domain::beta(n);
-    let (alo, blo) = (a.lo_f64().max(-3.0), b.lo_f64().max(-3.0));
-    prop_oneof![
-        Just(Family::Bernstein),
-        Just(Family::SaidBall),
-        Just(Family::WangBall),
-        (0.001f64..1.0).prop_map(move |u| Family::Alpha(alo + u * (1.0 - alo))),
-        (0.001f64..1.0).prop_map(move |u| Family::Beta(blo + u * (1.0 - blo))),
-    ]
 }
 
 fn curve_case() -> impl Strategy<Value = (Family, Vec<DVec2>)> {
@@ -69,7 +41,7 @@ proptest! {
     fn energies_are_exact((family, pts) in curve_case()) {
         let n = pts.len() - 1;
         let c = Curve::new(family, &pts).unwrap();
-        let basis = fam(family).polys(n);
+        let basis = fam_of(family).polys(n);
         let coords = curve_coords(&basis, &qpoints(&pts));
         let tol = energy_tol(n, &pts);
         assert_within(fit::bending_energy(&c), &inner_derivative(&coords, &coords, 2), &tol, "bending");
@@ -82,7 +54,7 @@ proptest! {
 /// `B = ⟨K₀⁽ʳ⁾, (K₁ − K₀)⁽ʳ⁾⟩`, `C = ⟨(K₁ − K₀)⁽ʳ⁾, (K₁ − K₀)⁽ʳ⁾⟩`, from exact polynomials.
 fn exact_quadratic(family: Family, pts: &[DVec2], r: usize) -> (Q, Q) {
     let n = pts.len() - 1;
-    let [(_, k0), (_, k1)] = fam(family).parts();
+    let [(_, k0), (_, k1)] = fam_of(family).parts();
     let qp = qpoints(pts);
     let w = curve_coords(&classic(k0, n), &qp);
     let s = curve_coords(&classic(k1, n), &qp);
@@ -185,7 +157,7 @@ proptest! {
         let family = if alpha { Family::Alpha(0.3) } else { Family::Beta(0.3) };
         let samples: Vec<(f64, DVec2)> =
             targets.iter().enumerate().map(|(j, &q)| (j as f64 / 8.0, q)).collect();
-        let [(_, k0), (_, k1)] = fam(family).parts();
+        let [(_, k0), (_, k1)] = fam_of(family).parts();
         let qp = qpoints(&pts);
         let w = curve_coords(&classic(k0, 6), &qp);
         let s = curve_coords(&classic(k1, 6), &qp);

@@ -17,7 +17,7 @@ use ballcurve::construction::{alpha_geometry, beta_geometry};
 use ballcurve::domain::{self, Interval};
 use ballcurve::glam::{DMat2, DVec2, DVec3, Mat2, Vec2};
 use ballcurve::{convert, eval, AlphaCurve, BetaCurve, Curve, Point, Scalar};
-use common::{f64_to_q, q_to_f64, Fam, Kind, Q};
+use common::{f64_to_q, fam_of, q_to_f64, Q};
 use num_traits::{One, Signed, Zero};
 use proptest::prelude::*;
 
@@ -48,17 +48,6 @@ fn make_family(n: usize, kind: u8, u: f64) -> Family {
         2 => Family::WangBall,
         3 => Family::Alpha(param_in(domain::alpha(n), u)),
         _ => Family::Beta(param_in(domain::beta(n), u)),
-    }
-}
-
-/// The exact-reference twin of a family (for error scales).
-fn twin(f: Family) -> Fam {
-    match f {
-        Family::Bernstein => Fam::Classic(Kind::Bernstein),
-        Family::SaidBall => Fam::Classic(Kind::Said),
-        Family::WangBall => Fam::Classic(Kind::Wang),
-        Family::Alpha(a) => Fam::Alpha(f64_to_q(a)),
-        Family::Beta(b) => Fam::Beta(f64_to_q(b)),
     }
 }
 
@@ -143,7 +132,7 @@ proptest! {
     #[test]
     fn nonnegative((n, f) in degree_family(), t in unit()) {
         let v = basis_values(f, n, t);
-        let s = twin(f).scaler(n).values(t);
+        let s = fam_of(f).scaler(n).values(t);
         for i in 0..=n {
             prop_assert!(v[i] >= -4.0 * (n + 2) as f64 * EPS * s[i], "f_{i} = {:e}", v[i]);
         }
@@ -172,7 +161,7 @@ proptest! {
     fn symmetry((n, f) in degree_family(), t in unit()) {
         let a = basis_values(f, n, t);
         let b = basis_values(f, n, 1.0 - t);
-        let sc = twin(f).scaler(n);
+        let sc = fam_of(f).scaler(n);
         let (s, ds) = (sc.values(t), sc.derivs(t));
         for i in 0..=n {
             let tol = 4.0 * (n + 2) as f64 * EPS * s[i] + EPS * ds[i];
@@ -249,7 +238,7 @@ proptest! {
         };
         let (v, w) = (basis_values(f, n, t), basis_values(g, n, t));
         let (dv, dw) = (basis_derivs(f, n, t), basis_derivs(g, n, t));
-        let sc = twin(g).scaler(n);
+        let sc = fam_of(g).scaler(n);
         let (s, ds) = (sc.values(t), sc.derivs(t));
         for i in 0..=n {
             let k = 4.0 * (n + 2) as f64 * EPS;
@@ -273,7 +262,7 @@ proptest! {
         let m = matrix(f, n);
         let b = basis_values(Family::Bernstein, n, t);
         let v = basis_values(f, n, t);
-        let s = twin(f).scaler(n).values(t);
+        let s = fam_of(f).scaler(n).values(t);
         for i in 0..=n {
             let mb: f64 = (0..=n).map(|j| m[i][j] * b[j]).sum();
             let mag: f64 = (0..=n).map(|j| (m[i][j] * b[j]).abs()).sum();

@@ -7,38 +7,11 @@ mod common;
 
 use ballcurve::glam::DVec2;
 use ballcurve::spline::{self, Continuity, Ends, Spline};
-use ballcurve::{domain, Curve, Error, Family};
+use ballcurve::{Curve, Error, Family};
+use common::strategies::{family_for, grid_point};
 use common::*;
 use num_traits::Zero;
 use proptest::prelude::*;
-
-fn fam(f: Family) -> Fam {
-    match f {
-        Family::Bernstein => Fam::Classic(Kind::Bernstein),
-        Family::SaidBall => Fam::Classic(Kind::Said),
-        Family::WangBall => Fam::Classic(Kind::Wang),
-        Family::Alpha(a) => Fam::Alpha(f64_to_q(a)),
-        Family::Beta(b) => Fam::Beta(f64_to_q(b)),
-    }
-}
-
-fn grid_point() -> impl Strategy<Value = DVec2> {
-    (-64i32..=64, -64i32..=64).prop_map(|(x, y)| DVec2::new(x as f64 / 8.0, y as f64 / 8.0))
-}
-
-fn family_for(n: usize) -> impl Strategy<Value = Family> {
-    let (alo, blo) = (
-        domain::alpha(n).lo_f64().max(-3.0),
-        domain::beta(n).lo_f64().max(-3.0),
-    );
-    prop_oneof![
-        Just(Family::Bernstein),
-        Just(Family::SaidBall),
-        Just(Family::WangBall),
-        (0.001f64..1.0).prop_map(move |u| Family::Alpha(alo + u * (1.0 - alo))),
-        (0.001f64..1.0).prop_map(move |u| Family::Beta(blo + u * (1.0 - blo))),
-    ]
-}
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(128))]
@@ -50,7 +23,7 @@ proptest! {
     ) {
         let n = pts.len() - 1;
         let c = Curve::new(family, &pts).unwrap();
-        let coords = curve_coords(&fam(family).polys(n), &pts.iter().map(|&p| dvec2_q(p)).collect::<Vec<_>>());
+        let coords = curve_coords(&fam_of(family).polys(n), &pts.iter().map(|&p| dvec2_q(p)).collect::<Vec<_>>());
         let m = pts.iter().map(|p| p.abs().max_element()).fold(1.0, f64::max);
         let tol = f64_to_q(1e-13 * m * (n * n * n) as f64);
         for (at_end, (d1, d2)) in [(false, spline::derivatives_at_start(&c)), (true, spline::derivatives_at_end(&c))] {

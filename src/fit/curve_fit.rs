@@ -393,12 +393,7 @@ fn solve_polygon<P: Point>(
             }
         }
     }
-    a.factor().map_err(|_| Error::Range {
-        name: "data",
-        value: f64::NAN,
-        allowed: "points whose least-squares system is numerically positive definite \
-                  (finite, moderate coordinates)",
-    })?;
+    a.factor()?;
     a.solve(&mut rhs);
     let mut v = c;
     for i in 0..=n {

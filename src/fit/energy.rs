@@ -109,37 +109,26 @@ pub(crate) fn energy_matrix(n: usize, r: usize, q: &mut [[f64; MAX_POINTS]; MAX_
 
 /// `∫₀¹ u⁽ʳ⁾(t)·v⁽ʳ⁾(t) dt` for two Bézier polygons of the same degree (`r ≤ 3`).
 pub(crate) fn derivative_inner<P: Point>(u: &[P], v: &[P], r: usize) -> f64 {
+    inner_and_scale(u, v, r).0
+}
+
+/// [`derivative_inner`] and `DIM · Σ_ab |Q_ab| ‖U_a‖∞ ‖V_b‖∞ ≥ Σ_ab |Q_ab| |U_a·V_b|`, the
+/// magnitude against which it rounds (used to tell a zero form from rounding noise).
+pub(crate) fn inner_and_scale<P: Point>(u: &[P], v: &[P], r: usize) -> (f64, f64) {
     let n = u.len().saturating_sub(1);
     if u.is_empty() || n < r || u.len() != v.len() {
-        return 0.0;
+        return (0.0, 0.0);
     }
     let mut q = [[0.0f64; MAX_POINTS]; MAX_POINTS];
     energy_matrix(n, r, &mut q);
-    let mut acc = 0.0;
+    let (mut acc, mut scale) = (0.0, 0.0);
     for (a, ua) in u.iter().enumerate() {
         for (b, vb) in v.iter().enumerate() {
             acc += q[a][b] * dot(*ua, *vb);
+            scale += q[a][b].abs() * ua.max_abs().to_f64() * vb.max_abs().to_f64();
         }
     }
-    acc
-}
-
-/// `DIM · Σ_ab |Q_ab| ‖U_a‖∞ ‖V_b‖∞ ≥ Σ_ab |Q_ab| |U_a·V_b|`: the magnitude against which [`derivative_inner`] rounds (used
-/// to tell a zero form from rounding noise).
-pub(crate) fn derivative_inner_scale<P: Point>(u: &[P], v: &[P], r: usize) -> f64 {
-    let n = u.len().saturating_sub(1);
-    if u.is_empty() || n < r || u.len() != v.len() {
-        return 0.0;
-    }
-    let mut q = [[0.0f64; MAX_POINTS]; MAX_POINTS];
-    energy_matrix(n, r, &mut q);
-    let mut acc = 0.0;
-    for (a, ua) in u.iter().enumerate() {
-        for (b, vb) in v.iter().enumerate() {
-            acc += q[a][b].abs() * ua.max_abs().to_f64() * vb.max_abs().to_f64();
-        }
-    }
-    acc * P::DIM as f64
+    (acc, scale * P::DIM as f64)
 }
 
 /// The Euclidean dot product of two points' coordinates, in `f64`.

@@ -30,7 +30,7 @@
 //! determine the optimum). Classic families have no parameter: [`Error::Unsupported`] naming
 //! `family`.
 
-use super::energy::{derivative_inner, derivative_inner_scale, dot};
+use super::energy::{derivative_inner, dot, inner_and_scale};
 use super::Energy;
 use crate::basis::{check_degree, Family, MAX_POINTS};
 use crate::convert::to_bezier_unchecked;
@@ -147,8 +147,8 @@ pub fn min_energy_parameter<P: Point>(
     let f = Affine::new(family, points)?;
     let r = energy.order();
     let b = derivative_inner(f.base(), f.diff(), r);
-    let c = derivative_inner(f.diff(), f.diff(), r);
-    f.restrict(b, c, derivative_inner_scale(f.diff(), f.diff(), r))
+    let (c, c_scale) = inner_and_scale(f.diff(), f.diff(), r);
+    f.restrict(b, c, c_scale)
 }
 
 /// The least-squares parameter of `family` (α or β) for the fixed control points `points` and

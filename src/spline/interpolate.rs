@@ -365,12 +365,7 @@ fn solve_energy<P: Point>(
             }
         }
     }
-    h.factor().map_err(|_| Error::Range {
-        name: "data",
-        value: f64::NAN,
-        allowed: "points whose least-energy system is numerically positive definite \
-                  (finite, moderate coordinates)",
-    })?;
+    h.factor()?;
     for gk in g.iter_mut() {
         for x in gk.iter_mut() {
             *x = -*x;
