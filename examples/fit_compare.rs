@@ -174,9 +174,17 @@ fn refine(
 
 /// Distance bound of `d` to the spline (sampling + Newton; a point of the curve).
 fn distance_bound(s: &Spline<DVec2>, d: DVec2) -> f64 {
-    s.segments()
-        .iter()
-        .map(|c| {
+    let mut best = f64::INFINITY;
+    for c in s.segments() {
+        // the curve lies in the box of its Bézier polygon (convex hull)
+        let v = c.bezier_points();
+        let (lo, hi) = v
+            .iter()
+            .fold((v[0], v[0]), |(a, b), &p| (a.min(p), b.max(p)));
+        if (d.clamp(lo, hi) - d).length() >= best {
+            continue;
+        }
+        best = best.min({
             let h = c.hodograph();
             let (mut t, mut e) = (0.0, f64::INFINITY);
             for i in 0..=SAMPLES {
@@ -187,8 +195,9 @@ fn distance_bound(s: &Spline<DVec2>, d: DVec2) -> f64 {
             }
             refine(c, &h, d, &mut t, &mut e);
             e
-        })
-        .fold(f64::INFINITY, f64::min)
+        });
+    }
+    best
 }
 
 fn main() {

@@ -384,6 +384,15 @@ mod fitting {
     fn distance_bound(s: &ballcurve::spline::Spline<DVec2>, d: DVec2) -> f64 {
         let mut best = f64::INFINITY;
         for c in s.segments() {
+            // convex hull: the curve lies in its Bézier polygon's box; skip a box farther
+            // away than the best point found so far
+            let v = c.bezier_points();
+            let (lo, hi) = v
+                .iter()
+                .fold((v[0], v[0]), |(a, b), &p| (a.min(p), b.max(p)));
+            if (d.clamp(lo, hi) - d).length() >= best {
+                continue;
+            }
             let h = c.hodograph();
             let (mut t, mut e) = (0.0, f64::INFINITY);
             for i in 0..=SAMPLES {

@@ -203,7 +203,9 @@ impl Error {
             | Error::OutType
             | Error::FamilyType
             | Error::MissingParameter { .. }
-            | Error::NoParameter(_) => Kind::Type,
+            | Error::NoParameter(_)
+            // an argument of the wrong kind (a classic family where α or β is needed)
+            | Error::Core(ballcurve::Error::Unsupported { .. }) => Kind::Type,
             _ => Kind::Range,
         }
     }
