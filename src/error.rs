@@ -105,7 +105,7 @@ pub enum Error {
         join: usize,
         /// The continuity required (`"G0"`, `"G1"`, `"C1"`, `"G2"`, `"C2"`).
         continuity: &'static str,
-        /// The measured relative mismatch (see [`crate::spline`]).
+        /// The measured relative mismatch (defined in the `spline` module docs).
         mismatch: f64,
         /// The relative tolerance it exceeds.
         tolerance: f64,

@@ -8,7 +8,8 @@
 //!
 //! Every entry of `G` is one correctly rounded division of two integers that are exact in
 //! `f64` (`k ≤ 23`), so the energy is a short dot product with rounding errors of a few ulps
-//! of `Σ |Q_ab| |V_a| |V_b|` (`Q` the matrix of [`energy_matrix`]).
+//! of `Σ |Q_ab| |V_a| |V_b|` (`Q = (n!/(n−r)!)² DᵀGD` the matrix of the form, `D` the
+//! `r`-th difference operator).
 
 use crate::basis::MAX_POINTS;
 use crate::math::binomial;

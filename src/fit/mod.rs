@@ -13,7 +13,7 @@
 //! *free control points* reaches the same curves whatever the parameter: the parameter is an
 //! extra degree of freedom only when the control points are held fixed. Accordingly the
 //! closed forms here optimize the parameter for given points, while interpolation
-//! ([`Spline::interpolate`](crate::spline::Spline::interpolate)) and fitting optimize the
+//! (`Spline::interpolate`, feature `std`) and fitting optimize the
 //! points for the given parameter (and would find the same curve for any other).
 
 #[cfg(feature = "std")]
