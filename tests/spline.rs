@@ -480,3 +480,56 @@ fn interpolation_errors() {
     assert!((p.eval(3.0) - d[0]).length() < 1e-12);
     assert!(rel(p.deriv(0.0), p.deriv(3.0), 1.0) < 1e-12);
 }
+
+/// The new errors' messages name the argument and what is allowed.
+#[test]
+fn error_messages() {
+    let d = [DVec2::ZERO, DVec2::X, DVec2::X];
+    let e =
+        Spline::interpolate(Family::Alpha(0.5), 6, &d, Continuity::C2, Ends::Natural).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "data[2] equals data[1]; consecutive points must differ"
+    );
+    let a = Curve::new(
+        Family::Alpha(0.5),
+        &[DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y],
+    )
+    .unwrap();
+    let b = Curve::new(Family::Alpha(0.5), &[DVec2::ONE, DVec2::X]).unwrap();
+    let e = Spline::new(vec![a, b], Continuity::G0).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "segments[1] has another degree than segments[0]; all must have the same degree"
+    );
+    let c = Curve::new(
+        Family::Alpha(0.5),
+        &[DVec2::ONE, DVec2::X, DVec2::ZERO, DVec2::Y],
+    )
+    .unwrap();
+    let e = Spline::new(vec![a, c], Continuity::G0).unwrap_err();
+    let msg = e.to_string();
+    assert!(
+        msg.starts_with("segments 0 and 1 do not join with G0 continuity: relative mismatch "),
+        "{msg}"
+    );
+    assert!(msg.ends_with("> tolerance 0.000000000001"), "{msg}");
+    let e = ballcurve::fit::min_energy_parameter(
+        Family::WangBall,
+        &[DVec2::ZERO; 7],
+        ballcurve::fit::Energy::Bending,
+    )
+    .unwrap_err();
+    assert_eq!(e.to_string(), "family = wang-ball is not supported here; allowed: Family::Alpha(_) or Family::Beta(_) (the value is ignored)");
+    let e = Error::NoOptimum {
+        name: "alpha",
+        degree: 6,
+        vertex: Some(-0.75),
+        interval: ballcurve::domain::alpha(6),
+    };
+    assert_eq!(
+        e.to_string(),
+        "the objective is smallest at alpha = -0.75, at or beyond the open end of the admissible \
+         interval (-2/3 (≈ -0.666667), 1] for degree 6: no admissible alpha attains the minimum"
+    );
+}
