@@ -2,13 +2,14 @@
 //! within tolerance on the committed data sets (tests/data).
 
 mod common;
+mod fit_support;
 
 use ballcurve::domain;
 use ballcurve::fit::{self, Energy};
 use ballcurve::glam::DVec2;
 use ballcurve::{AlphaCurve, BetaCurve, Curve, Error, Family};
-use common::strategies::{family_for, grid_point};
 use common::*;
+use fit_support::{family_for, grid_point};
 use num_traits::{Signed, Zero};
 use proptest::prelude::*;
 

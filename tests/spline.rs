@@ -4,12 +4,13 @@
 #![cfg(feature = "std")] // splines need the `std` feature
 
 mod common;
+mod fit_support;
 
 use ballcurve::glam::DVec2;
 use ballcurve::spline::{self, Continuity, Ends, Spline};
 use ballcurve::{Curve, Error, Family};
-use common::strategies::{family_for, grid_point};
 use common::*;
+use fit_support::{family_for, grid_point};
 use num_traits::Zero;
 use proptest::prelude::*;
 
