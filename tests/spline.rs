@@ -534,3 +534,25 @@ fn error_messages() {
          interval (-2/3 (≈ -0.666667), 1] for degree 6: no admissible alpha attains the minimum"
     );
 }
+
+/// A closed spline checks its closing join too.
+#[test]
+fn closed_splines_check_the_closing_join() {
+    let d = [DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y];
+    let p = Spline::interpolate(Family::Beta(0.2), 7, &d, Continuity::C2, Ends::Periodic).unwrap();
+    let segs = p.segments().to_vec();
+    let c = Spline::closed(segs.clone(), Continuity::C2).unwrap();
+    assert!(c.is_closed() && c.joins() == 4);
+    assert!(jumps(&c, 1.0).iter().all(|&x| x <= 1e-12));
+    // the open spline of the same segments has one join fewer; its last segment's tangent
+    // at the end still matches the first's at the start
+    let o = Spline::new(segs.clone(), Continuity::C2).unwrap();
+    assert_eq!(o.joins(), 3);
+    let mut last = segs[3].points().to_vec();
+    let end = last.len() - 1;
+    last[end] += DVec2::new(1e-9, 0.0);
+    let mut broken = segs;
+    broken[3] = Curve::new(Family::Beta(0.2), &last).unwrap();
+    let e = Spline::closed(broken, Continuity::G0).unwrap_err();
+    assert!(matches!(e, Error::Continuity { join: 3, .. }), "{e}");
+}
