@@ -18,6 +18,10 @@
 //!   flattening and cubic export of every curve, with guaranteed tolerances.
 //! - [`construction`]: the paper's geometric drawing method (the de Casteljau triangle),
 //!   splitting, and the geometric meaning of the parameters (paper §2.3, §3.3).
+//! - [`fit`]: bending/jerk energy in closed form, the exactly optimal shape parameter
+//!   (energy or least squares), and (feature `std`) curve and spline fitting.
+//! - `spline` (feature `std`): joined curves with G⁰/G¹/C¹/G²/C² continuity, local tension,
+//!   interpolation.
 //!
 //! ```
 //! use ballcurve::{AlphaCurve, glam::DVec2};
@@ -75,9 +79,14 @@ mod float;
 pub mod geometry;
 #[cfg(any(feature = "approx", feature = "serde"))]
 pub mod interop;
+pub mod fit;
 mod lanes;
 mod math;
 mod point;
+#[cfg(feature = "std")]
+mod solve;
+#[cfg(feature = "std")]
+pub mod spline;
 
 pub use basis::{AlphaBasis, BetaBasis, Family};
 pub use construction::Construction;
