@@ -74,12 +74,12 @@ pub mod curve;
 pub mod domain;
 mod error;
 pub mod eval;
+pub mod fit;
 #[allow(dead_code)]
 mod float;
 pub mod geometry;
 #[cfg(any(feature = "approx", feature = "serde"))]
 pub mod interop;
-pub mod fit;
 mod lanes;
 mod math;
 mod point;
