@@ -556,3 +556,72 @@ fn closed_splines_check_the_closing_join() {
     let e = Spline::closed(broken, Continuity::G0).unwrap_err();
     assert!(matches!(e, Error::Continuity { join: 3, .. }), "{e}");
 }
+
+// ---------------------------------------------------------------------------------------------
+// Geometry by delegation: bounding box and nearest point over all segments.
+
+/// Two parabolic arcs `y = ±4x(1 − x)` shifted: the box and the nearest points are known by
+/// hand (the tops (½, 1) and (3/2, −1); from (½, 3) straight down, distance 2).
+#[test]
+fn bounding_box_and_nearest_of_known_arcs() {
+    let p = |x: f64, y: f64| DVec2::new(x, y);
+    let a = Curve::bezier(&[p(0.0, 0.0), p(0.5, 2.0), p(1.0, 0.0)]).unwrap();
+    let b = Curve::bezier(&[p(1.0, 0.0), p(1.5, -2.0), p(2.0, 0.0)]).unwrap();
+    let s = Spline::with_knots(vec![a, b], vec![0.0, 2.0, 3.0], Continuity::G0).unwrap();
+    let [lo, hi] = s.bounding_box();
+    assert!((lo - p(0.0, -1.0)).abs().max_element() <= 1e-15, "{lo}");
+    assert!((hi - p(2.0, 1.0)).abs().max_element() <= 1e-15, "{hi}");
+    // Knots 0, 2, 3: the top of the first arc is at u = 1, the bottom of the second at 2.5.
+    let (u, d) = s.nearest(p(0.5, 3.0), 1e-12).unwrap();
+    assert!(
+        (d - 2.0).abs() <= 1e-12 && (u - 1.0).abs() < 1e-6,
+        "{u} {d}"
+    );
+    let (u, d) = s.nearest(p(1.5, -3.0), 1e-12).unwrap();
+    assert!(
+        (d - 2.0).abs() <= 1e-12 && (u - 2.5).abs() < 1e-6,
+        "{u} {d}"
+    );
+    assert!(matches!(
+        s.nearest(p(0.0, 0.0), 0.0),
+        Err(Error::Range { name: "tol", .. })
+    ));
+    assert!(matches!(
+        s.nearest(p(f64::NAN, 0.0), 1e-9),
+        Err(Error::NonFinite { name: "q", .. })
+    ));
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// On interpolating splines: the box holds every sample and is attained (each side within
+    /// rounding of some segment's box side); the nearest distance is `|s(u) − q|`, and no
+    /// sample of any segment is closer than it minus the tolerance.
+    #[test]
+    fn box_and_nearest_cover_every_segment(
+        data in data_case(),
+        n in 3usize..=8,
+        q in grid_point(),
+    ) {
+        let s = Spline::interpolate(Family::Alpha(0.25), n, &data, Continuity::C2, Ends::Natural)
+            .unwrap();
+        let [lo, hi] = s.bounding_box();
+        let k = s.len();
+        let mut closest = f64::INFINITY;
+        for j in 0..=400 * k {
+            let u = j as f64 / 400.0;
+            let x = s.eval(u);
+            prop_assert!(x.cmpge(lo - 1e-12).all() && x.cmple(hi + 1e-12).all());
+            closest = closest.min((x - q).length());
+        }
+        let sides = s.segments().iter().map(|c| c.bounding_box());
+        let (mut l, mut h) = (DVec2::INFINITY, DVec2::NEG_INFINITY);
+        for [a, b] in sides { l = l.min(a); h = h.max(b); }
+        prop_assert_eq!((l, h), (lo, hi));
+        let (u, d) = s.nearest(q, 1e-10).unwrap();
+        prop_assert!((0.0..=k as f64).contains(&u));
+        prop_assert!(((s.eval(u) - q).length() - d).abs() <= 1e-9);
+        prop_assert!(d <= closest + 1e-10, "{} > {}", d, closest);
+    }
+}

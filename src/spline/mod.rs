@@ -34,6 +34,7 @@
 
 mod continuity;
 mod ends;
+mod geometry;
 mod interpolate;
 mod tension;
 
