@@ -30,10 +30,10 @@ impl<P: GeoPoint> Spline<P> {
 
     /// The point of the spline nearest to `q`: `(u, d)` with `u` the global parameter in
     /// `[u₀, u_k]` and `d = |s(u) − q|`, within `tol` of the true minimum distance (the
-    /// guarantee of [`Curve::nearest`](crate::Curve::nearest) on each segment). Segments are
-    /// visited in the order of the distance from `q` to their bounding boxes, and a segment
-    /// whose box is farther than the best distance found is skipped (its points are at least
-    /// that far), so the result is the global minimum over all segments.
+    /// guarantee of [`Curve::nearest`](crate::Curve::nearest) on each segment). The segment
+    /// whose bounding box is closest to `q` is searched first, then every other whose box is
+    /// not farther than the best distance found so far (the points of a segment are at least
+    /// as far as its box), so the result is the global minimum over all segments.
     ///
     /// Errors: [`Error::Range`] for a `tol` that is not finite and `> 0`,
     /// [`Error::NonFinite`] for a non-finite `q`.
@@ -48,21 +48,20 @@ impl<P: GeoPoint> Spline<P> {
     /// ```
     pub fn nearest(&self, q: P, tol: f64) -> Result<(f64, f64), Error> {
         let qf = q.to_f64v();
-        let mut order: Vec<(f64, usize)> = self
+        let gaps: Vec<f64> = self
             .segments
             .iter()
-            .enumerate()
-            .map(|(i, c)| {
+            .map(|c| {
                 let [lo, hi] = c.bounding_box();
-                let gap = lo.to_f64v().max_v(qf).min_v(hi.to_f64v()) - qf;
-                (gap.length(), i)
+                (lo.to_f64v().max_v(qf).min_v(hi.to_f64v()) - qf).length()
             })
             .collect();
-        order.sort_by(|a, b| a.0.total_cmp(&b.0));
+        // The segment with the closest box first (a good first bound), then all in order.
+        let first = (0..gaps.len()).fold(0, |m, i| if gaps[i] < gaps[m] { i } else { m });
         let mut best: Option<(f64, f64)> = None;
-        for (gap, i) in order {
-            if best.is_some_and(|(_, d)| gap > d) {
-                break;
+        for i in core::iter::once(first).chain((0..gaps.len()).filter(|&i| i != first)) {
+            if best.is_some_and(|(_, d)| gaps[i] > d) {
+                continue;
             }
             let (t, d) = self.segments[i].nearest(q, tol)?;
             if best.is_none_or(|(_, b)| d < b) {

@@ -153,7 +153,7 @@ macro_rules! sextic_class {
         #[wasm_bindgen]
         #[derive(Clone, Debug)]
         pub struct $class {
-            inner: Shape,
+            pub(crate) inner: Shape,
         }
 
         #[wasm_bindgen]
@@ -257,7 +257,7 @@ sextic_class!(
 #[wasm_bindgen]
 #[derive(Clone, Debug)]
 pub struct Curve {
-    inner: Shape,
+    pub(crate) inner: Shape,
 }
 
 #[wasm_bindgen]

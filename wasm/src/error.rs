@@ -54,6 +54,28 @@ pub enum Error {
     Json(JsonError),
     /// An exception raised by a JavaScript built-in.
     Js(JsValue),
+    /// A name argument (continuity, energy, ends) that is not one of `allowed`: `value` is
+    /// the string given (`RangeError`), `None` when it is not a string (`TypeError`).
+    Choice {
+        /// The argument's name.
+        name: &'static str,
+        /// The string given, if it is one.
+        value: Option<String>,
+        /// The allowed names.
+        allowed: &'static [&'static str],
+    },
+    /// A flat point sequence whose length is not a multiple of its stride (`dim`, or
+    /// `dim + 1` for `[t, x, y, …]` samples).
+    Stride {
+        /// The argument's name.
+        name: &'static str,
+        /// The numbers per entry.
+        stride: usize,
+        /// The length given.
+        actual: usize,
+    },
+    /// A `dim` argument other than 2 or 3.
+    Dim(f64),
 }
 
 /// What is wrong with the object given to a class's `fromJSON` (beyond what the constructors
@@ -204,6 +226,35 @@ impl fmt::Display for Error {
             Error::OutOfMemory(len) => {
                 write!(f, "cannot allocate an output array of {len} numbers")
             }
+            Error::Choice {
+                name,
+                value,
+                allowed,
+            } => {
+                match value {
+                    Some(v) => write!(f, "{name} = \"{v}\" is not supported; allowed: ")?,
+                    None => write!(f, "{name} must be a string; allowed: ")?,
+                }
+                for (i, a) in allowed.iter().enumerate() {
+                    let sep = if i == 0 { "" } else { ", " };
+                    write!(f, "{sep}\"{a}\"")?;
+                }
+                Ok(())
+            }
+            Error::Stride {
+                name,
+                stride,
+                actual,
+            } => write!(
+                f,
+                "{name} has length {actual}; expected a multiple of {stride} (flat entries of \
+                 {stride} numbers)"
+            ),
+            Error::Dim(d) => {
+                f.write_str("dim = ")?;
+                write_f64(f, *d)?;
+                f.write_str(" is not supported; allowed: 2 or 3")
+            }
             // Thrown as the exception itself (`From<Error> for JsValue`); never formatted there.
             Error::Js(_) => f.write_str("a JavaScript built-in threw an exception"),
         }
@@ -294,6 +345,7 @@ impl Error {
             | Error::FamilyType
             | Error::MissingParameter { .. }
             | Error::NoParameter(_)
+            | Error::Choice { value: None, .. }
             // an argument of the wrong kind (a classic family where α or β is needed)
             | Error::Core(ballcurve::Error::Unsupported { .. }) => Kind::Type,
             Error::Json(JsonError::Family { .. } | JsonError::PointLength { .. }) => Kind::Range,

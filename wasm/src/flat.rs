@@ -25,7 +25,7 @@ use crate::error::Error;
 
 /// The point with coordinates `c` (2 or 3 of them), `z = 0` in 2D.
 #[inline]
-fn read3(c: &[f64]) -> DVec3 {
+pub(crate) fn read3(c: &[f64]) -> DVec3 {
     let mut p = DVec3::ZERO;
     for (k, v) in c.iter().enumerate().take(3) {
         p.set_coord(k, *v);
@@ -143,7 +143,7 @@ impl Shape {
         Ok(Shape::from_curve(Curve::new(family, &pts[..=n])?, dim))
     }
 
-    fn from_curve(curve: Curve<DVec3>, dim: usize) -> Shape {
+    pub(crate) fn from_curve(curve: Curve<DVec3>, dim: usize) -> Shape {
         Shape {
             curve,
             dim,

@@ -8,7 +8,9 @@
 //! - class [`Samples`]: parameter and point buffers in the module's memory, evaluated in place
 //!   by the curves' `evalSamples` / `derivSamples` (batch evaluation with no copy);
 //! - functions `alphaBasis`, `betaBasis`, `alphaMatrix`, `betaMatrix`, `basis`, `basisDeriv`,
-//!   `basisMatrix`, `admissibleInterval`, `alphaGeometry`, `betaGeometry`.
+//!   `basisMatrix`, `admissibleInterval`, `alphaGeometry`, `betaGeometry`;
+//! - fitting (`fit`): `minEnergyParameter`, `bestParameter`, `fitCurve`, `fitSpline`,
+//!   `withMinEnergy()` on the curve classes; class [`Spline`] (`spline`).
 //!
 //! Bad input never traps: every export returns `Result<_, `[`Error`]`>`, thrown in JavaScript
 //! as a `RangeError` or `TypeError` whose message names the argument and the allowed values.
@@ -18,6 +20,7 @@
 mod args;
 mod curves;
 mod error;
+mod fit;
 mod flat;
 mod functions;
 mod interval;
@@ -25,15 +28,19 @@ mod json;
 mod many;
 mod object;
 mod samples;
+mod seq;
+mod spline;
 
 pub use curves::{AlphaCurve, BetaCurve, Curve};
 pub use error::{Error, JsonError};
+pub use fit::{best_parameter, fit_curve, fit_spline, min_energy_parameter};
 pub use functions::{
     alpha_basis, alpha_geometry, alpha_matrix, basis, basis_deriv, basis_matrix, beta_basis,
     beta_geometry, beta_matrix,
 };
 pub use interval::admissible_interval;
 pub use samples::Samples;
+pub use spline::Spline;
 
 use wasm_bindgen::prelude::*;
 
