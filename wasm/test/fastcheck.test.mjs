@@ -373,6 +373,89 @@ const properties = [
         }
       }
     }],
+  ['minEnergyParameter / bestParameter / withMinEnergy',
+    fc.record({
+      family: fc.oneof(fc.constantFrom('alpha', 'beta'), familyArb),
+      pts: fc.integer({ min: 1, max: 26 }).chain(points),
+      energy: fc.oneof(fc.constantFrom(undefined, 'bending', 'jerk'), anything),
+      samples: fc.oneof(fc.array(fc.double({ min: -2, max: 2, noNaN: true }), { maxLength: 30 }), anything),
+      dim: fc.oneof(fc.constant(undefined), fc.constantFrom(2, 3), anything),
+    }),
+    ({ family, pts, energy, samples, dim }) => {
+      for (const [name, f] of [
+        ['minEnergyParameter', () => bc.minEnergyParameter(family, pts, energy, dim)],
+        ['bestParameter', () => bc.bestParameter(family, pts, samples, dim)],
+      ]) {
+        const r = call(name, f);
+        if (r) {
+          assert.equal(typeof r.value, 'number');
+          const n = pts.length / (dim ?? 2) - 1;
+          const iv = bc.admissibleInterval(family, n);
+          assert.ok(r.value > iv.lo && r.value <= iv.hi, `${name} = ${r.value} outside ${iv.text}`);
+        }
+      }
+      const c = call('new AlphaCurve', () => new bc.AlphaCurve(pts, 0.5));
+      if (c) {
+        const m = call('withMinEnergy', () => c.value.withMinEnergy());
+        if (m) m.value.free();
+        c.value.free();
+      }
+    }],
+  ['fitCurve / fitSpline / Spline.interpolate and every Spline method',
+    fc.record({
+      family: familyArb,
+      degree: fc.oneof(fc.integer({ min: 1, max: 9 }), degreeArb),
+      data: fc.oneof(
+        { weight: 4, arbitrary: fc.integer({ min: 2, max: 12 }).chain(points) },
+        { weight: 1, arbitrary: anything },
+      ),
+      tol: fc.oneof(fc.double({ min: 1e-6, max: 1, noNaN: true }), anyNumber, anything),
+      param: fc.oneof(fc.double({ min: -0.5, max: 1, noNaN: true }), fc.constant(undefined), anything),
+      continuity: fc.oneof(fc.constantFrom('G0', 'G1', 'C1', 'G2', 'C2'), anything),
+      ends: fc.oneof(fc.constantFrom(undefined, 'natural', 'periodic'), typedArray(4), anything),
+      dim: fc.oneof(fc.constant(undefined), fc.constantFrom(2, 3), anything),
+      u: tArb,
+      i: fc.oneof(fc.integer({ min: -1, max: 12 }), anything),
+      setTo: anything,
+    }),
+    ({ family, degree, data, tol, param, continuity, ends, dim, u, i, setTo }) => {
+      const f = call('fitCurve', () => bc.fitCurve(data, family, degree, tol, param, dim));
+      if (f) {
+        assert.ok(f.value.curve instanceof bc.Curve);
+        assert.ok(f.value.maxError >= 0);
+        f.value.curve.free();
+      }
+      const splines = [];
+      const g = call('fitSpline', () => bc.fitSpline(data, family, degree, tol, param, dim));
+      if (g) {
+        assert.ok(g.value.maxError <= tol, `fitSpline maxError ${g.value.maxError} > tol ${tol}`);
+        splines.push(g.value.spline);
+      }
+      const h = call('Spline.interpolate', () => bc.Spline.interpolate(family, degree, data, continuity, ends, param, dim));
+      if (h) splines.push(h.value);
+      for (const s of splines) {
+        const d = s.dim;
+        const k = s.segmentCount;
+        assert.ok((d === 2 || d === 3) && k >= 1);
+        shape('knots', s.knots, k + 1);
+        shape('parameters', s.parameters, k);
+        for (const [name, fn, len] of [['eval', () => s.eval(u), d], ['deriv', () => s.deriv(u), d],
+          ['evalMany', () => s.evalMany([u, 0]), 2 * d], ['boundingBox', () => s.boundingBox(), 2 * d]]) {
+          const r = call(`Spline.${name}`, fn);
+          if (r) shape(`Spline.${name}`, r.value, len);
+        }
+        const seg = call('Spline.segment', () => s.segment(i));
+        if (seg) seg.value.free();
+        for (const c of s.toCurves()) c.free();
+        const near = call('Spline.nearest', () => s.nearest(data.slice?.(0, d) ?? data, tol));
+        if (near) assert.ok(near.value.distance >= 0);
+        const before = Array.from(s.parameters);
+        if (!call('Spline.setParameter', () => s.setParameter(i, setTo))) {
+          assert.deepEqual(Array.from(s.parameters), before, 'failed setParameter changed the spline');
+        }
+        s.free();
+      }
+    }],
 ];
 
 /** The module still computes the README's example exactly. */
