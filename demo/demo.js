@@ -8,6 +8,7 @@ import init, {
   basisMatrix,
   betaGeometry,
 } from './pkg/web/ballcurve.js';
+import { installFit } from './fit.js'; // fitting tools: energy button and plot, spline lab
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 const SAMPLES = 400;
@@ -710,6 +711,11 @@ async function main() {
   syncControls();
   render();
   writeHash();
+  // Fitting tools (fit.js): they read the main view's curve and set its parameter.
+  installFit({
+    curve: () => ({ family: state.family, degree: state.degree, points: state.points, param: state.param }),
+    setParam: (v) => { state.param = v; syncControls(); changed(); },
+  });
   window.__ballcurveDemo.ready = true;
 }
 

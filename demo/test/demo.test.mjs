@@ -2,46 +2,14 @@
 // `cargo xtask demo --build-only`) on 127.0.0.1 and drives it in /usr/bin/chromium with
 // playwright-core. Any console error, page error, failed request or HTTP error fails the run.
 //
-//   cargo xtask demo --build-only && (cd demo && npm ci && node --test test/)
+//   cargo xtask demo --build-only && (cd demo && npm ci && npm test)
 import { after, before, describe, it } from 'node:test';
 import assert from 'node:assert/strict';
-import { createServer } from 'node:http';
-import { readFile, stat, mkdir } from 'node:fs/promises';
-import { extname, join, normalize, resolve, sep, dirname } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { mkdir, readFile, stat } from 'node:fs/promises';
+import { join, dirname } from 'node:path';
+import { launch, ROOT, serve, SITE, watch } from './harness.mjs';
 
-const HERE = dirname(fileURLToPath(import.meta.url));
-const ROOT = resolve(HERE, '..', '..');
-const SITE = join(ROOT, 'target', 'demo');
 const SCREENSHOT = join(ROOT, 'target', 'demo-screenshot.png');
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-
-const MIME = {
-  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8',
-  '.mjs': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8',
-  '.svg': 'image/svg+xml', '.wasm': 'application/wasm', '.json': 'application/json',
-};
-
-/** A static server for `dir` on 127.0.0.1 (any free port). */
-async function serve(dir) {
-  const server = createServer(async (req, res) => {
-    try {
-      const path = decodeURIComponent(new URL(req.url, 'http://x').pathname);
-      let file = normalize(join(dir, path));
-      if (!file.startsWith(dir + sep) && file !== dir) throw new Error('outside');
-      if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
-      const body = await readFile(file);
-      res.writeHead(200, { 'Content-Type': MIME[extname(file)] ?? 'application/octet-stream' });
-      res.end(body);
-    } catch {
-      res.writeHead(404, { 'Content-Type': 'text/plain' });
-      res.end('not found');
-    }
-  });
-  await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
-  return { server, url: `http://127.0.0.1:${server.address().port}/` };
-}
 
 let browser;
 let context;
@@ -97,26 +65,10 @@ describe('demo page', () => {
       throw new Error(`${SITE} is not assembled: run \`cargo xtask demo --build-only\` first`);
     });
     site = await serve(SITE);
-    browser = await chromium.launch({
-      executablePath: CHROMIUM,
-      args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-        '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-    });
+    browser = await launch();
     context = await browser.newContext({ viewport: { width: 1360, height: 900 }, acceptDownloads: true, hasTouch: true });
     page = await context.newPage();
-    page.on('console', (m) => {
-      if (m.type() === 'error') problems.push(`console error: ${m.text()}`);
-    });
-    page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
-    page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
-    page.on('response', (r) => {
-      if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
-    });
-    page.on('request', (r) => {
-      if (!r.url().startsWith(site.url) && !r.url().startsWith('blob:') && !r.url().startsWith('data:')) {
-        problems.push(`request outside the page's server: ${r.url()}`);
-      }
-    });
+    watch(page, site.url, problems);
   });
 
   after(async () => {

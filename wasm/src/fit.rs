@@ -57,14 +57,11 @@ const ENERGIES: &[&str] = &["bending", "jerk"];
 pub fn min_energy_parameter(
     #[wasm_bindgen(unchecked_param_type = "\"alpha\" | \"beta\"")] family: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] points: &JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Energy")] energy: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Energy")] energy: Option<JsValue>,
     dim: Option<f64>,
 ) -> Result<f64, Error> {
     let kind = family_kind(&family)?;
-    let energy = match choice("energy", &energy, ENERGIES, 0)? {
-        0 => Energy::Bending,
-        _ => Energy::Jerk,
-    };
+    let energy = energy_arg(energy)?;
     let pts = points_seq("points", points, dim_arg(dim)?)?;
     Ok(fit::min_energy_parameter(kind, &pts, energy)?)
 }
@@ -153,7 +150,15 @@ pub fn fit_spline(
     ])
 }
 
-/// `withMinEnergy()` on each curve class.
+/// The energy named by `v` (default bending).
+fn energy_arg(v: Option<JsValue>) -> Result<Energy, Error> {
+    Ok(match choice("energy", &v.unwrap_or(JsValue::UNDEFINED), ENERGIES, 0)? {
+        0 => Energy::Bending,
+        _ => Energy::Jerk,
+    })
+}
+
+/// `energy()` and `withMinEnergy()` on each curve class.
 macro_rules! with_min_energy {
     ($($class:ident),*) => {$(
         #[wasm_bindgen]
@@ -168,6 +173,16 @@ macro_rules! with_min_energy {
                 Ok($class {
                     inner: Shape::from_curve(c, self.inner.dim()),
                 })
+            }
+
+            /// The curve's energy in closed form from its Bézier polygon (Bernstein Gram
+            /// matrix): `"bending"` (default) `∫₀¹ |p″(t)|² dt` or `"jerk"` `∫₀¹ |p‴(t)|² dt`
+            /// (0 below degree 2 or 3). Throws for another `energy` name.
+            pub fn energy(
+                &self,
+                #[wasm_bindgen(unchecked_param_type = "Energy")] energy: Option<JsValue>,
+            ) -> Result<f64, Error> {
+                Ok(energy_arg(energy)?.of(self.inner.curve()))
             }
         }
     )*};

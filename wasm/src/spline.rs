@@ -89,7 +89,7 @@ impl Spline {
         degree: f64,
         #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] data: &JsValue,
         #[wasm_bindgen(unchecked_param_type = "Continuity")] continuity: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Ends")] ends: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Ends")] ends: Option<JsValue>,
         parameter: Option<f64>,
         dim: Option<f64>,
     ) -> Result<Spline, Error> {
@@ -98,6 +98,7 @@ impl Spline {
         let dim = dim_arg(dim)?;
         let data = points_seq("data", data, dim)?;
         let continuity = continuity_arg(&continuity)?;
+        let ends = ends.unwrap_or(JsValue::UNDEFINED);
         let ends = if ends.is_string() || ends.is_undefined() {
             match choice("ends", &ends, ENDS, 0)? {
                 0 => Ends::Natural,
