@@ -96,10 +96,9 @@ function installEnergy(host) {
     } catch (e) {
       out.textContent = e.message;
     }
-    // y range from the finite energies (the curve blows up towards an open lower end)
-    const sorted = es.filter(Number.isFinite).sort((a, b) => a - b);
-    const eMin = sorted[0] ?? 0;
-    const eMax = sorted[Math.floor(sorted.length * 0.9)] ?? 1;
+    // E is a quadratic in the parameter (the families are affine in it): finite everywhere
+    const eMin = Math.min(...es);
+    const eMax = Math.max(...es);
     const X = (p) => PLOT.pad + ((p - lo) / (hi - lo)) * (PLOT.w - 2 * PLOT.pad);
     const Y = (e) => PLOT.h - PLOT.pad - 12 - ((Math.min(e, eMax) - eMin) / (eMax - eMin || 1)) * (PLOT.h - 2 * PLOT.pad - 16);
     el('rect', { width: PLOT.w, height: PLOT.h, fill: '#fff' }, plot);
@@ -162,7 +161,7 @@ function labUi(section) {
   html('h2', {}, section, 'Splines and fitting');
   const bar = html('div', { class: 'fit-bar' }, section);
   const select = (id, label, options, value) => {
-    const l = html('label', {}, bar, `${label} `);
+    const l = html('label', { id: `${id}-label` }, bar, `${label} `);
     const s = html('select', { id }, l);
     for (const [v, text] of options) html('option', { value: v }, s, text).selected = v === value;
     return s;
@@ -307,7 +306,7 @@ function installLab() {
     try {
       drawSpline(spline, 'lab-fit');
       lab.result = { mode: 'freehand', pieces: spline.segmentCount, maxError, tol: lab.tol, samples: pts.length };
-      setReadout(`${pts.length} stroke points fitted by ${spline.segmentCount} ${SYMBOL[lab.family]}-B pieces of degree ${lab.degree}; ` +
+      setReadout(`${pts.length} stroke points fitted by ${spline.segmentCount} ${SYMBOL[lab.family]}-B piece${spline.segmentCount === 1 ? '' : 's'} of degree ${lab.degree}; ` +
         `max error ${maxError.toFixed(3)} px (tolerance ${lab.tol} px)`);
     } finally {
       spline.free();
@@ -316,6 +315,9 @@ function installLab() {
 
   let pending = false;
   function render() {
+    const spline = lab.mode === 'spline';
+    for (const id of ['lab-continuity', 'lab-ends']) $(`${id}-label`).hidden = !spline;
+    $('lab-tol-label').hidden = spline;
     if (pending) return;
     pending = true;
     requestAnimationFrame(() => {

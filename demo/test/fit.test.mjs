@@ -57,11 +57,12 @@ describe('demo fitting tools', () => {
     assert.ok(d.split('L').length > 100, 'the energy curve is sampled');
     const optimum = Number(await page.locator('#min-energy').getAttribute('data-optimum'));
     assert.ok(Number.isFinite(optimum) && optimum > -2 / 3 && optimum <= 1, String(optimum));
-    // the optimum marker sits at the lowest sampled energy (a convex parabola)
-    const ys = d.split(/[ML]/).filter(Boolean).map((s) => s.split(',').map(Number));
-    const lowest = ys.reduce((m, p) => (p[1] > m[1] ? p : m));
+    // the optimum marker sits at the lowest sampled energy (a convex parabola; SVG y is down)
+    const pts = d.split(/[ML]/).filter(Boolean).map((s) => s.split(',').map(Number));
+    const lowest = Math.max(...pts.map((p) => p[1]));
     const marker = Number(await page.locator('#energy-optimum').getAttribute('x1'));
-    assert.ok(Math.abs(marker - lowest[0]) <= 4, `${marker} vs ${lowest[0]}`);
+    const under = pts.reduce((m, p) => (Math.abs(p[0] - marker) < Math.abs(m[0] - marker) ? p : m));
+    assert.ok(lowest - under[1] <= 0.3, `energy at the marker ${under[1]} vs lowest ${lowest}`);
     await page.click('#min-energy');
     await page.waitForFunction((v) => Math.abs(Number(document.getElementById('param').value) - v) < 1e-9, optimum);
     assert.match(await page.locator('#min-energy-out').textContent(), /optimum α = /);
@@ -136,7 +137,7 @@ describe('demo fitting tools', () => {
     const r = await result();
     assert.ok(r.samples > 50, `${r.samples} stroke points`);
     assert.equal(await page.locator('#lab .lab-fit').count(), r.pieces);
-    assert.match(await page.locator('#lab-readout').textContent(), new RegExp(`fitted by ${r.pieces} α-B pieces .* max error \\d+\\.\\d{3} px \\(tolerance 1\\.5 px\\)`));
+    assert.match(await page.locator('#lab-readout').textContent(), new RegExp(`fitted by ${r.pieces} α-B pieces? .* max error \\d+\\.\\d{3} px \\(tolerance 1\\.5 px\\)`));
     // a finer tolerance needs at least as many pieces
     await page.selectOption('#lab-tol', '0.5');
     await labShows(`r.tol === 0.5 && r.pieces >= ${r.pieces} && r.maxError <= 0.5`, 'finer tolerance');
