@@ -8,7 +8,7 @@
 //   3. npm binaryen's wasm-opt -O3 on each .wasm (never Debian's binaryen)
 //   4. pkg/node.js (Node ESM entry: the web build initialised synchronously from the bytes),
 //      pkg/cjs/package.json, pkg/package.json, pkg/README.md
-//   5. prints the .wasm sizes, raw and gzipped; fails over the budget (48 KiB gzipped, 128 KiB raw)
+//   5. prints the .wasm sizes, raw and gzipped; fails over the budget (68 KiB gzipped, 160 KiB raw)
 //
 // Usage: node scripts/build.mjs   (or `npm run build` in wasm/);
 //        BALLCURVE_WASM_OPT_LEVEL=s npm run build   for a smaller, slower .wasm;
@@ -175,11 +175,13 @@ copyFileSync(join(crateDir, 'README.md'), join(pkgDir, 'README.md'));
 for (const s of sizes) {
   console.log(`${s.file}: ${s.raw} bytes raw (${(s.raw / 1024).toFixed(1)} KiB), ${s.gzip} bytes gzipped (${(s.gzip / 1024).toFixed(1)} KiB)`);
 }
-// The size budget (issue 14; issue 4's was 64 KiB raw): at most 48 KiB gzipped — what a
-// browser downloads — and 128 KiB raw, enforced for the default (simd128, opt-level 3) build:
-// a build over either fails. BALLCURVE_WASM_SIMD=0 and BALLCURVE_WASM_OPT_LEVEL builds
-// (benchmark variants) only report their size.
-const budget = { raw: 128 * 1024, gzip: 48 * 1024 };
+// The size budget (issue 14: 48 KiB gzipped, 128 KiB raw; issue 4's was 64 KiB raw), raised
+// for issue 16 to 68 KiB gzipped — what a browser downloads — and 160 KiB raw: fitting,
+// splines and least-energy interpolation (fitCurve, fitSpline, Spline) add 34 KiB gzipped,
+// 81 KiB raw to the 30 KiB / 72 KiB of the curves (measured 2026-12-17). Enforced for the
+// default (simd128, opt-level 3) build: a build over either fails. BALLCURVE_WASM_SIMD=0 and
+// BALLCURVE_WASM_OPT_LEVEL builds (benchmark variants) only report their size.
+const budget = { raw: 160 * 1024, gzip: 68 * 1024 };
 const over = sizes.filter((s) => s.raw > budget.raw || s.gzip > budget.gzip);
 for (const s of over) {
   console.error(`${s.file} is ${s.raw} bytes raw, ${s.gzip} gzipped: over the budget of ${budget.raw} raw, ${budget.gzip} gzipped`);

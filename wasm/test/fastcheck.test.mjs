@@ -390,8 +390,8 @@ const properties = [
         if (r) {
           assert.equal(typeof r.value, 'number');
           const n = pts.length / (dim ?? 2) - 1;
-          const iv = bc.admissibleInterval(family, n);
-          assert.ok(r.value > iv.lo && r.value <= iv.hi, `${name} = ${r.value} outside ${iv.text}`);
+          // admissible (checked exactly by the package: the f64 nearest an open end may be inside)
+          assert.ok(call('basis', () => bc.basis(family, n, 0.5, r.value)), `${name} = ${r.value} refused`);
         }
       }
       const c = call('new AlphaCurve', () => new bc.AlphaCurve(pts, 0.5));

@@ -24,6 +24,18 @@ import init, {
   type InitInput,
   type InitOutput,
   type SyncInitInput,
+  // fitting and splines (issue 16)
+  Spline,
+  bestParameter,
+  fitCurve,
+  fitSpline,
+  minEnergyParameter,
+  type Continuity,
+  type CurveFit,
+  type Ends,
+  type Energy,
+  type SplineFit,
+  type SplineNearest,
 } from 'ballcurve';
 
 export async function everything(bytes: SyncInitInput, url: InitInput): Promise<number> {
@@ -90,5 +102,38 @@ export async function everything(bytes: SyncInitInput, url: InitInput): Promise<
   }
   for (const x of [a, b, c, d, left, right, ...halves, ...pieces]) x.free();
   samples[Symbol.dispose]();
+  return sum;
+}
+
+/** The fitting and spline exports (issue 16), with their declared types. */
+export function fitting(): number {
+  const zigzag = new Float64Array([0, 0, 1, 2, 2, 0, 3, 2, 4, 0, 5, 2, 6, 0]);
+  const energy: Energy = 'jerk';
+  let sum = minEnergyParameter('alpha', zigzag) + minEnergyParameter('beta', Array.from(zigzag), energy, 2);
+  sum += bestParameter('beta', zigzag, [0.5, 3, 1]);
+  const a = new AlphaCurve(zigzag, 0.5);
+  const m: AlphaCurve = a.withMinEnergy();
+  sum += a.energy() + m.energy('bending');
+  const fit: CurveFit = fitCurve(zigzag, 'alpha', 6, 1e-3, 0.5);
+  const curve: Curve = fit.curve;
+  const ts: Float64Array = fit.ts;
+  sum += fit.maxError + ts.length + curve.degree;
+  const splineFit: SplineFit = fitSpline(zigzag, 'beta', 6, 1e-3, 0.5, 2);
+  const continuity: Continuity = 'C2';
+  const ends: Ends = [1, 0, 1, 0];
+  const s: Spline = Spline.interpolate('alpha', 6, zigzag, continuity, ends, 0.5);
+  const natural = Spline.interpolate('bernstein', 3, zigzag, 'C1');
+  s.setParameter(1, 0.25);
+  const near: SplineNearest = s.nearest([3, 1]);
+  const curves: Curve[] = s.toCurves();
+  const seg: Curve = s.segment(0);
+  const c: Continuity = s.continuity;
+  const f: Family = s.family;
+  sum += near.u + near.distance + near.point[0] + curves.length + seg.degree + c.length + f.length;
+  sum += s.eval(1)[0] + s.deriv(1)[1] + s.evalMany([0, 1]).length + s.segmentCount + s.knots.length;
+  sum += s.parameters[0] + Number(s.closed) + s.degree + s.dim + s.boundingBox()[0];
+  sum += splineFit.maxError + splineFit.spline.segmentCount + natural.segmentCount;
+  for (const x of [a, m, curve, seg, ...curves]) x.free();
+  for (const x of [s, natural, splineFit.spline]) x.free();
   return sum;
 }
