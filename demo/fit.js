@@ -48,6 +48,19 @@ function pathOf(flat) {
   return d.trim();
 }
 
+/** A function that runs `f` once on the next animation frame, however often it is called. */
+function everyFrame(f) {
+  let pending = false;
+  return () => {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(() => {
+      pending = false;
+      f();
+    });
+  };
+}
+
 /** `count + 1` parameters evenly spaced in [lo, hi]. */
 const grid = (lo, hi, count) => Float64Array.from({ length: count + 1 }, (_, i) => lo + ((hi - lo) * i) / count);
 
@@ -313,19 +326,16 @@ function installLab() {
     }
   }
 
-  let pending = false;
+  const draw = everyFrame(() => {
+    layer.replaceChildren();
+    if (lab.mode === 'spline') renderSpline();
+    else renderFreehand();
+  });
   function render() {
     const spline = lab.mode === 'spline';
     for (const id of ['lab-continuity', 'lab-ends']) $(`${id}-label`).hidden = !spline;
     $('lab-tol-label').hidden = spline;
-    if (pending) return;
-    pending = true;
-    requestAnimationFrame(() => {
-      pending = false;
-      layer.replaceChildren();
-      if (lab.mode === 'spline') renderSpline();
-      else renderFreehand();
-    });
+    draw();
   }
 
   svg.addEventListener('pointerdown', (e) => {
@@ -393,15 +403,7 @@ function installLab() {
 export function installFit(host) {
   const update = installEnergy(host);
   if (update) {
-    let pending = false;
-    const schedule = () => {
-      if (pending) return;
-      pending = true;
-      requestAnimationFrame(() => {
-        pending = false;
-        update();
-      });
-    };
+    const schedule = everyFrame(update);
     const drawing = $('drawing');
     if (drawing) new MutationObserver(schedule).observe(drawing, { childList: true, subtree: true });
     schedule();

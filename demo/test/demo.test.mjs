@@ -7,7 +7,7 @@ import { after, before, describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdir, readFile, stat } from 'node:fs/promises';
 import { join, dirname } from 'node:path';
-import { launch, ROOT, serve, SITE, watch } from './harness.mjs';
+import { clean, launch, ROOT, serve, SITE, watch } from './harness.mjs';
 
 const SCREENSHOT = join(ROOT, 'target', 'demo-screenshot.png');
 
@@ -17,11 +17,7 @@ let page;
 let site;
 const problems = [];
 
-/** Fails the current test if the page reported anything since the last call. */
-function assertClean() {
-  const seen = problems.splice(0);
-  assert.deepEqual(seen, [], `page problems:\n${seen.join('\n')}`);
-}
+const assertClean = () => clean(problems);
 
 const attr = (selector, name) => page.locator(selector).getAttribute(name);
 const count = (selector) => page.locator(selector).count();

@@ -8,17 +8,14 @@ import { after, before, describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { stat } from 'node:fs/promises';
 import { join } from 'node:path';
-import { launch, serve, SITE, watch } from './harness.mjs';
+import { clean, launch, serve, SITE, watch } from './harness.mjs';
 
 let browser;
 let page;
 let site;
 const problems = [];
 
-function assertClean() {
-  const seen = problems.splice(0);
-  assert.deepEqual(seen, [], `page problems:\n${seen.join('\n')}`);
-}
+const assertClean = () => clean(problems);
 
 const result = () => page.evaluate(() => window.__ballcurveFit.result());
 /** Page coordinates of the lab's point (x, y) in its own units. */

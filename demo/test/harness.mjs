@@ -4,6 +4,7 @@ import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve, sep, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import assert from 'node:assert/strict';
 import { chromium } from 'playwright-core';
 
 const HERE = dirname(fileURLToPath(import.meta.url));
@@ -62,4 +63,10 @@ export function watch(page, siteUrl, problems) {
       problems.push(`request outside the page's server: ${r.url()}`);
     }
   });
+}
+
+/** Fails the current test if the page reported anything since the last call. */
+export function clean(problems) {
+  const seen = problems.splice(0);
+  assert.deepEqual(seen, [], `page problems:\n${seen.join('\n')}`);
 }

@@ -9,12 +9,12 @@ use ballcurve::glam::DVec3;
 use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
-use crate::args::{degree_arg, family_arg, family_kind};
+use crate::args::family_kind;
 use crate::curves::{AlphaCurve, BetaCurve, Curve};
 use crate::error::Error;
 use crate::flat::{read3, Shape};
 use crate::object::object;
-use crate::seq::{choice, dim_arg, entries, points_seq};
+use crate::seq::{choice, dim_arg, entries, points_seq, Sequence};
 use crate::spline::Spline;
 
 #[wasm_bindgen(typescript_custom_section)]
@@ -106,10 +106,12 @@ pub fn fit_curve(
     parameter: Option<f64>,
     dim: Option<f64>,
 ) -> Result<JsValue, Error> {
-    let n = degree_arg(degree)?;
-    let family = family_arg(&family, n, parameter)?;
-    let dim = dim_arg(dim)?;
-    let data = points_seq("data", data, dim)?;
+    let Sequence {
+        data,
+        family,
+        n,
+        dim,
+    } = Sequence::new(data, &family, degree, parameter, dim)?;
     let f = fit::fit_curve(&data, family, n, tol)?;
     let curve = Curve {
         inner: Shape::from_curve(f.curve, dim),
@@ -135,10 +137,12 @@ pub fn fit_spline(
     parameter: Option<f64>,
     dim: Option<f64>,
 ) -> Result<JsValue, Error> {
-    let n = degree_arg(degree)?;
-    let family = family_arg(&family, n, parameter)?;
-    let dim = dim_arg(dim)?;
-    let data = points_seq("data", data, dim)?;
+    let Sequence {
+        data,
+        family,
+        n,
+        dim,
+    } = Sequence::new(data, &family, degree, parameter, dim)?;
     let s = fit::fit_spline(&data, family, n, tol)?;
     let mut max_error = 0.0_f64;
     for d in &data {
@@ -152,7 +156,8 @@ pub fn fit_spline(
 
 /// The energy named by `v` (default bending).
 fn energy_arg(v: Option<JsValue>) -> Result<Energy, Error> {
-    Ok(match choice("energy", &v.unwrap_or(JsValue::UNDEFINED), ENERGIES, 0)? {
+    let v = v.unwrap_or(JsValue::UNDEFINED);
+    Ok(match choice("energy", &v, ENERGIES, 0)? {
         0 => Energy::Bending,
         _ => Energy::Jerk,
     })

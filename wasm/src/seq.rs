@@ -5,7 +5,7 @@ use ballcurve::glam::DVec3;
 use js_sys::Float64Array;
 use wasm_bindgen::JsValue;
 
-use crate::args::{check_finite, numbers};
+use crate::args::{check_finite, degree_arg, family_arg, numbers};
 use crate::error::Error;
 use crate::flat::read3;
 
@@ -82,5 +82,35 @@ pub(crate) fn index_arg(i: f64, len: usize) -> Result<usize, Error> {
             allowed: "an integer segment index below segmentCount",
         }
         .into())
+    }
+}
+
+/// The arguments `data, family, degree, …, parameter, dim` of `fitCurve`, `fitSpline` and
+/// `Spline.interpolate`: the points, the family with its parameter, the degree, the dimension.
+pub(crate) struct Sequence {
+    pub(crate) data: Vec<DVec3>,
+    pub(crate) family: ballcurve::Family,
+    pub(crate) n: usize,
+    pub(crate) dim: usize,
+}
+
+impl Sequence {
+    pub(crate) fn new(
+        data: &JsValue,
+        family: &JsValue,
+        degree: f64,
+        parameter: Option<f64>,
+        dim: Option<f64>,
+    ) -> Result<Sequence, Error> {
+        let n = degree_arg(degree)?;
+        let family = family_arg(family, n, parameter)?;
+        let dim = dim_arg(dim)?;
+        let data = points_seq("data", data, dim)?;
+        Ok(Sequence {
+            data,
+            family,
+            n,
+            dim,
+        })
     }
 }

@@ -6,12 +6,12 @@ use ballcurve::spline::{self, Continuity, Ends};
 use js_sys::{Array, Float64Array};
 use wasm_bindgen::prelude::*;
 
-use crate::args::{check_t, degree_arg, family_arg, numbers};
+use crate::args::{check_t, numbers};
 use crate::curves::Curve;
 use crate::error::Error;
 use crate::flat::{read3, Shape};
 use crate::object::object;
-use crate::seq::{choice, dim_arg, flat_seq, index_arg, points_seq};
+use crate::seq::{choice, flat_seq, index_arg, points_seq, Sequence};
 
 #[wasm_bindgen(typescript_custom_section)]
 const TS_SPLINE: &'static str = r#"
@@ -93,10 +93,12 @@ impl Spline {
         parameter: Option<f64>,
         dim: Option<f64>,
     ) -> Result<Spline, Error> {
-        let n = degree_arg(degree)?;
-        let family = family_arg(&family, n, parameter)?;
-        let dim = dim_arg(dim)?;
-        let data = points_seq("data", data, dim)?;
+        let Sequence {
+            data,
+            family,
+            n,
+            dim,
+        } = Sequence::new(data, &family, degree, parameter, dim)?;
         let continuity = continuity_arg(&continuity)?;
         let ends = ends.unwrap_or(JsValue::UNDEFINED);
         let ends = if ends.is_string() || ends.is_undefined() {
