@@ -57,8 +57,8 @@ const ENERGIES: &[&str] = &["bending", "jerk"];
 pub fn min_energy_parameter(
     #[wasm_bindgen(unchecked_param_type = "\"alpha\" | \"beta\"")] family: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] points: &JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Energy")] energy: Option<JsValue>,
-    dim: Option<f64>,
+    #[wasm_bindgen(unchecked_optional_param_type = "Energy")] energy: Option<JsValue>,
+    #[wasm_bindgen(unchecked_optional_param_type = "number")] dim: Option<f64>,
 ) -> Result<f64, Error> {
     let kind = family_kind(&family)?;
     let energy = energy_arg(energy)?;
@@ -185,7 +185,7 @@ macro_rules! with_min_energy {
             /// (0 below degree 2 or 3). Throws for another `energy` name.
             pub fn energy(
                 &self,
-                #[wasm_bindgen(unchecked_param_type = "Energy")] energy: Option<JsValue>,
+                #[wasm_bindgen(unchecked_optional_param_type = "Energy")] energy: Option<JsValue>,
             ) -> Result<f64, Error> {
                 Ok(energy_arg(energy)?.of(self.inner.curve()))
             }

@@ -89,9 +89,9 @@ impl Spline {
         degree: f64,
         #[wasm_bindgen(unchecked_param_type = "Float64Array | number[]")] data: &JsValue,
         #[wasm_bindgen(unchecked_param_type = "Continuity")] continuity: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Ends")] ends: Option<JsValue>,
-        parameter: Option<f64>,
-        dim: Option<f64>,
+        #[wasm_bindgen(unchecked_optional_param_type = "Ends")] ends: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "number")] parameter: Option<f64>,
+        #[wasm_bindgen(unchecked_optional_param_type = "number")] dim: Option<f64>,
     ) -> Result<Spline, Error> {
         let Sequence {
             data,

@@ -36,6 +36,7 @@ import init, {
   type Energy,
   type SplineFit,
   type SplineNearest,
+  type CurveJSON,
 } from 'ballcurve';
 
 export async function everything(bytes: SyncInitInput, url: InitInput): Promise<number> {
@@ -114,6 +115,8 @@ export function fitting(): number {
   const a = new AlphaCurve(zigzag, 0.5);
   const m: AlphaCurve = a.withMinEnergy();
   sum += a.energy() + m.energy('bending');
+  const json: CurveJSON = a.toJSON();
+  sum += json.points.length + AlphaCurve.fromJSON(json).degree;
   const fit: CurveFit = fitCurve(zigzag, 'alpha', 6, 1e-3, 0.5);
   const curve: Curve = fit.curve;
   const ts: Float64Array = fit.ts;
