@@ -8,7 +8,6 @@
 use super::{GeoPoint, Vector};
 use crate::basis::MAX_POINTS;
 use crate::eval::{hodograph_into, horner_unchecked};
-use crate::point::Point;
 
 /// A Bézier polygon of degree `n` (`n + 1` points, `0 ≤ n ≤ 24`) in `f64`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -97,6 +96,22 @@ impl<V: Vector> Bez<V> {
             right[n - level] = w[n - level];
         }
         (Bez { n, v: left }, Bez { n, v: right })
+    }
+
+    /// Splits at `t` in place (de Casteljau): `self` becomes the polygon of `[t, 1]`, `left`
+    /// receives that of `[0, t]` (the same points as [`split`](Self::split), without the
+    /// copies: the walks that cut a curve left to right keep one remainder).
+    #[inline]
+    pub(crate) fn split_in_place(&mut self, t: f64, left: &mut Self) {
+        let n = self.n;
+        left.n = n;
+        left.v[0] = self.v[0];
+        for level in 1..=n {
+            for i in 0..=n - level {
+                self.v[i] = self.v[i].lerp_to(self.v[i + 1], t);
+            }
+            left.v[level] = self.v[0];
+        }
     }
 
     /// The polygon of the part `[t0, t1]` reparametrised to `[0, 1]` (`t0 < t1`; reversed
@@ -196,6 +211,9 @@ mod tests {
         assert!(close(r.eval(0.5), b.eval(0.625)));
         assert!(close(l.end(), b.eval(0.25)));
         assert_eq!(l.end(), r.start());
+        let (mut right, mut left) = (b, b);
+        right.split_in_place(0.25, &mut left);
+        assert_eq!((left, right), (l, r));
     }
 
     #[test]

@@ -21,10 +21,16 @@
 //! Bounded results come in fixed-capacity [`FixedVec`]s (no allocation; capacity from the
 //! degree bound of the problem), unbounded output (flattening, cubic pieces) through callbacks.
 
-// The shared layer is used by the operations; until each lands, parts of it are unused.
+// `control_box`, `coord` (bounding box, root finding) are not used by every operation yet.
 #[allow(dead_code)]
 pub(crate) mod bezier;
 mod fixed;
+pub(crate) mod quadrature;
+
+mod arclen;
+mod area;
+mod curvature;
+mod flatten;
 
 pub use fixed::FixedVec;
 
@@ -52,6 +58,9 @@ pub trait Vector: Point<Scalar = f64> + sealed::Sealed {
     fn length(self) -> f64 {
         crate::float::Float::sqrt(self.dot(self))
     }
+    /// The cross product as the curvature takes it: signed `a.x b.y − a.y b.x` in 2D,
+    /// the norm `|a × b|` in 3D (space has no orientation to sign it by).
+    fn curvature_cross(self, other: Self) -> f64;
     /// Componentwise minimum.
     fn min_v(self, other: Self) -> Self;
     /// Componentwise maximum.
@@ -71,6 +80,10 @@ impl Vector for DVec2 {
         } else {
             c
         }
+    }
+    #[inline(always)]
+    fn curvature_cross(self, o: Self) -> f64 {
+        self.x * o.y - self.y * o.x
     }
     #[inline(always)]
     fn min_v(self, o: Self) -> Self {
@@ -93,6 +106,10 @@ impl Vector for DVec3 {
         crate::float::Float::sqrt(c.x * c.x + c.y * c.y + c.z * c.z)
     }
     #[inline(always)]
+    fn curvature_cross(self, o: Self) -> f64 {
+        self.cross_norm(o)
+    }
+    #[inline(always)]
     fn min_v(self, o: Self) -> Self {
         DVec3::min(self, o)
     }
@@ -108,6 +125,9 @@ impl Vector for DVec3 {
 pub trait GeoPoint: Point + sealed::Sealed {
     /// The `f64` vector of the same dimension.
     type F64: Vector;
+    /// The unit roundoff of [`from_f64v`](Self::from_f64v): 0 for `f64` points, `2⁻²⁴` for
+    /// `f32` points (what a guaranteed tolerance must leave room for in the output).
+    const ROUNDING: f64;
     /// Exact widening to `f64`.
     fn to_f64v(self) -> Self::F64;
     /// Rounding back from `f64`.
@@ -115,6 +135,7 @@ pub trait GeoPoint: Point + sealed::Sealed {
 }
 
 impl GeoPoint for DVec2 {
+    const ROUNDING: f64 = 0.0;
     type F64 = DVec2;
     #[inline(always)]
     fn to_f64v(self) -> DVec2 {
@@ -127,6 +148,7 @@ impl GeoPoint for DVec2 {
 }
 
 impl GeoPoint for DVec3 {
+    const ROUNDING: f64 = 0.0;
     type F64 = DVec3;
     #[inline(always)]
     fn to_f64v(self) -> DVec3 {
@@ -139,6 +161,7 @@ impl GeoPoint for DVec3 {
 }
 
 impl GeoPoint for Vec2 {
+    const ROUNDING: f64 = 1.0 / 16_777_216.0;
     type F64 = DVec2;
     #[inline(always)]
     fn to_f64v(self) -> DVec2 {
@@ -151,6 +174,7 @@ impl GeoPoint for Vec2 {
 }
 
 impl GeoPoint for Vec3 {
+    const ROUNDING: f64 = 1.0 / 16_777_216.0;
     type F64 = DVec3;
     #[inline(always)]
     fn to_f64v(self) -> DVec3 {
@@ -182,6 +206,7 @@ pub(crate) fn check_tol(name: &'static str, tol: f64) -> Result<f64, Error> {
 }
 
 /// Checks that a query point is finite, else [`Error::NonFinite`] naming `name`.
+#[allow(dead_code)] // for the nearest-point and intersection queries
 pub(crate) fn check_point<V: Vector>(name: &'static str, q: V) -> Result<V, Error> {
     if q.is_finite_point() {
         Ok(q)

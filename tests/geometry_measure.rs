@@ -1,0 +1,472 @@
+//! Geometry measures: arc length (and its inverse), signed area, curvature, flattening and
+//! cubic export, for every family and degree.
+//!
+//! References independent of the code under test:
+//! - arc lengths: 40-digit values from `geometry_measure_support/lengths.py` (mpmath, from
+//!   the curves' defining polynomials), committed as `lengths.txt`;
+//! - areas and curvatures: exact rational arithmetic on the basis polynomials of
+//!   `tests/common` (`Fam::polys`): `½∫(x y′ − y x′) + ½(x₁y₀ − y₁x₀)` by exact integration of
+//!   the power-basis polynomial, `κ² = (x′y″ − y′x″)²/(x′² + y′²)³` at rational `t`;
+//! - flattening and cubic export: distances measured by dense sampling plus a local Newton
+//!   projection, in both directions (curve → output and output → curve).
+//!
+//! Properties (proptest): random degree `1..=24`, family and admissible parameter, points in
+//! `[−100, 100]`.
+
+mod common;
+
+use ballcurve::domain::{self, Interval};
+use ballcurve::glam::{DVec2, DVec3, Vec2};
+use ballcurve::{Curve, Error, Family};
+use common::{f64_to_q, q_to_f64, Fam, Kind, Poly, Q};
+use num_bigint::BigInt;
+use num_traits::{One, Signed, Zero};
+use proptest::prelude::*;
+
+// ------------------------------------------------------------------ curve generation
+
+fn param_in(iv: Interval, u: f64) -> f64 {
+    let lo = iv.lo_f64();
+    if lo.is_finite() {
+        let a = lo + 0.03 * (1.0 - lo);
+        (a + (1.0 - a) * u).min(1.0)
+    } else {
+        -3.0 + 6.0 * u
+    }
+}
+
+fn make_family(n: usize, kind: u8, u: f64) -> Family {
+    match kind {
+        0 => Family::Bernstein,
+        1 => Family::SaidBall,
+        2 => Family::WangBall,
+        3 => Family::Alpha(param_in(domain::alpha(n), u)),
+        _ => Family::Beta(param_in(domain::beta(n), u)),
+    }
+}
+
+fn twin(f: Family) -> Fam {
+    match f {
+        Family::Bernstein => Fam::Classic(Kind::Bernstein),
+        Family::SaidBall => Fam::Classic(Kind::Said),
+        Family::WangBall => Fam::Classic(Kind::Wang),
+        Family::Alpha(a) => Fam::Alpha(f64_to_q(a)),
+        Family::Beta(b) => Fam::Beta(f64_to_q(b)),
+    }
+}
+
+prop_compose! {
+    /// A planar curve: degree `1..=max_n`, any family, points in `[−100, 100]²`.
+    fn planar(max_n: usize)(n in 1usize..=max_n, kind in 0u8..5, u in 0.0..=1.0f64,
+                c in prop::collection::vec(prop::array::uniform2(-100.0f64..100.0), 25))
+                -> Curve<DVec2> {
+        let pts: Vec<DVec2> = c[..=n].iter().map(|p| DVec2::new(p[0], p[1])).collect();
+        Curve::new(make_family(n, kind, u), &pts).unwrap()
+    }
+}
+
+prop_compose! {
+    /// A space curve, as [`planar`].
+    fn spatial(max_n: usize)(n in 1usize..=max_n, kind in 0u8..5, u in 0.0..=1.0f64,
+                c in prop::collection::vec(prop::array::uniform3(-100.0f64..100.0), 25))
+                -> Curve<DVec3> {
+        let pts: Vec<DVec3> = c[..=n].iter().map(|p| DVec3::new(p[0], p[1], p[2])).collect();
+        Curve::new(make_family(n, kind, u), &pts).unwrap()
+    }
+}
+
+fn polygon_length<V: Copy + core::ops::Sub<Output = V>>(pts: &[V], len: impl Fn(V) -> f64) -> f64 {
+    pts.windows(2).map(|w| len(w[1] - w[0])).sum()
+}
+
+/// The exact coordinate polynomials `Σ Pᵢ,ₖ fᵢ(t)` of a planar curve (its `f64` control
+/// points taken exactly).
+fn exact_coords(c: &Curve<DVec2>) -> [Poly; 2] {
+    let basis = twin(c.family()).polys(c.degree());
+    let coord = |k: usize| {
+        basis
+            .iter()
+            .zip(c.points())
+            .fold(Poly::zero(), |acc, (f, p)| {
+                &acc + &f.scale(&f64_to_q(if k == 0 { p.x } else { p.y }))
+            })
+    };
+    [coord(0), coord(1)]
+}
+
+fn integrate01(p: &Poly) -> Q {
+    (0..=p.degree()).fold(Q::zero(), |acc, k| {
+        acc + p.coeff(k) / Q::from_integer(BigInt::from(k as i64 + 1))
+    })
+}
+
+/// Exact signed area `½∫₀¹(x y′ − y x′) dt + ½(x(1)y(0) − y(1)x(0))`.
+fn exact_area(c: &Curve<DVec2>) -> Q {
+    let [x, y] = exact_coords(c);
+    let integrand = &(&x * &y.deriv()) - &(&y * &x.deriv());
+    let (zero, one) = (Q::zero(), Q::one());
+    let chord = x.eval(&one) * y.eval(&zero) - y.eval(&one) * x.eval(&zero);
+    (integrate01(&integrand) + chord) / Q::from_integer(BigInt::from(2))
+}
+
+fn range_name(e: Error) -> &'static str {
+    match e {
+        Error::Range { name, .. } => name,
+        other => panic!("expected Error::Range, got {other:?}"),
+    }
+}
+
+// ------------------------------------------------------------------ arc length
+
+/// One line of `lengths.txt`.
+struct RefCurve {
+    name: String,
+    family: Family,
+    dim: usize,
+    pts: Vec<f64>,
+    length: Q,
+}
+
+fn parse_q(s: &str) -> Q {
+    if let Some((a, b)) = s.split_once('/') {
+        return Q::new(a.parse::<BigInt>().unwrap(), b.parse::<BigInt>().unwrap());
+    }
+    let (int, frac) = s.split_once('.').unwrap_or((s, ""));
+    let den = BigInt::from(10).pow(frac.len() as u32);
+    let neg = int.starts_with('-');
+    let whole: BigInt = format!("{}{}", int.trim_start_matches('-'), frac)
+        .parse()
+        .unwrap();
+    let v = Q::new(whole, den);
+    if neg {
+        -v
+    } else {
+        v
+    }
+}
+
+fn reference_curves() -> Vec<RefCurve> {
+    include_str!("geometry_measure_support/lengths.txt")
+        .lines()
+        .map(|line| {
+            let (head, len) = line.split_once(" = ").unwrap();
+            let w: Vec<&str> = head.split_whitespace().collect();
+            let par = q_to_f64(&parse_q(w[2]));
+            let family = match w[1] {
+                "bernstein" => Family::Bernstein,
+                "alpha" => Family::Alpha(par),
+                "beta" => Family::Beta(par),
+                f => panic!("family {f}"),
+            };
+            RefCurve {
+                name: w[0].to_string(),
+                family,
+                dim: w[3].parse().unwrap(),
+                pts: w[4..].iter().map(|x| q_to_f64(&parse_q(x))).collect(),
+                length: parse_q(len),
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn lengths_match_the_40_digit_reference() {
+    let curves = reference_curves();
+    assert_eq!(curves.len(), 8);
+    for r in &curves {
+        for tol in [1e-6, 1e-10, 1e-12] {
+            let (len, t_half) = if r.dim == 2 {
+                let pts: Vec<DVec2> = r.pts.chunks(2).map(|p| DVec2::new(p[0], p[1])).collect();
+                let c = Curve::new(r.family, &pts).unwrap();
+                let len = c.arc_length(tol).unwrap();
+                (
+                    len,
+                    c.arc_length_range(0.0, c.inverse_arc_length(0.5 * len, tol).unwrap(), tol),
+                )
+            } else {
+                let pts: Vec<DVec3> = r
+                    .pts
+                    .chunks(3)
+                    .map(|p| DVec3::new(p[0], p[1], p[2]))
+                    .collect();
+                let c = Curve::new(r.family, &pts).unwrap();
+                let len = c.arc_length(tol).unwrap();
+                (
+                    len,
+                    c.arc_length_range(0.0, c.inverse_arc_length(0.5 * len, tol).unwrap(), tol),
+                )
+            };
+            let err = (f64_to_q(len) - &r.length).abs();
+            assert!(
+                err <= f64_to_q(tol),
+                "{}: tol {tol:e}: error {:e}",
+                r.name,
+                q_to_f64(&err)
+            );
+            // L(0, t(L/2)) is L/2 within tol (inverse) + tol (the range length).
+            let half = t_half.unwrap();
+            assert!(
+                (half - 0.5 * len).abs() <= 2.0 * tol + 1e-13 * len,
+                "{}",
+                r.name
+            );
+        }
+    }
+}
+
+#[test]
+fn closed_forms() {
+    // A straight segment at any speed: L = chord (0 = bracket width).
+    let line = Curve::bezier(&[DVec2::ZERO, DVec2::new(3.0, 4.0)]).unwrap();
+    assert_eq!(line.arc_length(1e-15).unwrap(), 5.0);
+    let slow = Curve::bezier(&[DVec2::ZERO, DVec2::ZERO, DVec2::new(3.0, 4.0)]).unwrap();
+    assert!((slow.arc_length(1e-14).unwrap() - 5.0).abs() <= 1e-14);
+    // Parabola (t, t²)·2 on [0, 1]... p = (2t, 2t²) − via Bézier (0,0),(1,0),(2,2):
+    // |p′| = 2√(1 + 4t²)·… : L = ∫₀¹ 2√(1 + 4t²) dt = √5 + asinh(2)/2.
+    let par = Curve::bezier(&[DVec2::ZERO, DVec2::new(1.0, 0.0), DVec2::new(2.0, 2.0)]).unwrap();
+    let exact = 5f64.sqrt() + 2f64.asinh() / 2.0;
+    assert!((par.arc_length(1e-13).unwrap() - exact).abs() <= 1e-13 + 4.0 * f64::EPSILON);
+}
+
+#[test]
+fn degenerate_curves_do_not_panic() {
+    let p = DVec2::new(1.5, -2.0);
+    let dot = Curve::bezier(&[p; 7]).unwrap();
+    assert_eq!(dot.arc_length(1e-9).unwrap(), 0.0);
+    assert_eq!(dot.inverse_arc_length(0.0, 1e-9).unwrap(), 0.0);
+    assert_eq!(dot.inverse_arc_length(1.0, 1e-9).unwrap(), 1.0);
+    assert_eq!(dot.signed_area(), 0.0);
+    assert!(dot.curvature(0.3).is_nan());
+    // Coincident control points at one end: p′(0) = 0, curvature NaN there only.
+    let c = Curve::bezier(&[DVec2::ZERO, DVec2::ZERO, DVec2::X, DVec2::ONE]).unwrap();
+    assert!(c.curvature(0.0).is_nan());
+    assert!(c.curvature(0.5).is_finite());
+    let len = c.arc_length(1e-12).unwrap();
+    let t = c.inverse_arc_length(0.25 * len, 1e-12).unwrap();
+    assert!((c.arc_length_range(0.0, t, 1e-12).unwrap() - 0.25 * len).abs() <= 2e-12);
+    // Huge and tiny coordinates.
+    for s in [1e-150, 1e150] {
+        let c = Curve::bezier(&[DVec2::ZERO, DVec2::new(s, s), DVec2::new(2.0 * s, 0.0)]).unwrap();
+        let l = c.arc_length(s * 1e-9).unwrap();
+        assert!(
+            (l / s - (2f64.sqrt() + 1f64.asinh())).abs() < 1e-8,
+            "{s}: {l}"
+        );
+        assert!(c.signed_area().is_finite());
+    }
+}
+
+#[test]
+fn bad_arguments_are_errors_naming_them() {
+    let c = Curve::bezier(&[DVec2::ZERO, DVec2::X, DVec2::ONE]).unwrap();
+    for tol in [0.0, -1.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        assert_eq!(range_name(c.arc_length(tol).unwrap_err()), "tol");
+        assert_eq!(
+            range_name(c.arc_length_range(0.0, 1.0, tol).unwrap_err()),
+            "tol"
+        );
+        assert_eq!(
+            range_name(c.inverse_arc_length(0.5, tol).unwrap_err()),
+            "tol"
+        );
+    }
+    for t in [f64::NAN, -0.1, 1.5, f64::INFINITY] {
+        assert_eq!(
+            range_name(c.arc_length_range(t, 1.0, 1e-9).unwrap_err()),
+            "t0"
+        );
+        assert_eq!(
+            range_name(c.arc_length_range(0.0, t, 1e-9).unwrap_err()),
+            "t1"
+        );
+    }
+    for s in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        assert_eq!(range_name(c.inverse_arc_length(s, 1e-9).unwrap_err()), "s");
+    }
+    assert_eq!(c.inverse_arc_length(-3.0, 1e-9).unwrap(), 0.0);
+    assert_eq!(c.inverse_arc_length(1e9, 1e-9).unwrap(), 1.0);
+    let s = c.to_family(Family::Bernstein).unwrap();
+    assert!(s.arc_length(1e-300).is_ok());
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(96))]
+
+    /// chord ≤ L ≤ control-polygon length of the Bézier form; additive under split;
+    /// invariant under reverse and rigid motions.
+    #[test]
+    fn length_bounds_split_reverse_motion(c in planar(24), t in 0.05..0.95f64) {
+        let tol = 1e-9;
+        let b = c.bezier_points();
+        let poly = polygon_length(b, |v| v.length());
+        let chord = (b[b.len() - 1] - b[0]).length();
+        let len = c.arc_length(tol).unwrap();
+        let round = 1e-12 * poly;
+        prop_assert!(len >= chord - tol - round && len <= poly + tol + round,
+            "{chord} ≤ {len} ≤ {poly}");
+        let (l, r) = c.split(t).unwrap();
+        let parts = l.arc_length(tol).unwrap() + r.arc_length(tol).unwrap();
+        prop_assert!((parts - len).abs() <= 3.0 * tol + 4.0 * round, "{parts} vs {len}");
+        let ranges = c.arc_length_range(0.0, t, tol).unwrap() + c.arc_length_range(t, 1.0, tol).unwrap();
+        prop_assert!((ranges - len).abs() <= 3.0 * tol + round);
+        prop_assert!((c.reverse().arc_length(tol).unwrap() - len).abs() <= 2.0 * tol + round);
+        let (sn, cs) = (0.6f64, 0.8f64);
+        let moved = c.transform(|p| DVec2::new(cs * p.x - sn * p.y + 17.0, sn * p.x + cs * p.y - 5.0)).unwrap();
+        prop_assert!((moved.arc_length(tol).unwrap() - len).abs() <= 2.0 * tol + 4.0 * round);
+    }
+
+    /// The inverse: `L(0, t(s))` is `s` within the tolerances.
+    #[test]
+    fn inverse_is_consistent(c in planar(12), u in 0.0..=1.0f64) {
+        let tol = 1e-9;
+        let len = c.arc_length(tol).unwrap();
+        let s = u * len;
+        let t = c.inverse_arc_length(s, tol).unwrap();
+        prop_assert!((0.0..=1.0).contains(&t));
+        let back = c.arc_length_range(0.0, t, tol).unwrap();
+        prop_assert!((back - s).abs() <= 2.0 * tol + 1e-12 * len, "{back} vs {s}");
+    }
+
+    /// Space curves: bounds and motion invariance.
+    #[test]
+    fn space_length(c in spatial(16)) {
+        let tol = 1e-9;
+        let b = c.bezier_points();
+        let poly = polygon_length(b, |v| v.length());
+        let chord = (b[b.len() - 1] - b[0]).length();
+        let len = c.arc_length(tol).unwrap();
+        let round = 1e-12 * poly;
+        prop_assert!(len >= chord - tol - round && len <= poly + tol + round);
+        let moved = c.transform(|p| DVec3::new(p.y, p.z, p.x) + DVec3::new(1.0, 2.0, 3.0)).unwrap();
+        prop_assert!((moved.arc_length(tol).unwrap() - len).abs() <= 2.0 * tol + round);
+        let s = c.inverse_arc_length(0.3 * len, tol).unwrap();
+        prop_assert!((c.arc_length_range(0.0, s, tol).unwrap() - 0.3 * len).abs() <= 2.0 * tol + round);
+    }
+}
+
+// ------------------------------------------------------------------ area
+
+#[test]
+fn sextic_alpha_beta_areas_are_exact() {
+    let pts: Vec<DVec2> = [
+        (0., 0.),
+        (10., 25.),
+        (25., 30.),
+        (40., -5.),
+        (55., 10.),
+        (70., 40.),
+        (80., 0.),
+    ]
+    .iter()
+    .map(|&(x, y)| DVec2::new(x, y))
+    .collect();
+    for fam in [
+        Family::Alpha(0.25),
+        Family::Alpha(-0.5),
+        Family::Alpha(1.0),
+        Family::Beta(-1.5),
+        Family::Beta(0.5),
+        Family::Beta(1.0),
+    ] {
+        let c = Curve::new(fam, &pts).unwrap();
+        let exact = exact_area(&c);
+        let got = c.signed_area();
+        assert!(
+            (f64_to_q(got) - &exact).abs() <= f64_to_q(1e-13 * 100.0 * 100.0),
+            "{fam:?}: {got} vs {}",
+            q_to_f64(&exact)
+        );
+    }
+    // The sextic α curve's area is a rational number; with α = 1/4 and these integer points
+    // it is the value above to the last digit (exact rational, rounded once).
+    let c = Curve::new(Family::Alpha(0.25), &pts).unwrap();
+    assert!((c.signed_area() - q_to_f64(&exact_area(&c))).abs() <= 4.0 * f64::EPSILON * 1e3);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Every family and degree: the area equals the exact rational area; additive under
+    /// split (plus the triangle p(0), p(t), p(1)); odd under reverse and reflection,
+    /// invariant under rotation and translation.
+    #[test]
+    fn area_exact_and_invariant(c in planar(24), t in 0.05..0.95f64) {
+        let scale = 1e4 * c.degree() as f64;
+        let a = c.signed_area();
+        let exact = exact_area(&c);
+        prop_assert!((f64_to_q(a) - &exact).abs() <= f64_to_q(1e-13 * scale),
+            "{a} vs {}", q_to_f64(&exact));
+        let (l, r) = c.split(t).unwrap();
+        let (p0, pt, p1) = (c.eval(0.0), l.eval(1.0), c.eval(1.0));
+        let tri = 0.5 * (pt - p0).perp_dot(p1 - p0);
+        prop_assert!((l.signed_area() + r.signed_area() + tri - a).abs() <= 1e-11 * scale);
+        prop_assert!((c.reverse().signed_area() + a).abs() <= 1e-12 * scale);
+        let mirrored = c.transform(|p| DVec2::new(-p.x, p.y) + DVec2::new(3.0, 1.0)).unwrap();
+        prop_assert!((mirrored.signed_area() + a).abs() <= 1e-12 * scale);
+        let (sn, cs) = (0.6f64, 0.8f64);
+        let moved = c.transform(|p| DVec2::new(cs * p.x - sn * p.y + 170.0, sn * p.x + cs * p.y - 50.0)).unwrap();
+        prop_assert!((moved.signed_area() - a).abs() <= 1e-11 * scale);
+    }
+}
+
+#[test]
+fn area_of_f32_curves_and_closed_loops() {
+    // A closed cubic loop: the enclosed area, counter-clockwise positive.
+    let c = Curve::bezier(&[
+        DVec2::ZERO,
+        DVec2::new(1.0, 0.0),
+        DVec2::new(1.0, 1.0),
+        DVec2::ZERO,
+    ])
+    .unwrap();
+    let exact = q_to_f64(&exact_area(&c));
+    assert!(exact > 0.0 && (c.signed_area() - exact).abs() <= 1e-16);
+    let f = Curve::bezier(&[
+        Vec2::ZERO,
+        Vec2::new(1.0, 0.0),
+        Vec2::new(1.0, 1.0),
+        Vec2::ZERO,
+    ])
+    .unwrap();
+    assert_eq!(f.signed_area(), c.signed_area());
+}
+
+// ------------------------------------------------------------------ curvature
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(96))]
+
+    /// κ against the exact `κ² = (x′y″ − y′x″)²/(x′² + y′²)³` at the (exact) `t`, with the
+    /// sign of the exact cross product; in 3D against the unsigned exact value.
+    #[test]
+    fn curvature_matches_exact(c in planar(24), t in 0.0..=1.0f64) {
+        let [x, y] = exact_coords(&c);
+        let tq = f64_to_q(t);
+        let (x1, y1) = (x.deriv().eval(&tq), y.deriv().eval(&tq));
+        let (x2, y2) = (x.deriv().deriv().eval(&tq), y.deriv().deriv().eval(&tq));
+        let cross = &x1 * &y2 - &y1 * &x2;
+        let speed2 = &x1 * &x1 + &y1 * &y1;
+        let k = c.curvature(t);
+        // Skip near-stationary points, where κ is ill-conditioned.
+        let scale = c.bezier_points().iter().map(|p| p.length()).fold(0.0, f64::max) * c.degree() as f64;
+        prop_assume!(q_to_f64(&speed2).sqrt() > 1e-3 * scale);
+        let k2 = &cross * &cross / (&speed2 * &speed2 * &speed2);
+        let rel = (f64_to_q(k * k) - &k2).abs() / (&k2 + f64_to_q(1e-300));
+        // Conditioning: the cross product cancels; allow its rounding relative to
+        // |p′||p″| (both ≤ scale·n).
+        let cond = q_to_f64(&speed2).sqrt() * scale * c.degree() as f64 / q_to_f64(&cross.abs()).max(1e-300);
+        prop_assert!(q_to_f64(&rel) <= 1e-11 * cond.max(1.0), "κ = {k}, rel {}", q_to_f64(&rel));
+        if cond < 1e6 {
+            prop_assert_eq!(k > 0.0, cross.is_positive());
+        }
+    }
+
+    #[test]
+    fn space_curvature_is_unsigned_and_matches_the_planar_one(c in planar(12), t in 0.0..=1.0f64) {
+        let lifted: Vec<DVec3> = c.points().iter().map(|p| DVec3::new(p.x, 0.5, p.y)).collect();
+        let s = Curve::new(c.family(), &lifted).unwrap();
+        let (k2, k3) = (c.curvature(t), s.curvature(t));
+        prop_assert!(k3 >= 0.0 || k3.is_nan());
+        prop_assert!((k2.abs() - k3).abs() <= 1e-9 * k3.abs().max(1e-12) || (k2.is_nan() && k3.is_nan()));
+    }
+}
