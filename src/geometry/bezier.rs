@@ -188,6 +188,70 @@ impl<V: Vector> Bez<V> {
     }
 }
 
+/// A Bézier polygon prepared for repeated evaluation of `b`, `b′` and `b″` at one parameter:
+/// the polygons of the hodographs and the binomials `C(n, i)` as `f64`, so that one pass of
+/// Volk–Schumaker (one division `t/(1−t)` or `(1−t)/t`, shared by the three) gives all three.
+pub(crate) struct Jet<V> {
+    b: [Bez<V>; 3],
+    binom: [[f64; MAX_POINTS]; 3],
+}
+
+impl<V: Vector> Jet<V> {
+    /// Prepares `b` (degree `n ≥ 0`; derivatives of order above `n` are zero).
+    pub(crate) fn new(b: &Bez<V>) -> Self {
+        let h1 = b.hodograph();
+        let h2 = h1.hodograph();
+        let mut binom = [[0.0; MAX_POINTS]; 3];
+        for (k, poly) in [b, &h1, &h2].iter().enumerate() {
+            let d = poly.degree();
+            for (i, c) in binom[k].iter_mut().enumerate().take(d + 1) {
+                *c = crate::math::binomial(d, i) as f64;
+            }
+        }
+        Jet {
+            b: [*b, h1, h2],
+            binom,
+        }
+    }
+
+    /// `[b(t), b′(t), b″(t)]`, for `t ∈ [0, 1]`.
+    #[inline]
+    pub(crate) fn at(&self, t: f64) -> [V; 3] {
+        let s = 1.0 - t;
+        let mut out = [V::ORIGIN; 3];
+        let low = t <= 0.5;
+        let u = if low { t / s } else { s / t };
+        let w = if low { s } else { t };
+        for (k, o) in out.iter_mut().enumerate() {
+            let pts = self.b[k].points();
+            let d = pts.len() - 1;
+            let c = &self.binom[k];
+            let mut acc = V::ORIGIN;
+            let mut wd = 1.0;
+            if low {
+                for i in (0..=d).rev() {
+                    acc = acc * u + pts[i] * c[i];
+                }
+            } else {
+                for i in 0..=d {
+                    acc = acc * u + pts[i] * c[i];
+                }
+            }
+            for _ in 0..d {
+                wd *= w;
+            }
+            *o = acc * wd;
+        }
+        if self.b[0].degree() < 2 {
+            out[2] = V::ORIGIN;
+        }
+        if self.b[0].degree() < 1 {
+            out[1] = V::ORIGIN;
+        }
+        out
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -227,6 +291,20 @@ mod tests {
         let r = b.subsegment(0.75, 0.25);
         assert_eq!(r.start(), s.end());
         assert_eq!(b.subsegment(0.0, 1.0), b);
+    }
+
+    #[test]
+    fn jet_gives_value_and_derivatives() {
+        let b = sample();
+        let jet = Jet::new(&b);
+        let (h1, h2) = (b.hodograph(), b.hodograph().hodograph());
+        for t in [0.0, 0.2, 0.5, 0.7, 1.0] {
+            let [p, d1, d2] = jet.at(t);
+            let close = |a: DVec2, b: DVec2| (a - b).length() <= 1e-13;
+            assert!(close(p, b.eval(t)) && close(d1, h1.eval(t)) && close(d2, h2.eval(t)));
+        }
+        assert_eq!(jet.at(1.0)[0], b.end());
+        assert_eq!(jet.at(0.0)[0], b.start());
     }
 
     #[test]

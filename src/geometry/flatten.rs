@@ -5,16 +5,15 @@
 //! `Δs` deviates by `≈ κΔs²/8`, so the fewest on-curve vertices for a tolerance `tol` are
 //! spaced evenly in `F(t) = ∫₀ᵗ √|p′×p″| / √|p′| dt` (`= ∫ √|κ| ds`), `√(8·tol)` apart: the
 //! asymptotic optimum `F(1)/√(8·tol)` segments (SPEC §9). `F` is estimated cheaply (a 2-point
-//! Gauss rule on `max(8, 2n)` intervals, piecewise linear); each segment is planned
-//! `√(8·σ·tol)` further in `F` (`σ = 0.9` leaves room for the estimate's error and the
-//! curvature's variation), corrected by the ratio the previous segment actually achieved,
-//! and **verified**: a segment that fails the bound below is shortened (by the square root
-//! of the ratio, the bound being quadratic in the length) and verified again. Never is an
-//! unverified segment emitted.
+//! Gauss rule on `max(16, 4n)` intervals, piecewise linear); each segment is planned
+//! `√(8·σ·tol)` further in `F` (`σ = 0.85` leaves room for the estimate's error and the
+//! curvature's variation) and **verified**: a segment that fails is shortened (by the
+//! square root of the ratio, the bounds being quadratic in the length) and verified again.
+//! Never is an unverified segment emitted. The verification first tries a quick bound from
+//! `p′`, `p″` at the segment's ends (see `flatten_bez`), then the tight bound below.
 //!
-//! **The per-segment bound.** The segment's Bézier polygon `W₀…Wₙ` (one de Casteljau split
-//! of the remaining curve) has signed distances `dᵢ` to the chord line `W₀Wₙ`, `d₀ = dₙ = 0`,
-//! so the distance of the curve to that line is the Bernstein polynomial
+//! **The per-segment bound.** The segment's Bézier polygon `W₀…Wₙ` (de Casteljau) has
+//! signed distances `dᵢ` to the chord line `W₀Wₙ`, `d₀ = dₙ = 0`, so the distance of the curve to that line is the Bernstein polynomial
 //! `d(t) = Σ dᵢBᵢⁿ(t) = t(1−t)·Σⱼ gⱼ Bⱼⁿ⁻²(t)`, `gⱼ = dⱼ₊₁·n(n−1)/((j+1)(n−1−j))`, hence
 //! `|d(t)| ≤ ¼·maxⱼ|gⱼ|` (exact for a parabola, asymptotically tight; in 3D the `dᵢ` are the
 //! perpendicular vectors and the bound holds for their norms). Where the polygon's
@@ -35,7 +34,7 @@
 //! the emitted vertices; a `tol` not above four times that margin (about `10⁻¹³` times the
 //! coordinates in `f64`, `10⁻⁶` in `f32`) is refused.
 
-use super::bezier::Bez;
+use super::bezier::{Bez, Jet};
 use super::{check_tol, GeoPoint, Vector};
 use crate::basis::MAX_POINTS;
 use crate::error::Error;
@@ -43,19 +42,17 @@ use crate::float::Float;
 use crate::Curve;
 
 /// The planned deviation as a fraction of the tolerance.
-const SIGMA: f64 = 0.9;
-/// The remaining curve is re-cut from the original polygon every this many segments, so the
-/// rounding of repeated splits stays bounded.
-const RESEED: u32 = 16;
+const SIGMA: f64 = 0.85;
 
 /// The rounding margin of the flattening and cubic export of `b`, and the refusal of a `tol`
 /// not above four times it.
 pub(crate) fn margin<P: GeoPoint>(b: &Bez<P::F64>, tol: f64) -> Result<f64, Error> {
     let tol = check_tol("tol", tol)?;
     let n = b.degree() as f64;
-    // Euclidean norm ≤ 2 × ∞-norm in 2D and 3D; each split adds ≤ (n + 1)ε of it per point.
+    // Euclidean norm ≤ 2 × ∞-norm in 2D and 3D; an evaluation or a split errs by ≤ (n + 1)ε
+    // of it per point, and the bounds' arithmetic by a few ε more.
     let scale = 2.0 * b.max_abs();
-    let m = ((2 * RESEED + 8) as f64 * (n + 1.0) * f64::EPSILON + 2.0 * P::ROUNDING) * scale;
+    let m = (32.0 * (n + 1.0) * f64::EPSILON + 2.0 * P::ROUNDING) * scale;
     if tol > 4.0 * m {
         Ok(m)
     } else {
@@ -68,56 +65,86 @@ pub(crate) fn margin<P: GeoPoint>(b: &Bez<P::F64>, tol: f64) -> Result<f64, Erro
     }
 }
 
-/// An upper bound of the Hausdorff distance between the curve of the Bézier polygon `w` and
-/// the segment `w₀wₙ` (module docs).
-#[inline]
-pub(crate) fn segment_deviation<V: Vector>(w: &Bez<V>) -> f64 {
-    let pts = w.points();
-    let n = pts.len() - 1;
-    if n <= 1 {
-        return 0.0;
+/// The weights `(n(n−1)/(i(n−i)))²` of the deviation bound for one degree (module docs:
+/// `gᵢ₋₁ = dᵢ·n(n−1)/(i(n−i))`).
+pub(crate) struct Weights {
+    w2: [f64; MAX_POINTS],
+}
+
+impl Weights {
+    pub(crate) fn new(n: usize) -> Self {
+        let mut w2 = [0.0; MAX_POINTS];
+        for (i, w) in w2.iter_mut().enumerate().take(n).skip(1) {
+            let g = (n * (n - 1)) as f64 / (i * (n - i)) as f64;
+            *w = g * g;
+        }
+        Weights { w2 }
     }
-    let a = pts[0];
-    let c = pts[n] - a;
-    let l2 = c.dot(c);
-    if !(l2 > 0.0) {
-        // A closed (or zero-length) piece: the convex hull's distance to the point.
-        return pts.iter().map(|p| (*p - a).length()).fold(0.0, f64::max);
-    }
-    let l = Float::sqrt(l2);
-    let e = c * (1.0 / l);
-    let nn = (n * (n - 1)) as f64;
-    let (mut g, mut over) = (0.0f64, 0.0f64);
-    for (i, p) in pts.iter().enumerate().take(n).skip(1) {
-        let v = *p - a;
-        let u = v.dot(e);
-        let perp = (v - e * u).length();
-        g = g.max(perp * (nn / (i * (n - i)) as f64));
-        over = over.max(-u).max(u - l);
-    }
-    let line = 0.25 * g;
-    if over > 0.0 {
-        Float::sqrt(line * line + over * over)
-    } else {
-        line
+
+    /// An upper bound of the Hausdorff distance between the curve of the Bézier polygon `w`
+    /// and the segment `w₀wₙ` (module docs), or `None` when it is at most `tol` — decided
+    /// without a division or root on that common path. With `c = wₙ − w₀`, `v = wᵢ − w₀`:
+    /// `|c|²·dᵢ² = |c × v|²`, and the projection leaves the segment where `v·c < 0` or
+    /// `v·c > |c|²`.
+    #[inline]
+    pub(crate) fn exceeds<V: Vector>(&self, w: &Bez<V>, tol: f64) -> Option<f64> {
+        let pts = w.points();
+        let n = pts.len() - 1;
+        if n <= 1 {
+            return None;
+        }
+        let a = pts[0];
+        let c = pts[n] - a;
+        let l2 = c.dot(c);
+        if !(l2 > 0.0) {
+            // A closed (or zero-length) piece: the convex hull's distance to the point.
+            let d = pts.iter().map(|p| (*p - a).length()).fold(0.0, f64::max);
+            return if d <= tol { None } else { Some(d) };
+        }
+        let (mut g2, mut lo, mut hi) = (0.0f64, 0.0f64, l2);
+        for (p, w2) in pts[1..n].iter().zip(&self.w2[1..n]) {
+            let v = *p - a;
+            let u = v.dot(c);
+            g2 = g2.max(c.cross_sq(v) * w2);
+            lo = lo.min(u);
+            hi = hi.max(u);
+        }
+        // ¼·max|gⱼ| ≤ tol  ⇔  max(|c|²gⱼ²) ≤ 16·tol²·|c|².
+        let inside = lo >= 0.0 && hi <= l2;
+        if inside && g2 <= 16.0 * tol * tol * l2 {
+            return None;
+        }
+        let line = 0.25 * Float::sqrt(g2 / l2);
+        let dev = if inside {
+            line
+        } else {
+            let over = (-lo).max(hi - l2) / Float::sqrt(l2);
+            Float::sqrt(line * line + over * over)
+        };
+        if dev <= tol {
+            None
+        } else {
+            Some(dev)
+        }
     }
 }
 
-/// The piecewise linear estimate of `F(t) = ∫₀ᵗ √|p′×p″|/√|p′|` on `K` equal intervals.
+/// The piecewise linear estimate of `F(t) = ∫₀ᵗ √|p′×p″|/√|p′|` on `K = max(16, 4n)` equal
+/// intervals (at most 50).
 struct Density {
     k: usize,
     cum: [f64; 2 * MAX_POINTS + 1],
+    /// `1/(cum[i+1] − cum[i])` (0 for an empty interval).
+    inv: [f64; 2 * MAX_POINTS],
     /// Interval of the last inverse lookup (targets only increase).
     cursor: usize,
 }
 
 impl Density {
-    fn new<V: Vector>(b: &Bez<V>) -> Self {
-        let k = (2 * b.degree()).clamp(8, 2 * MAX_POINTS);
-        let h1 = b.hodograph();
-        let h2 = h1.hodograph();
+    fn new<V: Vector>(jet: &Jet<V>, n: usize) -> Self {
+        let k = (4 * n).clamp(16, 2 * MAX_POINTS);
         let f = |t: f64| {
-            let (d1, d2) = (h1.eval(t), h2.eval(t));
+            let [_, d1, d2] = jet.at(t);
             let speed = d1.length();
             if speed > 0.0 {
                 Float::sqrt(d1.cross_norm(d2) / speed)
@@ -134,7 +161,17 @@ impl Density {
             let a = i as f64 * dt;
             cum[i + 1] = cum[i] + 0.5 * dt * (f(a + x0 * dt) + f(a + x1 * dt));
         }
-        Density { k, cum, cursor: 0 }
+        let mut inv = [0.0; 2 * MAX_POINTS];
+        for i in 0..k {
+            let w = cum[i + 1] - cum[i];
+            inv[i] = if w > 0.0 { 1.0 / w } else { 0.0 };
+        }
+        Density {
+            k,
+            cum,
+            inv,
+            cursor: 0,
+        }
     }
 
     fn total(&self) -> f64 {
@@ -157,9 +194,8 @@ impl Density {
             self.cursor += 1;
         }
         let i = self.cursor;
-        let (a, b) = (self.cum[i], self.cum[i + 1]);
-        let frac = if b > a {
-            ((target - a) / (b - a)).clamp(0.0, 1.0)
+        let frac = if self.inv[i] > 0.0 {
+            ((target - self.cum[i]) * self.inv[i]).clamp(0.0, 1.0)
         } else {
             1.0
         };
@@ -167,8 +203,32 @@ impl Density {
     }
 }
 
+/// The largest norm of the `k`-th differences of a polygon times `n!/(n−k)!`: a bound of
+/// `|b⁽ᵏ⁾|` on `[0, 1]` (the convex hull of the `k`-th hodograph).
+fn derivative_bound<V: Vector>(b: &Bez<V>, k: usize) -> f64 {
+    let n = b.degree();
+    if k > n {
+        return 0.0;
+    }
+    let mut d = *b;
+    for _ in 0..k {
+        d = d.hodograph();
+    }
+    d.points().iter().map(|p| p.length()).fold(0.0, f64::max)
+}
+
 /// The adaptive flattening of `b` (module docs): calls `emit` with `b(0)`, then each
 /// vertex, the last being exactly `b(1)`; every segment within `tol − margin`.
+///
+/// Each candidate segment `[a, c]` (width `h`, chord `q = p(c) − p(a)`, unit `q̂`) is first
+/// tested with the derivatives at its two ends and the global bounds `M₃ ≥ |p‴|`,
+/// `M₄ ≥ |p⁗|`: the distance `d(s)` of the arc to the chord line has `d(0) = d(1) = 0` and
+/// `d″ = h²·p″×q̂`, which is the linear interpolant of its end values `h²A`, `h²B` up to
+/// `h⁴/8·M₄` (exact for a cubic, `M₄ = 0`); so `|d| ≤ h²·min(max(A, B)/8, 0.06416(A + B))
+/// + h⁴M₄/64` (Green's function of `d″`); where `p′·q̂ > 0` on the segment (its end values minus `h²/8·M₃`) the
+/// arc's projection onto the chord is monotone, so the distance to the line is the distance
+/// to the segment. A segment failing this quick test gets the tight sub-polygon bound
+/// ([`Weights::exceeds`]) before it is shortened.
 pub(crate) fn flatten_bez<V: Vector>(b: &Bez<V>, tol: f64, margin: f64, mut emit: impl FnMut(V)) {
     emit(b.start());
     if b.degree() <= 1 {
@@ -176,57 +236,62 @@ pub(crate) fn flatten_bez<V: Vector>(b: &Bez<V>, tol: f64, margin: f64, mut emit
         return;
     }
     let tol_eff = tol - margin;
-    let mut density = Density::new(b);
+    let weights = Weights::new(b.degree());
+    let jet = Jet::new(b);
+    let (m3, m4) = (derivative_bound(b, 3), derivative_bound(b, 4));
+    let mut density = Density::new(&jet, b.degree());
     let total = density.total();
     let step = Float::sqrt(8.0 * SIGMA * tol_eff);
-    let mut rem = *b;
-    let mut seg = *b;
-    let (mut cur, mut f_cur, mut lam) = (0.0f64, 0.0f64, 1.0f64);
-    let mut since_reseed = 0;
+    let (mut cur, mut f_cur) = (0.0f64, 0.0f64);
+    let [mut p_cur, mut d1_cur, mut d2_cur] = jet.at(0.0); // p_cur = b(0) exactly
     loop {
-        let target = f_cur + lam * step;
+        let target = f_cur + step;
         let mut next = if target >= total - 0.25 * step {
             1.0
         } else {
             density.inverse(target).max(cur + (1.0 - cur) * 1e-9)
         };
         loop {
-            let u = if next >= 1.0 {
-                1.0
+            let [p, d1, d2] = jet.at(next);
+            let p = if next >= 1.0 { b.end() } else { p };
+            let q = p - p_cur;
+            let l = q.length();
+            let h = next - cur;
+            let slack = 0.125 * h * h;
+            // Scaled by |q|: with A, B the end values of |p″×q| (d″ = h²·p″×q̂ is linear
+            // up to h²·slack·M₄), d = −∫G·d″ gives |d(s)| ≤ h²·s(1−s)(A(2−s) + B(1+s))/6 ≤
+            // h²·0.06416·(A + B) (max of s(1−s)(2−s) is 0.38490…), and ≤ h²·max(A, B)/8.
+            let (ea, eb) = (d2_cur.curvature_cross(q).abs(), d2.curvature_cross(q).abs());
+            let bend = (0.125 * ea.max(eb)).min(0.06416 * (ea + eb));
+            let line = h * h * bend + slack * slack * m4 * l;
+            let monotone = d1.dot(q).min(d1_cur.dot(q)) > slack * m3 * l;
+            let dev = if line <= tol_eff * l && monotone {
+                None
+            } else if line > 1.25 * tol_eff * l {
+                // Clearly too long: shorten by the quick bound.
+                Some(line / l)
             } else {
-                (next - cur) / (1.0 - cur)
+                // The tight bound of the sub-polygon (also for closed pieces).
+                weights.exceeds(&b.subsegment(cur, next), tol_eff)
             };
-            let mut right = rem;
-            if u < 1.0 {
-                right.split_in_place(u, &mut seg);
-            } else {
-                seg = rem;
-            }
-            let dev = segment_deviation(&seg);
             // A piece this short deviates far below any admissible tol (|p″|h²/8 with
-            // h < 2⁻⁴⁰): the guard only stops a NaN from looping.
-            if dev <= tol_eff || !(dev == dev) || next - cur < 1e-12 {
-                if u >= 1.0 {
-                    emit(b.end());
-                    return;
+            // h < 10⁻¹²): the guard only stops a NaN from looping.
+            match dev {
+                Some(dev) if dev == dev && h >= 1e-12 => {
+                    let shrink = (0.95 * Float::sqrt(tol_eff / dev)).clamp(0.1, 0.95);
+                    next = cur + h * shrink;
                 }
-                emit(seg.end());
-                let ratio = (dev / tol_eff).max(1e-3);
-                lam = (lam * Float::sqrt(SIGMA / ratio)).clamp(0.25, 4.0);
-                cur = next;
-                f_cur = density.at(cur);
-                since_reseed += 1;
-                rem = if since_reseed == RESEED {
-                    since_reseed = 0;
-                    b.split(cur).1
-                } else {
-                    right
-                };
-                break;
+                _ => {
+                    emit(p);
+                    if next >= 1.0 {
+                        return;
+                    }
+                    cur = next;
+                    (p_cur, d1_cur, d2_cur) = (p, d1, d2);
+                    f_cur = density.at(cur);
+                    break;
+                }
             }
-            let shrink = (0.95 * Float::sqrt(tol_eff / dev)).clamp(0.1, 0.95);
-            lam *= shrink;
-            next = cur + (next - cur) * shrink;
         }
     }
 }

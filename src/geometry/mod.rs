@@ -29,8 +29,11 @@ pub(crate) mod quadrature;
 
 mod arclen;
 mod area;
+mod cubics;
 mod curvature;
 mod flatten;
+#[cfg(feature = "std")]
+mod svg;
 
 pub use fixed::FixedVec;
 
@@ -61,6 +64,9 @@ pub trait Vector: Point<Scalar = f64> + sealed::Sealed {
     /// The cross product as the curvature takes it: signed `a.x b.y − a.y b.x` in 2D,
     /// the norm `|a × b|` in 3D (space has no orientation to sign it by).
     fn curvature_cross(self, other: Self) -> f64;
+    /// The squared norm of the cross product, `|a × b|² = |a|²|b|² − (a·b)²` without the
+    /// cancellation (`(a.x b.y − a.y b.x)²` in 2D).
+    fn cross_sq(self, other: Self) -> f64;
     /// Componentwise minimum.
     fn min_v(self, other: Self) -> Self;
     /// Componentwise maximum.
@@ -86,6 +92,11 @@ impl Vector for DVec2 {
         self.x * o.y - self.y * o.x
     }
     #[inline(always)]
+    fn cross_sq(self, o: Self) -> f64 {
+        let c = self.x * o.y - self.y * o.x;
+        c * c
+    }
+    #[inline(always)]
     fn min_v(self, o: Self) -> Self {
         DVec2::min(self, o)
     }
@@ -108,6 +119,11 @@ impl Vector for DVec3 {
     #[inline(always)]
     fn curvature_cross(self, o: Self) -> f64 {
         self.cross_norm(o)
+    }
+    #[inline(always)]
+    fn cross_sq(self, o: Self) -> f64 {
+        let c = self.cross(o);
+        c.x * c.x + c.y * c.y + c.z * c.z
     }
     #[inline(always)]
     fn min_v(self, o: Self) -> Self {
