@@ -75,7 +75,6 @@ pub mod domain;
 mod error;
 pub mod eval;
 pub mod fit;
-#[allow(dead_code)]
 mod float;
 pub mod geometry;
 #[cfg(any(feature = "approx", feature = "serde"))]
