@@ -58,6 +58,7 @@ pub mod eval;
 #[allow(dead_code)]
 mod float;
 pub mod geometry;
+pub mod interop;
 mod lanes;
 mod math;
 mod point;
