@@ -77,7 +77,7 @@ pub mod eval;
 pub mod fit;
 mod float;
 pub mod geometry;
-#[cfg(any(feature = "approx", feature = "serde"))]
+#[cfg(any(feature = "approx", feature = "serde", feature = "kurbo"))]
 pub mod interop;
 mod lanes;
 mod math;

@@ -5,8 +5,12 @@
 //! - `serde` ([`serde`](mod@self::serde)): `Serialize`/`Deserialize` of curves and families as
 //!   `{"family": "alpha", "parameter": 0.25, "points": [[x, y], …]}`, validated like the
 //!   constructors.
+//! - `kurbo` ([`kurbo`](mod@self::kurbo)): kurbo's curve traits and `Shape` for 2D `f64`
+//!   curves, and `Curve::to_bezpath`.
 
 #[cfg(feature = "approx")]
 pub mod approx;
 #[cfg(feature = "serde")]
 pub mod serde;
+#[cfg(feature = "kurbo")]
+pub mod kurbo;
