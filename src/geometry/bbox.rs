@@ -2,7 +2,7 @@
 //! end points and the roots of the hodograph's coordinates ([`super::roots`]).
 
 use super::bezier::Bez;
-use super::roots::{roots, Bernstein};
+use super::roots::{for_each_root, Bernstein};
 use super::{FixedVec, GeoPoint, Vector};
 use crate::curve::Curve;
 
@@ -16,7 +16,10 @@ const SAME_ROOT: f64 = 64.0 * f64::EPSILON;
 
 /// Coordinate `k` of the hodograph, up to the factor `n`: `dᵢ = Vᵢ₊₁,ₖ − Vᵢ,ₖ` (each difference
 /// rounds once, so `|error| ≤ u·|dᵢ|`). `None` for a degree-0 polygon.
-pub(crate) fn hodograph_coord<V: Vector>(b: &Bez<V>, k: usize) -> Option<Bernstein> {
+pub(crate) fn hodograph_coord<V: Vector, const N: usize>(
+    b: &Bez<V>,
+    k: usize,
+) -> Option<Bernstein<N>> {
     let n = b.degree();
     if n == 0 {
         return None;
@@ -30,15 +33,22 @@ pub(crate) fn hodograph_coord<V: Vector>(b: &Bez<V>, k: usize) -> Option<Bernste
 
 /// The parameters in `(0, 1)` where coordinate `k`'s derivative vanishes (ascending; none for a
 /// constant coordinate).
-pub(crate) fn coord_extrema<V: Vector>(b: &Bez<V>, k: usize, mut f: impl FnMut(f64)) {
-    if let Some(h) = hodograph_coord(b, k) {
-        let r = roots(&h);
-        if !r.vanishes {
-            r.roots
-                .iter()
-                .filter(|&&t| t > 0.0 && t < 1.0)
-                .for_each(|&t| f(t));
-        }
+pub(crate) fn coord_extrema<V: Vector>(b: &Bez<V>, k: usize, f: impl FnMut(f64)) {
+    // Small arrays for low degrees (the hodograph has n coefficients).
+    if b.degree() <= 8 {
+        coord_extrema_in::<V, 8>(b, k, f)
+    } else {
+        coord_extrema_in::<V, 25>(b, k, f)
+    }
+}
+
+fn coord_extrema_in<V: Vector, const N: usize>(b: &Bez<V>, k: usize, mut f: impl FnMut(f64)) {
+    if let Some(h) = hodograph_coord::<V, N>(b, k) {
+        for_each_root(&h, |t| {
+            if t > 0.0 && t < 1.0 {
+                f(t)
+            }
+        });
     }
 }
 

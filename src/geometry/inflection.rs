@@ -13,7 +13,7 @@ pub const INFLECTION_CAPACITY: usize = 45;
 /// Differences of order `order` (1 or 2) of coordinate `k`: `Δᵒʳᵈᵉʳ Vᵢ,ₖ`, the Bernstein
 /// coefficients of `b′ₖ / n` (order 1) and `b″ₖ / (n(n − 1))` (order 2), with their rounding
 /// bound (one rounding of a value `≤ 2·max|V|`; for `Δ²` three, on values `≤ 4·max|V|`).
-fn differences(v: &[DVec2], k: usize, order: usize, scale: f64) -> Bernstein {
+fn differences<const N: usize>(v: &[DVec2], k: usize, order: usize, scale: f64) -> Bernstein<N> {
     let n = v.len() - 1;
     Bernstein::from_fn(n - order, |i| {
         let x = |j: usize| v[j].to_array()[k];
@@ -30,21 +30,30 @@ fn differences(v: &[DVec2], k: usize, order: usize, scale: f64) -> Bernstein {
 /// `x′y″ − y′x″` up to the positive factor `n²(n − 1)`: `Δx·Δ²y − Δy·Δ²x` as a Bernstein
 /// polynomial of degree `2n − 3` (its leading power-basis term cancels; the Bernstein form
 /// keeps degree `2n − 3`, which has the same roots). `None` below degree 2.
-pub(crate) fn curvature_numerator(b: &Bez<DVec2>) -> Option<Bernstein> {
+pub(crate) fn curvature_numerator<const N: usize>(b: &Bez<DVec2>) -> Option<Bernstein<N>> {
     if b.degree() < 2 {
         return None;
     }
     let v = b.points();
     let s = b.max_abs();
-    let (dx, dy) = (differences(v, 0, 1, s), differences(v, 1, 1, s));
-    let (ddx, ddy) = (differences(v, 0, 2, s), differences(v, 1, 2, s));
+    let (dx, dy) = (differences::<N>(v, 0, 1, s), differences::<N>(v, 1, 1, s));
+    let (ddx, ddy) = (differences::<N>(v, 0, 2, s), differences::<N>(v, 1, 2, s));
     Some(dx.mul(&ddy).add_scaled(&dy.mul(&ddx), -1.0))
 }
 
 /// The inflections of `b` in `(0, 1)`, ascending ([`Curve::inflections`]).
 pub(crate) fn inflections_bez(b: &Bez<DVec2>) -> FixedVec<f64, INFLECTION_CAPACITY> {
+    // 2n − 2 coefficients: small arrays for low degrees.
+    match b.degree() {
+        0..=5 => inflections_in::<8>(b),
+        6..=13 => inflections_in::<24>(b),
+        _ => inflections_in::<{ super::roots::MAX_COEFFS }>(b),
+    }
+}
+
+fn inflections_in<const N: usize>(b: &Bez<DVec2>) -> FixedVec<f64, INFLECTION_CAPACITY> {
     let mut out = FixedVec::new();
-    let Some(k) = curvature_numerator(b) else {
+    let Some(k) = curvature_numerator::<N>(b) else {
         return out;
     };
     let r = roots(&k);

@@ -6,7 +6,7 @@ use glam::DVec2;
 use super::bbox::coord_extrema;
 use super::bezier::Bez;
 use super::nearest::nearest_bez;
-use super::roots::{roots, Bernstein, U};
+use super::roots::{for_each_root, Bernstein, U};
 use super::{check_point, check_tol, FixedVec, Planar};
 use crate::curve::Curve;
 use crate::error::Error;
@@ -41,7 +41,7 @@ const SAME_WINDOW: f64 = 1.0 / (1u64 << 16) as f64;
 /// The signed distance to the line through `a` with direction `d`, times `|d|`:
 /// `d × (Vᵢ − a)` as a Bernstein polynomial of the curve's degree. Rounding: the differences,
 /// the direction, the two products and their difference, at most `5u·(|dₓ||wᵧ| + |dᵧ||wₓ|)`.
-fn line_distance(b: &Bez<DVec2>, a: DVec2, d: DVec2) -> Bernstein {
+fn line_distance<const N: usize>(b: &Bez<DVec2>, a: DVec2, d: DVec2) -> Bernstein<N> {
     let v = b.points();
     Bernstein::from_fn(b.degree(), |i| {
         let w = v[i] - a;
@@ -421,15 +421,18 @@ impl<P: Planar> Curve<P> {
             });
         }
         let bez = Bez::from_points(self.bezier_points());
-        let r = roots(&line_distance(&bez, a, d));
         let mut out = FixedVec::new();
-        if r.vanishes {
+        let mut push = |t| {
+            out.push(t);
+        };
+        let found = if bez.degree() <= 7 {
+            for_each_root(&line_distance::<8>(&bez, a, d), &mut push)
+        } else {
+            for_each_root(&line_distance::<25>(&bez, a, d), &mut push)
+        };
+        if !found {
             out.push(0.0);
             out.push(1.0);
-        } else {
-            for &t in r.roots.iter() {
-                out.push(t);
-            }
         }
         Ok(out)
     }

@@ -10,12 +10,12 @@ use crate::float::Float;
 
 /// `D(t) = |b(t) − q|²` as a Bernstein polynomial of degree `2n`: the sum over coordinates of
 /// the squares (products) of `bₖ(t) − qₖ` (coefficients `Vᵢ,ₖ − qₖ`, one rounding each).
-fn squared_distance<V: Vector>(b: &Bez<V>, q: V) -> Bernstein {
+fn squared_distance<V: Vector, const N: usize>(b: &Bez<V>, q: V) -> Bernstein<N> {
     let n = b.degree();
     let v = b.points();
-    let mut d = Bernstein::new(&[0.0], 0.0);
+    let mut d = Bernstein::<N>::new(&[0.0], 0.0);
     for k in 0..V::DIM {
-        let a = Bernstein::from_fn(n, |i| {
+        let a = Bernstein::<N>::from_fn(n, |i| {
             let x = v[i].coord(k) - q.coord(k);
             (x, U * x.abs())
         });
@@ -26,7 +26,7 @@ fn squared_distance<V: Vector>(b: &Bez<V>, q: V) -> Bernstein {
 }
 
 /// The branch and bound state: the best `(t, |b(t) − q|)` so far.
-struct Search<'a, V> {
+struct Search<'a, V, const N: usize> {
     b: &'a Bez<V>,
     q: V,
     tol: f64,
@@ -34,7 +34,7 @@ struct Search<'a, V> {
     visits: usize,
 }
 
-impl<V: Vector> Search<'_, V> {
+impl<V: Vector, const N: usize> Search<'_, V, N> {
     /// Measures the distance at `t` on the curve itself (not from `D`'s coefficients).
     fn candidate(&mut self, t: f64) {
         let d = (self.b.eval(t) - self.q).length();
@@ -45,7 +45,7 @@ impl<V: Vector> Search<'_, V> {
 
     /// `D ≥ minᵢ dᵢ − err` on the interval (convex hull); prune when that lower bound cannot
     /// beat the best distance by more than `tol`.
-    fn prunable(&self, dp: &Bernstein) -> bool {
+    fn prunable(&self, dp: &Bernstein<N>) -> bool {
         let lb = (dp.min_coeff() - dp.err()).max(0.0);
         Float::sqrt(lb) >= self.best.1 - self.tol
     }
@@ -77,7 +77,7 @@ impl<V: Vector> Search<'_, V> {
     }
 
     /// `dp` is `D` on `[lo, hi]`; the sign of `D′ ∝ (b − q)·b′` decides where its minimum is.
-    fn visit(&mut self, dp: &Bernstein, lo: f64, hi: f64) {
+    fn visit(&mut self, dp: &Bernstein<N>, lo: f64, hi: f64) {
         self.visits += 1;
         let f = dp.deriv();
         let mid = 0.5 * (lo + hi);
@@ -127,7 +127,16 @@ fn box_distance<V: Vector>(b: &Bez<V>, q: V) -> f64 {
 /// The global nearest point `(t, |b(t) − q|)` of `b` to `q` (finite), with the distance within
 /// `tol > 0` of the true minimum ([`Curve::nearest`]).
 pub(crate) fn nearest_bez<V: Vector>(b: &Bez<V>, q: V, tol: f64) -> (f64, f64) {
-    let mut s = Search {
+    // D has 2n + 1 coefficients: small arrays for low degrees.
+    match b.degree() {
+        0..=3 => nearest_in::<V, 8>(b, q, tol),
+        4..=7 => nearest_in::<V, 16>(b, q, tol),
+        _ => nearest_in::<V, { super::roots::MAX_COEFFS }>(b, q, tol),
+    }
+}
+
+fn nearest_in<V: Vector, const N: usize>(b: &Bez<V>, q: V, tol: f64) -> (f64, f64) {
+    let mut s = Search::<V, N> {
         b,
         q,
         tol,
@@ -135,7 +144,7 @@ pub(crate) fn nearest_bez<V: Vector>(b: &Bez<V>, q: V, tol: f64) -> (f64, f64) {
         visits: 0,
     };
     s.candidate(1.0);
-    let d = squared_distance(b, q);
+    let d = squared_distance::<V, N>(b, q);
     if !s.prunable(&d) {
         s.visit(&d, 0.0, 1.0);
     }

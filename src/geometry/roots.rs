@@ -54,10 +54,13 @@ pub(crate) const BUDGET: usize = 4096;
 /// A polynomial `p(t) = Σᵢ cᵢ Bᵢᵏ(t)` of degree `k ≤ 48` in Bernstein form, with a bound `err` on
 /// the absolute error of every coefficient (the exact polynomial has coefficients within `err`
 /// of `cᵢ`).
+///
+/// The capacity `N` (coefficients, `k < N ≤ 49`) is chosen by the caller from the degree, so
+/// that low degrees copy and subdivide small arrays.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Bernstein {
+pub(crate) struct Bernstein<const N: usize = MAX_COEFFS> {
     k: usize,
-    c: [f64; MAX_COEFFS],
+    c: [f64; N],
     err: f64,
 }
 
@@ -78,8 +81,8 @@ pub(crate) enum Class {
 
 /// `C(k, i)`, `i = 0..=k`, exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`).
 #[inline]
-fn binomials(k: usize) -> [f64; MAX_COEFFS] {
-    let mut b = [0.0; MAX_COEFFS];
+fn binomials<const N: usize>(k: usize) -> [f64; N] {
+    let mut b = [0.0; N];
     let mut c: u64 = 1;
     for (i, x) in b.iter_mut().enumerate().take(k + 1) {
         *x = c as f64;
@@ -109,12 +112,12 @@ fn gamma(m: usize) -> f64 {
     1.01 * m as f64 * U
 }
 
-impl Bernstein {
+impl<const N: usize> Bernstein<N> {
     /// The polynomial with coefficients `c` (`1 ≤ len ≤ 49`) and coefficient error bound `err`.
     #[inline]
     pub(crate) fn new(c: &[f64], err: f64) -> Self {
-        let len = c.len().clamp(1, MAX_COEFFS);
-        let mut a = [0.0; MAX_COEFFS];
+        let len = c.len().clamp(1, N);
+        let mut a = [0.0; N];
         a[..len.min(c.len())].copy_from_slice(&c[..len.min(c.len())]);
         Bernstein {
             k: len - 1,
@@ -126,8 +129,8 @@ impl Bernstein {
     /// The polynomial from a closure `i ↦ (cᵢ, error bound of cᵢ)`, `i = 0..=k`.
     #[inline]
     pub(crate) fn from_fn(k: usize, mut f: impl FnMut(usize) -> (f64, f64)) -> Self {
-        let k = k.min(MAX_COEFFS - 1);
-        let mut c = [0.0; MAX_COEFFS];
+        let k = k.min(N - 1);
+        let mut c = [0.0; N];
         let mut err: f64 = 0.0;
         for (i, x) in c.iter_mut().enumerate().take(k + 1) {
             let (v, e) = f(i);
@@ -223,10 +226,10 @@ impl Bernstein {
     pub(crate) fn deriv(&self) -> Self {
         let k = self.k;
         if k == 0 {
-            return Bernstein::new(&[0.0], 0.0);
+            return Self::new(&[0.0], 0.0);
         }
         let kf = k as f64;
-        let mut c = [0.0; MAX_COEFFS];
+        let mut c = [0.0; N];
         for (i, x) in c.iter_mut().enumerate().take(k) {
             *x = kf * (self.c[i + 1] - self.c[i]);
         }
@@ -243,11 +246,12 @@ impl Bernstein {
     /// The product `p·q` (degree `k + l ≤ 48`): `(pq)ₘ = Σ_{i+j=m} C(k,i)C(l,j)/C(k+l,m) pᵢ qⱼ`.
     /// The weights of each `m` are positive and sum to 1, so the error is at most
     /// `‖p‖·err_q + ‖q‖·err_p + err_p·err_q` plus `γ(k+l+4)·‖p‖·‖q‖` of rounding.
-    pub(crate) fn mul(&self, o: &Self) -> Self {
+    pub(crate) fn mul<const M: usize>(&self, o: &Bernstein<M>) -> Self {
         let (k, l) = (self.k, o.k);
-        let m = (k + l).min(MAX_COEFFS - 1);
-        let (bk, bl, bm) = (binomials(k), binomials(l), binomials(k + l));
-        let mut c = [0.0; MAX_COEFFS];
+        let m = (k + l).min(N - 1);
+        let (bk, bl, bm): ([f64; N], [f64; N], [f64; N]) =
+            (binomials(k), binomials(l), binomials(k + l));
+        let mut c = [0.0; N];
         for i in 0..=k {
             let a = self.c[i] * bk[i];
             for j in 0..=l.min(m - i) {
@@ -282,8 +286,8 @@ impl Bernstein {
     pub(crate) fn split_half(&self) -> (Self, Self) {
         let k = self.k;
         let mut w = self.c;
-        let mut left = [0.0; MAX_COEFFS];
-        let mut right = [0.0; MAX_COEFFS];
+        let mut left = [0.0; N];
+        let mut right = [0.0; N];
         left[0] = w[0];
         right[k] = w[k];
         for level in 1..=k {
@@ -305,7 +309,7 @@ impl Bernstein {
     fn deflate_start(&self) -> Self {
         let k = self.k;
         let kf = k as f64;
-        let mut c = [0.0; MAX_COEFFS];
+        let mut c = [0.0; N];
         for (i, x) in c.iter_mut().enumerate().take(k) {
             *x = self.c[i + 1] * (kf / (i + 1) as f64);
         }
@@ -322,7 +326,7 @@ impl Bernstein {
     fn deflate_end(&self) -> Self {
         let k = self.k;
         let kf = k as f64;
-        let mut c = [0.0; MAX_COEFFS];
+        let mut c = [0.0; N];
         for (i, x) in c.iter_mut().enumerate().take(k) {
             *x = self.c[i] * (kf / (k - i) as f64);
         }
@@ -431,7 +435,6 @@ impl Bernstein {
         }
         x
     }
-
 }
 
 /// The sign change of `f` in `[a, b]` (`f(a) < 0` when `neg_at_a`) by bisection, to adjacent
@@ -465,19 +468,22 @@ pub(crate) struct RootSet {
 }
 
 /// The collector of [`roots`]: isolated roots and merged clusters, in ascending order.
-struct Collector<'a> {
-    out: FixedVec<f64, MAX_COEFFS>,
+struct Collector<'a, F, const N: usize> {
+    out: F,
+    /// The last parameter passed to `out`.
+    last: f64,
     /// The whole polynomial on `[0, 1]`.
-    poly: &'a Bernstein,
+    poly: &'a Bernstein<N>,
     /// A pending cluster `(lo, hi, best t, |p(best t)|)`.
     cluster: Option<(f64, f64, f64, f64)>,
     visits: usize,
 }
 
-impl Collector<'_> {
+impl<F: FnMut(f64), const N: usize> Collector<'_, F, N> {
     fn push(&mut self, t: f64) {
-        if self.out.last() != Some(&t) {
-            self.out.push(t);
+        if self.last != t {
+            self.last = t;
+            (self.out)(t);
         }
     }
 
@@ -523,7 +529,7 @@ impl Collector<'_> {
     }
 
     /// Reports the cluster `[lo, hi]` of `p` (local parameter on `[0, 1]`).
-    fn cluster_of(&mut self, p: &Bernstein, lo: f64, hi: f64) {
+    fn cluster_of(&mut self, p: &Bernstein<N>, lo: f64, hi: f64) {
         let w = hi - lo;
         let k = p.degree();
         let mut best = (lo, p.coeffs()[0].abs());
@@ -544,10 +550,10 @@ impl Collector<'_> {
         self.cluster(lo, hi, best.0, best.1);
     }
 
-    fn visit(&mut self, input: &Bernstein, lo: f64, hi: f64) {
+    fn visit(&mut self, input: &Bernstein<N>, lo: f64, hi: f64) {
         self.visits += 1;
         // The deflated quotient, when there is one (no copy otherwise).
-        let mut quotient: Bernstein;
+        let mut quotient: Bernstein<N>;
         let mut p = input;
         // Roots at the ends (within rounding): report and divide out.
         let mut end_roots = 0;
@@ -597,25 +603,76 @@ impl Collector<'_> {
     }
 }
 
-/// Every root of `p` in `[0, 1]`, ascending (module docs: isolation, clusters, guarantee).
-pub(crate) fn roots(p: &Bernstein) -> RootSet {
+/// Calls `f` with every root of `p` in `[0, 1]`, ascending (module docs: isolation, clusters,
+/// guarantee); returns `false` (and calls nothing) when `p` vanishes.
+pub(crate) fn for_each_root<const N: usize>(p: &Bernstein<N>, mut f: impl FnMut(f64)) -> bool {
+    if p.classify() == Class::Flat {
+        return false;
+    }
+    if p.k <= 2 && p.coeffs().iter().all(|x| x.abs() > p.err) {
+        if let Some(done) = low_degree(p, &mut f) {
+            return done;
+        }
+    }
     let mut c = Collector {
-        out: FixedVec::new(),
+        out: f,
+        last: f64::NAN,
         poly: p,
         cluster: None,
         visits: 0,
     };
-    if p.classify() == Class::Flat {
-        return RootSet {
-            roots: c.out,
-            vanishes: true,
-        };
-    }
     c.visit(p, 0.0, 1.0);
     c.flush();
+    true
+}
+
+/// Degrees 1 and 2 with every coefficient certain (so no root at 0 or 1) in closed form, each
+/// root polished by one Newton step; `None` (use the general isolation) for a quadratic whose
+/// discriminant is within `10⁻⁸` of its scale (two roots too close for the formula).
+fn low_degree<const N: usize>(p: &Bernstein<N>, f: &mut impl FnMut(f64)) -> Option<bool> {
+    let c = p.coeffs();
+    if p.k == 0 {
+        return Some(true);
+    }
+    if p.k == 1 {
+        if (c[0] < 0.0) != (c[1] < 0.0) {
+            f(c[0] / (c[0] - c[1]));
+        }
+        return Some(true);
+    }
+    let (a, b, cc) = (c[0] - 2.0 * c[1] + c[2], 2.0 * (c[1] - c[0]), c[0]);
+    let disc = b * b - 4.0 * a * cc;
+    let scale = b * b + (4.0 * a * cc).abs();
+    if disc.abs() <= 1e-8 * scale {
+        return None;
+    }
+    if disc < 0.0 {
+        return Some(true);
+    }
+    let q = -0.5 * (b + b.signum() * crate::float::Float::sqrt(disc));
+    let (mut r1, mut r2) = (q / a, cc / q);
+    if r1 > r2 {
+        core::mem::swap(&mut r1, &mut r2);
+    }
+    for r in [r1, r2] {
+        if r > 0.0 && r < 1.0 {
+            let (v, d) = p.eval_with_deriv(r);
+            let x = r - v / d;
+            f(if x > 0.0 && x < 1.0 { x } else { r });
+        }
+    }
+    Some(true)
+}
+
+/// Every root of `p` in `[0, 1]`, ascending, as a list ([`for_each_root`]).
+pub(crate) fn roots<const N: usize>(p: &Bernstein<N>) -> RootSet {
+    let mut out = FixedVec::new();
+    let vanishes = !for_each_root(p, |t| {
+        out.push(t);
+    });
     RootSet {
-        roots: c.out,
-        vanishes: false,
+        roots: out,
+        vanishes,
     }
 }
 
@@ -625,9 +682,10 @@ mod tests {
 
     /// `Π (t − rᵢ)` in Bernstein form, as a product of exact linear factors.
     fn product(rs: &[f64]) -> Bernstein {
-        rs.iter().fold(Bernstein::new(&[1.0], 0.0), |p, &r| {
-            p.mul(&Bernstein::new(&[-r, 1.0 - r], 0.0))
-        })
+        rs.iter()
+            .fold(Bernstein::<MAX_COEFFS>::new(&[1.0], 0.0), |p, &r| {
+                p.mul(&Bernstein::<2>::new(&[-r, 1.0 - r], 0.0))
+            })
     }
 
     fn found(p: &Bernstein) -> Vec<f64> {
@@ -703,8 +761,8 @@ mod tests {
 
     #[test]
     fn vanishing_and_rootless() {
-        assert!(roots(&Bernstein::new(&[0.0, 0.0, 0.0], 0.0)).vanishes);
-        let r = roots(&Bernstein::new(&[1.0, -0.5, 1.0], 0.0));
+        assert!(roots(&Bernstein::<3>::new(&[0.0, 0.0, 0.0], 0.0)).vanishes);
+        let r = roots(&Bernstein::<3>::new(&[1.0, -0.5, 1.0], 0.0));
         assert!(!r.vanishes);
         assert!(r.roots.is_empty());
     }
