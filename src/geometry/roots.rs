@@ -209,9 +209,9 @@ impl<const N: usize> Bernstein<N> {
             let v = s / t;
             let (mut p, mut q) = (c[0], d(0));
             let mut tn = 1.0;
-            for i in 1..=k {
+            for (i, &ci) in c.iter().enumerate().skip(1) {
                 bk = bk * (k - i + 1) as u64 / i as u64;
-                p = p * v + c[i] * bk as f64;
+                p = p * v + ci * bk as f64;
                 if i < k {
                     bd = bd * (k - i) as u64 / i as u64;
                     q = q * v + d(i) * bd as f64;
