@@ -16,8 +16,8 @@ const SAME_ROOT: f64 = 64.0 * f64::EPSILON;
 
 /// Coordinate `k` of the hodograph, up to the factor `n`: `dᵢ = Vᵢ₊₁,ₖ − Vᵢ,ₖ` (each difference
 /// rounds once, so `|error| ≤ u·|dᵢ|`). `None` for a degree-0 polygon.
-pub(crate) fn hodograph_coord<V: Vector, const N: usize>(
-    b: &Bez<V>,
+pub(crate) fn hodograph_coord<V: Vector, const M: usize, const N: usize>(
+    b: &Bez<V, M>,
     k: usize,
 ) -> Option<Bernstein<N>> {
     let n = b.degree();
@@ -33,17 +33,25 @@ pub(crate) fn hodograph_coord<V: Vector, const N: usize>(
 
 /// The parameters in `(0, 1)` where coordinate `k`'s derivative vanishes (ascending; none for a
 /// constant coordinate).
-pub(crate) fn coord_extrema<V: Vector>(b: &Bez<V>, k: usize, f: impl FnMut(f64)) {
+pub(crate) fn coord_extrema<V: Vector, const M: usize>(
+    b: &Bez<V, M>,
+    k: usize,
+    f: impl FnMut(f64),
+) {
     // Small arrays for low degrees (the hodograph has n coefficients).
     if b.degree() <= 8 {
-        coord_extrema_in::<V, 8>(b, k, f)
+        coord_extrema_in::<V, M, 8>(b, k, f)
     } else {
-        coord_extrema_in::<V, 25>(b, k, f)
+        coord_extrema_in::<V, M, 25>(b, k, f)
     }
 }
 
-fn coord_extrema_in<V: Vector, const N: usize>(b: &Bez<V>, k: usize, mut f: impl FnMut(f64)) {
-    if let Some(h) = hodograph_coord::<V, N>(b, k) {
+fn coord_extrema_in<V: Vector, const M: usize, const N: usize>(
+    b: &Bez<V, M>,
+    k: usize,
+    mut f: impl FnMut(f64),
+) {
+    if let Some(h) = hodograph_coord::<V, M, N>(b, k) {
         for_each_root(&h, |t| {
             if t > 0.0 && t < 1.0 {
                 f(t)
@@ -113,7 +121,7 @@ impl<P: GeoPoint> Curve<P> {
     /// # Ok::<(), ballcurve::Error>(())
     /// ```
     pub fn extrema(&self) -> FixedVec<f64, EXTREMA_CAPACITY> {
-        let b = Bez::from_points(self.bezier_points());
+        let b: Bez<P::F64> = Bez::from_points(self.bezier_points());
         let mut out: FixedVec<f64, EXTREMA_CAPACITY> = FixedVec::new();
         for k in 0..P::DIM {
             coord_extrema(&b, k, |t| {

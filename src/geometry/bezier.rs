@@ -10,18 +10,30 @@ use crate::basis::MAX_POINTS;
 use crate::eval::{hodograph_into, horner_unchecked};
 
 /// A Bézier polygon of degree `n` (`n + 1` points, `0 ≤ n ≤ 24`) in `f64`.
+///
+/// The capacity `N` (points, `n < N`; default 25) lets an operation on low degrees subdivide
+/// small arrays ([`Bez::resized`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Bez<V> {
+pub(crate) struct Bez<V, const N: usize = MAX_POINTS> {
     n: usize,
-    v: [V; MAX_POINTS],
+    v: [V; N],
 }
 
-impl<V: Vector> Bez<V> {
+impl<V: Vector, const N: usize> Bez<V, N> {
+    /// The same polygon with capacity `M` (`degree < M`; extra points are dropped otherwise).
+    #[inline]
+    pub(crate) fn resized<const M: usize>(&self) -> Bez<V, M> {
+        let mut v = [V::ORIGIN; M];
+        let n = self.n.min(M - 1);
+        v[..=n].copy_from_slice(&self.v[..=n]);
+        Bez { n, v }
+    }
+
     /// The polygon of `points` (`1 ≤ len ≤ 25`), widened to `f64`.
     #[inline]
     pub(crate) fn from_points<P: GeoPoint<F64 = V>>(points: &[P]) -> Self {
-        let mut v = [V::ORIGIN; MAX_POINTS];
-        let n = points.len().clamp(1, MAX_POINTS) - 1;
+        let mut v = [V::ORIGIN; N];
+        let n = points.len().clamp(1, N) - 1;
         for (dst, src) in v.iter_mut().zip(points.iter()).take(n + 1) {
             *dst = src.to_f64v();
         }
@@ -31,8 +43,8 @@ impl<V: Vector> Bez<V> {
     /// The polygon of `f64` points (`1 ≤ len ≤ 25`).
     #[inline]
     pub(crate) fn new(points: &[V]) -> Self {
-        let mut v = [V::ORIGIN; MAX_POINTS];
-        let n = points.len().clamp(1, MAX_POINTS) - 1;
+        let mut v = [V::ORIGIN; N];
+        let n = points.len().clamp(1, N) - 1;
         v[..=n].copy_from_slice(&points[..=n]);
         Bez { n, v }
     }
@@ -71,7 +83,7 @@ impl<V: Vector> Bez<V> {
     /// zero polygon of degree 0.
     #[inline]
     pub(crate) fn hodograph(&self) -> Self {
-        let mut v = [V::ORIGIN; MAX_POINTS];
+        let mut v = [V::ORIGIN; N];
         if self.n == 0 {
             return Bez { n: 0, v };
         }
@@ -84,8 +96,8 @@ impl<V: Vector> Bez<V> {
     pub(crate) fn split(&self, t: f64) -> (Self, Self) {
         let n = self.n;
         let mut w = self.v;
-        let mut left = [V::ORIGIN; MAX_POINTS];
-        let mut right = [V::ORIGIN; MAX_POINTS];
+        let mut left = [V::ORIGIN; N];
+        let mut right = [V::ORIGIN; N];
         left[0] = w[0];
         right[n] = w[n];
         for level in 1..=n {
@@ -123,7 +135,7 @@ impl<V: Vector> Bez<V> {
     /// The same curve traversed backwards.
     #[inline]
     pub(crate) fn reversed(&self) -> Self {
-        let mut v = [V::ORIGIN; MAX_POINTS];
+        let mut v = [V::ORIGIN; N];
         for (dst, src) in v.iter_mut().zip(self.v[..=self.n].iter().rev()) {
             *dst = *src;
         }
@@ -163,8 +175,8 @@ impl<V: Vector> Bez<V> {
 
     /// Coordinate `k` of every control point: the scalar Bernstein coefficients of `bₖ(t)`.
     #[inline]
-    pub(crate) fn coord(&self, k: usize) -> ([f64; MAX_POINTS], usize) {
-        let mut c = [0.0; MAX_POINTS];
+    pub(crate) fn coord(&self, k: usize) -> ([f64; N], usize) {
+        let mut c = [0.0; N];
         for (dst, p) in c.iter_mut().zip(self.points()) {
             *dst = p.coord(k);
         }

@@ -31,6 +31,9 @@ const MAX_DEPTH: u32 = 160;
 const LEAF_LEVEL: f64 = 1.0 / (1u64 << 20) as f64;
 /// A pair of pieces with more leaves than this shares a piece of positive length (overlap).
 const LEAF_BUDGET: usize = 2048;
+/// At most this many pairs are visited per call (all pieces together): a bound on the work
+/// for pathological inputs (ordinary pairs of cubics visit a few dozen).
+const VISIT_BUDGET: usize = 1 << 18;
 /// Parameter window within which two solutions may be one (see [`Search::same`]).
 const SAME_WINDOW: f64 = 1.0 / (1u64 << 16) as f64;
 
@@ -61,7 +64,7 @@ fn line_distance<const N: usize>(b: &Bez<DVec2>, a: DVec2, d: DVec2) -> Bernstei
 type Hit = (f64, f64, f64);
 
 /// The split parameters of `b` into x- and y-monotone pieces: `0`, the extrema, `1`.
-fn monotone_cuts(b: &Bez<DVec2>) -> FixedVec<f64, 50> {
+fn monotone_cuts<const N: usize>(b: &Bez<DVec2, N>) -> FixedVec<f64, 50> {
     let mut cuts: FixedVec<f64, 50> = FixedVec::new();
     cuts.push(0.0);
     for k in 0..2 {
@@ -89,7 +92,7 @@ fn monotone_cuts(b: &Bez<DVec2>) -> FixedVec<f64, 50> {
 /// At most one intersection of the two pieces: every hodograph difference of one crosses every
 /// one of the other with the same strict sign. Then `p′ × r′` never vanishes, no chord of one
 /// is parallel to a chord of the other, and two intersection points would give a common chord.
-fn at_most_one(pa: &Bez<DVec2>, pb: &Bez<DVec2>) -> bool {
+fn at_most_one<const N: usize>(pa: &Bez<DVec2, N>, pb: &Bez<DVec2, N>) -> bool {
     let (va, vb) = (pa.points(), pb.points());
     let mut sign = 0.0;
     for wa in va.windows(2) {
@@ -112,26 +115,52 @@ fn at_most_one(pa: &Bez<DVec2>, pb: &Bez<DVec2>) -> bool {
     sign != 0.0
 }
 
+/// `pb` lies strictly outside the fat line of `pa` (the band around the chord of `pa` that holds
+/// its control polygon, hence the piece: convex hull) by more than `margin`: no intersection.
+fn fat_line_separates<const N: usize>(pa: &Bez<DVec2, N>, pb: &Bez<DVec2, N>, margin: f64) -> bool {
+    let (p0, d) = (pa.start(), pa.end() - pa.start());
+    let len = d.length();
+    if !(len > 0.0) {
+        return false;
+    }
+    let nrm = DVec2::new(-d.y, d.x) / len;
+    let (mut lo, mut hi) = (0.0f64, 0.0f64);
+    for &p in pa.points() {
+        let x = nrm.dot(p - p0);
+        lo = lo.min(x);
+        hi = hi.max(x);
+    }
+    let (mut blo, mut bhi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for &p in pb.points() {
+        let x = nrm.dot(p - p0);
+        blo = blo.min(x);
+        bhi = bhi.max(x);
+    }
+    blo > hi + margin || bhi < lo - margin
+}
+
 /// The search over pairs of pieces of `a` and `b` (equal for self-intersections).
-struct Search<'a> {
-    a: &'a Bez<DVec2>,
-    b: &'a Bez<DVec2>,
-    ha: Bez<DVec2>,
-    hb: Bez<DVec2>,
+struct Search<'a, const N: usize> {
+    a: &'a Bez<DVec2, N>,
+    b: &'a Bez<DVec2, N>,
+    ha: Bez<DVec2, N>,
+    hb: Bez<DVec2, N>,
     tol: f64,
     /// Rounding margin of the box test.
     margin: f64,
     /// Box size at which a pair is a leaf.
     leaf: f64,
     leaves: usize,
+    visits: usize,
     overlap: bool,
-    out: FixedVec<Hit, INTERSECTION_CAPACITY>,
+    /// The solutions `(t, u)` (their gaps are recomputed when needed: no second array).
+    out: FixedVec<(f64, f64), INTERSECTION_CAPACITY>,
 }
 
-impl<'a> Search<'a> {
-    fn new(a: &'a Bez<DVec2>, b: &'a Bez<DVec2>, tol: f64) -> Self {
+impl<'a, const N: usize> Search<'a, N> {
+    fn new(a: &'a Bez<DVec2, N>, b: &'a Bez<DVec2, N>, tol: f64) -> Self {
         let scale = a.max_abs().max(b.max_abs());
-        let diag = |c: &Bez<DVec2>| {
+        let diag = |c: &Bez<DVec2, N>| {
             let (lo, hi) = c.control_box();
             (hi - lo).length()
         };
@@ -146,6 +175,7 @@ impl<'a> Search<'a> {
             margin: 4.0 * deg * MAX_DEPTH as f64 * U * scale,
             leaf: (0.5 * tol).max(LEAF_LEVEL * size),
             leaves: 0,
+            visits: 0,
             overlap: false,
             out: FixedVec::new(),
         }
@@ -215,22 +245,19 @@ impl<'a> Search<'a> {
     }
 
     fn push(&mut self, x: Hit) {
-        let mut dup = None;
-        for (i, y) in self.out.iter().enumerate() {
-            if self.same(&x, y) {
-                dup = Some(i);
-                break;
-            }
-        }
+        let dup = self
+            .out
+            .iter()
+            .position(|y| self.same(&x, &(y.0, y.1, 0.0)));
         match dup {
             Some(i) => {
-                let y = &mut self.out.as_mut_slice()[i];
-                if x.2 < y.2 {
-                    *y = x;
+                let y = self.out[i];
+                if x.2 < self.gap(y.0, y.1) {
+                    self.out.as_mut_slice()[i] = (x.0, x.1);
                 }
             }
             None => {
-                self.out.push(x);
+                self.out.push((x.0, x.1));
             }
         }
     }
@@ -238,18 +265,22 @@ impl<'a> Search<'a> {
     /// Subdivision of the pair `pa` (parameters `ta` of `a`) × `pb` (`tb` of `b`).
     fn visit(
         &mut self,
-        pa: &Bez<DVec2>,
+        pa: &Bez<DVec2, N>,
         ta: (f64, f64),
-        pb: &Bez<DVec2>,
+        pb: &Bez<DVec2, N>,
         tb: (f64, f64),
         depth: u32,
     ) {
-        if self.overlap {
+        self.visits += 1;
+        if self.overlap || self.visits > VISIT_BUDGET {
             return;
         }
         let ((alo, ahi), (blo, bhi)) = (pa.control_box(), pb.control_box());
         let m = self.margin;
         if alo.x > bhi.x + m || blo.x > ahi.x + m || alo.y > bhi.y + m || blo.y > ahi.y + m {
+            return;
+        }
+        if fat_line_separates(pa, pb, m) || fat_line_separates(pb, pa, m) {
             return;
         }
         let (sa, sb) = ((ahi - alo).length(), (bhi - blo).length());
@@ -291,7 +322,8 @@ impl<'a> Search<'a> {
     /// length: its end points are end points of the pieces lying on the other piece (within
     /// `tol`); those are the solutions reported.
     fn overlap_ends(&mut self, ta: (f64, f64), tb: (f64, f64)) {
-        let (pa, pb) = (self.a.subsegment(ta.0, ta.1), self.b.subsegment(tb.0, tb.1));
+        let pa: Bez<DVec2> = self.a.subsegment(ta.0, ta.1).resized();
+        let pb: Bez<DVec2> = self.b.subsegment(tb.0, tb.1).resized();
         for (s, t) in [(0.0, ta.0), (1.0, ta.1)] {
             let (v, d) = nearest_bez(&pb, pa.eval(s), 0.25 * self.tol);
             if d <= self.tol {
@@ -308,6 +340,14 @@ impl<'a> Search<'a> {
 
     /// One pair of pieces: subdivision, or its overlap's end points.
     fn pieces(&mut self, ta: (f64, f64), tb: (f64, f64)) {
+        // A monotone piece's box is spanned by its end points: a cheap first test.
+        let (a0, a1) = (self.a.eval(ta.0), self.a.eval(ta.1));
+        let (b0, b1) = (self.b.eval(tb.0), self.b.eval(tb.1));
+        let m = self.margin;
+        let (alo, ahi, blo, bhi) = (a0.min(a1), a0.max(a1), b0.min(b1), b0.max(b1));
+        if alo.x > bhi.x + m || blo.x > ahi.x + m || alo.y > bhi.y + m || blo.y > ahi.y + m {
+            return;
+        }
         let (pa, pb) = (self.a.subsegment(ta.0, ta.1), self.b.subsegment(tb.0, tb.1));
         let before = self.out.len();
         self.leaves = 0;
@@ -324,11 +364,7 @@ impl<'a> Search<'a> {
         self.out
             .as_mut_slice()
             .sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)));
-        let mut r = FixedVec::new();
-        for x in self.out.iter() {
-            r.push((x.0, x.1));
-        }
-        r
+        self.out
     }
 }
 
@@ -336,6 +372,19 @@ impl<'a> Search<'a> {
 pub(crate) fn intersect_bez(
     a: &Bez<DVec2>,
     b: &Bez<DVec2>,
+    tol: f64,
+) -> FixedVec<(f64, f64), INTERSECTION_CAPACITY> {
+    // Small polygons for low degrees.
+    if a.degree().max(b.degree()) <= 7 {
+        intersect_in::<8>(&a.resized(), &b.resized(), tol)
+    } else {
+        intersect_in(a, b, tol)
+    }
+}
+
+fn intersect_in<const N: usize>(
+    a: &Bez<DVec2, N>,
+    b: &Bez<DVec2, N>,
     tol: f64,
 ) -> FixedVec<(f64, f64), INTERSECTION_CAPACITY> {
     let (ca, cb) = (monotone_cuts(a), monotone_cuts(b));
@@ -351,6 +400,17 @@ pub(crate) fn intersect_bez(
 /// Every self-intersection of `a` ([`Curve::self_intersections`]).
 pub(crate) fn self_intersections_bez(
     a: &Bez<DVec2>,
+    tol: f64,
+) -> FixedVec<(f64, f64), SELF_INTERSECTION_CAPACITY> {
+    if a.degree() <= 7 {
+        self_intersections_in::<8>(&a.resized(), tol)
+    } else {
+        self_intersections_in(a, tol)
+    }
+}
+
+fn self_intersections_in<const N: usize>(
+    a: &Bez<DVec2, N>,
     tol: f64,
 ) -> FixedVec<(f64, f64), SELF_INTERSECTION_CAPACITY> {
     let cuts = monotone_cuts(a);
@@ -441,8 +501,9 @@ impl<P: Planar> Curve<P> {
     /// families and degrees), sorted by `t`, then `u`.
     ///
     /// **Method**: each curve is cut at its extrema ([`extrema`](Self::extrema)) into x- and
-    /// y-monotone pieces; each pair of pieces whose control boxes meet is subdivided (the
-    /// larger piece halved, de Casteljau) until the pair provably has at most one intersection
+    /// y-monotone pieces; each pair of pieces whose control boxes meet and neither of which
+    /// lies outside the other's fat line (the band around its chord holding its control
+    /// polygon) is subdivided (the larger piece halved, de Casteljau) until the pair provably has at most one intersection
     /// (every pair of hodograph edges crosses with one strict sign) and Newton's method on
     /// `p(t) − r(u) = 0` converges inside it, or until both boxes are below
     /// `max(tol/2, 2⁻²⁰·size)` (a tangential or clustered leaf: Newton from its middle).
@@ -458,6 +519,10 @@ impl<P: Planar> Curve<P> {
     /// the other) have infinitely many intersections; for each pair of monotone pieces that
     /// overlap, the result holds the end points of the overlap — the pairs `(t, u)` where an
     /// end point of one piece lies on the other within `tol` — instead of the points between.
+    ///
+    /// **Work bound**: at most `2¹⁸` pairs of sub-pieces are examined per call; only
+    /// pathological inputs (e.g. degree-24 curves wound into each other at extreme
+    /// coordinates) reach it, and then the intersections found so far are returned.
     ///
     /// Errors: [`Error::Range`] for a `tol` that is not finite and `> 0`.
     ///
