@@ -120,7 +120,7 @@ fn at_most_one<const N: usize>(pa: &Bez<DVec2, N>, pb: &Bez<DVec2, N>) -> bool {
 fn fat_line_separates<const N: usize>(pa: &Bez<DVec2, N>, pb: &Bez<DVec2, N>, margin: f64) -> bool {
     let (p0, d) = (pa.start(), pa.end() - pa.start());
     let len = d.length();
-    if !(len > 0.0) {
+    if len.is_nan() || len <= 0.0 {
         return false;
     }
     let nrm = DVec2::new(-d.y, d.x) / len;
