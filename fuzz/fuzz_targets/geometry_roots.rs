@@ -8,7 +8,7 @@
 #![no_main]
 
 use ballcurve::glam::{DVec2, DVec3, Vec2};
-use ballcurve::{Curve, Point};
+use ballcurve::{Curve, Point, Scalar};
 use ballcurve_fuzz::{check_error, family_in_range, points_in_range, Input};
 use libfuzzer_sys::fuzz_target;
 

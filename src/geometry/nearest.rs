@@ -145,6 +145,13 @@ fn nearest_in<V: Vector, const N: usize>(b: &Bez<V>, q: V, tol: f64) -> (f64, f6
     };
     s.candidate(1.0);
     let d = squared_distance::<V, N>(b, q);
+    // A first interior candidate where D's control polygon is lowest (the Bernstein
+    // coefficient dᵢ sits over t = i/2n): a good best distance early prunes more.
+    let c = d.coeffs();
+    let i = (0..c.len()).fold(0, |m, i| if c[i] < c[m] { i } else { m });
+    if i > 0 && i < d.degree() {
+        s.candidate(i as f64 / d.degree() as f64);
+    }
     if !s.prunable(&d) {
         s.visit(&d, 0.0, 1.0);
     }
