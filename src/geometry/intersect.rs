@@ -31,6 +31,9 @@ const MAX_DEPTH: u32 = 160;
 const LEAF_LEVEL: f64 = 1.0 / (1u64 << 20) as f64;
 /// A pair of pieces with more leaves than this shares a piece of positive length (overlap).
 const LEAF_BUDGET: usize = 2048;
+/// A tolerance below `256·(n + m + 2)·u·max|coordinate|` is raised to it (the rounding of
+/// evaluating the curves: no smaller gap can be told from zero).
+const ROUNDING_FLOOR: f64 = 256.0;
 /// At most this many pairs are visited per call (all pieces together): a bound on the work
 /// for pathological inputs (ordinary pairs of cubics visit a few dozen).
 const VISIT_BUDGET: usize = 1 << 18;
@@ -166,6 +169,8 @@ impl<'a, const N: usize> Search<'a, N> {
         };
         let size = diag(a).max(diag(b));
         let deg = (a.degree() + b.degree() + 2) as f64;
+        // No gap below the rounding of the coordinates can be measured: the floor.
+        let tol = tol.max(ROUNDING_FLOOR * deg * U * scale);
         Search {
             a,
             b,
@@ -509,7 +514,9 @@ impl<P: Planar> Curve<P> {
     /// `max(tol/2, 2⁻²⁰·size)` (a tangential or clustered leaf: Newton from its middle).
     ///
     /// **Guarantees** (`tol` a distance in the units of the points, finite and `> 0`): every
-    /// returned pair satisfies `|p(t) − r(u)| ≤ tol`, measured. Pruning uses only the convex
+    /// returned pair satisfies `|p(t) − r(u)| ≤ tol`, measured. A `tol` below the rounding
+    /// floor `256·(n + m + 2)·2⁻⁵³·max|coordinate|` (`≈ 2e−11` for cubics with coordinates
+    /// ≤ 100) is raised to that floor, since no smaller gap can be told from zero. Pruning uses only the convex
     /// hull property (with a rounding margin), so every transversal intersection is found, to
     /// Newton's accuracy (ulps); solutions within `2⁻¹⁶` in both parameters with a gap `≤ tol`
     /// all along between them are one (a tangency's cluster comes out once, at the best point).

@@ -2,10 +2,12 @@
 //! subdivision with the variation-diminishing sign test, and a safeguarded Newton refinement.
 //!
 //! Every geometry operation that needs the zeros of a polynomial (extrema: a hodograph
-//! coordinate; inflections: `x′y″ − y′x″`; nearest point: `(p − q)·p′`; line crossings: the
-//! signed distance) builds a [`Bernstein`] polynomial — products, sums, derivatives are exact
-//! in form, and each carries a **running bound `err` on the absolute error of its
-//! coefficients** — and calls [`roots`].
+//! coordinate; inflections: `x′y″ − y′x″`; nearest point: the derivative of `|p − q|²`,
+//! `2(p − q)·p′`; line crossings: the signed distance) builds a [`Bernstein`] polynomial —
+//! products, sums, derivatives are exact in form, and each carries a **running bound `err` on
+//! the absolute error of its coefficients** — and calls [`for_each_root`] (or [`roots`]), or,
+//! for the nearest point, walks its own branch and bound over the same primitives
+//! ([`Bernstein::classify`], [`Bernstein::split_half`], [`Bernstein::refine_root`]).
 //!
 //! **Isolation** (Lane–Riesenfeld subdivision): `p(t) = Σ cᵢ Bᵢᵏ(t)` on an interval lies in the
 //! convex hull of its coefficients, and has at most as many roots in the open interval as the
@@ -21,19 +23,22 @@
 //! - otherwise halved (de Casteljau at ½), down to a width of `2⁻⁴⁴`, below which it is a
 //!   cluster too.
 //!
-//! A coefficient `c₀` (or `cₖ`) within `err` of 0 at an end of an interval, with all the others
-//! clearly nonzero (beyond `(k + 1)·err`), is a simple root at that end within rounding: it is reported and divided out
-//! (`p = t·q`, *deflation*), so simple roots at `0`, `1` and the split points cost nothing
-//! extra (a multiple root there has `c₁` uncertain too and is found as a cluster). Adjacent clusters merge; each cluster
-//! reports one parameter, the point of smallest `|p|` among its ends, its middle and the root
-//! of `p′` in it (a double root is found as the simple root of `p′`).
+//! Degrees 1 and 2 with every coefficient certain and (for 2) well-separated roots are solved
+//! in closed form (then one Newton step). A coefficient `c₀` (or `cₖ`) within `err` of 0 at an
+//! end of an interval, with all the others clearly nonzero (beyond `(k + 1)·err`), is a simple
+//! root at that end within rounding: it is reported and divided out (`p = t·q`, *deflation*),
+//! so simple roots at `0`, `1` and the split points cost nothing extra (a multiple root there
+//! has `c₁` uncertain too and is found as a cluster). Adjacent clusters merge; a cluster
+//! reports the root of `p′` in it when `p′` changes sign across it (a double root is a simple
+//! root of `p′`), else a sign change of `p` (odd multiplicity), else the point of smallest `|p|`
+//! among its ends and middles.
 //!
-//! **Guarantee**: every root of the exact polynomial in `[0, 1]` lies in a discarded-free part,
-//! so it is reported — as an isolated root (refined to a few ulps), or inside a cluster whose
-//! reported parameter is within the cluster's width of it (a cluster is where `|p|` is below the
-//! rounding bound `err`: roots closer together than that are not distinguishable from the
-//! coefficients and come out once). A polynomial with every coefficient within `err` of 0
-//! *vanishes* ([`RootSet::vanishes`]); no roots are listed for it.
+//! **Guarantee**: every root of the exact polynomial in `[0, 1]` lies in a part that is not
+//! discarded, so it is reported — as an isolated root (refined to a few ulps), or inside a
+//! cluster whose reported parameter is within the cluster's width of it (a cluster is where
+//! `|p|` is below the rounding bound `err`: roots closer together than that are not
+//! distinguishable from the coefficients and come out once). A polynomial with every
+//! coefficient within `err` of 0 *vanishes*: no roots are listed for it.
 
 use super::fixed::FixedVec;
 
