@@ -182,6 +182,55 @@ fn exact_line_crossings_of_sextics() {
     assert!(total > 20, "the cases have crossings to compare ({total})");
 }
 
+#[test]
+fn exact_crossings_of_sextics_with_a_segment_curve() {
+    // intersect() against a degree-1 curve along a line: its t are the exact roots of the
+    // signed distance (Sturm isolation), its u the exact projection (p(t) − A)·D / |D|².
+    let mut rng = Rng(17);
+    let mut total = 0;
+    for f in sextic_families() {
+        for _ in 0..4 {
+            let (c, xy) = exact_case(f, &mut rng);
+            let a = DVec2::new(
+                rng.uniform(-4.0, 4.0).round(),
+                rng.uniform(-4.0, 4.0).round(),
+            );
+            let d = DVec2::new(
+                rng.uniform(1.0, 5.0).round(),
+                rng.uniform(-5.0, 5.0).round(),
+            );
+            let (a0, a1) = (a - 16.0 * d, a + 16.0 * d); // covers the curve's box
+            let seg = Curve::bezier(&[a0, a1]).unwrap();
+            let (ax, ay, dx, dy) = (f64_to_q(a.x), f64_to_q(a.y), f64_to_q(d.x), f64_to_q(d.y));
+            let dist = &(&xy[1] - &Poly::constant(ay)).scale(&dx)
+                - &(&xy[0] - &Poly::constant(ax)).scale(&dy);
+            let exact: Vec<Root> = roots01(&dist).into_iter().filter(|r| r.odd).collect();
+            total += exact.len();
+            let tu = c.intersect(&seg, 1e-10).unwrap();
+            let ts: Vec<f64> = tu.iter().map(|x| x.0).collect();
+            assert_roots(
+                &ts,
+                &exact,
+                1e-12,
+                &format!("segment {f:?} {:?}", c.points()),
+            );
+            let (a0x, a0y) = (f64_to_q(a0.x), f64_to_q(a0.y));
+            let (ex, ey) = (f64_to_q(a1.x - a0.x), f64_to_q(a1.y - a0.y));
+            let len2 = &ex * &ex + &ey * &ey;
+            for (&(_, u), r) in tu.iter().zip(&exact) {
+                let t = r.mid();
+                let proj = ((xy[0].eval(&t) - &a0x) * &ex + (xy[1].eval(&t) - &a0y) * &ey) / &len2;
+                assert!(
+                    (f64_to_q(u) - &proj).abs() <= f64_to_q(1e-12),
+                    "u {u} vs {}",
+                    q_to_f64(&proj)
+                );
+            }
+        }
+    }
+    assert!(total > 10, "the cases have crossings ({total})");
+}
+
 // ------------------------------------------------------------------------------------------
 // Properties over every family and degree
 // ------------------------------------------------------------------------------------------
