@@ -117,6 +117,78 @@ fn gamma(m: usize) -> f64 {
     1.01 * m as f64 * U
 }
 
+/// A polynomial prepared for repeated evaluation of value and derivative (Newton): the
+/// coefficients times their binomials, `aᵢ = C(k, i)·cᵢ` and `bᵢ = C(k − 1, i)·(cᵢ₊₁ − cᵢ)`, so
+/// that each evaluation is two Volk–Schumaker Horner passes without divisions:
+/// `p = sᵏ Σ aᵢ (t/s)ⁱ`, `p′ = k sᵏ⁻¹ Σ bᵢ (t/s)ⁱ` for `t ≤ ½` (in `s/t` and powers of `t`
+/// above).
+struct Scaled<const N: usize> {
+    k: usize,
+    a: [f64; N],
+    b: [f64; N],
+}
+
+impl<const N: usize> Scaled<N> {
+    fn new(p: &Bernstein<N>) -> Self {
+        let k = p.k;
+        let (bk, bd): ([f64; N], [f64; N]) = (binomials(k), binomials(k.saturating_sub(1)));
+        let (mut a, mut b) = ([0.0; N], [0.0; N]);
+        for i in 0..=k {
+            a[i] = bk[i] * p.c[i];
+            if i < k {
+                b[i] = bd[i] * (p.c[i + 1] - p.c[i]);
+            }
+        }
+        Scaled { k, a, b }
+    }
+
+    fn eval(&self, t: f64) -> (f64, f64) {
+        let k = self.k;
+        if k == 0 {
+            return (self.a[0], 0.0);
+        }
+        let s = 1.0 - t;
+        let (a, b) = (&self.a[..=k], &self.b[..k]);
+        if t <= 0.5 {
+            let u = t / s;
+            let (mut p, mut q) = (a[k], b[k - 1]);
+            for &x in a[..k].iter().rev() {
+                p = p * u + x;
+            }
+            for &x in b[..k - 1].iter().rev() {
+                q = q * u + x;
+            }
+            let sk1 = powi(s, k - 1);
+            (p * sk1 * s, k as f64 * q * sk1)
+        } else {
+            let v = s / t;
+            let (mut p, mut q) = (a[0], b[0]);
+            for &x in &a[1..] {
+                p = p * v + x;
+            }
+            for &x in &b[1..] {
+                q = q * v + x;
+            }
+            let tk1 = powi(t, k - 1);
+            (p * tk1 * t, k as f64 * q * tk1)
+        }
+    }
+}
+
+/// `xⁿ` by repeated squaring.
+#[inline]
+fn powi(mut x: f64, mut n: usize) -> f64 {
+    let mut r = 1.0;
+    while n > 0 {
+        if n & 1 == 1 {
+            r *= x;
+        }
+        x *= x;
+        n >>= 1;
+    }
+    r
+}
+
 impl<const N: usize> Bernstein<N> {
     /// The polynomial with coefficients `c` (`1 ≤ len ≤ 49`) and coefficient error bound `err`.
     #[inline]
@@ -183,48 +255,9 @@ impl<const N: usize> Bernstein<N> {
         crate::eval::horner_unchecked(self.coeffs(), t)
     }
 
-    /// `(p(t), p′(t))`, `t ∈ [0, 1]`, by two Volk–Schumaker Horner passes (`p` on the
-    /// coefficients, `p′` on their differences), in `O(k)` without copying.
+    /// `(p(t), p′(t))`, `t ∈ [0, 1]` ([`Scaled`]).
     pub(crate) fn eval_with_deriv(&self, t: f64) -> (f64, f64) {
-        let k = self.k;
-        let c = &self.c[..=k];
-        if k == 0 {
-            return (c[0], 0.0);
-        }
-        let s = 1.0 - t;
-        let d = |i: usize| c[i + 1] - c[i];
-        // Binomials C(k, i) and C(k − 1, i), updated incrementally (exact integers).
-        let (mut bk, mut bd): (u64, u64) = (1, 1);
-        if t <= 0.5 {
-            let u = t / s;
-            let (mut p, mut q) = (c[k], d(k - 1));
-            let mut sn = 1.0;
-            for i in (0..k).rev() {
-                bk = bk * (i as u64 + 1) / (k - i) as u64;
-                p = p * u + c[i] * bk as f64;
-                if i < k - 1 {
-                    bd = bd * (i as u64 + 1) / (k - 1 - i) as u64;
-                    q = q * u + d(i) * bd as f64;
-                }
-                sn *= s;
-            }
-            // sn = s^k; p′ carries s^(k−1) = s^k / s (s ≥ ½ here).
-            (p * sn, k as f64 * q * (sn / s))
-        } else {
-            let v = s / t;
-            let (mut p, mut q) = (c[0], d(0));
-            let mut tn = 1.0;
-            for (i, &ci) in c.iter().enumerate().skip(1) {
-                bk = bk * (k - i + 1) as u64 / i as u64;
-                p = p * v + ci * bk as f64;
-                if i < k {
-                    bd = bd * (k - i) as u64 / i as u64;
-                    q = q * v + d(i) * bd as f64;
-                }
-                tn *= t;
-            }
-            (p * tn, k as f64 * q * (tn / t))
-        }
+        Scaled::new(self).eval(t)
     }
 
     /// The derivative `p′ = k Σ (cᵢ₊₁ − cᵢ) Bᵢᵏ⁻¹` (degree `k − 1`; the zero constant for `k = 0`).
@@ -386,8 +419,8 @@ impl<const N: usize> Bernstein<N> {
     }
 
     /// The root in `(0, 1)` of a polynomial with `c₀` and `cₖ` of certain opposite signs
-    /// ([`Class::OneRoot`]): Newton's method from the crossing of the chord `c₀ → cₖ` (for
-    /// `k = 2` from the closed form, so that one step polishes it),
+    /// ([`Class::OneRoot`]): Newton's method from the zero crossing of the control polygon
+    /// (for `k = 2` from the closed form, so that one step polishes it),
     /// safeguarded by the bracket (a step outside it, or one not at most half the previous
     /// step, is replaced by bisection), until `|p|` is below its rounding bound (then one last
     /// step) or the step or the bracket is below a few ulps of `t`.
@@ -399,8 +432,14 @@ impl<const N: usize> Bernstein<N> {
         let mut x = if k == 2 {
             quadratic_root(c0, self.c[1], ck)
         } else {
-            c0 / (c0 - ck)
+            // Where the control polygon crosses zero (its one sign change).
+            let c = self.coeffs();
+            let j = (0..k)
+                .find(|&j| (c[j] < 0.0) != (c[j + 1] < 0.0))
+                .unwrap_or(0);
+            (j as f64 + c[j] / (c[j] - c[j + 1])) / k as f64
         };
+        let prepared = Scaled::new(self);
         if !(x > 0.0 && x < 1.0) {
             x = 0.5;
         }
@@ -409,7 +448,7 @@ impl<const N: usize> Bernstein<N> {
         let noise = gamma(4 * (k + 1)) * self.max_abs();
         let mut prev_step = f64::INFINITY;
         for _ in 0..128 {
-            let (f, df) = self.eval_with_deriv(x);
+            let (f, df) = prepared.eval(x);
             if f.abs() <= noise {
                 // One more Newton step from a root within rounding, if it stays in the bracket.
                 let nx = x - f / df;
