@@ -63,7 +63,7 @@ fn coord_extrema_in<V: Vector, const M: usize, const N: usize>(
 /// The tight box `(min, max)` of `b` over `[0, 1]`. Per coordinate: the end points, and — only
 /// when the control polygon reaches beyond them (else the convex hull property already proves
 /// the end points extreme) — the coordinate at the roots of its derivative.
-pub(crate) fn bounding_box_bez<V: Vector>(b: &Bez<V>) -> (V, V) {
+pub(crate) fn bounding_box_bez<V: Vector, const N: usize>(b: &Bez<V, N>) -> (V, V) {
     let (clo, chi) = b.control_box();
     let (s, e) = (b.start(), b.end());
     let (mut lo, mut hi) = (s.min_v(e), s.max_v(e));
@@ -103,7 +103,13 @@ impl<P: GeoPoint> Curve<P> {
     /// # Ok::<(), ballcurve::Error>(())
     /// ```
     pub fn bounding_box(&self) -> [P; 2] {
-        let (lo, hi) = bounding_box_bez(&Bez::from_points(self.bezier_points()));
+        let v = self.bezier_points();
+        // Small polygons for low degrees.
+        let (lo, hi) = if v.len() <= 8 {
+            bounding_box_bez(&Bez::<P::F64, 8>::from_points(v))
+        } else {
+            bounding_box_bez(&Bez::<P::F64>::from_points(v))
+        };
         [P::from_f64v(lo), P::from_f64v(hi)]
     }
 

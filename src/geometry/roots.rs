@@ -84,14 +84,15 @@ pub(crate) enum Class {
     Unknown,
 }
 
-/// `C(k, i)`, `i = 0..=k`, exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`).
+/// `C(k, i)`, `i = 0..=k`, exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`; each step
+/// `C(k, i + 1) = C(k, i)·(k − i)/(i + 1)` is an exact product and an exact division).
 #[inline]
 fn binomials<const N: usize>(k: usize) -> [f64; N] {
     let mut b = [0.0; N];
-    let mut c: u64 = 1;
+    let mut c = 1.0;
     for (i, x) in b.iter_mut().enumerate().take(k + 1) {
-        *x = c as f64;
-        c = c * (k - i) as u64 / (i as u64 + 1);
+        *x = c;
+        c = c * (k - i) as f64 / (i + 1) as f64;
     }
     b
 }
@@ -253,11 +254,6 @@ impl<const N: usize> Bernstein<N> {
     #[inline]
     pub(crate) fn eval(&self, t: f64) -> f64 {
         crate::eval::horner_unchecked(self.coeffs(), t)
-    }
-
-    /// `(p(t), p′(t))`, `t ∈ [0, 1]` ([`Scaled`]).
-    pub(crate) fn eval_with_deriv(&self, t: f64) -> (f64, f64) {
-        Scaled::new(self).eval(t)
     }
 
     /// The derivative `p′ = k Σ (cᵢ₊₁ − cᵢ) Bᵢᵏ⁻¹` (degree `k − 1`; the zero constant for `k = 0`).
@@ -700,7 +696,7 @@ fn low_degree<const N: usize>(p: &Bernstein<N>, f: &mut impl FnMut(f64)) -> Opti
     }
     for r in [r1, r2] {
         if r > 0.0 && r < 1.0 {
-            let (v, d) = p.eval_with_deriv(r);
+            let (v, d) = ((a * r + b) * r + cc, 2.0 * a * r + b);
             let x = r - v / d;
             f(if x > 0.0 && x < 1.0 { x } else { r });
         }
