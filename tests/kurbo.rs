@@ -48,7 +48,7 @@ proptest! {
             prop_assert!(ParamCurve::eval(&sa, s).distance(sb.eval(s)) <= 1e-10);
         }
         // ParamCurveDeriv: kurbo's derivative is a QuadBez.
-        let (da, db) = (c.deriv(), k.deriv());
+        let (da, db) = (ParamCurveDeriv::deriv(&c), k.deriv());
         prop_assert!(ParamCurve::eval(&da, t).distance(db.eval(t)) <= 1e-9);
         // ParamCurveArea
         prop_assert!(close(ParamCurveArea::signed_area(&c), k.signed_area(), 1e-12));

@@ -364,7 +364,7 @@ fn rounding_level<V: Vector>(g: &Bez<V>, h: f64) -> f64 {
 /// The hodograph polygon of `p` on `[0, 1]`.
 #[inline]
 fn hodograph<P: GeoPoint>(c: &Curve<P>) -> Bez<P::F64> {
-    Bez::from_points(c.bezier_points()).hodograph()
+    Bez::<_>::from_points(c.bezier_points()).hodograph()
 }
 
 fn check_t(name: &'static str, t: f64) -> Result<f64, Error> {

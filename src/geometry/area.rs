@@ -61,6 +61,6 @@ impl<P: Planar> Curve<P> {
     /// # Ok::<(), ballcurve::Error>(())
     /// ```
     pub fn signed_area(&self) -> f64 {
-        signed_area_of(&Bez::from_points(self.bezier_points()))
+        signed_area_of(&Bez::<_>::from_points(self.bezier_points()))
     }
 }

@@ -2,7 +2,7 @@
 //! end points and the roots of the hodograph's coordinates ([`super::roots`]).
 
 use super::bezier::Bez;
-use super::roots::{roots, Bernstein};
+use super::roots::{for_each_root, Bernstein};
 use super::{FixedVec, GeoPoint, Vector};
 use crate::curve::Curve;
 
@@ -16,7 +16,10 @@ const SAME_ROOT: f64 = 64.0 * f64::EPSILON;
 
 /// Coordinate `k` of the hodograph, up to the factor `n`: `dᵢ = Vᵢ₊₁,ₖ − Vᵢ,ₖ` (each difference
 /// rounds once, so `|error| ≤ u·|dᵢ|`). `None` for a degree-0 polygon.
-pub(crate) fn hodograph_coord<V: Vector>(b: &Bez<V>, k: usize) -> Option<Bernstein> {
+pub(crate) fn hodograph_coord<V: Vector, const M: usize, const N: usize>(
+    b: &Bez<V, M>,
+    k: usize,
+) -> Option<Bernstein<N>> {
     let n = b.degree();
     if n == 0 {
         return None;
@@ -30,22 +33,37 @@ pub(crate) fn hodograph_coord<V: Vector>(b: &Bez<V>, k: usize) -> Option<Bernste
 
 /// The parameters in `(0, 1)` where coordinate `k`'s derivative vanishes (ascending; none for a
 /// constant coordinate).
-pub(crate) fn coord_extrema<V: Vector>(b: &Bez<V>, k: usize, mut f: impl FnMut(f64)) {
-    if let Some(h) = hodograph_coord(b, k) {
-        let r = roots(&h);
-        if !r.vanishes {
-            r.roots
-                .iter()
-                .filter(|&&t| t > 0.0 && t < 1.0)
-                .for_each(|&t| f(t));
-        }
+pub(crate) fn coord_extrema<V: Vector, const M: usize>(
+    b: &Bez<V, M>,
+    k: usize,
+    f: impl FnMut(f64),
+) {
+    // Small arrays for low degrees (the hodograph has n coefficients).
+    if b.degree() <= 8 {
+        coord_extrema_in::<V, M, 8>(b, k, f)
+    } else {
+        coord_extrema_in::<V, M, 25>(b, k, f)
+    }
+}
+
+fn coord_extrema_in<V: Vector, const M: usize, const N: usize>(
+    b: &Bez<V, M>,
+    k: usize,
+    mut f: impl FnMut(f64),
+) {
+    if let Some(h) = hodograph_coord::<V, M, N>(b, k) {
+        for_each_root(&h, |t| {
+            if t > 0.0 && t < 1.0 {
+                f(t)
+            }
+        });
     }
 }
 
 /// The tight box `(min, max)` of `b` over `[0, 1]`. Per coordinate: the end points, and — only
 /// when the control polygon reaches beyond them (else the convex hull property already proves
 /// the end points extreme) — the coordinate at the roots of its derivative.
-pub(crate) fn bounding_box_bez<V: Vector>(b: &Bez<V>) -> (V, V) {
+pub(crate) fn bounding_box_bez<V: Vector, const N: usize>(b: &Bez<V, N>) -> (V, V) {
     let (clo, chi) = b.control_box();
     let (s, e) = (b.start(), b.end());
     let (mut lo, mut hi) = (s.min_v(e), s.max_v(e));
@@ -85,7 +103,13 @@ impl<P: GeoPoint> Curve<P> {
     /// # Ok::<(), ballcurve::Error>(())
     /// ```
     pub fn bounding_box(&self) -> [P; 2] {
-        let (lo, hi) = bounding_box_bez(&Bez::from_points(self.bezier_points()));
+        let v = self.bezier_points();
+        // Small polygons for low degrees.
+        let (lo, hi) = if v.len() <= 8 {
+            bounding_box_bez(&Bez::<P::F64, 8>::from_points(v))
+        } else {
+            bounding_box_bez(&Bez::<P::F64>::from_points(v))
+        };
         [P::from_f64v(lo), P::from_f64v(hi)]
     }
 
@@ -103,7 +127,7 @@ impl<P: GeoPoint> Curve<P> {
     /// # Ok::<(), ballcurve::Error>(())
     /// ```
     pub fn extrema(&self) -> FixedVec<f64, EXTREMA_CAPACITY> {
-        let b = Bez::from_points(self.bezier_points());
+        let b: Bez<P::F64> = Bez::from_points(self.bezier_points());
         let mut out: FixedVec<f64, EXTREMA_CAPACITY> = FixedVec::new();
         for k in 0..P::DIM {
             coord_extrema(&b, k, |t| {

@@ -28,7 +28,7 @@ impl<P: GeoPoint> Curve<P> {
     /// # Ok::<(), ballcurve::Error>(())
     /// ```
     pub fn curvature(&self, t: f64) -> f64 {
-        let h = Bez::from_points(self.bezier_points()).hodograph();
+        let h = Bez::<_>::from_points(self.bezier_points()).hodograph();
         let d1 = h.eval(t);
         let d2 = h.hodograph().eval(t);
         let speed = d1.length();

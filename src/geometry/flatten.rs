@@ -337,7 +337,7 @@ impl<P: GeoPoint> Curve<P> {
     /// # Ok::<(), ballcurve::Error>(())
     /// ```
     pub fn flatten(&self, tol: f64, mut f: impl FnMut(P)) -> Result<(), Error> {
-        let b = Bez::from_points(self.bezier_points());
+        let b = Bez::<_>::from_points(self.bezier_points());
         let m = margin::<P>(&b, tol)?;
         // The ends are the widened end control points: exactly p(0), p(1) again after
         // rounding back (f32 → f64 → f32 is the identity).
@@ -363,7 +363,7 @@ impl<P: GeoPoint> Curve<P> {
     /// # Ok::<(), ballcurve::Error>(())
     /// ```
     pub fn flatten_uniform(&self, tol: f64, mut f: impl FnMut(P)) -> Result<(), Error> {
-        let b = Bez::from_points(self.bezier_points());
+        let b = Bez::<_>::from_points(self.bezier_points());
         let m = margin::<P>(&b, tol)?;
         let count = uniform_count(&b, tol - m);
         // Counts beyond 2⁵³ cannot be stepped; the margin check keeps them far below.

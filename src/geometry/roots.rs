@@ -2,10 +2,12 @@
 //! subdivision with the variation-diminishing sign test, and a safeguarded Newton refinement.
 //!
 //! Every geometry operation that needs the zeros of a polynomial (extrema: a hodograph
-//! coordinate; inflections: `x′y″ − y′x″`; nearest point: `(p − q)·p′`; line crossings: the
-//! signed distance) builds a [`Bernstein`] polynomial — products, sums, derivatives are exact
-//! in form, and each carries a **running bound `err` on the absolute error of its
-//! coefficients** — and calls [`roots`].
+//! coordinate; inflections: `x′y″ − y′x″`; nearest point: the derivative of `|p − q|²`,
+//! `2(p − q)·p′`; line crossings: the signed distance) builds a [`Bernstein`] polynomial —
+//! products, sums, derivatives are exact in form, and each carries a **running bound `err` on
+//! the absolute error of its coefficients** — and calls [`for_each_root`] (or [`roots`]), or,
+//! for the nearest point, walks its own branch and bound over the same primitives
+//! ([`Bernstein::classify`], [`Bernstein::split_half`], [`Bernstein::refine_root`]).
 //!
 //! **Isolation** (Lane–Riesenfeld subdivision): `p(t) = Σ cᵢ Bᵢᵏ(t)` on an interval lies in the
 //! convex hull of its coefficients, and has at most as many roots in the open interval as the
@@ -21,19 +23,22 @@
 //! - otherwise halved (de Casteljau at ½), down to a width of `2⁻⁴⁴`, below which it is a
 //!   cluster too.
 //!
-//! A coefficient `c₀` (or `cₖ`) within `err` of 0 at an end of an interval, with all the others
-//! clearly nonzero (beyond `(k + 1)·err`), is a simple root at that end within rounding: it is reported and divided out
-//! (`p = t·q`, *deflation*), so simple roots at `0`, `1` and the split points cost nothing
-//! extra (a multiple root there has `c₁` uncertain too and is found as a cluster). Adjacent clusters merge; each cluster
-//! reports one parameter, the point of smallest `|p|` among its ends, its middle and the root
-//! of `p′` in it (a double root is found as the simple root of `p′`).
+//! Degrees 1 and 2 with every coefficient certain and (for 2) well-separated roots are solved
+//! in closed form (then one Newton step). A coefficient `c₀` (or `cₖ`) within `err` of 0 at an
+//! end of an interval, with all the others clearly nonzero (beyond `(k + 1)·err`), is a simple
+//! root at that end within rounding: it is reported and divided out (`p = t·q`, *deflation*),
+//! so simple roots at `0`, `1` and the split points cost nothing extra (a multiple root there
+//! has `c₁` uncertain too and is found as a cluster). Adjacent clusters merge; a cluster
+//! reports the root of `p′` in it when `p′` changes sign across it (a double root is a simple
+//! root of `p′`), else a sign change of `p` (odd multiplicity), else the point of smallest `|p|`
+//! among its ends and middles.
 //!
-//! **Guarantee**: every root of the exact polynomial in `[0, 1]` lies in a discarded-free part,
-//! so it is reported — as an isolated root (refined to a few ulps), or inside a cluster whose
-//! reported parameter is within the cluster's width of it (a cluster is where `|p|` is below the
-//! rounding bound `err`: roots closer together than that are not distinguishable from the
-//! coefficients and come out once). A polynomial with every coefficient within `err` of 0
-//! *vanishes* ([`RootSet::vanishes`]); no roots are listed for it.
+//! **Guarantee**: every root of the exact polynomial in `[0, 1]` lies in a part that is not
+//! discarded, so it is reported — as an isolated root (refined to a few ulps), or inside a
+//! cluster whose reported parameter is within the cluster's width of it (a cluster is where
+//! `|p|` is below the rounding bound `err`: roots closer together than that are not
+//! distinguishable from the coefficients and come out once). A polynomial with every
+//! coefficient within `err` of 0 *vanishes*: no roots are listed for it.
 
 use super::fixed::FixedVec;
 
@@ -54,10 +59,13 @@ pub(crate) const BUDGET: usize = 4096;
 /// A polynomial `p(t) = Σᵢ cᵢ Bᵢᵏ(t)` of degree `k ≤ 48` in Bernstein form, with a bound `err` on
 /// the absolute error of every coefficient (the exact polynomial has coefficients within `err`
 /// of `cᵢ`).
+///
+/// The capacity `N` (coefficients, `k < N ≤ 49`) is chosen by the caller from the degree, so
+/// that low degrees copy and subdivide small arrays.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Bernstein {
+pub(crate) struct Bernstein<const N: usize = MAX_COEFFS> {
     k: usize,
-    c: [f64; MAX_COEFFS],
+    c: [f64; N],
     err: f64,
 }
 
@@ -76,14 +84,15 @@ pub(crate) enum Class {
     Unknown,
 }
 
-/// `C(k, i)`, `i = 0..=k`, exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`).
+/// `C(k, i)`, `i = 0..=k`, exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`; each step
+/// `C(k, i + 1) = C(k, i)·(k − i)/(i + 1)` is an exact product and an exact division).
 #[inline]
-fn binomials(k: usize) -> [f64; MAX_COEFFS] {
-    let mut b = [0.0; MAX_COEFFS];
-    let mut c: u64 = 1;
+fn binomials<const N: usize>(k: usize) -> [f64; N] {
+    let mut b = [0.0; N];
+    let mut c = 1.0;
     for (i, x) in b.iter_mut().enumerate().take(k + 1) {
-        *x = c as f64;
-        c = c * (k - i) as u64 / (i as u64 + 1);
+        *x = c;
+        c = c * (k - i) as f64 / (i + 1) as f64;
     }
     b
 }
@@ -109,12 +118,84 @@ fn gamma(m: usize) -> f64 {
     1.01 * m as f64 * U
 }
 
-impl Bernstein {
+/// A polynomial prepared for repeated evaluation of value and derivative (Newton): the
+/// coefficients times their binomials, `aᵢ = C(k, i)·cᵢ` and `bᵢ = C(k − 1, i)·(cᵢ₊₁ − cᵢ)`, so
+/// that each evaluation is two Volk–Schumaker Horner passes without divisions:
+/// `p = sᵏ Σ aᵢ (t/s)ⁱ`, `p′ = k sᵏ⁻¹ Σ bᵢ (t/s)ⁱ` for `t ≤ ½` (in `s/t` and powers of `t`
+/// above).
+struct Scaled<const N: usize> {
+    k: usize,
+    a: [f64; N],
+    b: [f64; N],
+}
+
+impl<const N: usize> Scaled<N> {
+    fn new(p: &Bernstein<N>) -> Self {
+        let k = p.k;
+        let (bk, bd): ([f64; N], [f64; N]) = (binomials(k), binomials(k.saturating_sub(1)));
+        let (mut a, mut b) = ([0.0; N], [0.0; N]);
+        for i in 0..=k {
+            a[i] = bk[i] * p.c[i];
+            if i < k {
+                b[i] = bd[i] * (p.c[i + 1] - p.c[i]);
+            }
+        }
+        Scaled { k, a, b }
+    }
+
+    fn eval(&self, t: f64) -> (f64, f64) {
+        let k = self.k;
+        if k == 0 {
+            return (self.a[0], 0.0);
+        }
+        let s = 1.0 - t;
+        let (a, b) = (&self.a[..=k], &self.b[..k]);
+        if t <= 0.5 {
+            let u = t / s;
+            let (mut p, mut q) = (a[k], b[k - 1]);
+            for &x in a[..k].iter().rev() {
+                p = p * u + x;
+            }
+            for &x in b[..k - 1].iter().rev() {
+                q = q * u + x;
+            }
+            let sk1 = powi(s, k - 1);
+            (p * sk1 * s, k as f64 * q * sk1)
+        } else {
+            let v = s / t;
+            let (mut p, mut q) = (a[0], b[0]);
+            for &x in &a[1..] {
+                p = p * v + x;
+            }
+            for &x in &b[1..] {
+                q = q * v + x;
+            }
+            let tk1 = powi(t, k - 1);
+            (p * tk1 * t, k as f64 * q * tk1)
+        }
+    }
+}
+
+/// `xⁿ` by repeated squaring.
+#[inline]
+fn powi(mut x: f64, mut n: usize) -> f64 {
+    let mut r = 1.0;
+    while n > 0 {
+        if n & 1 == 1 {
+            r *= x;
+        }
+        x *= x;
+        n >>= 1;
+    }
+    r
+}
+
+impl<const N: usize> Bernstein<N> {
     /// The polynomial with coefficients `c` (`1 ≤ len ≤ 49`) and coefficient error bound `err`.
     #[inline]
     pub(crate) fn new(c: &[f64], err: f64) -> Self {
-        let len = c.len().clamp(1, MAX_COEFFS);
-        let mut a = [0.0; MAX_COEFFS];
+        let len = c.len().clamp(1, N);
+        let mut a = [0.0; N];
         a[..len.min(c.len())].copy_from_slice(&c[..len.min(c.len())]);
         Bernstein {
             k: len - 1,
@@ -126,8 +207,8 @@ impl Bernstein {
     /// The polynomial from a closure `i ↦ (cᵢ, error bound of cᵢ)`, `i = 0..=k`.
     #[inline]
     pub(crate) fn from_fn(k: usize, mut f: impl FnMut(usize) -> (f64, f64)) -> Self {
-        let k = k.min(MAX_COEFFS - 1);
-        let mut c = [0.0; MAX_COEFFS];
+        let k = k.min(N - 1);
+        let mut c = [0.0; N];
         let mut err: f64 = 0.0;
         for (i, x) in c.iter_mut().enumerate().take(k + 1) {
             let (v, e) = f(i);
@@ -175,58 +256,14 @@ impl Bernstein {
         crate::eval::horner_unchecked(self.coeffs(), t)
     }
 
-    /// `(p(t), p′(t))`, `t ∈ [0, 1]`, by two Volk–Schumaker Horner passes (`p` on the
-    /// coefficients, `p′` on their differences), in `O(k)` without copying.
-    pub(crate) fn eval_with_deriv(&self, t: f64) -> (f64, f64) {
-        let k = self.k;
-        let c = &self.c[..=k];
-        if k == 0 {
-            return (c[0], 0.0);
-        }
-        let s = 1.0 - t;
-        let d = |i: usize| c[i + 1] - c[i];
-        // Binomials C(k, i) and C(k − 1, i), updated incrementally (exact integers).
-        let (mut bk, mut bd): (u64, u64) = (1, 1);
-        if t <= 0.5 {
-            let u = t / s;
-            let (mut p, mut q) = (c[k], d(k - 1));
-            let mut sn = 1.0;
-            for i in (0..k).rev() {
-                bk = bk * (i as u64 + 1) / (k - i) as u64;
-                p = p * u + c[i] * bk as f64;
-                if i < k - 1 {
-                    bd = bd * (i as u64 + 1) / (k - 1 - i) as u64;
-                    q = q * u + d(i) * bd as f64;
-                }
-                sn *= s;
-            }
-            // sn = s^k; p′ carries s^(k−1) = s^k / s (s ≥ ½ here).
-            (p * sn, k as f64 * q * (sn / s))
-        } else {
-            let v = s / t;
-            let (mut p, mut q) = (c[0], d(0));
-            let mut tn = 1.0;
-            for (i, &ci) in c.iter().enumerate().take(k + 1).skip(1) {
-                bk = bk * (k - i + 1) as u64 / i as u64;
-                p = p * v + ci * bk as f64;
-                if i < k {
-                    bd = bd * (k - i) as u64 / i as u64;
-                    q = q * v + d(i) * bd as f64;
-                }
-                tn *= t;
-            }
-            (p * tn, k as f64 * q * (tn / t))
-        }
-    }
-
     /// The derivative `p′ = k Σ (cᵢ₊₁ − cᵢ) Bᵢᵏ⁻¹` (degree `k − 1`; the zero constant for `k = 0`).
     pub(crate) fn deriv(&self) -> Self {
         let k = self.k;
         if k == 0 {
-            return Bernstein::new(&[0.0], 0.0);
+            return Self::new(&[0.0], 0.0);
         }
         let kf = k as f64;
-        let mut c = [0.0; MAX_COEFFS];
+        let mut c = [0.0; N];
         for (i, x) in c.iter_mut().enumerate().take(k) {
             *x = kf * (self.c[i + 1] - self.c[i]);
         }
@@ -243,11 +280,12 @@ impl Bernstein {
     /// The product `p·q` (degree `k + l ≤ 48`): `(pq)ₘ = Σ_{i+j=m} C(k,i)C(l,j)/C(k+l,m) pᵢ qⱼ`.
     /// The weights of each `m` are positive and sum to 1, so the error is at most
     /// `‖p‖·err_q + ‖q‖·err_p + err_p·err_q` plus `γ(k+l+4)·‖p‖·‖q‖` of rounding.
-    pub(crate) fn mul(&self, o: &Self) -> Self {
+    pub(crate) fn mul<const M: usize>(&self, o: &Bernstein<M>) -> Self {
         let (k, l) = (self.k, o.k);
-        let m = (k + l).min(MAX_COEFFS - 1);
-        let (bk, bl, bm) = (binomials(k), binomials(l), binomials(k + l));
-        let mut c = [0.0; MAX_COEFFS];
+        let m = (k + l).min(N - 1);
+        let (bk, bl, bm): ([f64; N], [f64; N], [f64; N]) =
+            (binomials(k), binomials(l), binomials(k + l));
+        let mut c = [0.0; N];
         for i in 0..=k {
             let a = self.c[i] * bk[i];
             for j in 0..=l.min(m - i) {
@@ -282,8 +320,8 @@ impl Bernstein {
     pub(crate) fn split_half(&self) -> (Self, Self) {
         let k = self.k;
         let mut w = self.c;
-        let mut left = [0.0; MAX_COEFFS];
-        let mut right = [0.0; MAX_COEFFS];
+        let mut left = [0.0; N];
+        let mut right = [0.0; N];
         left[0] = w[0];
         right[k] = w[k];
         for level in 1..=k {
@@ -305,7 +343,7 @@ impl Bernstein {
     fn deflate_start(&self) -> Self {
         let k = self.k;
         let kf = k as f64;
-        let mut c = [0.0; MAX_COEFFS];
+        let mut c = [0.0; N];
         for (i, x) in c.iter_mut().enumerate().take(k) {
             *x = self.c[i + 1] * (kf / (i + 1) as f64);
         }
@@ -322,7 +360,7 @@ impl Bernstein {
     fn deflate_end(&self) -> Self {
         let k = self.k;
         let kf = k as f64;
-        let mut c = [0.0; MAX_COEFFS];
+        let mut c = [0.0; N];
         for (i, x) in c.iter_mut().enumerate().take(k) {
             *x = self.c[i] * (kf / (k - i) as f64);
         }
@@ -377,8 +415,8 @@ impl Bernstein {
     }
 
     /// The root in `(0, 1)` of a polynomial with `c₀` and `cₖ` of certain opposite signs
-    /// ([`Class::OneRoot`]): Newton's method from the crossing of the chord `c₀ → cₖ` (for
-    /// `k = 2` from the closed form, so that one step polishes it),
+    /// ([`Class::OneRoot`]): Newton's method from the zero crossing of the control polygon
+    /// (for `k = 2` from the closed form, so that one step polishes it),
     /// safeguarded by the bracket (a step outside it, or one not at most half the previous
     /// step, is replaced by bisection), until `|p|` is below its rounding bound (then one last
     /// step) or the step or the bracket is below a few ulps of `t`.
@@ -390,8 +428,14 @@ impl Bernstein {
         let mut x = if k == 2 {
             quadratic_root(c0, self.c[1], ck)
         } else {
-            c0 / (c0 - ck)
+            // Where the control polygon crosses zero (its one sign change).
+            let c = self.coeffs();
+            let j = (0..k)
+                .find(|&j| (c[j] < 0.0) != (c[j + 1] < 0.0))
+                .unwrap_or(0);
+            (j as f64 + c[j] / (c[j] - c[j + 1])) / k as f64
         };
+        let prepared = Scaled::new(self);
         if !(x > 0.0 && x < 1.0) {
             x = 0.5;
         }
@@ -400,7 +444,7 @@ impl Bernstein {
         let noise = gamma(4 * (k + 1)) * self.max_abs();
         let mut prev_step = f64::INFINITY;
         for _ in 0..128 {
-            let (f, df) = self.eval_with_deriv(x);
+            let (f, df) = prepared.eval(x);
             if f.abs() <= noise {
                 // One more Newton step from a root within rounding, if it stays in the bracket.
                 let nx = x - f / df;
@@ -464,19 +508,22 @@ pub(crate) struct RootSet {
 }
 
 /// The collector of [`roots`]: isolated roots and merged clusters, in ascending order.
-struct Collector<'a> {
-    out: FixedVec<f64, MAX_COEFFS>,
+struct Collector<'a, F, const N: usize> {
+    out: F,
+    /// The last parameter passed to `out`.
+    last: f64,
     /// The whole polynomial on `[0, 1]`.
-    poly: &'a Bernstein,
+    poly: &'a Bernstein<N>,
     /// A pending cluster `(lo, hi, best t, |p(best t)|)`.
     cluster: Option<(f64, f64, f64, f64)>,
     visits: usize,
 }
 
-impl Collector<'_> {
+impl<F: FnMut(f64), const N: usize> Collector<'_, F, N> {
     fn push(&mut self, t: f64) {
-        if self.out.last() != Some(&t) {
-            self.out.push(t);
+        if self.last != t {
+            self.last = t;
+            (self.out)(t);
         }
     }
 
@@ -522,7 +569,7 @@ impl Collector<'_> {
     }
 
     /// Reports the cluster `[lo, hi]` of `p` (local parameter on `[0, 1]`).
-    fn cluster_of(&mut self, p: &Bernstein, lo: f64, hi: f64) {
+    fn cluster_of(&mut self, p: &Bernstein<N>, lo: f64, hi: f64) {
         let w = hi - lo;
         let k = p.degree();
         let mut best = (lo, p.coeffs()[0].abs());
@@ -543,10 +590,10 @@ impl Collector<'_> {
         self.cluster(lo, hi, best.0, best.1);
     }
 
-    fn visit(&mut self, input: &Bernstein, lo: f64, hi: f64) {
+    fn visit(&mut self, input: &Bernstein<N>, lo: f64, hi: f64) {
         self.visits += 1;
         // The deflated quotient, when there is one (no copy otherwise).
-        let mut quotient: Bernstein;
+        let mut quotient: Bernstein<N>;
         let mut p = input;
         // Roots at the ends (within rounding): report and divide out.
         let mut end_roots = 0;
@@ -596,25 +643,76 @@ impl Collector<'_> {
     }
 }
 
-/// Every root of `p` in `[0, 1]`, ascending (module docs: isolation, clusters, guarantee).
-pub(crate) fn roots(p: &Bernstein) -> RootSet {
+/// Calls `f` with every root of `p` in `[0, 1]`, ascending (module docs: isolation, clusters,
+/// guarantee); returns `false` (and calls nothing) when `p` vanishes.
+pub(crate) fn for_each_root<const N: usize>(p: &Bernstein<N>, mut f: impl FnMut(f64)) -> bool {
+    if p.classify() == Class::Flat {
+        return false;
+    }
+    if p.k <= 2 && p.coeffs().iter().all(|x| x.abs() > p.err) {
+        if let Some(done) = low_degree(p, &mut f) {
+            return done;
+        }
+    }
     let mut c = Collector {
-        out: FixedVec::new(),
+        out: f,
+        last: f64::NAN,
         poly: p,
         cluster: None,
         visits: 0,
     };
-    if p.classify() == Class::Flat {
-        return RootSet {
-            roots: c.out,
-            vanishes: true,
-        };
-    }
     c.visit(p, 0.0, 1.0);
     c.flush();
+    true
+}
+
+/// Degrees 1 and 2 with every coefficient certain (so no root at 0 or 1) in closed form, each
+/// root polished by one Newton step; `None` (use the general isolation) for a quadratic whose
+/// discriminant is within `10⁻⁸` of its scale (two roots too close for the formula).
+fn low_degree<const N: usize>(p: &Bernstein<N>, f: &mut impl FnMut(f64)) -> Option<bool> {
+    let c = p.coeffs();
+    if p.k == 0 {
+        return Some(true);
+    }
+    if p.k == 1 {
+        if (c[0] < 0.0) != (c[1] < 0.0) {
+            f(c[0] / (c[0] - c[1]));
+        }
+        return Some(true);
+    }
+    let (a, b, cc) = (c[0] - 2.0 * c[1] + c[2], 2.0 * (c[1] - c[0]), c[0]);
+    let disc = b * b - 4.0 * a * cc;
+    let scale = b * b + (4.0 * a * cc).abs();
+    if disc.abs() <= 1e-8 * scale {
+        return None;
+    }
+    if disc < 0.0 {
+        return Some(true);
+    }
+    let q = -0.5 * (b + b.signum() * crate::float::Float::sqrt(disc));
+    let (mut r1, mut r2) = (q / a, cc / q);
+    if r1 > r2 {
+        core::mem::swap(&mut r1, &mut r2);
+    }
+    for r in [r1, r2] {
+        if r > 0.0 && r < 1.0 {
+            let (v, d) = ((a * r + b) * r + cc, 2.0 * a * r + b);
+            let x = r - v / d;
+            f(if x > 0.0 && x < 1.0 { x } else { r });
+        }
+    }
+    Some(true)
+}
+
+/// Every root of `p` in `[0, 1]`, ascending, as a list ([`for_each_root`]).
+pub(crate) fn roots<const N: usize>(p: &Bernstein<N>) -> RootSet {
+    let mut out = FixedVec::new();
+    let vanishes = !for_each_root(p, |t| {
+        out.push(t);
+    });
     RootSet {
-        roots: c.out,
-        vanishes: false,
+        roots: out,
+        vanishes,
     }
 }
 
@@ -624,9 +722,10 @@ mod tests {
 
     /// `Π (t − rᵢ)` in Bernstein form, as a product of exact linear factors.
     fn product(rs: &[f64]) -> Bernstein {
-        rs.iter().fold(Bernstein::new(&[1.0], 0.0), |p, &r| {
-            p.mul(&Bernstein::new(&[-r, 1.0 - r], 0.0))
-        })
+        rs.iter()
+            .fold(Bernstein::<MAX_COEFFS>::new(&[1.0], 0.0), |p, &r| {
+                p.mul(&Bernstein::<2>::new(&[-r, 1.0 - r], 0.0))
+            })
     }
 
     fn found(p: &Bernstein) -> Vec<f64> {
@@ -702,8 +801,8 @@ mod tests {
 
     #[test]
     fn vanishing_and_rootless() {
-        assert!(roots(&Bernstein::new(&[0.0, 0.0, 0.0], 0.0)).vanishes);
-        let r = roots(&Bernstein::new(&[1.0, -0.5, 1.0], 0.0));
+        assert!(roots(&Bernstein::<3>::new(&[0.0, 0.0, 0.0], 0.0)).vanishes);
+        let r = roots(&Bernstein::<3>::new(&[1.0, -0.5, 1.0], 0.0));
         assert!(!r.vanishes);
         assert!(r.roots.is_empty());
     }

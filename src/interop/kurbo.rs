@@ -94,7 +94,7 @@ impl ParamCurve for Curve<DVec2> {
     }
 
     fn subsegment(&self, range: Range<f64>) -> Self {
-        let v = crate::geometry::bezier::Bez::new(self.bezier_points())
+        let v = crate::geometry::bezier::Bez::<DVec2>::new(self.bezier_points())
             .subsegment(range.start, range.end);
         Curve::from_bezier(self.family(), v.points())
             .or_else(|_| Curve::from_bezier(Family::Bernstein, v.points()))
