@@ -13,6 +13,7 @@
 //! `[0, 1]`: the sum is a convex-like Horner recurrence whose rounding error stays of the order
 //! of the polygon size times a few ulps. The curve types cache their Bézier points and use it.
 
+use crate::algorithms::{Interp, Val};
 use crate::basis::{check_degree, Family, MAX_POINTS};
 use crate::error::Error;
 use crate::point::{Point, Scalar};
@@ -67,12 +68,20 @@ pub fn de_casteljau<P: Point>(bezier: &[P], t: P::Scalar) -> Result<P, Error> {
 }
 
 pub(crate) fn de_casteljau_unchecked<P: Point>(bezier: &[P], t: P::Scalar) -> P {
-    let n = bezier.len() - 1;
-    let mut w = [P::ORIGIN; MAX_POINTS];
-    w[..=n].copy_from_slice(bezier);
+    de_casteljau_scheme(bezier.len() - 1, |i| Val(bezier[i]), t).0
+}
+
+/// De Casteljau's `n` levels of interpolation on any [`Interp`] quantity; `p(i)` is Bézier
+/// point `i`, `n ≤ 24` (the compensated version runs the same scheme).
+#[inline(always)]
+pub(crate) fn de_casteljau_scheme<I: Interp>(n: usize, p: impl Fn(usize) -> I, t: I::S) -> I {
+    let mut w = [p(0); MAX_POINTS];
+    for (i, x) in w.iter_mut().enumerate().take(n + 1) {
+        *x = p(i);
+    }
     for level in 1..=n {
         for i in 0..=n - level {
-            w[i] = w[i].lerp_to(w[i + 1], t);
+            w[i] = w[i].lerp(w[i + 1], t);
         }
     }
     w[0]

@@ -14,6 +14,9 @@
 //! - [`eval`]: the evaluation algorithms (basis sum, de Casteljau, Volk–Schumaker Horner).
 //! - [`algorithms`]: Ball-native evaluation (Wang-Ball in `⌊3n/2⌋` interpolations, Said-Ball,
 //!   α/β as blends), degree elevation and reduction.
+//! - [`accurate`]: compensated evaluation (as if in twice the working precision) with a
+//!   certified error bound and a faithful-rounding test: `eval_accurate`,
+//!   `eval_with_error_bound` on every curve type.
 //! - [`construction`]: the paper's geometric drawing method (the de Casteljau triangle),
 //!   splitting, and the geometric meaning of the parameters (paper §2.3, §3.3).
 //!
@@ -44,6 +47,7 @@ compile_error!(
 
 pub use glam;
 
+pub mod accurate;
 pub mod algorithms;
 pub mod basis;
 pub mod batch;

@@ -49,11 +49,12 @@ pub use reduction::{
 pub use said_ball::{deriv_said_ball, eval_said_ball};
 pub(crate) use wang_ball::eval_unchecked as wang_ball_eval_unchecked;
 pub use wang_ball::{deriv_wang_ball, eval_wang_ball};
+pub(crate) use {said_ball::scheme as said_ball_scheme, wang_ball::scheme as wang_ball_scheme};
 
 use crate::basis::{check_degree, Family, MAX_POINTS};
 use crate::domain::{self, Interval};
 use crate::error::Error;
-use crate::point::{Point, Scalar};
+use crate::point::Point;
 
 /// `domain::alpha(n)` and `domain::beta(n)` for `n ≤ 24`, evaluated at compile time (the
 /// intervals are `const fn`s of `n`), so that validating a parameter on every native
@@ -94,12 +95,13 @@ pub(crate) fn check_points<P>(name: &'static str, points: &[P]) -> Result<usize,
     Ok(n)
 }
 
-/// A quantity carried through an interpolation scheme: a point ([`Val`]) or a point together
-/// with its derivative in `t` ([`Jet`]). The evaluation schemes are written once over this
+/// A quantity carried through an interpolation scheme: a point ([`Val`]), a point together
+/// with its derivative in `t` ([`Jet`]), or their compensated versions ([`crate::accurate`]). The evaluation schemes are written once over this
 /// trait, so a scheme's derivative is the scheme itself run on jets (forward differentiation).
 pub(crate) trait Interp: Copy {
-    /// The scalar of the parameter.
-    type S: Scalar;
+    /// The parameter: a scalar, or a prepared parameter (the compensated schemes of
+    /// [`crate::accurate`] carry `1 − t` exactly).
+    type S: Copy;
     /// `(1 − t)·self + t·other`.
     fn lerp(self, other: Self, t: Self::S) -> Self;
 }

@@ -122,7 +122,7 @@ fn blend_parts<P: Point>(family: Family, n: usize, part: impl Fn(Classic) -> P) 
         }
     };
     let [(_, k0), (_, k1)] = family.blend();
-    if (0..=n).all(|i| k0.term(n, i) == k1.term(n, i)) {
+    if k0.coincides(k1, n) {
         return part(k0);
     }
     match family.blend() {

@@ -1,4 +1,5 @@
 use super::{bernstein, check_degree, powers, said_ball, wang_ball, Monomial, MAX_DEGREE};
+use crate::accurate::eft::{two_prod, two_sum};
 use crate::domain;
 use crate::error::Error;
 use crate::point::Scalar;
@@ -24,6 +25,13 @@ impl Classic {
             Classic::SaidBall => said_ball::term(n, i),
             Classic::WangBall => wang_ball::term(n, i),
         }
+    }
+
+    /// Whether `self` and `other` are the same basis at degree `n` (Wang-Ball = Said-Ball for
+    /// `n ≤ 3`, Said-Ball = Bernstein for `n ≤ 2`): then every blend of the two is that basis.
+    #[inline]
+    pub(crate) fn coincides(self, other: Classic, n: usize) -> bool {
+        (0..=n).all(|i| self.term(n, i) == other.term(n, i))
     }
 }
 
@@ -119,19 +127,29 @@ impl Family {
         if n > MAX_DEGREE || i > n || j > n {
             return f64::NAN;
         }
+        let [a, b, c] = self.bernstein_numerator_parts(n, i, j);
+        let (sum, sum_err) = two_sum(a, b);
+        (sum + (sum_err + c)) / crate::math::binomial(n, j) as f64
+    }
+
+    /// The exact numerator of [`Family::bernstein_entry`] over `C(n, j)`, as three doubles
+    /// whose exact sum it is (`n ≤ 24`, `i, j ≤ n` assumed).
+    ///
+    /// Where both blended functions are the same monomial, or the second has weight 0, it is
+    /// the integer numerator `a0` of the first (`[a0, 0, 0]`). Otherwise, with the exact
+    /// integer numerators `a0, a1` of the two closed forms (sharing the denominator `C(n, j)`)
+    /// and the parameter `p = w1` (`w0 = 1 − p`), the numerator is `a0 + p (a1 − a0)`:
+    /// `a1 − a0` is an exact integer and `p (a1 − a0) = prod + prod_err` exactly (TwoProd),
+    /// so the parts are `[a0, prod, prod_err]`.
+    #[inline]
+    pub(crate) fn bernstein_numerator_parts(self, n: usize, i: usize, j: usize) -> [f64; 3] {
         let [(_, k0), (w1, k1)] = self.blend();
         let (m0, m1) = (k0.term(n, i), k1.term(n, i));
-        // Identical functions, or weight 0 on the second one (then w0 = 1 − 0 = 1).
-        if m0 == m1 || w1 == 0.0 {
-            return m0.bernstein_coefficient(n, j);
-        }
-        // Both coefficients share the denominator C(n, j): with exact integer numerators
-        // a0, a1 and the parameter p = w1 (w0 = 1 − p) the entry is (a0 + p (a1 − a0)) / C(n, j).
-        // The numerator is computed with error-free transformations, so even where it
-        // cancels (p near the lower end of the interval) the entry stays within ~1 ulp.
         let a0 = m0.bernstein_numerator(n, j) as f64;
-        let a1 = m1.bernstein_numerator(n, j) as f64;
-        blend_exact(a0, a1, w1) / crate::math::binomial(n, j) as f64
+        if m0 == m1 || w1 == 0.0 {
+            return [a0, 0.0, 0.0];
+        }
+        blend_parts(a0, m1.bernstein_numerator(n, j) as f64, w1)
     }
 
     /// Values of the `n + 1` functions at `t` into `out[..=n]`. No validation of the
@@ -197,30 +215,15 @@ impl Family {
 /// when it cancels. `= a0` for `p = 0` and `= a1` for `p = 1`, exactly.
 #[inline]
 fn blend_exact(a0: f64, a1: f64, p: f64) -> f64 {
-    let (prod, prod_err) = two_product(p, a1 - a0);
-    let (sum, sum_err) = two_sum(a0, prod);
+    let [a, prod, prod_err] = blend_parts(a0, a1, p);
+    let (sum, sum_err) = two_sum(a, prod);
     sum + (sum_err + prod_err)
 }
 
-/// `a · b = p + e` exactly (Dekker's product with Veltkamp splitting; no FMA needed).
+/// `[a0, prod, prod_err]` with `prod + prod_err = p (a1 − a0)` exactly (integers
+/// `a0, a1 < 2^53`): three doubles whose exact sum is `a0 + p (a1 − a0)`.
 #[inline]
-fn two_product(a: f64, b: f64) -> (f64, f64) {
-    fn split(x: f64) -> (f64, f64) {
-        let c = 134_217_729.0 * x; // 2^27 + 1
-        let hi = c - (c - x);
-        (hi, x - hi)
-    }
-    let p = a * b;
-    let (ah, al) = split(a);
-    let (bh, bl) = split(b);
-    let e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
-    (p, e)
-}
-
-/// `a + b = s + e` exactly (Knuth's two-sum).
-#[inline]
-fn two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
+fn blend_parts(a0: f64, a1: f64, p: f64) -> [f64; 3] {
+    let (prod, prod_err) = two_prod(p, a1 - a0);
+    [a0, prod, prod_err]
 }

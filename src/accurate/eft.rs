@@ -1,0 +1,177 @@
+//! Error-free transformations (Knuth, Dekker; Ogita, Rump & Oishi 2005): a floating-point
+//! sum or product together with its exact rounding error.
+//!
+//! Every function works on any [`Point`] with `f64` coordinates (the scalar `f64` itself
+//! included), coordinate-wise: `a + b = s + e` and `w · a = p + e` hold exactly in every
+//! coordinate, barring overflow and underflow (no intermediate above `2^996` or product below
+//! `2^-969` in magnitude, the usual hypothesis of the error-free transformations).
+//!
+//! # Bit-identical results, native and wasm
+//!
+//! [`Factor::two_prod`] uses one fused multiply-add (`e = fma(w, a, −p)`) where the build
+//! targets FMA (`target_feature = "fma"`, e.g. `RUSTFLAGS='-C target-cpu=native'` on a recent
+//! x86-64) and has `std` (where `f64::mul_add` lives); otherwise Dekker's product with
+//! Veltkamp's split (17 operations, no FMA). Without the target feature `mul_add` would be a
+//! library call, several times slower than Dekker's product, so it is never used then.
+//! Both give the same bits: `p = fl(w·a)` is the rounded product, and `e = w·a − p` is then
+//! a unique number, exactly representable (barring underflow), which both methods compute
+//! exactly. Rust never contracts `x * y + z` into an FMA on its own, so every other operation
+//! of the compensated algorithms rounds the same way on every target: the results of
+//! [`crate::accurate`] are bit-identical between x86-64 (with or without FMA), aarch64 and
+//! `wasm32`. (`tests/accurate.rs` checks `e = w·a − p` exactly in rational arithmetic; run
+//! under `-C target-cpu=native` it checks the FMA path, and a unit test compares the two.)
+
+use crate::point::Point;
+
+/// `a + b = s + e` exactly, `s = fl(a + b)` (Knuth's TwoSum, 6 operations, any order of
+/// magnitude).
+///
+/// ```
+/// use ballcurve::accurate::eft::two_sum;
+/// let (s, e) = two_sum(1.0, 1e-20);
+/// assert_eq!((s, e), (1.0, 1e-20));
+/// ```
+#[inline(always)]
+pub fn two_sum<P: Point<Scalar = f64>>(a: P, b: P) -> (P, P) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// `a + b = s + e` exactly for `|a| ≥ |b|` coordinate-wise (or `a = 0`): Dekker's FastTwoSum,
+/// 3 operations.
+///
+/// ```
+/// use ballcurve::accurate::eft::fast_two_sum;
+/// assert_eq!(fast_two_sum(1.0, 2f64.powi(-60)), (1.0, 2f64.powi(-60)));
+/// ```
+#[inline(always)]
+pub fn fast_two_sum<P: Point<Scalar = f64>>(a: P, b: P) -> (P, P) {
+    let s = a + b;
+    (s, b - (s - a))
+}
+
+/// Veltkamp's split `a = hi + lo` into two halves of at most 26 significant bits each, so
+/// that products of halves are exact (`|a| < 2^996`).
+///
+/// ```
+/// use ballcurve::accurate::eft::split;
+/// let x = 0.1_f64;
+/// let (hi, lo) = split(x);
+/// assert_eq!(hi + lo, x);
+/// assert_eq!((hi * hi) as f64, hi * hi); // exact: 2 × 26 bits
+/// ```
+#[inline(always)]
+pub fn split<P: Point<Scalar = f64>>(a: P) -> (P, P) {
+    const C: f64 = 134_217_729.0; // 2^27 + 1
+    let c = a * C;
+    let hi = c - (c - a);
+    (hi, a - hi)
+}
+
+/// `w · a = p + e` exactly, `p = fl(w·a)` (TwoProd).
+///
+/// ```
+/// use ballcurve::accurate::eft::two_prod;
+/// let (p, e) = two_prod(0.1, 0.1_f64);
+/// assert_eq!(p, 0.1 * 0.1);
+/// assert!(e != 0.0 && e.abs() <= p * f64::EPSILON);
+/// ```
+#[inline(always)]
+pub fn two_prod<P: Point<Scalar = f64>>(w: f64, a: P) -> (P, P) {
+    Factor::new(w).two_prod(a)
+}
+
+/// A scalar factor `w` prepared for repeated [`Factor::two_prod`]s: its Veltkamp halves are
+/// computed once (unused in FMA builds).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Factor {
+    /// `w`.
+    pub value: f64,
+    hi: f64,
+    lo: f64,
+}
+
+impl Factor {
+    /// Prepares `w`.
+    #[inline(always)]
+    pub fn new(w: f64) -> Factor {
+        if USE_FMA {
+            Factor {
+                value: w,
+                hi: w,
+                lo: 0.0,
+            }
+        } else {
+            Factor::split(w)
+        }
+    }
+
+    /// `w · a = p + e` exactly (module docs: FMA or Dekker, the same bits).
+    #[inline(always)]
+    pub fn two_prod<P: Point<Scalar = f64>>(&self, a: P) -> (P, P) {
+        let p = a * self.value;
+        #[cfg(all(feature = "std", target_feature = "fma"))]
+        let e = {
+            let mut e = p;
+            for k in 0..P::DIM {
+                e.set_coord(k, self.value.mul_add(a.coord(k), -p.coord(k)));
+            }
+            e
+        };
+        #[cfg(not(all(feature = "std", target_feature = "fma")))]
+        let e = self.dekker_residual(a, p);
+        (p, e)
+    }
+
+    /// `w·a − p` by Dekker's product of the halves (exact for `p = fl(w·a)`; needs the
+    /// halves of [`Factor::new`] in a non-FMA build, or [`Factor::split`] in any).
+    #[inline(always)]
+    #[cfg_attr(all(feature = "std", target_feature = "fma"), allow(dead_code))]
+    pub(crate) fn dekker_residual<P: Point<Scalar = f64>>(&self, a: P, p: P) -> P {
+        let (ah, al) = split(a);
+        ((ah * self.hi - p) + ah * self.lo + al * self.hi) + al * self.lo
+    }
+
+    /// `w` with its Veltkamp halves (what a non-FMA [`Factor::new`] gives).
+    #[inline(always)]
+    pub(crate) fn split(w: f64) -> Factor {
+        let (hi, lo) = split(w);
+        Factor { value: w, hi, lo }
+    }
+}
+
+/// Whether [`Factor::two_prod`] uses the fused multiply-add (module docs).
+pub const USE_FMA: bool = cfg!(all(feature = "std", target_feature = "fma"));
+
+/// `|a|` coordinate-wise.
+#[inline(always)]
+pub(crate) fn abs<P: Point<Scalar = f64>>(a: P) -> P {
+    let mut r = a;
+    for k in 0..P::DIM {
+        r.set_coord(k, a.coord(k).abs());
+    }
+    r
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec2;
+
+    #[test]
+    fn dekker_is_the_fma_result() {
+        // The pair (p, e) is unique: Dekker's residual is the exact one (checked in i128).
+        let xs = [0.1, 1.0 / 3.0, -7.25e10, 3.0e-5, 0.999_999_999_999];
+        for &w in &xs {
+            for &a in &xs {
+                let f = Factor::new(w);
+                let p = w * a;
+                let d = Factor::split(w).dekker_residual(a, p);
+                assert_eq!(f.two_prod(a), (p, d), "{w} {a}");
+                let v = f.two_prod(DVec2::new(a, -a));
+                assert_eq!(v, (DVec2::new(p, -p), DVec2::new(d, -d)));
+            }
+        }
+    }
+}
