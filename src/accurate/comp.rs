@@ -26,6 +26,11 @@ use crate::point::Point;
 /// The unit roundoff `u = 2⁻⁵³` of `f64`.
 pub const U: f64 = f64::EPSILON / 2.0;
 
+/// The absolute error an error-free transformation may make under gradual underflow, with
+/// margin (`2⁻¹⁰⁶⁸ = 64·2⁻¹⁰⁷⁴`): added to the running bound at every operation, so that the
+/// bound stays certified for subnormal intermediates (e.g. `t = 5·10⁻³²⁴`).
+pub(crate) const ETA: f64 = 64.0 * 4.9406564584124654e-324;
+
 /// `γ_k = k u / (1 − k u)`.
 #[inline(always)]
 pub const fn gamma(k: f64) -> f64 {
@@ -58,6 +63,16 @@ impl Weights {
     }
 }
 
+/// [`ETA`] in every coordinate.
+#[inline(always)]
+pub(crate) fn eta<P: Point<Scalar = f64>>() -> P {
+    let mut e = P::ORIGIN;
+    for k in 0..P::DIM {
+        e.set_coord(k, ETA);
+    }
+    e
+}
+
 /// A compensated quantity: value, correction and (when `B`) running bound (module docs).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Comp<P, const B: bool> {
@@ -84,7 +99,7 @@ impl<P: Point<Scalar = f64>, const B: bool> Comp<P, B> {
         let (v, sg) = two_sum(self.v, o.v);
         let e = (sg + self.e) + o.e;
         let b = if B {
-            (abs(sg) + abs(self.e) + abs(o.e)) * gamma(2.0) + self.b + o.b
+            (abs(sg) + abs(self.e) + abs(o.e)) * gamma(2.0) + self.b + o.b + eta::<P>()
         } else {
             P::ORIGIN
         };
@@ -109,7 +124,7 @@ impl<P: Point<Scalar = f64>, const B: bool> Comp<P, B> {
         let we = self.e * w;
         let e = mu + we;
         let b = if B {
-            (abs(mu) + abs(we)) * gamma(2.0) + self.b * w.abs()
+            (abs(mu) + abs(we)) * gamma(2.0) + self.b * w.abs() + eta::<P>()
         } else {
             P::ORIGIN
         };
@@ -126,7 +141,11 @@ impl<P: Point<Scalar = f64>, const B: bool> Comp<P, B> {
         let e = ((pi1 + pi2) + sg) + ((c1 + c2) + c3);
         let b = if B {
             let a = abs(pi1) + abs(pi2) + abs(sg) + abs(c1) + abs(c2) + abs(c3);
-            a * gamma(4.0) + abs(self.e) * w.abs_s_err + self.b * w.abs_s + o.b * w.abs_t
+            a * gamma(4.0)
+                + abs(self.e) * w.abs_s_err
+                + self.b * w.abs_s
+                + o.b * w.abs_t
+                + eta::<P>()
         } else {
             P::ORIGIN
         };

@@ -99,7 +99,7 @@ pub(crate) fn finish<P: Point<Scalar = f64>, const B: bool>(c: Comp<P, B>) -> Ac
     let bound = (abs(d) + c.b) * (1.0 + 2f64.powi(-40));
     let faithful = (0..P::DIM).all(|k| {
         let (xk, bk) = (x.coord(k).abs(), bound.coord(k));
-        bk == 0.0 || (xk >= 2f64.powi(-960) && bk < 0.5 * U * xk)
+        xk >= 2f64.powi(-960) && bk < 0.5 * U * xk
     });
     Accurate {
         value: x,
