@@ -120,7 +120,7 @@ fn check(what: &str, m: &CoordMeasure, n: usize, target: bool) {
         m.apriori_ratio <= 1.0,
         "{what}: a priori bound violated: {m:?}"
     );
-    if target && m.cond <= faithful_target(n) {
+    if target && m.cond <= faithful_target(n) && !m.underflow {
         assert!(
             m.faithful,
             "{what}: cond {:e} not faithfully rounded: {m:?}",

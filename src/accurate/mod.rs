@@ -61,6 +61,11 @@ pub(crate) mod native;
 
 pub use comp::{gamma, U};
 
+/// `2⁻⁴⁰`.
+const TWO_POW_M40: f64 = f64::from_bits((1023 - 40) << 52);
+/// `2⁻⁹⁶⁰`: below, no certificate (underflow).
+const TWO_POW_M960: f64 = f64::from_bits((1023 - 960) << 52);
+
 use crate::algorithms::{check_points, validate};
 use crate::basis::Family;
 use crate::error::{check_finite, Error};
@@ -96,16 +101,30 @@ pub(crate) fn finish<P: Point<Scalar = f64>, const B: bool>(c: Comp<P, B>) -> Ac
             faithful: false,
         };
     }
-    let bound = (abs(d) + c.b) * (1.0 + 2f64.powi(-40));
-    let faithful = (0..P::DIM).all(|k| {
-        let (xk, bk) = (x.coord(k).abs(), bound.coord(k));
-        xk >= 2f64.powi(-960) && bk < 0.5 * U * xk
-    });
+    let bound = (abs(d) + c.b) * (1.0 + TWO_POW_M40);
+    let faithful = (0..P::DIM).all(|k| certifies_faithful(x.coord(k), bound.coord(k)));
     Accurate {
         value: x,
         bound,
         faithful,
     }
+}
+
+/// The run-time test of faithful rounding (module docs): a value `x` with a certified error
+/// bound `bound` is a faithful rounding of the exact value if `bound < u|x|/2` and
+/// `|x| ≥ 2⁻⁹⁶⁰` (so an exact 0 is never certified). What [`Accurate::faithful`] checks in
+/// every coordinate.
+///
+/// ```
+/// use ballcurve::accurate::certifies_faithful;
+/// assert!(certifies_faithful(1.0, 1e-17));
+/// assert!(!certifies_faithful(1.0, 1e-16));
+/// assert!(!certifies_faithful(0.0, 0.0));
+/// ```
+#[inline]
+pub fn certifies_faithful(x: f64, bound: f64) -> bool {
+    let x = x.abs();
+    x >= TWO_POW_M960 && bound < 0.5 * U * x
 }
 
 /// Compensated point at `t` of the curve with control points `points` in `family` (native

@@ -33,6 +33,37 @@ macro_rules! curve_methods {
                 self.inner.deriv(t)
             }
 
+            /// The point `p(t)` as if computed in twice the working precision and rounded
+            /// (compensated native schemes, `ballcurve::accurate`), as `Float64Array(dim)`:
+            /// relative error `≤ u + c·u²·cond` (`u = 2⁻⁵³`, `c ≈ 18 (n + 1)²`), so faithfully
+            /// rounded unless the point is extremely ill-conditioned (e.g. within `10⁻⁹` of a
+            /// triple root). Bit for bit the native Rust `Curve::eval_accurate`. Throws
+            /// `RangeError` if `t` is NaN or infinite.
+            #[wasm_bindgen(js_name = evalAccurate)]
+            pub fn eval_accurate(&self, t: f64) -> Result<Float64Array, Error> {
+                self.inner.accurate(t, false)
+            }
+
+            /// `[point, bound, faithful]`: `evalAccurate(t)`, a certified bound on the
+            /// absolute error of each coordinate (`|point[k] − exact[k]| ≤ bound[k]`, running
+            /// error analysis), and whether every coordinate is certified faithfully rounded
+            /// (`false` means "not certified"; an exact 0 is never certified). Throws
+            /// `RangeError` for a non-finite `t`.
+            #[wasm_bindgen(
+                        js_name = evalWithErrorBound,
+                        unchecked_return_type = "[Float64Array, Float64Array, boolean]"
+                    )]
+            pub fn eval_with_error_bound(&self, t: f64) -> Result<Array, Error> {
+                self.inner.accurate_with_bound(t)
+            }
+
+            /// The first derivative `p'(t)` compensated like `evalAccurate`, as
+            /// `Float64Array(dim)`. Throws `RangeError` for a non-finite `t`.
+            #[wasm_bindgen(js_name = derivAccurate)]
+            pub fn deriv_accurate(&self, t: f64) -> Result<Float64Array, Error> {
+                self.inner.accurate(t, true)
+            }
+
             /// The points at every parameter of `ts`, as one flat
             /// `Float64Array(ts.length * dim)`: `[x(t₀), y(t₀), (z(t₀),) x(t₁), …]`. Equal to
             /// calling `eval` for each `t` up to rounding (it runs the core's vectorised batch

@@ -200,6 +200,34 @@ impl Shape {
         Ok(to_flat(&[self.curve.deriv(t)], self.dim))
     }
 
+    /// The compensated point (or derivative) at `t`, flat.
+    #[inline(never)]
+    pub(crate) fn accurate(&self, t: f64, deriv: bool) -> Result<Float64Array, Error> {
+        check_t(t)?;
+        let p = if deriv {
+            self.curve.deriv_accurate(t)
+        } else {
+            self.curve.eval_accurate(t)
+        };
+        Ok(to_flat(&[p], self.dim))
+    }
+
+    /// The JavaScript array `[point, bound, faithful]` of the compensated point at `t`
+    /// (faithfulness over the first `dim` coordinates: the `z = 0` of a 2D curve, an exact 0,
+    /// is not asked).
+    #[inline(never)]
+    pub(crate) fn accurate_with_bound(&self, t: f64) -> Result<Array, Error> {
+        check_t(t)?;
+        let r = self.curve.eval_accurate_certified(t);
+        let (v, b) = (r.value.to_array(), r.bound.to_array());
+        let faithful = (0..self.dim).all(|k| ballcurve::accurate::certifies_faithful(v[k], b[k]));
+        Ok(Array::of3(
+            &to_flat(&[r.value], self.dim),
+            &to_flat(&[r.bound], self.dim),
+            &JsValue::from_bool(faithful),
+        ))
+    }
+
     /// The de Casteljau triangle at `t`, level by level, flat.
     #[inline(never)]
     pub(crate) fn construction(&self, t: f64) -> Result<Float64Array, Error> {

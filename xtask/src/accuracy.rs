@@ -2,7 +2,9 @@
 //! study. For every evaluation path, family and degree in {3, 6, 12, 24}, measures `N`
 //! (default 10⁵) random cases, hard cases included, against the exact value (see
 //! `exact.rs`), checks the documented bounds, and rewrites the generated part of ACCURACY.md
-//! (between the `BEGIN GENERATED` / `END GENERATED` markers). Runs the study in a release
+//! (between the `BEGIN GENERATED` / `END GENERATED` markers), then the compensated rows
+//! (`accuracy_compensated.rs`; `--compensated-only` runs just those, `--ill N` sets their
+//! number of ill-conditioned cases). Runs the study in a release
 //! build of this crate (it re-invokes itself with `--release` when built without
 //! optimisation).
 
@@ -27,6 +29,10 @@ struct Options {
     threads: usize,
     write: bool,
     worst: bool,
+    /// `--compensated-only`: only the compensated rows (`accuracy_compensated.rs`).
+    compensated_only: bool,
+    /// `--ill N`: ill-conditioned cases per family and degree of the compensated rows.
+    ill: u64,
 }
 
 fn parse(args: &[String]) -> Result<Options, String> {
@@ -36,6 +42,8 @@ fn parse(args: &[String]) -> Result<Options, String> {
         threads: std::thread::available_parallelism().map_or(2, |k| k.get()),
         write: true,
         worst: false,
+        compensated_only: false,
+        ill: 1000,
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -53,10 +61,12 @@ fn parse(args: &[String]) -> Result<Options, String> {
             "--threads" => o.threads = val("--threads")?.max(1) as usize,
             "--check-only" => o.write = false,
             "--worst" => o.worst = true,
+            "--compensated-only" => o.compensated_only = true,
+            "--ill" => o.ill = val("--ill")?,
             other => {
                 return Err(format!(
                     "unknown argument {other:?}; usage: cargo xtask accuracy [--cases N] \
-                     [--seed S] [--threads K] [--check-only] [--worst]"
+                     [--seed S] [--threads K] [--check-only] [--worst] [--compensated-only] [--ill N]"
                 ))
             }
         }
@@ -193,6 +203,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
             Err(format!("accuracy study failed ({status})"))
         };
     }
+    if o.compensated_only {
+        return compensated(&o, Vec::new());
+    }
     let start = Instant::now();
     let mut table = String::new();
     let mut violations = Vec::new();
@@ -302,6 +315,19 @@ pub fn run(args: &[String]) -> Result<(), String> {
     if o.write {
         write_generated(&generated)?;
     }
+    compensated(&o, violations)
+}
+
+/// The compensated rows (a tenth of `--cases` from the mix, `--ill` ill-conditioned), then
+/// all violations.
+fn compensated(o: &Options, mut violations: Vec<String>) -> Result<(), String> {
+    violations.extend(crate::accuracy_compensated::run(
+        o.seed,
+        o.cases / 10,
+        o.ill,
+        o.threads,
+        o.write,
+    )?);
     if violations.is_empty() {
         Ok(())
     } else {
@@ -314,11 +340,17 @@ pub fn run(args: &[String]) -> Result<(), String> {
 
 /// Replaces the generated block of ACCURACY.md (appends one if the markers are missing).
 fn write_generated(block: &str) -> Result<(), String> {
+    write_block(BEGIN, END, block)
+}
+
+/// Replaces the block between `begin` and `end` in ACCURACY.md (appends `block` if they are
+/// missing).
+pub fn write_block(begin: &str, end: &str, block: &str) -> Result<(), String> {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../ACCURACY.md");
     let old = std::fs::read_to_string(&path).unwrap_or_default();
-    let new = match (old.find(BEGIN), old.find(END)) {
+    let new = match (old.find(begin), old.find(end)) {
         (Some(a), Some(b)) if a < b => {
-            format!("{}{block}{}", &old[..a], &old[b + END.len()..])
+            format!("{}{block}{}", &old[..a], &old[b + end.len()..])
         }
         _ => format!("{old}\n{block}\n"),
     };

@@ -233,8 +233,14 @@ pub struct CoordMeasure {
     pub bound_holds: bool,
     /// `bound / |x − c|` (∞ for an exact result with a positive bound, 1 for 0/0).
     pub overestimate: f64,
+    /// `bound / max(|x − c|, u|c|)`: the over-estimation above the rounding unit of the
+    /// result (∞ for `c = 0` with an exact result and a positive bound).
+    pub overestimate_floor: f64,
     /// The result was certified faithful.
     pub certified: bool,
+    /// `|c| < 2⁻⁹⁶⁰`: the exact value is (near) the subnormal range, where the a priori
+    /// bounds and the faithful-rounding targets do not apply.
+    pub underflow: bool,
     /// The condition number of the a priori bound, `cond = w·(A₀ + A₁)/|c|` (the crate's
     /// `accurate` module docs): `A/|c|` for a classic basis, `(1 + 2|p|)(A₀ + A₁)/|c|` for a
     /// blend with parameter `p`.
@@ -340,9 +346,18 @@ pub fn measure_coord(
     } else {
         mag / cabs
     };
+    let floor = err.max(u * cabs);
+    let overestimate_floor = if floor > 0.0 {
+        bound / floor
+    } else if bound == 0.0 {
+        1.0
+    } else {
+        f64::INFINITY
+    };
+    let underflow = cabs < 2f64.powi(-960);
     let apriori = u * cabs + k * mag;
     // The a priori bounds assume no underflow.
-    let apriori_ratio = if diff.is_zero() || cabs < 2f64.powi(-900) {
+    let apriori_ratio = if diff.is_zero() || underflow {
         0.0
     } else {
         err / apriori
@@ -353,7 +368,9 @@ pub fn measure_coord(
         faithful: is_faithful(x, c),
         bound_holds,
         overestimate,
+        overestimate_floor,
         certified,
+        underflow,
         cond,
         apriori_ratio,
     }

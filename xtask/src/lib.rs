@@ -13,6 +13,7 @@
 //! e.g. [`serve::Server`].
 
 pub mod accuracy;
+pub mod accuracy_compensated;
 pub mod bench_compare;
 pub mod cli;
 pub mod cmd;
