@@ -10,7 +10,7 @@
 //!
 //! ```text
 //! (p₁, π₁) = TwoProd(s, v_a)    (p₂, π₂) = TwoProd(t, v_c)    (v, σ) = TwoSum(p₁, p₂)
-//! e = (π₁ + π₂ + σ) + (s·e_a + t·e_c + ŝ·v_a)
+//! e = (s·e_a + t·e_c) + ((π₁ + π₂ + σ) + ŝ·v_a)
 //! ```
 //!
 //! so `s·v_a + t·v_c = v + π₁ + π₂ + σ` exactly, and the exact `(1 − t)·a + t·c` differs from
@@ -138,7 +138,8 @@ impl<P: Point<Scalar = f64>, const B: bool> Comp<P, B> {
         let (p2, pi2) = w.t.two_prod(o.v);
         let (v, sg) = two_sum(p1, p2);
         let (c1, c2, c3) = (self.e * w.s.value, o.e * w.t.value, self.v * w.s_err);
-        let e = ((pi1 + pi2) + sg) + ((c1 + c2) + c3);
+        // the propagated part first: 3 operations from e_a, e_c to e (the loop-carried chain)
+        let e = (c1 + c2) + (((pi1 + pi2) + sg) + c3);
         let b = if B {
             let a = abs(pi1) + abs(pi2) + abs(sg) + abs(c1) + abs(c2) + abs(c3);
             a * gamma(4.0)

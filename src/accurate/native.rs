@@ -10,8 +10,11 @@ use crate::algorithms::{said_ball_scheme, wang_ball_scheme};
 use crate::basis::{Classic, Family};
 use crate::eval::de_casteljau_scheme;
 
-/// The classic scheme of `basis` on compensated inputs `p(i)`.
-#[inline(always)]
+/// The classic scheme of `basis` on compensated inputs `p(i)`. Inlined natively (the
+/// schemes' loops stay in registers); one out-of-line copy per quantity type on wasm32,
+/// where code size counts (the npm package's budget).
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+#[cfg_attr(target_arch = "wasm32", inline(never))]
 fn classic<I: Linear>(basis: Classic, n: usize, p: impl Fn(usize) -> I, w: Weights) -> I {
     match basis {
         Classic::WangBall => wang_ball_scheme(n, p, w),

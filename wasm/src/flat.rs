@@ -204,10 +204,12 @@ impl Shape {
     #[inline(never)]
     pub(crate) fn accurate(&self, t: f64, deriv: bool) -> Result<Float64Array, Error> {
         check_t(t)?;
+        // the certified versions (bit for bit the same values): one compiled copy of the
+        // compensated schemes per quantity type instead of two
         let p = if deriv {
-            self.curve.deriv_accurate(t)
+            self.curve.deriv_accurate_certified(t).value
         } else {
-            self.curve.eval_accurate(t)
+            self.curve.eval_accurate_certified(t).value
         };
         Ok(to_flat(&[p], self.dim))
     }

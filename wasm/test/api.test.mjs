@@ -186,6 +186,46 @@ test('Curve: families, parameter getter/setter, equals the sextic classes', () =
   close(hi.eval(0.37), [1, 1, 1], 1e-14);
 });
 
+test('evalAccurate / evalWithErrorBound / derivAccurate: exact near a multiple root, certified', () => {
+  // Said-Ball cubic with P = (−1, 2, −2, 1) is (2t − 1)³ (S = s², 2ts², 2t²s, t²); at
+  // t = 1/2 + 2⁻¹⁰ the exact value 2⁻²⁷ is a double, so a faithful result is exact.
+  const t = 0.5 + 2 ** -10;
+  const c = new Curve('said-ball', 3, [0, -1, 1, 2, 2, -2, 3, 1]);
+  const p = c.evalAccurate(t);
+  assert.ok(p instanceof Float64Array && p.length === 2);
+  assert.equal(p[1], 2 ** -27);
+  const [q, bound, faithful] = c.evalWithErrorBound(t);
+  assert.deepEqual(Array.from(q), Array.from(p));
+  assert.ok(bound instanceof Float64Array && bound.length === 2);
+  assert.ok(bound[1] >= 0 && bound[1] < 2 ** -27 * 2 ** -53, `bound ${bound[1]}`);
+  assert.equal(faithful, true);
+  // c'(t) = 6 (2t − 1)² = 6 · 2⁻¹⁸
+  assert.equal(c.derivAccurate(t)[1], 6 * 2 ** -18);
+  // β = 1 is Bézier: Q_j = (−1)^(6−j) gives (2t − 1)⁶, = 2⁻⁴² at t = 1/2 + 2⁻⁸ (3D, z = y)
+  const Q = [];
+  for (let j = 0; j <= 6; j++) Q.push(j, (-1) ** (6 - j), (-1) ** (6 - j));
+  const b = new BetaCurve(new Float64Array(Q), 1);
+  const r = b.evalAccurate(0.5 + 2 ** -8);
+  assert.equal(r.length, 3);
+  assert.equal(r[1], 2 ** -42);
+  assert.equal(r[2], 2 ** -42);
+  assert.equal(b.evalWithErrorBound(0.5 + 2 ** -8)[2], true);
+  // AlphaCurve: the same point as eval up to rounding, with a bound, certified
+  const a = new AlphaCurve(P(), 0.5);
+  close(a.evalAccurate(0.3), a.eval(0.3), 1e-15);
+  close(a.derivAccurate(0.3), a.deriv(0.3), 1e-14);
+  const [ap, ab, af] = a.evalWithErrorBound(0.3);
+  assert.deepEqual(Array.from(ap), Array.from(a.evalAccurate(0.3)));
+  assert.ok(ab.every((x) => x >= 0 && x <= 1e-15) && af === true);
+  for (const cur of [a, b, c]) {
+    for (const f of [(x) => cur.evalAccurate(x), (x) => cur.evalWithErrorBound(x), (x) => cur.derivAccurate(x)]) {
+      assert.throws(() => f(NaN), (e) => e instanceof RangeError && /t = NaN/.test(e.message));
+      assert.throws(() => f(Infinity), RangeError);
+    }
+  }
+  for (const cur of [a, b, c]) cur.free();
+});
+
 test('admissibleInterval: exact ends per family and degree', () => {
   assert.deepEqual(admissibleInterval('alpha', 6), { lo: -2 / 3, hi: 1, loClosed: false, hiClosed: true, text: '(-2/3, 1]' });
   assert.deepEqual(admissibleInterval('beta', 6), { lo: -2, hi: 1, loClosed: false, hiClosed: true, text: '(-2, 1]' });

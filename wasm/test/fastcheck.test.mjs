@@ -202,7 +202,10 @@ function exercise(c, ok, args) {
   if (ok) finite('toBezier', v);
   const { t, ts } = args;
   const okT = ok && inRangeT(t);
-  for (const [name, f] of [['eval', () => c.eval(t)], ['deriv', () => c.deriv(t)]]) {
+  for (const [name, f] of [
+    ['eval', () => c.eval(t)], ['deriv', () => c.deriv(t)],
+    ['evalAccurate', () => c.evalAccurate(t)], ['derivAccurate', () => c.derivAccurate(t)],
+  ]) {
     const r = call(name, f);
     if (r) {
       shape(name, r.value, dim);
@@ -210,6 +213,19 @@ function exercise(c, ok, args) {
     } else {
       // Only a t that is not a finite number (after JavaScript's own conversion) is refused.
       assert.ok(!Number.isFinite(toNumber(t)), `${name}(${describe(t)}) refused`);
+    }
+  }
+  // evalWithErrorBound: [evalAccurate bit for bit, nonnegative bounds, a boolean]
+  const eb = call('evalWithErrorBound', () => c.evalWithErrorBound(t));
+  if (eb) {
+    const [p, b, f] = eb.value;
+    shape('evalWithErrorBound point', p, dim);
+    shape('evalWithErrorBound bound', b, dim);
+    assert.equal(typeof f, 'boolean');
+    assert.deepEqual(p, c.evalAccurate(t), 'evalWithErrorBound ≡ evalAccurate');
+    if (okT) {
+      finite('evalWithErrorBound', p);
+      assert.ok(Array.from(b).every((x) => x >= 0), 'bound ≥ 0');
     }
   }
   const r = call('construction', () => c.construction(t));
