@@ -7,7 +7,6 @@
 //! (n ≤ 12) or ≤ 10⁸ (n = 24) is faithfully rounded; derivatives against exact rational
 //! derivatives; a property test of the certified bound over random inputs.
 
-#[allow(dead_code)]
 mod common;
 #[allow(dead_code)]
 #[path = "../xtask/src/exact.rs"]

@@ -29,7 +29,7 @@ pub const U: f64 = f64::EPSILON / 2.0;
 /// The absolute error an error-free transformation may make under gradual underflow, with
 /// margin (`2⁻¹⁰⁶⁸ = 64·2⁻¹⁰⁷⁴`): added to the running bound at every operation, so that the
 /// bound stays certified for subnormal intermediates (e.g. `t = 5·10⁻³²⁴`).
-pub(crate) const ETA: f64 = 64.0 * 4.9406564584124654e-324;
+pub(crate) const ETA: f64 = f64::from_bits(64); // 64 · 2⁻¹⁰⁷⁴ (a subnormal)
 
 /// `γ_k = k u / (1 − k u)`.
 #[inline(always)]

@@ -50,9 +50,9 @@ macro_rules! curve_methods {
             /// (`false` means "not certified"; an exact 0 is never certified). Throws
             /// `RangeError` for a non-finite `t`.
             #[wasm_bindgen(
-                        js_name = evalWithErrorBound,
-                        unchecked_return_type = "[Float64Array, Float64Array, boolean]"
-                    )]
+                                js_name = evalWithErrorBound,
+                                unchecked_return_type = "[Float64Array, Float64Array, boolean]"
+                            )]
             pub fn eval_with_error_bound(&self, t: f64) -> Result<Array, Error> {
                 self.inner.accurate_with_bound(t)
             }

@@ -175,7 +175,7 @@ fn bernstein_value(h: &[i64], x: &Dy) -> Dy {
 /// `None` only for a singular system (never for admissible parameters).
 pub fn ill_case(seed: u64, family: Family, n: usize, index: u64) -> Option<IllCase> {
     let mut rng =
-        Rng::new(seed ^ 0x111C_0DE ^ ((n as u64) << 40) ^ index.wrapping_mul(0x9E37_79B9));
+        Rng::new(seed ^ 0x0111_C0DE ^ ((n as u64) << 40) ^ index.wrapping_mul(0x9E37_79B9));
     rng.next_u64();
     let family = match family {
         Family::Alpha(_) | Family::Beta(_) => {
