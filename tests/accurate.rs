@@ -18,7 +18,7 @@ mod exact_compensated;
 use ballcurve::accurate::{self, eft, Accurate};
 use ballcurve::glam::{DVec2, DVec3};
 use ballcurve::{domain, AlphaCurve, BetaCurve, Curve, Error, Family};
-use common::{f64_to_q, Degree, Fam, Kind, Q};
+use common::{f64_to_q, Degree, Fam, Q};
 use exact::{case, Dy, Rng, DEGREES, FAMILIES};
 use exact_compensated::{
     exact_and_magnitude, ill_case, is_faithful, k_bezier, k_native, measure_coord, CoordMeasure,
@@ -236,16 +236,6 @@ fn q_to_dy(x: &Q) -> Dy {
     }
 }
 
-fn fam_q(f: Family) -> Fam {
-    match f {
-        Family::Bernstein => Fam::Classic(Kind::Bernstein),
-        Family::SaidBall => Fam::Classic(Kind::Said),
-        Family::WangBall => Fam::Classic(Kind::Wang),
-        Family::Alpha(a) => Fam::Alpha(f64_to_q(a)),
-        Family::Beta(b) => Fam::Beta(f64_to_q(b)),
-    }
-}
-
 #[test]
 fn derivatives_against_exact_rational_derivatives() {
     let mut certified = 0;
@@ -254,7 +244,7 @@ fn derivatives_against_exact_rational_derivatives() {
         let deg = Degree::new(n);
         for &fam in &FAMILIES {
             for (family, points, t) in sample(n, fam, 15, 20) {
-                let polys = deg.polys(&fam_q(family));
+                let polys = deg.polys(&Fam::of(family));
                 let tq = f64_to_q(t);
                 let d: Vec<Q> = polys.iter().map(|p| p.deriv().eval(&tq)).collect();
                 let c = Curve::new(family, &points).expect("valid");
@@ -382,7 +372,7 @@ fn bad_input_is_an_error_not_a_panic() {
 /// `Σ Pᵢ fᵢ(t)` exactly for any dyadic `t` (also outside `[0, 1]`), from the rational
 /// polynomials of `tests/common`.
 fn exact_poly_value(family: Family, p: &[f64], t: f64) -> Dy {
-    let polys = Degree::new(p.len() - 1).polys(&fam_q(family));
+    let polys = Degree::new(p.len() - 1).polys(&Fam::of(family));
     let tq = f64_to_q(t);
     let v = p
         .iter()

@@ -17,7 +17,7 @@ use ballcurve::construction::{alpha_geometry, beta_geometry};
 use ballcurve::domain::{self, Interval};
 use ballcurve::glam::{DMat2, DVec2, DVec3, Mat2, Vec2};
 use ballcurve::{convert, eval, AlphaCurve, BetaCurve, Curve, Point, Scalar};
-use common::{f64_to_q, q_to_f64, Fam, Kind, Q};
+use common::{f64_to_q, q_to_f64, Fam, Q};
 use num_traits::{One, Signed, Zero};
 use proptest::prelude::*;
 
@@ -53,13 +53,7 @@ fn make_family(n: usize, kind: u8, u: f64) -> Family {
 
 /// The exact-reference twin of a family (for error scales).
 fn twin(f: Family) -> Fam {
-    match f {
-        Family::Bernstein => Fam::Classic(Kind::Bernstein),
-        Family::SaidBall => Fam::Classic(Kind::Said),
-        Family::WangBall => Fam::Classic(Kind::Wang),
-        Family::Alpha(a) => Fam::Alpha(f64_to_q(a)),
-        Family::Beta(b) => Fam::Beta(f64_to_q(b)),
-    }
+    Fam::of(f)
 }
 
 fn unit() -> impl Strategy<Value = f64> {

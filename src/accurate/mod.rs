@@ -45,8 +45,9 @@
 //! is 0, and an overflow gives a non-finite bound, never a certificate.
 //!
 //! **Cost** (BENCHMARKS.md, *Accurate evaluation*): one compensated interpolation is 2
-//! TwoProds, 1 TwoSum and 8 operations (17 + 14 with Dekker's product instead of FMA), plus 11
-//! for the running bound.
+//! TwoProds (2 operations each with FMA, 13 with Dekker's product), 1 TwoSum (6) and 8
+//! operations, plus 11 for the running bound; measured 12–17× plain `eval` for the sextic
+//! curves with FMA, 28–54× without.
 //!
 //! **Which scheme `eval_accurate` runs**: the native schemes. They need no conversion (the
 //! double-double polygon costs `O(n²)` compensated products per call), are faster than

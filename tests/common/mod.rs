@@ -405,6 +405,17 @@ pub enum Fam {
 }
 
 impl Fam {
+    /// The exact-reference twin of a crate family (the parameter decoded exactly).
+    pub fn of(f: ballcurve::Family) -> Fam {
+        match f {
+            ballcurve::Family::Bernstein => Fam::Classic(Kind::Bernstein),
+            ballcurve::Family::SaidBall => Fam::Classic(Kind::Said),
+            ballcurve::Family::WangBall => Fam::Classic(Kind::Wang),
+            ballcurve::Family::Alpha(a) => Fam::Alpha(f64_to_q(a)),
+            ballcurve::Family::Beta(b) => Fam::Beta(f64_to_q(b)),
+        }
+    }
+
     /// `[(w0, K0), (w1, K1)]`.
     pub fn parts(&self) -> [(Q, Kind); 2] {
         match self {

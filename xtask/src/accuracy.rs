@@ -86,7 +86,7 @@ struct Row {
 }
 
 /// Sorted copy, for the median and the maximum.
-fn sorted(v: impl Iterator<Item = f64>) -> Vec<f64> {
+pub(crate) fn sorted(v: impl Iterator<Item = f64>) -> Vec<f64> {
     let mut v: Vec<f64> = v.collect();
     v.sort_by(f64::total_cmp);
     v
@@ -120,7 +120,7 @@ fn fmt(x: f64) -> String {
     }
 }
 
-fn family_label(f: Family) -> &'static str {
+pub(crate) fn family_label(f: Family) -> &'static str {
     match f {
         Family::Bernstein => "Bernstein",
         Family::WangBall => "Wang-Ball",

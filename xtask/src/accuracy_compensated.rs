@@ -17,6 +17,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use crate::accuracy::exact::{self, case, Dy, DEGREES, FAMILIES};
+use crate::accuracy::{family_label, sorted};
 use ballcurve::glam::DVec2;
 use ballcurve::{accurate, Curve, Family};
 use exact_compensated::{
@@ -60,9 +61,9 @@ fn measure_one(family: Family, points: &[DVec2], t: f64, ill: bool) -> Vec<Rec> 
     let native = c.eval_accurate_certified(t);
     let bez = accurate::eval_bezier_dd(family, points, t).ok();
     let mut out = Vec::new();
-    for k in 0..2 {
+    for (k, (e, mag)) in ex.iter().enumerate() {
         let get = |p: DVec2| if k == 0 { p.x } else { p.y };
-        let (e, mag) = (&ex[k].0, ex[k].1);
+        let mag = *mag;
         out.push(Rec {
             path: 0,
             m: measure_coord(
@@ -134,12 +135,6 @@ fn pct(k: usize, of: usize) -> String {
     }
 }
 
-fn sorted(v: impl Iterator<Item = f64>) -> Vec<f64> {
-    let mut v: Vec<f64> = v.collect();
-    v.sort_by(f64::total_cmp);
-    v
-}
-
 fn quantile(v: &[f64], q: f64) -> f64 {
     if v.is_empty() {
         f64::NAN
@@ -159,16 +154,6 @@ fn fmt(x: f64) -> String {
         format!("{x:.1e}")
     } else {
         format!("{x:.2}")
-    }
-}
-
-fn label(f: Family) -> &'static str {
-    match f {
-        Family::Bernstein => "Bernstein",
-        Family::WangBall => "Wang-Ball",
-        Family::SaidBall => "Said-Ball",
-        Family::Alpha(_) => "α",
-        Family::Beta(_) => "β",
     }
 }
 
@@ -221,7 +206,7 @@ pub fn run(
                         .filter(|r| r.m.certified && r.m.overestimate.is_finite())
                         .map(|r| r.m.overestimate),
                 );
-                let what = format!("{name} {} n={n}", label(family));
+                let what = format!("{name} {} n={n}", family_label(family));
                 // Where certified, the bound against the result's rounding unit (the target:
                 // ≤ 10³); elsewhere (not underflowing) the running bound's over-estimation.
                 let cert_floor = r
@@ -265,7 +250,7 @@ pub fn run(
                 writeln!(
                     table,
                     "| `{name}` | {} | {} ({ill_count}) | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
-                    label(family),
+                    family_label(family),
                     r.len(),
                     fmt(max_cond),
                     fmt(quantile(&ulps, 0.5)),
@@ -286,7 +271,7 @@ pub fn run(
             plot.extend(recs.into_iter().filter(|r| r.path == 0).map(|r| (n, r)));
             eprintln!(
                 "accuracy (compensated): degree {n:2} {:9}: {:.1} s",
-                label(family),
+                family_label(family),
                 t0.elapsed().as_secs_f64()
             );
         }
@@ -356,38 +341,23 @@ fn svg(recs: &[(usize, Rec)]) -> String {
     let _ = writeln!(s, "<text x=\"16\" y=\"{}\" transform=\"rotate(-90 16 {})\" text-anchor=\"middle\">relative error |x − c| / |c|</text>", H / 2.0, H / 2.0);
     let _ = writeln!(s, "<text x=\"{L}\" y=\"18\">Compensated evaluation (eval_accurate): relative error vs cond</text>");
     // at most ~1500 points per series (deterministic thinning), underflowing results left out
-    let series: [(&str, &str, Box<dyn Fn(&(usize, Rec)) -> Option<(f64, f64)>>); 5] = [
-        (
-            "plain eval",
-            "#bbb",
-            Box::new(|(_, r)| Some((r.m.cond, r.plain))),
-        ),
-        (
-            "n = 3",
-            "#1b9e77",
-            Box::new(|(n, r)| (*n == 3).then_some((r.m.cond, r.m.rel_err))),
-        ),
-        (
-            "n = 6",
-            "#d95f02",
-            Box::new(|(n, r)| (*n == 6).then_some((r.m.cond, r.m.rel_err))),
-        ),
-        (
-            "n = 12",
-            "#7570b3",
-            Box::new(|(n, r)| (*n == 12).then_some((r.m.cond, r.m.rel_err))),
-        ),
-        (
-            "n = 24",
-            "#e7298a",
-            Box::new(|(n, r)| (*n == 24).then_some((r.m.cond, r.m.rel_err))),
-        ),
+    // (name, colour, degree): the plain eval of every degree, then the compensated path
+    let series: [(&str, &str, Option<usize>); 5] = [
+        ("plain eval", "#bbb", None),
+        ("n = 3", "#1b9e77", Some(3)),
+        ("n = 6", "#d95f02", Some(6)),
+        ("n = 12", "#7570b3", Some(12)),
+        ("n = 24", "#e7298a", Some(24)),
     ];
-    for (i, (name, color, f)) in series.iter().enumerate() {
+    for (i, (name, color, degree)) in series.iter().enumerate() {
+        let f = |(n, r): &(usize, Rec)| match degree {
+            None => Some((r.m.cond, r.plain)),
+            Some(d) => (n == d).then_some((r.m.cond, r.m.rel_err)),
+        };
         let pts: Vec<(f64, f64)> = recs
             .iter()
             .filter(|(_, r)| !r.m.underflow)
-            .filter_map(f)
+            .filter_map(&f)
             .filter(|(c, _)| c.is_finite())
             .collect();
         let step = (pts.len() / 1500).max(1);
