@@ -142,12 +142,7 @@ fn sextic(c: &mut Criterion) {
             })
         });
         g.bench_function("bounding_box", |b| {
-            b.iter(|| {
-                curves
-                    .iter()
-                    .map(|c| c.bounding_box()[1].x)
-                    .sum::<f64>()
-            })
+            b.iter(|| curves.iter().map(|c| c.bounding_box()[1].x).sum::<f64>())
         });
         for tol in [0.25, 1e-3] {
             g.bench_function(format!("flatten_{tol}"), |b| {

@@ -163,7 +163,9 @@ fn main() {
     println!("|---|---|---|---|---|---|");
 
     for tol in [1e-9, 1e-6] {
-        let (a, _) = time(reps, n, || ours.iter().map(|c| c.arc_length(tol).unwrap_or(0.0)).sum());
+        let (a, _) = time(reps, n, || {
+            ours.iter().map(|c| c.arc_length(tol).unwrap_or(0.0)).sum()
+        });
         let (b, _) = time(reps, n, || kur.iter().map(|c| c.arclen(tol)).sum());
         let (mut ea, mut eb) = (0.0f64, 0.0f64);
         for i in 0..ERR {
@@ -172,14 +174,23 @@ fn main() {
             ea = ea.max((c.arc_length(tol).unwrap_or(f64::NAN) - r).abs());
             eb = eb.max((kur[i].arclen(tol) - r).abs());
         }
-        println!("| `arc_length({tol:e})` / `arclen` | {a:.0} | {b:.0} | {:.2} | {ea:.1e} | {eb:.1e} |", b / a);
+        println!(
+            "| `arc_length({tol:e})` / `arclen` | {a:.0} | {b:.0} | {:.2} | {ea:.1e} | {eb:.1e} |",
+            b / a
+        );
     }
     {
         let (a, _) = time(reps, n, || {
-            ours.iter().zip(&qs).map(|(c, q)| c.nearest(*q, 1e-9).map_or(0.0, |r| r.1)).sum()
+            ours.iter()
+                .zip(&qs)
+                .map(|(c, q)| c.nearest(*q, 1e-9).map_or(0.0, |r| r.1))
+                .sum()
         });
         let (b, _) = time(reps, n, || {
-            kur.iter().zip(&kq).map(|(c, q)| c.nearest(*q, 1e-9).distance_sq).sum()
+            kur.iter()
+                .zip(&kq)
+                .map(|(c, q)| c.nearest(*q, 1e-9).distance_sq)
+                .sum()
         });
         let (mut ea, mut eb) = (0.0f64, 0.0f64);
         for i in 0..ERR {
@@ -188,7 +199,10 @@ fn main() {
             ea = ea.max((c.nearest(qs[i], 1e-9).map_or(f64::NAN, |r| r.1) - r).abs());
             eb = eb.max((kur[i].nearest(kq[i], 1e-9).distance_sq.sqrt() - r).abs());
         }
-        println!("| `nearest(q, 1e-9)` | {a:.0} | {b:.0} | {:.2} | {ea:.1e} | {eb:.1e} |", b / a);
+        println!(
+            "| `nearest(q, 1e-9)` | {a:.0} | {b:.0} | {:.2} | {ea:.1e} | {eb:.1e} |",
+            b / a
+        );
     }
     {
         let (a, _) = time(reps, n, || ours.iter().map(|c| c.bounding_box()[1].x).sum());
@@ -261,10 +275,14 @@ fn main() {
     {
         let pairs = n - 1;
         let (a, _) = time(reps, pairs, || {
-            (0..pairs).map(|i| ours[i].intersect(&ours[i + 1], 1e-9).map_or(0, |r| r.len()) as f64).sum()
+            (0..pairs)
+                .map(|i| ours[i].intersect(&ours[i + 1], 1e-9).map_or(0, |r| r.len()) as f64)
+                .sum()
         });
         let (b, _) = time(reps, pairs, || {
-            (0..pairs).map(|i| lyon[i].cubic_intersections_t(&lyon[i + 1]).len() as f64).sum()
+            (0..pairs)
+                .map(|i| lyon[i].cubic_intersections_t(&lyon[i + 1]).len() as f64)
+                .sum()
         });
         let (mut ea, mut eb) = (0.0f64, 0.0f64);
         let (mut ka, mut kb) = (0usize, 0usize);
@@ -287,10 +305,19 @@ fn main() {
     println!("\nSextic curves (ballcurve alone), 1000 random polygons in the box:\n");
     println!("| operation | α = 1/4 ns/call | β = 1/2 ns/call |");
     println!("|---|---|---|");
-    let fams = [workload::sextics(3, Family::Alpha(0.25)), workload::sextics(3, Family::Beta(0.5))];
+    let fams = [
+        workload::sextics(3, Family::Alpha(0.25)),
+        workload::sextics(3, Family::Beta(0.5)),
+    ];
     let row = |name: &str, f: &dyn Fn(&[Curve<DVec2>]) -> (f64, f64)| {
         let (a, b) = (f(&fams[0]), f(&fams[1]));
-        println!("| {name} | {:.0}{} | {:.0}{} |", a.0, extra(a.1), b.0, extra(b.1));
+        println!(
+            "| {name} | {:.0}{} | {:.0}{} |",
+            a.0,
+            extra(a.1),
+            b.0,
+            extra(b.1)
+        );
     };
     fn extra(segments: f64) -> String {
         if segments > 0.0 {
@@ -299,9 +326,33 @@ fn main() {
             String::new()
         }
     }
-    row("`arc_length(1e-9)`", &|cs| (time(reps, n, || cs.iter().map(|c| c.arc_length(1e-9).unwrap_or(0.0)).sum()).0, 0.0));
-    row("`nearest(q, 1e-9)`", &|cs| (time(reps, n, || cs.iter().zip(&qs).map(|(c, q)| c.nearest(*q, 1e-9).map_or(0.0, |r| r.1)).sum()).0, 0.0));
-    row("`bounding_box()`", &|cs| (time(reps, n, || cs.iter().map(|c| c.bounding_box()[1].x).sum()).0, 0.0));
+    row("`arc_length(1e-9)`", &|cs| {
+        (
+            time(reps, n, || {
+                cs.iter().map(|c| c.arc_length(1e-9).unwrap_or(0.0)).sum()
+            })
+            .0,
+            0.0,
+        )
+    });
+    row("`nearest(q, 1e-9)`", &|cs| {
+        (
+            time(reps, n, || {
+                cs.iter()
+                    .zip(&qs)
+                    .map(|(c, q)| c.nearest(*q, 1e-9).map_or(0.0, |r| r.1))
+                    .sum()
+            })
+            .0,
+            0.0,
+        )
+    });
+    row("`bounding_box()`", &|cs| {
+        (
+            time(reps, n, || cs.iter().map(|c| c.bounding_box()[1].x).sum()).0,
+            0.0,
+        )
+    });
     for tol in [0.25, 1e-3] {
         let name = format!("`flatten({tol})`");
         row(&name, &|cs| {

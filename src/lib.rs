@@ -14,6 +14,9 @@
 //! - [`eval`]: the evaluation algorithms (basis sum, de Casteljau, Volk–Schumaker Horner).
 //! - [`algorithms`]: Ball-native evaluation (Wang-Ball in `⌊3n/2⌋` interpolations, Said-Ball,
 //!   α/β as blends), degree elevation and reduction.
+//! - [`accurate`]: compensated evaluation (as if in twice the working precision) with a
+//!   certified error bound and a faithful-rounding test: `eval_accurate`,
+//!   `eval_with_error_bound` on every curve type.
 //! - [`geometry`]: bounding box, arc length, area, curvature, nearest point, intersections,
 //!   flattening and cubic export of every curve, with guaranteed tolerances.
 //! - [`construction`]: the paper's geometric drawing method (the de Casteljau triangle),
@@ -65,6 +68,7 @@ compile_error!(
 
 pub use glam;
 
+pub mod accurate;
 pub mod algorithms;
 pub mod basis;
 pub mod batch;

@@ -5,8 +5,8 @@
 use ballcurve::glam::DVec2;
 use ballcurve::{AlphaCurve, BetaCurve, Curve};
 use kurbo::{
-    CubicBez, ParamCurve, ParamCurveArclen, ParamCurveArea, ParamCurveCurvature,
-    ParamCurveDeriv, ParamCurveNearest, PathEl, Point, Shape,
+    CubicBez, ParamCurve, ParamCurveArclen, ParamCurveArea, ParamCurveCurvature, ParamCurveDeriv,
+    ParamCurveNearest, PathEl, Point, Shape,
 };
 use proptest::prelude::*;
 
@@ -93,8 +93,16 @@ fn a_cubic_exports_as_itself() {
 
 #[test]
 fn sextic_path_stays_within_tolerance() {
-    let p = [(0., 0.), (1., 3.), (2.5, -1.), (4., 4.), (5.5, -0.5), (7., 2.5), (8., 0.)]
-        .map(|(x, y)| DVec2::new(x, y));
+    let p = [
+        (0., 0.),
+        (1., 3.),
+        (2.5, -1.),
+        (4., 4.),
+        (5.5, -0.5),
+        (7., 2.5),
+        (8., 0.),
+    ]
+    .map(|(x, y)| DVec2::new(x, y));
     for c in [
         AlphaCurve::new(p, 0.25).unwrap().to_curve(),
         BetaCurve::new(p, -0.5).unwrap().to_curve(),

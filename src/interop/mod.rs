@@ -10,7 +10,7 @@
 
 #[cfg(feature = "approx")]
 pub mod approx;
-#[cfg(feature = "serde")]
-pub mod serde;
 #[cfg(feature = "kurbo")]
 pub mod kurbo;
+#[cfg(feature = "serde")]
+pub mod serde;

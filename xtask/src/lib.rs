@@ -14,6 +14,7 @@
 //! tests (and other tools) can reach the pieces, e.g. [`serve::Server`].
 
 pub mod accuracy;
+pub mod accuracy_compensated;
 pub mod bench_compare;
 pub mod cli;
 pub mod cmd;

@@ -290,6 +290,17 @@ pub enum Fam {
 }
 
 impl Fam {
+    /// The exact-reference twin of a crate family (the parameter decoded exactly).
+    pub fn of(f: ballcurve::Family) -> Fam {
+        match f {
+            ballcurve::Family::Bernstein => Fam::Classic(Kind::Bernstein),
+            ballcurve::Family::SaidBall => Fam::Classic(Kind::Said),
+            ballcurve::Family::WangBall => Fam::Classic(Kind::Wang),
+            ballcurve::Family::Alpha(a) => Fam::Alpha(f64_to_q(a)),
+            ballcurve::Family::Beta(b) => Fam::Beta(f64_to_q(b)),
+        }
+    }
+
     /// `[(w0, K0), (w1, K1)]`.
     pub fn parts(&self) -> [(Q, Kind); 2] {
         match self {
@@ -736,14 +747,7 @@ pub fn inner_derivative(u: &[Poly], v: &[Poly], r: usize) -> Q {
     })
 }
 
-/// The exact twin of a crate family (its `f64` parameter taken exactly).
+/// The exact twin of a crate family: [`Fam::of`].
 pub fn fam_of(f: ballcurve::Family) -> Fam {
-    use ballcurve::Family;
-    match f {
-        Family::Bernstein => Fam::Classic(Kind::Bernstein),
-        Family::SaidBall => Fam::Classic(Kind::Said),
-        Family::WangBall => Fam::Classic(Kind::Wang),
-        Family::Alpha(a) => Fam::Alpha(f64_to_q(a)),
-        Family::Beta(b) => Fam::Beta(f64_to_q(b)),
-    }
+    Fam::of(f)
 }
