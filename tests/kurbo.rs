@@ -137,3 +137,49 @@ fn bad_accuracy_does_not_panic() {
         assert!(c.path_elements(acc).count() >= 2);
     }
 }
+
+#[test]
+fn sextic_types_implement_the_traits() {
+    let p = [
+        (0., 0.),
+        (1., 3.),
+        (2.5, -1.),
+        (4., 4.),
+        (5.5, -0.5),
+        (7., 2.5),
+        (8., 0.),
+    ]
+    .map(|(x, y)| DVec2::new(x, y));
+    let a = AlphaCurve::new(p, 0.25).unwrap();
+    let b = BetaCurve::new(p, -0.5).unwrap();
+    let (ca, cb) = (a.to_curve(), b.to_curve());
+    for t in [0.0, 0.3, 0.7, 1.0] {
+        assert_eq!(ParamCurve::eval(&a, t), ParamCurve::eval(&ca, t));
+        assert_eq!(
+            ParamCurveCurvature::curvature(&b, t),
+            ParamCurveCurvature::curvature(&cb, t)
+        );
+        assert_eq!(
+            ParamCurve::eval(&ParamCurveDeriv::deriv(&a), t),
+            ParamCurve::eval(&ParamCurveDeriv::deriv(&ca), t)
+        );
+    }
+    assert_eq!(a.arclen(1e-9), ca.arclen(1e-9));
+    assert_eq!(
+        ParamCurveArea::signed_area(&b),
+        ParamCurveArea::signed_area(&cb)
+    );
+    let q = Point::new(3.0, 1.0);
+    assert_eq!(
+        ParamCurveNearest::nearest(&a, q, 1e-9).t,
+        ParamCurveNearest::nearest(&ca, q, 1e-9).t
+    );
+    // subsegment stays an α-B curve with the same α, on the same piece of the curve.
+    let s = a.subsegment(0.25..0.75);
+    assert_eq!(s.alpha(), 0.25);
+    for u in [0.0, 0.5, 1.0] {
+        let x = ParamCurve::eval(&s, u);
+        let y = ParamCurve::eval(&a, 0.25 + 0.5 * u);
+        assert!(x.distance(y) <= 1e-12, "{x:?} {y:?}");
+    }
+}

@@ -12,6 +12,11 @@
 //! | [`ParamCurveCurvature`] | `−`[`Curve::curvature`] | kurbo's sign convention is `p″ × p′ / |p′|³`, the opposite of ours (positive when turning counter-clockwise) |
 //! | [`Shape`] | [`Curve::to_cubics`] pieces as `MoveTo`, `CurveTo`… | like kurbo's `CubicBez`: an open curve, `area() = 0`, `winding() = 0`, `perimeter` = arc length, `bounding_box` = [`Curve::bounding_box`] |
 //!
+//! The sextic [`AlphaCurve<DVec2>`] and [`BetaCurve<DVec2>`] implement the same traits by
+//! delegation to `to_curve()`; their `subsegment` stays in the type (same shape parameter,
+//! control points `P = V·M⁻¹` of the piece) and their `DerivResult` is the hodograph as a
+//! Bézier [`Curve<DVec2>`].
+//!
 //! **Not implemented: `ParamCurveExtrema`.** Its contract caps the extrema at
 //! `MAX_EXTREMA = 4` (enough for cubics); a degree-`n` curve has up to `2(n − 1)` in 2D, so the
 //! trait cannot be honoured. Use the inherent [`Curve::extrema`] (a [`FixedVec`] of every
@@ -205,3 +210,74 @@ impl Shape for Curve<DVec2> {
         Rect::new(lo.x, lo.y, hi.x, hi.y)
     }
 }
+
+/// The kurbo traits of a sextic curve type, by delegation to its [`Curve`].
+macro_rules! sextic_kurbo {
+    ($ty:ident, $param:ident) => {
+        impl ParamCurve for crate::$ty<DVec2> {
+            #[inline]
+            fn eval(&self, t: f64) -> Point {
+                pt(crate::$ty::eval(self, t))
+            }
+
+            fn subsegment(&self, range: Range<f64>) -> Self {
+                let v = crate::geometry::bezier::Bez::<DVec2>::new(&self.to_bezier())
+                    .subsegment(range.start, range.end);
+                let mut w = [DVec2::ZERO; 7];
+                w.copy_from_slice(v.points());
+                crate::$ty::from_bezier(w, self.$param()).unwrap_or(*self)
+            }
+
+            #[inline]
+            fn start(&self) -> Point {
+                pt(self.points()[0])
+            }
+
+            #[inline]
+            fn end(&self) -> Point {
+                pt(self.points()[6])
+            }
+        }
+
+        impl ParamCurveDeriv for crate::$ty<DVec2> {
+            type DerivResult = Curve<DVec2>;
+
+            #[inline]
+            fn deriv(&self) -> Curve<DVec2> {
+                self.hodograph()
+            }
+        }
+
+        impl ParamCurveArclen for crate::$ty<DVec2> {
+            fn arclen(&self, acc: f64) -> f64 {
+                self.to_curve().arclen(acc)
+            }
+
+            fn inv_arclen(&self, arclen: f64, acc: f64) -> f64 {
+                self.to_curve().inv_arclen(arclen, acc)
+            }
+        }
+
+        impl ParamCurveArea for crate::$ty<DVec2> {
+            fn signed_area(&self) -> f64 {
+                ParamCurveArea::signed_area(&self.to_curve())
+            }
+        }
+
+        impl ParamCurveNearest for crate::$ty<DVec2> {
+            fn nearest(&self, p: Point, acc: f64) -> Nearest {
+                ParamCurveNearest::nearest(&self.to_curve(), p, acc)
+            }
+        }
+
+        impl ParamCurveCurvature for crate::$ty<DVec2> {
+            #[inline]
+            fn curvature(&self, t: f64) -> f64 {
+                ParamCurveCurvature::curvature(&self.to_curve(), t)
+            }
+        }
+    };
+}
+
+sextic_kurbo!(AlphaCurve, alpha);
+sextic_kurbo!(BetaCurve, beta);

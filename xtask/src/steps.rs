@@ -74,9 +74,12 @@ pub fn all() -> Vec<Step> {
         Step::check("test", |ctx| cargo(ctx, "test --workspace")),
         // The feature-gated integrations (issue 14): tests/approx.rs, tests/serde.rs (their
         // `required-features` leave them out of the plain `test`) and the modules' doc tests.
-        Step::check("test:approx+serde", |ctx| {
-            let features = "-p ballcurve --features approx,serde";
-            cargo(ctx, &format!("test {features} --test approx --test serde"))?;
+        Step::check("test:features", |ctx| {
+            let features = "-p ballcurve --features approx,serde,kurbo";
+            cargo(
+                ctx,
+                &format!("test {features} --test approx --test serde --test kurbo"),
+            )?;
             cargo(
                 ctx,
                 &format!("test {features} --doc -- interop ReadmeDoctests"),
@@ -182,8 +185,10 @@ fn has_wasm_bindgen_tests(ctx: &Ctx) -> Gate {
 
 fn has_interop_tests(ctx: &Ctx) -> Gate {
     Gate::when(
-        ctx.exists("tests/approx.rs") && ctx.exists("tests/serde.rs"),
-        "no tests/approx.rs, tests/serde.rs yet",
+        ctx.exists("tests/approx.rs")
+            && ctx.exists("tests/serde.rs")
+            && ctx.exists("tests/kurbo.rs"),
+        "no tests/approx.rs, tests/serde.rs, tests/kurbo.rs yet",
     )
 }
 
