@@ -470,3 +470,418 @@ proptest! {
         prop_assert!((k2.abs() - k3).abs() <= 1e-9 * k3.abs().max(1e-12) || (k2.is_nan() && k3.is_nan()));
     }
 }
+
+// ------------------------------------------------------------------ flattening, cubics
+
+/// A parametric curve for the distance measurements (evaluation, derivative, second
+/// derivative), independent of the code under test except for the crate's evaluation.
+trait Param {
+    fn at(&self, t: f64) -> DVec2;
+    fn d1(&self, t: f64) -> DVec2;
+    fn d2(&self, t: f64) -> DVec2;
+}
+
+impl Param for Curve<DVec2> {
+    fn at(&self, t: f64) -> DVec2 {
+        self.eval(t)
+    }
+    fn d1(&self, t: f64) -> DVec2 {
+        self.deriv(t)
+    }
+    fn d2(&self, t: f64) -> DVec2 {
+        self.hodograph().deriv(t)
+    }
+}
+
+/// A cubic Bézier `[c₀, c₁, c₂, c₃]`, evaluated from its Bernstein form here.
+struct Cubic([DVec2; 4]);
+
+impl Param for Cubic {
+    fn at(&self, t: f64) -> DVec2 {
+        let s = 1.0 - t;
+        let c = &self.0;
+        c[0] * (s * s * s)
+            + c[1] * (3.0 * s * s * t)
+            + c[2] * (3.0 * s * t * t)
+            + c[3] * (t * t * t)
+    }
+    fn d1(&self, t: f64) -> DVec2 {
+        let s = 1.0 - t;
+        let c = &self.0;
+        (c[1] - c[0]) * (3.0 * s * s)
+            + (c[2] - c[1]) * (6.0 * s * t)
+            + (c[3] - c[2]) * (3.0 * t * t)
+    }
+    fn d2(&self, t: f64) -> DVec2 {
+        let c = &self.0;
+        (c[2] - c[1] * 2.0 + c[0]) * (6.0 * (1.0 - t)) + (c[3] - c[2] * 2.0 + c[1]) * (6.0 * t)
+    }
+}
+
+/// Dense samples `(t, p(t))` of a parametric curve.
+fn samples(c: &impl Param, m: usize) -> Vec<(f64, DVec2)> {
+    (0..=m)
+        .map(|i| i as f64 / m as f64)
+        .map(|t| (t, c.at(t)))
+        .collect()
+}
+
+/// The distance from `q` to a curve: around each of the four nearest dense samples (near a
+/// self-intersection the nearest may lie on the other branch), a golden-section search
+/// between that sample's neighbours, then Newton on `(p(t) − q)·p′(t) = 0`; the smallest
+/// distance seen.
+fn distance_to_curve(c: &impl Param, dense: &[(f64, DVec2)], q: DVec2) -> f64 {
+    let mut near: Vec<(f64, usize)> = dense
+        .iter()
+        .enumerate()
+        .map(|(i, &(_, p))| ((p - q).length(), i))
+        .collect();
+    let k = 4.min(near.len());
+    near.select_nth_unstable_by(k - 1, |a, b| a.0.total_cmp(&b.0));
+    near[..k]
+        .iter()
+        .map(|&(d, i)| d.min(local_distance(c, dense, q, i)))
+        .fold(f64::INFINITY, f64::min)
+}
+
+fn local_distance(c: &impl Param, dense: &[(f64, DVec2)], q: DVec2, i: usize) -> f64 {
+    let dist = |t: f64| (c.at(t) - q).length();
+    let (mut a, mut b) = (
+        dense[i.saturating_sub(1)].0,
+        dense[(i + 1).min(dense.len() - 1)].0,
+    );
+    let g = 0.618_033_988_749_895;
+    let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
+    let (mut f1, mut f2) = (dist(x1), dist(x2));
+    for _ in 0..60 {
+        if f1 < f2 {
+            b = x2;
+            (x2, f2) = (x1, f1);
+            x1 = b - g * (b - a);
+            f1 = dist(x1);
+        } else {
+            a = x1;
+            (x1, f1) = (x2, f2);
+            x2 = a + g * (b - a);
+            f2 = dist(x2);
+        }
+    }
+    let mut best = f1.min(f2);
+    let mut t = if f1 < f2 { x1 } else { x2 };
+    for _ in 0..4 {
+        let (p, d1, d2) = (c.at(t), c.d1(t), c.d2(t));
+        let gp = d1.dot(d1) + (p - q).dot(d2);
+        if !(gp > 0.0) {
+            break;
+        }
+        t = (t - (p - q).dot(d1) / gp).clamp(0.0, 1.0);
+        best = best.min(dist(t));
+    }
+    best
+}
+
+fn point_segment(q: DVec2, a: DVec2, b: DVec2) -> f64 {
+    let ab = b - a;
+    let l2 = ab.length_squared();
+    let u = if l2 > 0.0 {
+        ((q - a).dot(ab) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (q - (a + ab * u)).length()
+}
+
+/// The measured Hausdorff distance between a curve and a polyline: dense curve samples to
+/// the polyline, and dense points of every segment to the curve.
+fn polyline_deviation(c: &Curve<DVec2>, poly: &[DVec2]) -> f64 {
+    let dense = samples(c, 4000);
+    let to_poly = dense
+        .iter()
+        .map(|&(_, p)| {
+            poly.windows(2)
+                .map(|w| point_segment(p, w[0], w[1]))
+                .fold(f64::INFINITY, f64::min)
+        })
+        .fold(0.0, f64::max);
+    let to_curve = poly
+        .windows(2)
+        .flat_map(|w| (0..=6).map(move |k| w[0].lerp(w[1], k as f64 / 6.0)))
+        .map(|q| distance_to_curve(c, &dense, q))
+        .fold(0.0, f64::max);
+    to_poly.max(to_curve)
+}
+
+/// The measured Hausdorff distance between a curve and a chain of cubics.
+fn cubic_deviation(c: &Curve<DVec2>, segs: &[[DVec2; 4]]) -> f64 {
+    let dense = samples(c, 3000);
+    let cubics: Vec<(Cubic, Vec<(f64, DVec2)>)> = segs
+        .iter()
+        .map(|s| (Cubic(*s), samples(&Cubic(*s), 200)))
+        .collect();
+    let to_cubics = dense
+        .iter()
+        .step_by(3)
+        .map(|&(_, p)| {
+            cubics
+                .iter()
+                .map(|(k, d)| distance_to_curve(k, d, p))
+                .fold(f64::INFINITY, f64::min)
+        })
+        .fold(0.0, f64::max);
+    let to_curve = cubics
+        .iter()
+        .flat_map(|(_, d)| d.iter().step_by(4).map(|&(_, p)| p).collect::<Vec<_>>())
+        .map(|q| distance_to_curve(c, &dense, q))
+        .fold(0.0, f64::max);
+    to_cubics.max(to_curve)
+}
+
+/// The asymptotic optimum segment count `∫√|p′×p″|/√|p′| dt / √(8·tol)`, by a composite
+/// 5-point Gauss–Legendre rule on 400 intervals (the integrand has square-root kinks at
+/// inflections; this is far more accurate than the 20 % margin tested).
+fn optimum(c: &Curve<DVec2>, tol: f64) -> f64 {
+    const X: [f64; 5] = [
+        0.0,
+        -0.538_469_310_105_683,
+        0.538_469_310_105_683,
+        -0.906_179_845_938_664,
+        0.906_179_845_938_664,
+    ];
+    const W: [f64; 5] = [
+        0.568_888_888_888_889,
+        0.478_628_670_499_366,
+        0.478_628_670_499_366,
+        0.236_926_885_056_189,
+        0.236_926_885_056_189,
+    ];
+    let h = c.hodograph();
+    let k = 400;
+    let mut acc = 0.0;
+    for i in 0..k {
+        let mid = (i as f64 + 0.5) / k as f64;
+        for (x, w) in X.iter().zip(W) {
+            let t = mid + 0.5 * x / k as f64;
+            let (d1, d2) = (h.eval(t), h.deriv(t));
+            let sp = d1.length();
+            if sp > 0.0 {
+                acc += w * 0.5 / k as f64 * (d1.perp_dot(d2).abs() / sp).sqrt();
+            }
+        }
+    }
+    acc / (8.0 * tol).sqrt()
+}
+
+fn flattened(c: &Curve<DVec2>, tol: f64) -> Vec<DVec2> {
+    let mut v = Vec::new();
+    c.flatten(tol, |p| v.push(p)).unwrap();
+    v
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+
+    /// The polyline is within tol (measured both ways), starts and ends exactly at the end
+    /// control points; for small tol the count is at most 1.2 × the optimum + 2.
+    #[test]
+    fn flatten_within_tol_and_near_optimal(c in planar(12), k in 0usize..3) {
+        let tol = [1e-1, 1e-2, 1e-4][k];
+        let poly = flattened(&c, tol);
+        let b = c.bezier_points();
+        prop_assert_eq!(poly[0], b[0]);
+        prop_assert_eq!(*poly.last().unwrap(), b[b.len() - 1]);
+        let dev = polyline_deviation(&c, &poly);
+        prop_assert!(dev <= tol, "deviation {dev} > {tol}");
+        let opt = optimum(&c, tol);
+        // The asymptotic count is meaningful where it is large: it does not count the vertices
+        // a reversal or a near-cusp needs.
+        if tol <= 1e-4 && opt >= 20.0 {
+            prop_assert!((poly.len() - 1) as f64 <= 1.2 * opt + 2.0,
+                "{} segments, optimum {opt}", poly.len() - 1);
+        }
+        let mut uni = Vec::new();
+        c.flatten_uniform(tol.max(1e-2), |p| uni.push(p)).unwrap();
+        prop_assert_eq!(uni[0], b[0]);
+        prop_assert_eq!(*uni.last().unwrap(), b[b.len() - 1]);
+        prop_assert!(polyline_deviation(&c, &uni) <= tol.max(1e-2));
+    }
+
+    /// Cubic export: within tol (measured both ways), exact ends, a connected chain, G1 at
+    /// the joins where the curve is smooth.
+    #[test]
+    fn cubics_within_tol(c in planar(16), k in 0usize..3) {
+        let tol = [1e-1, 1e-3, 1e-5][k];
+        let mut segs = Vec::new();
+        c.to_cubics(tol, |s| segs.push(s)).unwrap();
+        let b = c.bezier_points();
+        prop_assert_eq!(segs[0][0], b[0]);
+        prop_assert_eq!(segs.last().unwrap()[3], b[b.len() - 1]);
+        for w in segs.windows(2) {
+            prop_assert_eq!(w[0][3], w[1][0]);
+            let (u, v) = (w[0][3] - w[0][2], w[1][1] - w[1][0]);
+            if u.length() > 1e-6 && v.length() > 1e-6 {
+                // Same direction: C¹ up to scale (Hermite ends share p′).
+                prop_assert!(u.perp_dot(v).abs() <= 1e-9 * u.length() * v.length() && u.dot(v) > 0.0);
+            }
+        }
+        let dev = cubic_deviation(&c, &segs);
+        prop_assert!(dev <= tol, "deviation {dev} > {tol}");
+    }
+}
+
+#[test]
+fn flatten_and_cubics_of_special_curves() {
+    let cases: Vec<Vec<DVec2>> = vec![
+        // cusp, near-cusp, loop, straight with a reversal, coincident points, a point
+        vec![
+            DVec2::ZERO,
+            DVec2::new(1.0, 1.0),
+            DVec2::new(0.0, 1.0),
+            DVec2::new(1.0, 0.0),
+        ],
+        vec![
+            DVec2::ZERO,
+            DVec2::new(1.0, 1.0),
+            DVec2::new(0.0, 1.0),
+            DVec2::new(1.001, 0.0),
+        ],
+        vec![
+            DVec2::ZERO,
+            DVec2::new(100.0, 80.0),
+            DVec2::new(-20.0, 80.0),
+            DVec2::new(80.0, 0.0),
+        ],
+        vec![
+            DVec2::ZERO,
+            DVec2::new(3.0, 0.0),
+            DVec2::new(1.0, 0.0),
+            DVec2::new(2.0, 0.0),
+        ],
+        vec![
+            DVec2::ZERO,
+            DVec2::ZERO,
+            DVec2::ZERO,
+            DVec2::X,
+            DVec2::X,
+            DVec2::ONE,
+            DVec2::ONE,
+        ],
+        vec![DVec2::splat(2.0); 5],
+    ];
+    for pts in cases {
+        for fam in [Family::Bernstein, Family::WangBall] {
+            let c = Curve::new(fam, &pts).unwrap();
+            for tol in [1e-2, 1e-4] {
+                let poly = flattened(&c, tol);
+                assert!(polyline_deviation(&c, &poly) <= tol, "{pts:?}");
+                let mut segs = Vec::new();
+                c.to_cubics(tol, |s| segs.push(s)).unwrap();
+                let dev = cubic_deviation(&c, &segs);
+                assert!(dev <= tol, "{pts:?} {fam:?} {tol}: {dev} {segs:?}");
+                assert!(c.to_svg_path(tol).unwrap().starts_with('M'));
+            }
+        }
+    }
+}
+
+#[test]
+fn flatten_cubics_in_space_and_f32() {
+    // A planar curve lifted isometrically into 3D flattens within tol of the lift.
+    let pts = [
+        (0., 0.),
+        (10., 25.),
+        (25., 30.),
+        (40., -5.),
+        (55., 10.),
+        (70., 40.),
+        (80., 0.),
+    ]
+    .map(|(x, y)| DVec2::new(x, y));
+    let c = Curve::new(Family::Alpha(0.25), &pts).unwrap();
+    let lifted: Vec<DVec3> = pts.iter().map(|p| DVec3::new(p.x, 7.0, p.y)).collect();
+    let s = Curve::new(Family::Alpha(0.25), &lifted).unwrap();
+    let mut poly = Vec::new();
+    s.flatten(1e-3, |p| poly.push(p)).unwrap();
+    assert!(poly.iter().all(|p| (p.y - 7.0).abs() <= 1e-12));
+    let flat: Vec<DVec2> = poly.iter().map(|p| DVec2::new(p.x, p.z)).collect();
+    assert!(polyline_deviation(&c, &flat) <= 1e-3);
+    let mut segs = Vec::new();
+    s.to_cubics(1e-3, |k| segs.push(k.map(|p| DVec2::new(p.x, p.z))))
+        .unwrap();
+    assert!(cubic_deviation(&c, &segs) <= 1e-3);
+    // f32 points: the rounding of the vertices is inside the guarantee.
+    let f: Vec<Vec2> = pts.iter().map(|p| p.as_vec2()).collect();
+    let cf = Curve::new(Family::Alpha(0.25), &f).unwrap();
+    let mut pf = Vec::new();
+    cf.flatten(1e-3, |p| pf.push(p.as_dvec2())).unwrap();
+    assert_eq!(pf[0], pts[0]);
+    assert!(polyline_deviation(&c, &pf) <= 1e-3);
+    assert!(
+        cf.flatten(1e-9, |_| ()).is_err(),
+        "below the f32 rounding level"
+    );
+}
+
+#[test]
+fn svg_path_format() {
+    let c = Curve::bezier(&[
+        DVec2::ZERO,
+        DVec2::new(1.0, 2.0),
+        DVec2::new(3.0, -1.0),
+        DVec2::new(4.0, 0.5),
+    ])
+    .unwrap();
+    assert_eq!(c.to_svg_path(1e-3).unwrap(), "M0 0 C1 2 3 -1 4 0.5");
+    let pts = [
+        (0., 0.),
+        (10., 25.),
+        (25., 30.),
+        (40., -5.),
+        (55., 10.),
+        (70., 40.),
+        (80., 0.),
+    ]
+    .map(|(x, y)| DVec2::new(x, y));
+    let s = Curve::new(Family::Beta(-0.5), &pts)
+        .unwrap()
+        .to_svg_path(1e-3)
+        .unwrap();
+    // Round trip: the numbers parse back to the pieces to_cubics gives.
+    let mut segs = Vec::new();
+    Curve::new(Family::Beta(-0.5), &pts)
+        .unwrap()
+        .to_cubics(1e-3, |k| segs.push(k))
+        .unwrap();
+    let nums: Vec<f64> = s
+        .split(|ch: char| ch == ' ' || ch == 'M' || ch == 'C')
+        .filter(|w| !w.is_empty())
+        .map(|w| w.parse().unwrap())
+        .collect();
+    assert_eq!(nums.len(), 2 + 6 * segs.len());
+    for (i, k) in segs.iter().enumerate() {
+        for j in 1..4 {
+            assert_eq!(
+                DVec2::new(nums[2 + 6 * i + 2 * (j - 1)], nums[3 + 6 * i + 2 * (j - 1)]),
+                k[j]
+            );
+        }
+    }
+    let f = Curve::bezier(&[Vec2::ZERO, Vec2::new(0.1, 0.2), Vec2::new(0.3, 0.0)]).unwrap();
+    assert!(
+        f.to_svg_path(1e-3).unwrap().contains("0.1 0.2")
+            || f.to_svg_path(1e-3).unwrap().starts_with("M0 0 C")
+    );
+}
+
+#[test]
+fn flatten_and_cubics_reject_bad_tolerances() {
+    let c = Curve::bezier(&[DVec2::ZERO, DVec2::X, DVec2::ONE]).unwrap();
+    for tol in [0.0, -1.0, f64::NAN, f64::INFINITY, 1e-300] {
+        assert_eq!(range_name(c.flatten(tol, |_| ()).unwrap_err()), "tol");
+        assert_eq!(
+            range_name(c.flatten_uniform(tol, |_| ()).unwrap_err()),
+            "tol"
+        );
+        assert_eq!(range_name(c.to_cubics(tol, |_| ()).unwrap_err()), "tol");
+        assert_eq!(range_name(c.to_svg_path(tol).unwrap_err()), "tol");
+    }
+}

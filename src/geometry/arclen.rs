@@ -16,9 +16,10 @@
 //!    Bernstein ellipse `E_ρ`, `|q(z) − q₀| ≤ D(R) = Σₖ≥₁ |qₖ| Rᵏ`. If `D(R) < q₀` then `q` has
 //!    no zero there, `√q = |p′|` continues analytically (principal branch, `Re q > 0`) and
 //!    `|√q| ≤ M = √(q₀ + D(R))`, so the `m`-point rule's error is at most
-//!    `(h/2)·64M/(15(1 − ρ⁻²)ρ²ᵐ)` ([`super::quadrature`]). The largest `ρ` of a fixed ladder
-//!    with `D(R) ≤ ¾q₀` is taken, then the smallest rule (4 … 32 points) whose bound meets the
-//!    budget. The rounding of the `dⱼ` (computed from the de Casteljau triangle at the centre)
+//!    `(h/2)·64M/(15(1 − ρ⁻²)ρ²ᵐ)` (Trefethen, *Approximation Theory and Approximation
+//!    Practice*, Thm 19.3; the tables are in `quadrature.rs`). The largest `ρ` of a fixed
+//!    ladder with `D(R) ≤ 0.9·q₀` is taken, then the smallest rule (4 … 32 points) whose
+//!    bound meets the budget. The rounding of the `dⱼ` (computed from the de Casteljau triangle at the centre)
 //!    is bounded and added to `D`; the rule's value is clamped into the bracket of 1.
 //!
 //! A piece passing neither test is halved. Near a cusp (`p′ = 0`, where `|p′|` is not
@@ -189,21 +190,34 @@ fn assess<V: Vector>(
     d: &mut [V; MAX_POINTS],
 ) -> Option<(Method, f64)> {
     let (lo, hi) = bracket(g, h);
-    if hi - lo <= 2.0 * budget {
+    // A non-finite bracket is an overflow (coordinates near the largest float): no
+    // subdivision can help, the result is ∞ or NaN.
+    if hi - lo <= 2.0 * budget || !(hi - lo).is_finite() {
         return Some((Method::Bracket, 0.5 * (lo + hi)));
     }
     let k = ctx.k;
     let delta = taylor_at_centre(ctx, g, d);
+    // The test is scale-free: run it on dⱼ/σ (σ = the largest coordinate), so that the
+    // squares cannot overflow, and scale M back.
+    let sigma = d[..=k].iter().map(|x| x.max_abs()).fold(0.0, f64::max);
+    if !(sigma > 0.0 && sigma.is_finite()) {
+        return None;
+    }
+    let mut ds = [V::ORIGIN; MAX_POINTS];
+    for (x, dj) in ds.iter_mut().zip(d.iter()).take(k + 1) {
+        *x = *dj * (1.0 / sigma);
+    }
+    let delta = delta / sigma;
     // qₘ = Σᵢ₊ⱼ₌ₘ dᵢ·dⱼ, m ≤ 2k.
     let mut q = [0.0f64; 2 * MAX_POINTS];
     for i in 0..=k {
-        q[2 * i] += d[i].dot(d[i]);
+        q[2 * i] += ds[i].dot(ds[i]);
         for j in i + 1..=k {
-            q[i + j] += 2.0 * d[i].dot(d[j]);
+            q[i + j] += 2.0 * ds[i].dot(ds[j]);
         }
     }
     let mut dn = [0.0f64; MAX_POINTS];
-    for (x, dj) in dn.iter_mut().zip(d.iter()).take(k + 1) {
+    for (x, dj) in dn.iter_mut().zip(ds.iter()).take(k + 1) {
         *x = dj.length();
     }
     let d0 = dn[0];
@@ -244,7 +258,7 @@ fn assess<V: Vector>(
         }
     }
     let rho = RHOS[ok];
-    let big_m = Float::sqrt((d0 + delta) * (d0 + delta) + d_eff(radius(rho)));
+    let big_m = sigma * Float::sqrt((d0 + delta) * (d0 + delta) + d_eff(radius(rho)));
     let rho2 = rho * rho;
     let mut rho2m = 1.0;
     let mut m_done = 0;
@@ -385,9 +399,10 @@ impl<P: GeoPoint> Curve<P> {
     ///
     /// The bound is proved for every curve, cusps and straight pieces included: adaptive
     /// subdivision where each piece is accepted by the chord ≤ length ≤ polygon bracket of
-    /// its Bézier polygon or by Gauss–Legendre with a rigorous analytic error bound (module
-    /// [`geometry::arclen`](crate::geometry) docs: *Scheme*); floating-point rounding adds
-    /// at most about `10⁻¹⁴` times the control-polygon length.
+    /// its Bézier polygon or by Gauss–Legendre with a rigorous analytic error bound
+    /// ([module docs](crate::geometry::arclen): *Scheme*); floating-point rounding adds
+    /// about `(n + 1)·ε` times the control-polygon length, and a `tol` below
+    /// `32(n + 1)·ε` times it is raised to that level.
     ///
     /// `tol` must be finite and `> 0`, else [`Error::Range`].
     ///

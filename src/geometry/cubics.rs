@@ -101,7 +101,8 @@ fn pieces<V: Vector>(
 ) {
     let c = hermite(w);
     let e = el.distance(w, &c);
-    if e <= tol || depth >= MAX_DEPTH || !(e == e) {
+    // A non-finite bound is an overflow (coordinates near the largest float): taken as is.
+    if e <= tol || depth >= MAX_DEPTH || !e.is_finite() {
         emit(c);
         return;
     }
@@ -130,7 +131,7 @@ impl<P: GeoPoint> Curve<P> {
     /// Exports the curve as cubic Bézier pieces `[c₀, c₁, c₂, c₃]` (in order, `c₃` of one
     /// piece = `c₀` of the next) whose union is within Hausdorff distance `tol` of the curve
     /// (in length units) — verified for every piece by a convex-hull bound of the parametric
-    /// difference, rounding included (module [`geometry::cubics`](crate::geometry) docs).
+    /// difference, rounding included ([module docs](crate::geometry::cubics)).
     ///
     /// Pieces are cubic Hermite interpolants (end points and scaled end derivatives of the
     /// curve), so the export is G1 (C¹ up to scale) wherever the curve is smooth. The first

@@ -30,9 +30,12 @@
 //! more segments where the curvature varies.
 //!
 //! **Rounding** is accounted for: the bound is compared with `tol` minus a margin covering
-//! the de Casteljau splits, the bound's own arithmetic and (for `f32` points) the rounding of
-//! the emitted vertices; a `tol` not above four times that margin (about `10⁻¹³` times the
-//! coordinates in `f64`, `10⁻⁶` in `f32`) is refused.
+//! the evaluations and de Casteljau splits, the bound's own arithmetic and (for `f32`
+//! points) the rounding of the emitted vertices; a `tol` not above four times that margin
+//! (about `10⁻¹³` times the coordinates in `f64`, `10⁻⁶` in `f32`) is refused. The bounds
+//! are computed without overflow for coordinates up to about `10¹⁵⁰`; beyond, where squares
+//! of lengths overflow, a segment whose bound is not finite is taken as is (the call
+//! still ends and never panics, but the tolerance is then not guaranteed).
 
 use super::bezier::{Bez, Jet};
 use super::{check_tol, GeoPoint, Vector};
@@ -82,10 +85,9 @@ impl Weights {
     }
 
     /// An upper bound of the Hausdorff distance between the curve of the Bézier polygon `w`
-    /// and the segment `w₀wₙ` (module docs), or `None` when it is at most `tol` — decided
-    /// without a division or root on that common path. With `c = wₙ − w₀`, `v = wᵢ − w₀`:
-    /// `|c|²·dᵢ² = |c × v|²`, and the projection leaves the segment where `v·c < 0` or
-    /// `v·c > |c|²`.
+    /// and the segment `w₀wₙ` (module docs), or `None` when it is at most `tol`. With the
+    /// unit chord `ĉ` and `v = wᵢ − w₀`: `|dᵢ| = |ĉ × v|`, and the projection leaves the
+    /// segment where `ĉ·v < 0` or `ĉ·v > |c|`.
     #[inline]
     pub(crate) fn exceeds<V: Vector>(&self, w: &Bez<V>, tol: f64) -> Option<f64> {
         let pts = w.points();
@@ -101,24 +103,27 @@ impl Weights {
             let d = pts.iter().map(|p| (*p - a).length()).fold(0.0, f64::max);
             return if d <= tol { None } else { Some(d) };
         }
-        let (mut g2, mut lo, mut hi) = (0.0f64, 0.0f64, l2);
+        // With the unit chord ĉ (squares stay in range): ĉ·v and |ĉ × v|.
+        let l = Float::sqrt(l2);
+        let e = c * (1.0 / l);
+        let (mut g2, mut lo, mut hi) = (0.0f64, 0.0f64, l);
         for (p, w2) in pts[1..n].iter().zip(&self.w2[1..n]) {
             let v = *p - a;
-            let u = v.dot(c);
-            g2 = g2.max(c.cross_sq(v) * w2);
+            let u = v.dot(e);
+            g2 = g2.max(e.cross_sq(v) * w2);
             lo = lo.min(u);
             hi = hi.max(u);
         }
-        // ¼·max|gⱼ| ≤ tol  ⇔  max(|c|²gⱼ²) ≤ 16·tol²·|c|².
-        let inside = lo >= 0.0 && hi <= l2;
-        if inside && g2 <= 16.0 * tol * tol * l2 {
+        // ¼·max|gⱼ| ≤ tol  ⇔  max gⱼ² ≤ 16·tol².
+        let inside = lo >= 0.0 && hi <= l;
+        if inside && g2 <= 16.0 * tol * tol {
             return None;
         }
-        let line = 0.25 * Float::sqrt(g2 / l2);
+        let line = 0.25 * Float::sqrt(g2);
         let dev = if inside {
             line
         } else {
-            let over = (-lo).max(hi - l2) / Float::sqrt(l2);
+            let over = (-lo).max(hi - l);
             Float::sqrt(line * line + over * over)
         };
         if dev <= tol {
@@ -160,6 +165,12 @@ impl Density {
         for i in 0..k {
             let a = i as f64 * dt;
             cum[i + 1] = cum[i] + 0.5 * dt * (f(a + x0 * dt) + f(a + x1 * dt));
+        }
+        if !cum[k].is_finite() {
+            // Overflow (coordinates near the largest float): plan uniformly in t.
+            for (i, c) in cum.iter_mut().enumerate().take(k + 1) {
+                *c = i as f64 / k as f64;
+            }
         }
         let mut inv = [0.0; 2 * MAX_POINTS];
         for i in 0..k {
@@ -275,9 +286,10 @@ pub(crate) fn flatten_bez<V: Vector>(b: &Bez<V>, tol: f64, margin: f64, mut emit
                 weights.exceeds(&b.subsegment(cur, next), tol_eff)
             };
             // A piece this short deviates far below any admissible tol (|p″|h²/8 with
-            // h < 10⁻¹²): the guard only stops a NaN from looping.
+            // h < 10⁻¹²), and a non-finite bound means an overflow (coordinates near the
+            // largest float): either way the segment is taken, so the loop always ends.
             match dev {
-                Some(dev) if dev == dev && h >= 1e-12 => {
+                Some(dev) if dev.is_finite() && h >= 1e-12 => {
                     let shrink = (0.95 * Float::sqrt(tol_eff / dev)).clamp(0.1, 0.95);
                     next = cur + h * shrink;
                 }
@@ -314,7 +326,7 @@ impl<P: GeoPoint> Curve<P> {
     /// Flattens the curve to a polyline whose Hausdorff distance to the curve is at most
     /// `tol` (in length units) — guaranteed, rounding included — with close to the fewest
     /// segments: about `1.05 × ∫√(|κ|/(8·tol)) ds` for small `tol`, the asymptotic optimum
-    /// for vertices on the curve (module [`geometry::flatten`](crate::geometry) docs).
+    /// for vertices on the curve ([module docs](crate::geometry::flatten)).
     ///
     /// Calls `f` with each vertex in order: first exactly `p(0)`, last exactly `p(1)` (the
     /// end control points), every vertex a point of the curve. Works for every degree,

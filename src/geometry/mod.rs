@@ -27,13 +27,13 @@ pub(crate) mod bezier;
 mod fixed;
 pub(crate) mod quadrature;
 
-mod arclen;
-mod area;
-mod cubics;
-mod curvature;
-mod flatten;
+pub mod arclen;
+pub mod area;
+pub mod cubics;
+pub mod curvature;
+pub mod flatten;
 #[cfg(feature = "std")]
-mod svg;
+pub mod svg;
 
 pub use fixed::FixedVec;
 
