@@ -571,7 +571,7 @@ fn local_distance(c: &impl Param, dense: &[(f64, DVec2)], q: DVec2, i: usize) ->
     for _ in 0..4 {
         let (p, d1, d2) = (c.at(t), c.d1(t), c.d2(t));
         let gp = d1.dot(d1) + (p - q).dot(d2);
-        if !(gp > 0.0) {
+        if gp.is_nan() || gp <= 0.0 {
             break;
         }
         t = (t - (p - q).dot(d1) / gp).clamp(0.0, 1.0);
@@ -852,7 +852,7 @@ fn svg_path_format() {
         .to_cubics(1e-3, |k| segs.push(k))
         .unwrap();
     let nums: Vec<f64> = s
-        .split(|ch: char| ch == ' ' || ch == 'M' || ch == 'C')
+        .split([' ', 'M', 'C'])
         .filter(|w| !w.is_empty())
         .map(|w| w.parse().unwrap())
         .collect();

@@ -15,7 +15,7 @@
 
 use ballcurve::geometry::GeoPoint;
 use ballcurve::glam::{DVec2, DVec3, Vec2, Vec3};
-use ballcurve::{Curve, Point, Scalar};
+use ballcurve::{Curve, Scalar};
 use ballcurve_fuzz::{check_error, family_in_range, points_in_range, Input};
 use libfuzzer_sys::fuzz_target;
 
@@ -36,7 +36,11 @@ fn tolerance(inp: &mut Input, size: f64) -> (f64, bool) {
 }
 
 fn check<P: GeoPoint>(inp: &mut Input, c: Curve<P>, in_range: bool, planar: impl Fn(&Curve<P>)) {
-    let size = c.bezier_points().iter().map(|p| p.max_abs().to_f64()).fold(0.0, f64::max);
+    let size = c
+        .bezier_points()
+        .iter()
+        .map(|p| p.max_abs().to_f64())
+        .fold(0.0, f64::max);
     let (tol, cheap) = tolerance(inp, size);
     let first = c.bezier_points()[0];
     let last = c.bezier_points()[c.degree()];
@@ -47,7 +51,10 @@ fn check<P: GeoPoint>(inp: &mut Input, c: Curve<P>, in_range: bool, planar: impl
             }
             let s = inp.moderate();
             match c.inverse_arc_length(s, tol) {
-                Ok(t) => assert!((0.0..=1.0).contains(&t) || t.is_nan() && !in_range, "t = {t}"),
+                Ok(t) => assert!(
+                    (0.0..=1.0).contains(&t) || t.is_nan() && !in_range,
+                    "t = {t}"
+                ),
                 Err(e) => check_error(&e),
             }
             match c.inverse_arc_length(0.5 * len, tol) {

@@ -230,9 +230,9 @@ fn assess<V: Vector>(
     // S = Σ|dⱼ|Rʲ and e = Σ δ C(k, j) Rʲ, |q(z) − q(0)| grows by at most 2Se + 2|d₀|δ + 2e².
     let d_eff = |r: f64| {
         let (mut s, mut e, mut rj) = (0.0, 0.0, 1.0);
-        for j in 0..=k {
-            s += dn[j] * rj;
-            e += ctx.binom[j] * rj;
+        for (dj, cj) in dn.iter().zip(&ctx.binom).take(k + 1) {
+            s += dj * rj;
+            e += cj * rj;
             rj *= r;
         }
         let e = e * delta;

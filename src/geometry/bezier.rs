@@ -140,8 +140,8 @@ impl<V: Vector> Bez<V> {
     #[inline]
     pub(crate) fn reversed(&self) -> Self {
         let mut v = [V::ORIGIN; MAX_POINTS];
-        for i in 0..=self.n {
-            v[i] = self.v[self.n - i];
+        for (dst, src) in v.iter_mut().zip(self.v[..=self.n].iter().rev()) {
+            *dst = *src;
         }
         Bez { n: self.n, v }
     }

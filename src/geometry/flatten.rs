@@ -98,7 +98,7 @@ impl Weights {
         let a = pts[0];
         let c = pts[n] - a;
         let l2 = c.dot(c);
-        if !(l2 > 0.0) {
+        if l2.is_nan() || l2 <= 0.0 {
             // A closed (or zero-length) piece: the convex hull's distance to the point.
             let d = pts.iter().map(|p| (*p - a).length()).fold(0.0, f64::max);
             return if d <= tol { None } else { Some(d) };
