@@ -1,7 +1,9 @@
-//! Criterion bench of the geometry toolkit, side by side with kurbo (and lyon_geom for the
-//! cubic–cubic intersection kurbo lacks) on the same 1000 random cubic Béziers in a 100 × 100
-//! box, and ballcurve alone on sextic α/β curves. Each sample runs over all 1000 curves:
-//! criterion's time per iteration / 1000 is the time per call.
+//! Criterion bench of the measuring geometry (arc length, flattening) side by side with kurbo,
+//! and of cubic–cubic intersection side by side with lyon_geom (kurbo has none), on the same
+//! 1000 random cubic Béziers in a 100 × 100 box, and ballcurve alone on sextic α/β curves.
+//! The root-finder operations (bounding box, nearest point, line crossings, inflections) are
+//! in `benches/geometry_roots.rs`. Each sample runs over all 1000 curves: criterion's time per
+//! iteration / 1000 is the time per call.
 //!
 //! ```text
 //! cargo bench --bench geometry                  # full run
@@ -15,7 +17,7 @@ use std::time::Duration;
 use ballcurve::glam::DVec2;
 use ballcurve::Family;
 use criterion::{criterion_main, Criterion, Throughput};
-use kurbo::{ParamCurveArclen, ParamCurveNearest, Shape};
+use kurbo::{ParamCurveArclen, Shape};
 
 #[path = "support/workload.rs"]
 mod workload;
@@ -25,8 +27,6 @@ fn cubic(c: &mut Criterion) {
     let ours = workload::ours(&pts);
     let kur = workload::kurbo(&pts);
     let lyon = workload::lyon(&pts);
-    let qs = workload::queries(2);
-    let kq: Vec<kurbo::Point> = qs.iter().map(|q| kurbo::Point::new(q.x, q.y)).collect();
     let mut g = c.benchmark_group("geometry/cubic");
     g.throughput(Throughput::Elements(workload::CURVES as u64));
     for tol in [1e-9, 1e-6] {
@@ -41,35 +41,6 @@ fn cubic(c: &mut Criterion) {
             b.iter(|| kur.iter().map(|c| c.arclen(black_box(tol))).sum::<f64>())
         });
     }
-    g.bench_function("nearest_1e-9/ballcurve", |b| {
-        b.iter(|| {
-            ours.iter()
-                .zip(&qs)
-                .map(|(c, q)| c.nearest(*q, 1e-9).map_or(0.0, |r| r.1))
-                .sum::<f64>()
-        })
-    });
-    g.bench_function("nearest_1e-9/kurbo", |b| {
-        b.iter(|| {
-            kur.iter()
-                .zip(&kq)
-                .map(|(c, q)| c.nearest(*q, 1e-9).distance_sq)
-                .sum::<f64>()
-        })
-    });
-    g.bench_function("bounding_box/ballcurve", |b| {
-        b.iter(|| {
-            ours.iter()
-                .map(|c| {
-                    let [lo, hi] = c.bounding_box();
-                    hi.x - lo.x
-                })
-                .sum::<f64>()
-        })
-    });
-    g.bench_function("bounding_box/kurbo", |b| {
-        b.iter(|| kur.iter().map(|c| c.bounding_box().width()).sum::<f64>())
-    });
     for tol in [0.25, 1e-3] {
         g.bench_function(format!("flatten_{tol}/ballcurve"), |b| {
             b.iter(|| {
@@ -119,7 +90,6 @@ fn cubic(c: &mut Criterion) {
 }
 
 fn sextic(c: &mut Criterion) {
-    let qs = workload::queries(4);
     for (name, family) in [("alpha", Family::Alpha(0.25)), ("beta", Family::Beta(0.5))] {
         let curves = workload::sextics(3, family);
         let mut g = c.benchmark_group(format!("geometry/sextic_{name}"));
@@ -131,18 +101,6 @@ fn sextic(c: &mut Criterion) {
                     .map(|c| c.arc_length(1e-9).unwrap_or(0.0))
                     .sum::<f64>()
             })
-        });
-        g.bench_function("nearest_1e-9", |b| {
-            b.iter(|| {
-                curves
-                    .iter()
-                    .zip(&qs)
-                    .map(|(c, q)| c.nearest(*q, 1e-9).map_or(0.0, |r| r.1))
-                    .sum::<f64>()
-            })
-        });
-        g.bench_function("bounding_box", |b| {
-            b.iter(|| curves.iter().map(|c| c.bounding_box()[1].x).sum::<f64>())
         });
         for tol in [0.25, 1e-3] {
             g.bench_function(format!("flatten_{tol}"), |b| {

@@ -49,7 +49,7 @@ fn ref_length(d: &dyn Fn(f64) -> DVec2, a: f64, b: f64, tol: f64, depth: u32) ->
     const W: [f64; 5] = [
         0.2955242247147529,
         0.2692667193099963,
-        0.2190863625159820,
+        0.219086362515982,
         0.1494513491505806,
         0.0666713443086881,
     ];
@@ -309,7 +309,8 @@ fn main() {
         workload::sextics(3, Family::Alpha(0.25)),
         workload::sextics(3, Family::Beta(0.5)),
     ];
-    let row = |name: &str, f: &dyn Fn(&[Curve<DVec2>]) -> (f64, f64)| {
+    type Measure<'a> = &'a dyn Fn(&[Curve<DVec2>]) -> (f64, f64);
+    let row = |name: &str, f: Measure| {
         let (a, b) = (f(&fams[0]), f(&fams[1]));
         println!(
             "| {name} | {:.0}{} | {:.0}{} |",

@@ -171,15 +171,6 @@ impl<V: Vector, const N: usize> Bez<V, N> {
         (lo, hi)
     }
 
-    /// Length of the control polygon `Σ |Vᵢ₊₁ − Vᵢ|` (an upper bound of the arc length).
-    #[inline]
-    pub(crate) fn polygon_length(&self) -> f64 {
-        self.points()
-            .windows(2)
-            .map(|w| (w[1] - w[0]).length())
-            .sum()
-    }
-
     /// Largest absolute coordinate of the control points (the scale for rounding margins).
     #[inline]
     pub(crate) fn max_abs(&self) -> f64 {

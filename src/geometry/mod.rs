@@ -27,18 +27,18 @@ mod fixed;
 pub(crate) mod quadrature;
 pub(crate) mod roots;
 
-// One module per operation.
-mod arclen;
-mod area;
-mod bbox;
-mod cubics;
-mod curvature;
-mod flatten;
-mod inflection;
-mod intersect;
-mod nearest;
+// One module per operation (public for their documentation: what each tolerance bounds).
+pub mod arclen;
+pub mod area;
+pub mod bbox;
+pub mod cubics;
+pub mod curvature;
+pub mod flatten;
+pub mod inflection;
+pub mod intersect;
+pub mod nearest;
 #[cfg(feature = "std")]
-mod svg;
+pub mod svg;
 
 pub use bbox::EXTREMA_CAPACITY;
 pub use fixed::FixedVec;
