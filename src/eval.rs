@@ -95,16 +95,15 @@ pub(crate) fn horner_unchecked<P: Point>(bezier: &[P], t: P::Scalar) -> P {
     let n = bezier.len() - 1;
     let one = P::Scalar::ONE;
     let s = one - t;
-    // C(n, i) as exact integers, updated incrementally.
-    let mut c: u64 = 1;
+    // C(n, i), exact (a table row: no divisions in the loop).
+    let c = &crate::math::BINOMIAL_F64[n][..=n];
     if t <= P::Scalar::HALF {
         // sⁿ Σ C(n,i) Vᵢ (t/s)ⁱ, Horner from i = n down.
         let u = t / s;
         let mut acc = bezier[n];
         let mut sn = one;
         for i in (0..n).rev() {
-            c = c * (i as u64 + 1) / (n - i) as u64; // C(n, i) from C(n, i + 1)
-            acc = acc * u + bezier[i] * P::Scalar::from_f64(c as f64);
+            acc = acc * u + bezier[i] * P::Scalar::from_f64(c[i]);
             sn = sn * s;
         }
         acc * sn
@@ -113,10 +112,8 @@ pub(crate) fn horner_unchecked<P: Point>(bezier: &[P], t: P::Scalar) -> P {
         let v = s / t;
         let mut acc = bezier[0];
         let mut tn = one;
-        for (k, b) in bezier.get(1..).unwrap_or(&[]).iter().enumerate() {
-            let i = k + 1;
-            c = c * (n - i + 1) as u64 / i as u64; // C(n, i) from C(n, i − 1)
-            acc = acc * v + *b * P::Scalar::from_f64(c as f64);
+        for (b, &ci) in bezier.iter().zip(c).skip(1) {
+            acc = acc * v + *b * P::Scalar::from_f64(ci);
             tn = tn * t;
         }
         acc * tn

@@ -17,6 +17,25 @@ pub const fn binomial(n: usize, k: usize) -> u64 {
     r
 }
 
+/// Rows `0..=48` of Pascal's triangle in `f64` (`BINOMIAL_F64[n][k] = C(n, k)`, 0 for
+/// `k > n`): exact, since `C(48, 24) < 2⁵³`. A table, so that hot loops (Bernstein evaluation,
+/// products, Newton) index instead of dividing.
+pub(crate) static BINOMIAL_F64: [[f64; 49]; 49] = binomial_table();
+
+const fn binomial_table() -> [[f64; 49]; 49] {
+    let mut t = [[0.0; 49]; 49];
+    let mut n = 0;
+    while n < 49 {
+        let mut k = 0;
+        while k <= n {
+            t[n][k] = binomial(n, k) as f64;
+            k += 1;
+        }
+        n += 1;
+    }
+    t
+}
+
 /// Greatest common divisor.
 pub const fn gcd(mut a: u64, mut b: u64) -> u64 {
     while b != 0 {
@@ -37,5 +56,10 @@ mod tests {
         assert_eq!(binomial(5, 7), 0);
         assert_eq!(binomial(0, 0), 1);
         assert_eq!(gcd(12, 18), 6);
+        for n in 0..49 {
+            for k in 0..49 {
+                assert_eq!(BINOMIAL_F64[n][k], binomial(n, k) as f64, "C({n}, {k})");
+            }
+        }
     }
 }

@@ -84,17 +84,11 @@ pub(crate) enum Class {
     Unknown,
 }
 
-/// `C(k, i)`, `i = 0..=k`, exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`; each step
-/// `C(k, i + 1) = C(k, i)·(k − i)/(i + 1)` is an exact product and an exact division).
-#[inline]
-fn binomials<const N: usize>(k: usize) -> [f64; N] {
-    let mut b = [0.0; N];
-    let mut c = 1.0;
-    for (i, x) in b.iter_mut().enumerate().take(k + 1) {
-        *x = c;
-        c = c * (k - i) as f64 / (i + 1) as f64;
-    }
-    b
+/// `C(k, i)`, `i = 0..=k`, exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`; a row of
+/// [`crate::math::BINOMIAL_F64`]).
+#[inline(always)]
+fn binomials(k: usize) -> &'static [f64] {
+    &crate::math::BINOMIAL_F64[k][..=k]
 }
 
 /// The root in `[0, 1]` of `c₀(1 − t)² + 2c₁t(1 − t) + c₂t²` when `c₀`, `c₂` have opposite
@@ -132,7 +126,7 @@ struct Scaled<const N: usize> {
 impl<const N: usize> Scaled<N> {
     fn new(p: &Bernstein<N>) -> Self {
         let k = p.k;
-        let (bk, bd): ([f64; N], [f64; N]) = (binomials(k), binomials(k.saturating_sub(1)));
+        let (bk, bd) = (binomials(k), binomials(k.saturating_sub(1)));
         let (mut a, mut b) = ([0.0; N], [0.0; N]);
         for i in 0..=k {
             a[i] = bk[i] * p.c[i];
@@ -283,8 +277,7 @@ impl<const N: usize> Bernstein<N> {
     pub(crate) fn mul<const M: usize>(&self, o: &Bernstein<M>) -> Self {
         let (k, l) = (self.k, o.k);
         let m = (k + l).min(N - 1);
-        let (bk, bl, bm): ([f64; N], [f64; N], [f64; N]) =
-            (binomials(k), binomials(l), binomials(k + l));
+        let (bk, bl, bm) = (binomials(k), binomials(l), binomials(m));
         let mut c = [0.0; N];
         for i in 0..=k {
             let a = self.c[i] * bk[i];
