@@ -2,7 +2,7 @@
 //! end points and the roots of the hodograph's coordinates ([`super::roots`]).
 
 use super::bezier::Bez;
-use super::roots::{for_each_root, Bernstein};
+use super::roots::{for_each_root_where, Bernstein};
 use super::{FixedVec, GeoPoint, Vector};
 use crate::curve::Curve;
 
@@ -32,27 +32,31 @@ pub(crate) fn hodograph_coord<V: Vector, const M: usize, const N: usize>(
 }
 
 /// The parameters in `(0, 1)` where coordinate `k`'s derivative vanishes (ascending; none for a
-/// constant coordinate).
+/// constant coordinate); with `(maxima, minima)` false, the simple roots where the coordinate
+/// has a maximum (its derivative falls), resp. a minimum, are skipped.
 pub(crate) fn coord_extrema<V: Vector, const M: usize>(
     b: &Bez<V, M>,
     k: usize,
+    wanted: (bool, bool),
     f: impl FnMut(f64),
 ) {
     // Small arrays for low degrees (the hodograph has n coefficients).
     if b.degree() <= 8 {
-        coord_extrema_in::<V, M, 8>(b, k, f)
+        coord_extrema_in::<V, M, 8>(b, k, wanted, f)
     } else {
-        coord_extrema_in::<V, M, 25>(b, k, f)
+        coord_extrema_in::<V, M, 25>(b, k, wanted, f)
     }
 }
 
 fn coord_extrema_in<V: Vector, const M: usize, const N: usize>(
     b: &Bez<V, M>,
     k: usize,
+    (maxima, minima): (bool, bool),
     mut f: impl FnMut(f64),
 ) {
     if let Some(h) = hodograph_coord::<V, M, N>(b, k) {
-        for_each_root(&h, |t| {
+        let want = |falling: bool| if falling { maxima } else { minima };
+        for_each_root_where(&h, want, |t| {
             if t > 0.0 && t < 1.0 {
                 f(t)
             }
@@ -69,9 +73,11 @@ pub(crate) fn bounding_box_bez<V: Vector, const N: usize>(b: &Bez<V, N>) -> (V, 
     let (mut lo, mut hi) = (s.min_v(e), s.max_v(e));
     for k in 0..V::DIM {
         let (mut l, mut h) = (lo.coord(k), hi.coord(k));
-        if clo.coord(k) < l || chi.coord(k) > h {
+        let (below, above) = (clo.coord(k) < l, chi.coord(k) > h);
+        if below || above {
             let (x, n) = b.coord(k);
-            coord_extrema(b, k, |t| {
+            // Only the side that overhangs can move: maxima for the top, minima for the bottom.
+            coord_extrema(b, k, (above, below), |t| {
                 let v = crate::eval::horner_unchecked(&x[..=n], t);
                 l = l.min(v);
                 h = h.max(v);
@@ -130,7 +136,7 @@ impl<P: GeoPoint> Curve<P> {
         let b: Bez<P::F64> = Bez::from_points(self.bezier_points());
         let mut out: FixedVec<f64, EXTREMA_CAPACITY> = FixedVec::new();
         for k in 0..P::DIM {
-            coord_extrema(&b, k, |t| {
+            coord_extrema(&b, k, (true, true), |t| {
                 out.push(t);
             });
         }

@@ -71,7 +71,7 @@ fn monotone_cuts<const N: usize>(b: &Bez<DVec2, N>) -> FixedVec<f64, 50> {
     let mut cuts: FixedVec<f64, 50> = FixedVec::new();
     cuts.push(0.0);
     for k in 0..2 {
-        coord_extrema(b, k, |t| {
+        coord_extrema(b, k, (true, true), |t| {
             cuts.push(t);
         });
     }

@@ -501,8 +501,10 @@ pub(crate) struct RootSet {
 }
 
 /// The collector of [`roots`]: isolated roots and merged clusters, in ascending order.
-struct Collector<'a, F, const N: usize> {
+struct Collector<'a, F, W, const N: usize> {
     out: F,
+    /// Whether a simple root where `p` falls (`true`: from `+` to `−`) or rises is wanted.
+    want: W,
     /// The last parameter passed to `out`.
     last: f64,
     /// The whole polynomial on `[0, 1]`.
@@ -512,7 +514,7 @@ struct Collector<'a, F, const N: usize> {
     visits: usize,
 }
 
-impl<F: FnMut(f64), const N: usize> Collector<'_, F, N> {
+impl<F: FnMut(f64), W: Fn(bool) -> bool, const N: usize> Collector<'_, F, W, N> {
     fn push(&mut self, t: f64) {
         if self.last != t {
             self.last = t;
@@ -616,8 +618,10 @@ impl<F: FnMut(f64), const N: usize> Collector<'_, F, N> {
             Class::Positive | Class::Negative => {}
             Class::Flat => self.cluster_of(p, lo, hi),
             Class::OneRoot => {
-                let s = p.refine_root();
-                self.root(lo + (hi - lo) * s);
+                if (self.want)(p.c[0] > 0.0) {
+                    let s = p.refine_root();
+                    self.root(lo + (hi - lo) * s);
+                }
             }
             Class::Unknown => {
                 if hi - lo <= MIN_WIDTH || self.visits >= BUDGET {
@@ -638,17 +642,32 @@ impl<F: FnMut(f64), const N: usize> Collector<'_, F, N> {
 
 /// Calls `f` with every root of `p` in `[0, 1]`, ascending (module docs: isolation, clusters,
 /// guarantee); returns `false` (and calls nothing) when `p` vanishes.
-pub(crate) fn for_each_root<const N: usize>(p: &Bernstein<N>, mut f: impl FnMut(f64)) -> bool {
+pub(crate) fn for_each_root<const N: usize>(p: &Bernstein<N>, f: impl FnMut(f64)) -> bool {
+    for_each_root_where(p, |_| true, f)
+}
+
+/// [`for_each_root`], skipping the simple roots (isolated, or of the closed forms) where `p`
+/// falls from `+` to `−` when `want(true)` is false, and those where it rises when
+/// `want(false)` is: a skipped root costs no refinement (the bounding box needs only the
+/// maxima of a coordinate, or only its minima, where only one side of its control polygon
+/// overhangs the end points). Roots at the ends and clusters (where the direction is not
+/// certain) are always reported.
+pub(crate) fn for_each_root_where<const N: usize>(
+    p: &Bernstein<N>,
+    want: impl Fn(bool) -> bool,
+    mut f: impl FnMut(f64),
+) -> bool {
     if p.classify() == Class::Flat {
         return false;
     }
     if p.k <= 2 && p.coeffs().iter().all(|x| x.abs() > p.err) {
-        if let Some(done) = low_degree(p, &mut f) {
+        if let Some(done) = low_degree(p, &want, &mut f) {
             return done;
         }
     }
     let mut c = Collector {
         out: f,
+        want,
         last: f64::NAN,
         poly: p,
         cluster: None,
@@ -662,13 +681,17 @@ pub(crate) fn for_each_root<const N: usize>(p: &Bernstein<N>, mut f: impl FnMut(
 /// Degrees 1 and 2 with every coefficient certain (so no root at 0 or 1) in closed form, each
 /// root polished by one Newton step; `None` (use the general isolation) for a quadratic whose
 /// discriminant is within `10⁻⁸` of its scale (two roots too close for the formula).
-fn low_degree<const N: usize>(p: &Bernstein<N>, f: &mut impl FnMut(f64)) -> Option<bool> {
+fn low_degree<const N: usize>(
+    p: &Bernstein<N>,
+    want: impl Fn(bool) -> bool,
+    f: &mut impl FnMut(f64),
+) -> Option<bool> {
     let c = p.coeffs();
     if p.k == 0 {
         return Some(true);
     }
     if p.k == 1 {
-        if (c[0] < 0.0) != (c[1] < 0.0) {
+        if (c[0] < 0.0) != (c[1] < 0.0) && want(c[0] > 0.0) {
             f(c[0] / (c[0] - c[1]));
         }
         return Some(true);
@@ -688,7 +711,8 @@ fn low_degree<const N: usize>(p: &Bernstein<N>, f: &mut impl FnMut(f64)) -> Opti
         core::mem::swap(&mut r1, &mut r2);
     }
     for r in [r1, r2] {
-        if r > 0.0 && r < 1.0 {
+        // Falling where the derivative 2ar + b is negative.
+        if r > 0.0 && r < 1.0 && want(2.0 * a * r + b < 0.0) {
             let (v, d) = ((a * r + b) * r + cc, 2.0 * a * r + b);
             let x = r - v / d;
             f(if x > 0.0 && x < 1.0 { x } else { r });
