@@ -84,17 +84,11 @@ pub(crate) enum Class {
     Unknown,
 }
 
-/// `C(k, i)`, `i = 0..=k`, exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`; each step
-/// `C(k, i + 1) = C(k, i)·(k − i)/(i + 1)` is an exact product and an exact division).
-#[inline]
-fn binomials<const N: usize>(k: usize) -> [f64; N] {
-    let mut b = [0.0; N];
-    let mut c = 1.0;
-    for (i, x) in b.iter_mut().enumerate().take(k + 1) {
-        *x = c;
-        c = c * (k - i) as f64 / (i + 1) as f64;
-    }
-    b
+/// `C(k, i)`, `i = 0..=k`, exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`; a row of
+/// [`crate::math::BINOMIAL_F64`]).
+#[inline(always)]
+fn binomials(k: usize) -> &'static [f64] {
+    &crate::math::BINOMIAL_F64[k][..=k]
 }
 
 /// The root in `[0, 1]` of `c₀(1 − t)² + 2c₁t(1 − t) + c₂t²` when `c₀`, `c₂` have opposite
@@ -132,7 +126,7 @@ struct Scaled<const N: usize> {
 impl<const N: usize> Scaled<N> {
     fn new(p: &Bernstein<N>) -> Self {
         let k = p.k;
-        let (bk, bd): ([f64; N], [f64; N]) = (binomials(k), binomials(k.saturating_sub(1)));
+        let (bk, bd) = (binomials(k), binomials(k.saturating_sub(1)));
         let (mut a, mut b) = ([0.0; N], [0.0; N]);
         for i in 0..=k {
             a[i] = bk[i] * p.c[i];
@@ -283,8 +277,7 @@ impl<const N: usize> Bernstein<N> {
     pub(crate) fn mul<const M: usize>(&self, o: &Bernstein<M>) -> Self {
         let (k, l) = (self.k, o.k);
         let m = (k + l).min(N - 1);
-        let (bk, bl, bm): ([f64; N], [f64; N], [f64; N]) =
-            (binomials(k), binomials(l), binomials(k + l));
+        let (bk, bl, bm) = (binomials(k), binomials(l), binomials(m));
         let mut c = [0.0; N];
         for i in 0..=k {
             let a = self.c[i] * bk[i];
@@ -508,8 +501,10 @@ pub(crate) struct RootSet {
 }
 
 /// The collector of [`roots`]: isolated roots and merged clusters, in ascending order.
-struct Collector<'a, F, const N: usize> {
+struct Collector<'a, F, W, const N: usize> {
     out: F,
+    /// Whether a simple root where `p` falls (`true`: from `+` to `−`) or rises is wanted.
+    want: W,
     /// The last parameter passed to `out`.
     last: f64,
     /// The whole polynomial on `[0, 1]`.
@@ -519,7 +514,7 @@ struct Collector<'a, F, const N: usize> {
     visits: usize,
 }
 
-impl<F: FnMut(f64), const N: usize> Collector<'_, F, N> {
+impl<F: FnMut(f64), W: Fn(bool) -> bool, const N: usize> Collector<'_, F, W, N> {
     fn push(&mut self, t: f64) {
         if self.last != t {
             self.last = t;
@@ -623,8 +618,10 @@ impl<F: FnMut(f64), const N: usize> Collector<'_, F, N> {
             Class::Positive | Class::Negative => {}
             Class::Flat => self.cluster_of(p, lo, hi),
             Class::OneRoot => {
-                let s = p.refine_root();
-                self.root(lo + (hi - lo) * s);
+                if (self.want)(p.c[0] > 0.0) {
+                    let s = p.refine_root();
+                    self.root(lo + (hi - lo) * s);
+                }
             }
             Class::Unknown => {
                 if hi - lo <= MIN_WIDTH || self.visits >= BUDGET {
@@ -645,17 +642,32 @@ impl<F: FnMut(f64), const N: usize> Collector<'_, F, N> {
 
 /// Calls `f` with every root of `p` in `[0, 1]`, ascending (module docs: isolation, clusters,
 /// guarantee); returns `false` (and calls nothing) when `p` vanishes.
-pub(crate) fn for_each_root<const N: usize>(p: &Bernstein<N>, mut f: impl FnMut(f64)) -> bool {
+pub(crate) fn for_each_root<const N: usize>(p: &Bernstein<N>, f: impl FnMut(f64)) -> bool {
+    for_each_root_where(p, |_| true, f)
+}
+
+/// [`for_each_root`], skipping the simple roots (isolated, or of the closed forms) where `p`
+/// falls from `+` to `−` when `want(true)` is false, and those where it rises when
+/// `want(false)` is: a skipped root costs no refinement (the bounding box needs only the
+/// maxima of a coordinate, or only its minima, where only one side of its control polygon
+/// overhangs the end points). Roots at the ends and clusters (where the direction is not
+/// certain) are always reported.
+pub(crate) fn for_each_root_where<const N: usize>(
+    p: &Bernstein<N>,
+    want: impl Fn(bool) -> bool,
+    mut f: impl FnMut(f64),
+) -> bool {
     if p.classify() == Class::Flat {
         return false;
     }
     if p.k <= 2 && p.coeffs().iter().all(|x| x.abs() > p.err) {
-        if let Some(done) = low_degree(p, &mut f) {
+        if let Some(done) = low_degree(p, &want, &mut f) {
             return done;
         }
     }
     let mut c = Collector {
         out: f,
+        want,
         last: f64::NAN,
         poly: p,
         cluster: None,
@@ -669,13 +681,17 @@ pub(crate) fn for_each_root<const N: usize>(p: &Bernstein<N>, mut f: impl FnMut(
 /// Degrees 1 and 2 with every coefficient certain (so no root at 0 or 1) in closed form, each
 /// root polished by one Newton step; `None` (use the general isolation) for a quadratic whose
 /// discriminant is within `10⁻⁸` of its scale (two roots too close for the formula).
-fn low_degree<const N: usize>(p: &Bernstein<N>, f: &mut impl FnMut(f64)) -> Option<bool> {
+fn low_degree<const N: usize>(
+    p: &Bernstein<N>,
+    want: impl Fn(bool) -> bool,
+    f: &mut impl FnMut(f64),
+) -> Option<bool> {
     let c = p.coeffs();
     if p.k == 0 {
         return Some(true);
     }
     if p.k == 1 {
-        if (c[0] < 0.0) != (c[1] < 0.0) {
+        if (c[0] < 0.0) != (c[1] < 0.0) && want(c[0] > 0.0) {
             f(c[0] / (c[0] - c[1]));
         }
         return Some(true);
@@ -695,7 +711,8 @@ fn low_degree<const N: usize>(p: &Bernstein<N>, f: &mut impl FnMut(f64)) -> Opti
         core::mem::swap(&mut r1, &mut r2);
     }
     for r in [r1, r2] {
-        if r > 0.0 && r < 1.0 {
+        // Falling where the derivative 2ar + b is negative.
+        if r > 0.0 && r < 1.0 && want(2.0 * a * r + b < 0.0) {
             let (v, d) = ((a * r + b) * r + cc, 2.0 * a * r + b);
             let x = r - v / d;
             f(if x > 0.0 && x < 1.0 { x } else { r });
