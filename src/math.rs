@@ -56,9 +56,9 @@ mod tests {
         assert_eq!(binomial(5, 7), 0);
         assert_eq!(binomial(0, 0), 1);
         assert_eq!(gcd(12, 18), 6);
-        for n in 0..49 {
-            for k in 0..49 {
-                assert_eq!(BINOMIAL_F64[n][k], binomial(n, k) as f64, "C({n}, {k})");
+        for (n, row) in BINOMIAL_F64.iter().enumerate() {
+            for (k, &c) in row.iter().enumerate() {
+                assert_eq!(c, binomial(n, k) as f64, "C({n}, {k})");
             }
         }
     }

@@ -42,6 +42,7 @@ impl<V: Vector, const N: usize> Bez<V, N> {
 
     /// The polygon of `f64` points (`1 ≤ len ≤ 25`).
     #[inline]
+    #[cfg_attr(not(any(test, feature = "kurbo")), allow(dead_code))]
     pub(crate) fn new(points: &[V]) -> Self {
         let mut v = [V::ORIGIN; N];
         let n = points.len().clamp(1, N) - 1;
