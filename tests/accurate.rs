@@ -21,7 +21,7 @@ use ballcurve::{domain, AlphaCurve, BetaCurve, Curve, Error, Family};
 use common::{f64_to_q, Degree, Fam, Q};
 use exact::{case, Dy, Rng, DEGREES, FAMILIES};
 use exact_compensated::{
-    exact_and_magnitude, ill_case, is_faithful, k_bezier, k_native, measure_coord, CoordMeasure,
+    exact_and_magnitude, ill_case, is_faithful, k_horner, k_native, measure_coord, CoordMeasure,
 };
 use num_bigint::BigInt;
 use num_traits::{One, Signed, Zero};
@@ -143,7 +143,7 @@ fn sample(n: usize, family: Family, random: u64, ill: u64) -> Vec<(Family, Vec<D
 }
 
 #[test]
-fn native_path_bounds_and_faithful_rounding() {
+fn curve_path_bounds_and_faithful_rounding() {
     let mut conds = Vec::new();
     for &n in &DEGREES {
         for &fam in &FAMILIES {
@@ -164,7 +164,7 @@ fn native_path_bounds_and_faithful_rounding() {
                     "{family:?} bound tracking changes value"
                 );
                 assert_eq!(c.eval_with_error_bound(t), (r.value, r.bound));
-                assert_eq!(accurate::eval(family, &points, t), Ok(r));
+                assert_eq!(accurate::eval_bezier_dd(family, &points, t), Ok(r));
                 if n == 6 {
                     let p: [DVec2; 7] = points.clone().try_into().expect("7 points");
                     match family {
@@ -181,9 +181,9 @@ fn native_path_bounds_and_faithful_rounding() {
                         _ => {}
                     }
                 }
-                let k = k_native(family, n);
+                let k = k_horner(n);
                 for (i, m) in measures(family, &points, t, &r, k).iter().enumerate() {
-                    let what = format!("native {family:?} n={n} t={t:e} coord {i} P={points:?}");
+                    let what = format!("horner {family:?} n={n} t={t:e} coord {i} P={points:?}");
                     check(&what, m, n, true);
                     conds.push(m.cond);
                 }
@@ -208,17 +208,17 @@ fn native_path_bounds_and_faithful_rounding() {
 }
 
 #[test]
-fn bezier_double_double_path_bounds() {
+fn native_schemes_bounds_and_faithful_rounding() {
     for &n in &DEGREES {
         for &fam in &FAMILIES {
             for (family, points, t) in sample(n, fam, 30, if n == 24 { 6 } else { 40 }) {
-                let r = accurate::eval_bezier_dd(family, &points, t).expect("valid");
-                for (i, m) in measures(family, &points, t, &r, k_bezier(n))
+                let r = accurate::eval(family, &points, t).expect("valid");
+                for (i, m) in measures(family, &points, t, &r, k_native(family, n))
                     .iter()
                     .enumerate()
                 {
-                    let what = format!("bezier-dd {family:?} n={n} t={t:e} coord {i}");
-                    check(&what, m, n, false);
+                    let what = format!("native {family:?} n={n} t={t:e} coord {i}");
+                    check(&what, m, n, true);
                 }
             }
         }

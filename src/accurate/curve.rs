@@ -1,6 +1,6 @@
 //! The accurate evaluation methods of the curve types (`f64` coordinates).
 
-use super::{deriv_unchecked, eval_unchecked, Accurate};
+use super::{finish, horner, Accurate};
 use crate::curve::{AlphaCurve, BetaCurve, Curve};
 use crate::point::Point;
 
@@ -8,13 +8,14 @@ macro_rules! accurate_methods {
     ($ty:ident, $example:literal) => {
         impl<P: Point<Scalar = f64>> $ty<P> {
             /// The point at `t`, as if computed in twice the working precision and rounded:
-            /// relative error `≤ u + c·u²·cond` (compensated native schemes,
-            /// [`crate::accurate`]), faithfully rounded where `cond` is below about
-            /// `1/(c·u)` (`c ≈ 18 (n + 1)²`).
+            /// relative error `≤ u + c·u²·cond` (compensated Volk–Schumaker on the
+            /// double-double Bézier polygon cached at construction, [`crate::accurate`]),
+            /// faithfully rounded where `cond` is below about `1/(c·u)` (`c ≈ 6 (n + 2)²`).
             #[doc = $example]
             #[inline]
             pub fn eval_accurate(&self, t: f64) -> P {
-                eval_unchecked::<P, false>(self.family(), self.points(), t).value
+                let (hi, lo, err) = self.bezier_dd();
+                finish::<P, false>(horner::eval(hi, lo, err, t)).value
             }
 
             /// [`Self::eval_accurate`] with a certified per-coordinate bound on its absolute
@@ -29,20 +30,23 @@ macro_rules! accurate_methods {
             /// faithful rounding ([`Accurate::faithful`]).
             #[inline]
             pub fn eval_accurate_certified(&self, t: f64) -> Accurate<P> {
-                eval_unchecked::<P, true>(self.family(), self.points(), t)
+                let (hi, lo, err) = self.bezier_dd();
+                finish::<P, true>(horner::eval(hi, lo, err, t))
             }
 
             /// The first derivative at `t`, compensated like [`Self::eval_accurate`].
             #[inline]
             pub fn deriv_accurate(&self, t: f64) -> P {
-                deriv_unchecked::<P, false>(self.family(), self.points(), t).value
+                let (hi, lo, err) = self.bezier_dd();
+                finish::<P, false>(horner::deriv(hi, lo, err, t)).value
             }
 
             /// [`Self::deriv_accurate`] with a certified per-coordinate error bound and the
             /// faithful-rounding test.
             #[inline]
             pub fn deriv_accurate_certified(&self, t: f64) -> Accurate<P> {
-                deriv_unchecked::<P, true>(self.family(), self.points(), t)
+                let (hi, lo, err) = self.bezier_dd();
+                finish::<P, true>(horner::deriv(hi, lo, err, t))
             }
         }
     };

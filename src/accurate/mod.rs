@@ -58,6 +58,7 @@ pub(crate) mod bezier;
 pub(crate) mod comp;
 mod curve;
 pub mod eft;
+pub(crate) mod horner;
 pub(crate) mod native;
 
 pub use comp::{gamma, U};
@@ -68,7 +69,7 @@ const TWO_POW_M40: f64 = f64::from_bits((1023 - 40) << 52);
 const TWO_POW_M960: f64 = f64::from_bits((1023 - 960) << 52);
 
 use crate::algorithms::{check_points, validate};
-use crate::basis::Family;
+use crate::basis::{Family, MAX_POINTS};
 use crate::error::{check_finite, Error};
 use crate::point::Point;
 use comp::{Comp, CompJet};
@@ -225,7 +226,9 @@ pub fn eval_bezier_dd<P: Point<Scalar = f64>>(
     t: f64,
 ) -> Result<Accurate<P>, Error> {
     check(family, points)?;
-    Ok(finish::<P, true>(bezier::eval::<P, true>(
-        family, points, t,
-    )))
+    let n = points.len() - 1;
+    let (mut hi, mut lo) = ([P::ORIGIN; MAX_POINTS], [P::ORIGIN; MAX_POINTS]);
+    crate::convert::to_bezier_unchecked(family, points, &mut hi[..=n]);
+    let err = bezier::residual(family, points, &hi[..=n], &mut lo[..=n]);
+    Ok(finish::<P, true>(horner::eval(&hi[..=n], &lo[..=n], err, t)))
 }

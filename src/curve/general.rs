@@ -27,6 +27,11 @@ pub struct Curve<P> {
     degree: usize,
     points: [P; MAX_POINTS],
     bezier: [P; MAX_POINTS],
+    /// Low parts of the Bézier polygon (`V ≈ bezier + bezier_lo` in double-double) and the
+    /// bound on `|V − bezier − bezier_lo|` per coordinate, for the compensated evaluation
+    /// ([`crate::accurate`]).
+    bezier_lo: [P; MAX_POINTS],
+    bezier_err: P,
 }
 
 impl<P: Point> Curve<P> {
@@ -52,9 +57,17 @@ impl<P: Point> Curve<P> {
             degree: n,
             points: [P::ORIGIN; MAX_POINTS],
             bezier: [P::ORIGIN; MAX_POINTS],
+            bezier_lo: [P::ORIGIN; MAX_POINTS],
+            bezier_err: P::ORIGIN,
         };
         c.points[..=n].copy_from_slice(points);
         to_bezier_unchecked(family, points, &mut c.bezier[..=n]);
+        c.bezier_err = crate::accurate::bezier::residual(
+            family,
+            points,
+            &c.bezier[..=n],
+            &mut c.bezier_lo[..=n],
+        );
         c
     }
 
@@ -107,6 +120,14 @@ impl<P: Point> Curve<P> {
     #[inline]
     pub fn bezier_points(&self) -> &[P] {
         &self.bezier[..=self.degree]
+    }
+
+    /// The double-double polygon: the cached polygon, its low parts and their error bound
+    /// ([`crate::accurate`]).
+    #[inline]
+    pub(crate) fn bezier_dd(&self) -> (&[P], &[P], P) {
+        let n = self.degree;
+        (&self.bezier[..=n], &self.bezier_lo[..=n], self.bezier_err)
     }
 
     /// The point at `t`: for a Wang-Ball curve the native scheme on the control points

@@ -16,6 +16,10 @@ macro_rules! sextic_curve {
             points: [P; 7],
             $param: f64,
             bezier: [P; 7],
+            /// Low parts of the Bézier polygon and their error bound (compensated
+            /// evaluation, [`crate::accurate`]).
+            bezier_lo: [P; 7],
+            bezier_err: P,
         }
 
         impl<P: Point> $name<P> {
@@ -29,8 +33,12 @@ macro_rules! sextic_curve {
 
             fn new_unchecked(points: [P; 7], $param: f64) -> Self {
                 let mut bezier = [P::ORIGIN; 7];
-                to_bezier_unchecked(Family::$variant($param), &points, &mut bezier);
-                Self { points, $param, bezier }
+                let family = Family::$variant($param);
+                to_bezier_unchecked(family, &points, &mut bezier);
+                let mut bezier_lo = [P::ORIGIN; 7];
+                let bezier_err =
+                    crate::accurate::bezier::residual(family, &points, &bezier, &mut bezier_lo);
+                Self { points, $param, bezier, bezier_lo, bezier_err }
             }
 
             /// The curve whose equivalent Bézier polygon is `bezier` (`P = V·M⁻¹`).
@@ -76,6 +84,13 @@ macro_rules! sextic_curve {
             #[inline]
             pub fn to_bezier(&self) -> [P; 7] {
                 self.bezier
+            }
+
+            /// The double-double polygon: the cached polygon, its low parts and their error
+            /// bound ([`crate::accurate`]).
+            #[inline]
+            pub(crate) fn bezier_dd(&self) -> (&[P], &[P], P) {
+                (&self.bezier, &self.bezier_lo, self.bezier_err)
             }
 
             /// The point at `t`: Volk–Schumaker Horner on the cached Bézier polygon.

@@ -395,9 +395,12 @@ pub fn k_native(family: Family, n: usize) -> f64 {
         }
 }
 
-/// The a priori constant of the Bézier double-double path: `2γ²₃ₙ + 3γ²₆₍ₙ₊₁₎`.
-pub fn k_bezier(n: usize) -> f64 {
-    let g = gamma(3.0 * n as f64);
-    let h = gamma(6.0 * (n + 1) as f64);
-    2.0 * g * g + 3.0 * h * h
+/// The a priori constant of the curves' path (compensated Volk–Schumaker on the cached
+/// double-double polygon, `src/accurate/horner.rs`):
+/// `γ₂ₙ₊₃ γ₃ₙ₊₇ + γ²₆₍ₙ₊₂₎ + (2n + 8) u²`.
+pub fn k_horner(n: usize) -> f64 {
+    let u = f64::EPSILON / 2.0;
+    let nf = n as f64;
+    let h = gamma(6.0 * (nf + 2.0));
+    gamma(2.0 * nf + 3.0) * gamma(3.0 * nf + 7.0) + h * h + (2.0 * nf + 8.0) * u * u
 }

@@ -1,0 +1,217 @@
+//! Compensated Volk–Schumaker Horner on a double-double Bézier polygon (after Graillat,
+//! Langlois & Louvet 2009 and Delgado & Peña's compensated Volk–Schumaker): what the curve
+//! types' `eval_accurate` run, on the polygon `V = hi + lo` cached at construction
+//! ([`super::bezier::residual`]).
+//!
+//! The plain scheme ([`crate::eval::horner`]) evaluates `c(t) = bⁿ Σₖ C(n, k) Wₖ rᵏ` with
+//! `r = t/s`, `b = s = 1 − t` for `t ≤ ½` (`Wₖ = V_{n−k}`), and `r = s/t`, `b = t` otherwise
+//! (`Wₖ = Vₖ`). Here every quantity is compensated ([`Comp`]: value, correction, bound):
+//! `1 − t = s + ŝ` exactly (TwoSum); `r = r_h + r_l` in double-double (`r_h = fl(a/b)`, the
+//! exact residual `a − r_h b` by TwoProd); `bⁿ` in double-double (TwoProd per factor); every
+//! Horner step `acc·r + C(n, k)·(hiₖ + loₖ)` with TwoProd / TwoSum, the rounding errors
+//! `π, σ` and the low-order terms `e·r_h + v·r_l + (C·hi)_err + C·lo` summed into the
+//! correction; the final `acc · bⁿ` by TwoProd. One compensated step costs 2 TwoProds
+//! (`acc·r_h`, `C·hi`), 1 TwoSum and 6 operations per coordinate (plus 12 for the running
+//! bound), against 3 operations of the plain step; the step's value chain is the plain one
+//! (a product and a sum), the correction runs beside it.
+//!
+//! **A priori bound** (`t ∈ [0, 1]`, no underflow): with `mag = (1 + 2|p|)(A₀ + A₁)` the
+//! magnitude of the native schemes ([`crate::accurate`], module docs; `A` for a classic basis),
+//! which bounds `Σⱼ (Σᵢ |Mᵢⱼ||Pᵢ|) Bⱼ(t)` and so the polygon's own magnitude `Σⱼ |Vⱼ| Bⱼ(t)`,
+//!
+//! ```text
+//! |x − c| ≤ u|c| + K_n · mag,   K_n = γ₂ₙ₊₃ γ₃ₙ₊₇ + γ²₆₍ₙ₊₂₎ + (2n + 8) u².
+//! ```
+//!
+//! *Sketch.* The exact Horner values `hₖ = hₖ₋₁ R + Wₖ` (exact `R`, `Wₖ`) minus the computed
+//! `vₖ` satisfy `εₖ = εₖ₋₁ R + qₖ` with `qₖ = πₖ + σₖ + vₖ₋₁ r_l + (C·hi)ₖ,err + C·loₖ` plus
+//! second-order terms, and the correction `eₖ` is that recurrence computed in floating point
+//! (depth `2n + 3` with the 3 sums of `qₖ`): `|Σ eₖ − Σ εₖ| ≤ γ₂ₙ₊₃ Σₖ |qₖ||R|^{n−k}`. As
+//! for compensated Horner, `Σ (|πₖ| + |σₖ|)|R|^{n−k} ≤ γ₂ₙ Σ |C Wₖ||R|^{n−k}`; `|r_l| ≤ u|R|`
+//! and `|(C·hi)_err| ≤ u|C hi|` add `2u`, and `|loₖ|` is the error of the `f64` polygon, at
+//! most `γₙ₊₄ Σᵢ |Mᵢₖ||Pᵢ|`: together `γ₂ₙ₊₃ (γ₂ₙ + γₙ₊₄ + 3u) ≤ γ₂ₙ₊₃ γ₃ₙ₊₇` after the
+//! factor `bⁿ` (`|b|ⁿ Σ |C Wₖ||R|^{n−k} = Σⱼ |Vⱼ| Bⱼ(t)`). The polygon's residual error is
+//! at most `γ²₆₍ₙ₊₂₎ mag` (Dot2 of at most `3(n + 1) + 1` products,
+//! [`super::bezier::residual`]); the double-double `r` and `bⁿ` (relative errors `≤ 4u²` and
+//! `≤ 3n u²`), the second-order products `e·r_l` and the final product add at most
+//! `(2n + 8) u² mag`; the final `x = fl(v + e)` adds `u|c|`. `tests/accurate.rs` checks the
+//! bound against exact rational values (ill-conditioned points included).
+//!
+//! **Running bound** (`B = true`): every quantity carries `b ≥ |v + e − exact|`, propagated
+//! through each operation as in [`super::comp`] (the computed magnitudes of the summed terms
+//! times `γ` of their rounding depth, the dropped second-order products, the inputs' bounds
+//! times the factors), starting from the cached bound on `|V − hi − lo|`.
+
+use super::comp::{eta, gamma, Comp, U};
+use super::eft::{abs, two_sum, Factor};
+use crate::point::Point;
+
+/// A scalar in double-double with a bound: `|exact − (h + l)| ≤ b`.
+#[derive(Clone, Copy, Debug)]
+struct Dd {
+    h: f64,
+    l: f64,
+    b: f64,
+}
+
+/// `C·(hi + lo)` for an exact integer `C < 2⁵³`, the polygon point `hi + lo` known within
+/// `err`: `(C hi, π) = TwoProd`, correction `π + C·lo`.
+#[inline(always)]
+pub(crate) fn scaled<P: Point<Scalar = f64>, const B: bool>(
+    c: f64,
+    hi: P,
+    lo: P,
+    err: P,
+) -> Comp<P, B> {
+    let (v, pi) = Factor::new(c).two_prod(hi);
+    let cl = lo * c;
+    let e = pi + cl;
+    let b = if B {
+        err * c + (abs(cl) + abs(e)) * U + eta::<P>()
+    } else {
+        P::ORIGIN
+    };
+    Comp { v, e, b }
+}
+
+/// `c(t) = bⁿ Σₖ Wₖ rᵏ` compensated (module docs); `coef(i, C(n, i))` is the compensated
+/// `C(n, i)·Vᵢ` of Bézier index `i` (degree `n ≥ 0`).
+#[inline(always)]
+pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
+    n: usize,
+    coef: impl Fn(usize, f64) -> Comp<P, B>,
+    t: f64,
+) -> Comp<P, B> {
+    let (s, s_err) = two_sum(1.0, -t);
+    let low = t <= 0.5;
+    // r = a / b with a, b in double-double (one of the low parts is 0).
+    let (a, b) = if low {
+        (Dd { h: t, l: 0.0, b: 0.0 }, Dd { h: s, l: s_err, b: 0.0 })
+    } else {
+        (Dd { h: s, l: s_err, b: 0.0 }, Dd { h: t, l: 0.0, b: 0.0 })
+    };
+    let rh = a.h / b.h;
+    let (q, qe) = Factor::new(rh).two_prod(b.h);
+    let rho = (a.h - q) - qe; // a_h − r_h b_h, exact
+    let rbl = rh * b.l;
+    let num = (rho + a.l) - rbl;
+    let rl = num / b.h;
+    let r = Dd {
+        h: rh,
+        l: rl,
+        b: if B {
+            let inv = 1.0 / b.h.abs();
+            ((rho.abs() + a.l.abs() + rbl.abs()) * gamma(2.0)
+                + num.abs() * b.l.abs() * inv * (1.0 + 4.0 * U))
+                * inv
+                * (1.0 + 4.0 * U)
+                + rl.abs() * U
+                + super::comp::ETA
+        } else {
+            0.0
+        },
+    };
+    let r_abs = r.h.abs() + r.l.abs() + r.b;
+    let fr = Factor::new(r.h);
+    let fb = Factor::new(b.h);
+    let idx = |k: usize| if low { n - k } else { k };
+    let mut c = 1.0;
+    let mut acc = coef(idx(0), c);
+    let mut pw = Dd {
+        h: 1.0,
+        l: 0.0,
+        b: 0.0,
+    };
+    for k in 1..=n {
+        c = c * (n - k + 1) as f64 / k as f64; // C(n, k), exact
+        let w = coef(idx(k), c);
+        let (p, pi) = fr.two_prod(acc.v);
+        let (v, sg) = two_sum(p, w.v);
+        let c1 = acc.e * r.h;
+        let c2 = acc.v * r.l;
+        let e = c1 + ((pi + sg) + (c2 + w.e));
+        let bnd = if B {
+            let t = abs(pi) + abs(sg) + abs(c1) + abs(c2) + abs(w.e);
+            t * gamma(4.0)
+                + abs(acc.v) * r.b
+                + abs(acc.e) * (r.l.abs() + r.b)
+                + acc.b * r_abs
+                + w.b
+                + eta::<P>()
+        } else {
+            P::ORIGIN
+        };
+        acc = Comp { v, e, b: bnd };
+        // bᵏ in double-double
+        let (ph, ppi) = fb.two_prod(pw.h);
+        let (t1, t2) = (pw.h * b.l, pw.l * b.h);
+        let pl = t2 + (ppi + t1);
+        pw = Dd {
+            h: ph,
+            l: pl,
+            b: if B {
+                (ppi.abs() + t1.abs() + t2.abs()) * gamma(3.0)
+                    + pw.l.abs() * b.l.abs()
+                    + pw.b * (b.h.abs() + b.l.abs())
+                    + super::comp::ETA
+            } else {
+                0.0
+            },
+        };
+    }
+    // acc · bⁿ
+    let (x, pi) = Factor::new(pw.h).two_prod(acc.v);
+    let (c1, c2) = (acc.v * pw.l, acc.e * pw.h);
+    let e = pi + (c1 + c2);
+    let bnd = if B {
+        (abs(pi) + abs(c1) + abs(c2)) * gamma(2.0)
+            + abs(acc.e) * pw.l.abs()
+            + acc.b * (pw.h.abs() + pw.l.abs() + pw.b)
+            + (abs(acc.v) + abs(acc.e)) * pw.b
+            + eta::<P>()
+    } else {
+        P::ORIGIN
+    };
+    Comp { v: x, e, b: bnd }
+}
+
+/// The compensated point at `t` of the Bézier polygon `hi + lo` (`|V − hi − lo| ≤ err` per
+/// coordinate).
+#[inline(always)]
+pub(crate) fn eval<P: Point<Scalar = f64>, const B: bool>(
+    hi: &[P],
+    lo: &[P],
+    err: P,
+    t: f64,
+) -> Comp<P, B> {
+    horner(hi.len() - 1, |i, c| scaled(c, hi[i], lo[i], err), t)
+}
+
+/// The compensated first derivative `n Σ (Vᵢ₊₁ − Vᵢ) Bᵢ,ₙ₋₁(t)`: the differences in
+/// double-double (TwoSum of the high parts plus the difference of the low parts), each scaled
+/// by the integer `n·C(n − 1, i)`.
+#[inline(always)]
+pub(crate) fn deriv<P: Point<Scalar = f64>, const B: bool>(
+    hi: &[P],
+    lo: &[P],
+    err: P,
+    t: f64,
+) -> Comp<P, B> {
+    let n = hi.len() - 1;
+    let nf = n as f64;
+    horner(
+        n - 1,
+        |i, c| {
+            let (dh, de) = two_sum(hi[i + 1], P::ORIGIN - hi[i]);
+            let dlo = lo[i + 1] - lo[i];
+            let dl = de + dlo;
+            let derr = if B {
+                err * 2.0 + (abs(dlo) + abs(dl)) * U
+            } else {
+                P::ORIGIN
+            };
+            scaled(c * nf, dh, dl, derr)
+        },
+        t,
+    )
+}
