@@ -1,5 +1,7 @@
 //! Compensated evaluation (`ballcurve::accurate`) against plain `eval` in the same run: the
-//! sextic α/β curves and runtime-degree curves of degree 3, 12, 24, `DVec2` points.
+//! sextic α/β curves and runtime-degree curves of degree 3, 12, 24, `DVec2` points; the
+//! construction (which computes the double-double polygon's low parts) against the plain
+//! conversion `to_bezier`.
 //!
 //! `cargo bench --bench accurate -- --warm-up-time 1 --measurement-time 2`
 //! (FMA row: `RUSTFLAGS='-C target-cpu=native' cargo bench --bench accurate -- …`; the
@@ -48,6 +50,13 @@ fn bench(c: &mut Criterion) {
     g.bench_function("alpha6/deriv_accurate", |x| {
         x.iter(|| black_box(&a).deriv_accurate(black_box(t)))
     });
+    g.bench_function("alpha6/new", |x| {
+        x.iter(|| AlphaCurve::new(black_box(p6), black_box(0.5)))
+    });
+    g.bench_function("alpha6/to_bezier", |x| {
+        let mut out = [DVec2::ZERO; 7];
+        x.iter(|| ballcurve::convert::to_bezier(Family::Alpha(0.5), black_box(&p6), &mut out))
+    });
     g.bench_function("beta6/eval", |x| {
         x.iter(|| black_box(&b).eval(black_box(t)))
     });
@@ -64,6 +73,9 @@ fn bench(c: &mut Criterion) {
         });
         g.bench_with_input(BenchmarkId::new("alpha/eval_accurate", n), &c, |x, c| {
             x.iter(|| black_box(c).eval_accurate(black_box(t)))
+        });
+        g.bench_with_input(BenchmarkId::new("alpha/new", n), &c, |x, c| {
+            x.iter(|| Curve::new(c.family(), black_box(c.points())))
         });
         g.bench_with_input(BenchmarkId::new("alpha/eval_bezier_dd", n), &c, |x, c| {
             x.iter(|| accurate::eval_bezier_dd(c.family(), black_box(c.points()), black_box(t)))

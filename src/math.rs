@@ -27,6 +27,23 @@ pub const fn gcd(mut a: u64, mut b: u64) -> u64 {
     a
 }
 
+/// `C(n, k)` for `n ≤ 24` as a triangular table (row `n` starts at `n(n + 1)/2`), for the
+/// compensated Horner steps ([`crate::accurate`]), which read one entry per step instead of
+/// updating it by a division on their dependency chain.
+pub(crate) const BINOMIALS: [u32; 325] = {
+    let mut t = [0u32; 325];
+    let mut n = 0;
+    while n <= 24 {
+        let mut k = 0;
+        while k <= n {
+            t[n * (n + 1) / 2 + k] = binomial(n, k) as u32;
+            k += 1;
+        }
+        n += 1;
+    }
+    t
+};
+
 #[cfg(test)]
 mod tests {
     use super::*;

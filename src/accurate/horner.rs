@@ -54,15 +54,10 @@ struct Dd {
     b: f64,
 }
 
-/// `C·(hi + lo)` for an exact integer `C < 2⁵³`, the polygon point `hi + lo` known within
-/// `err`: `(C hi, π) = TwoProd`, correction `π + C·lo`.
+/// `C·(hi + lo)` for an exact integer `C < 2⁵³`, the point `hi + lo` known within `err`:
+/// `(C hi, π) = TwoProd`, correction `π + C·lo`.
 #[inline(always)]
-pub(crate) fn scaled<P: Point<Scalar = f64>, const B: bool>(
-    c: f64,
-    hi: P,
-    lo: P,
-    err: P,
-) -> Comp<P, B> {
+fn scaled<P: Point<Scalar = f64>, const B: bool>(c: f64, hi: P, lo: P, err: P) -> Comp<P, B> {
     let (v, pi) = Factor::new(c).two_prod(hi);
     let cl = lo * c;
     let e = pi + cl;
@@ -115,16 +110,15 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
     let fr = Factor::new(r.h);
     let fb = Factor::new(b.h);
     let idx = |k: usize| if low { n - k } else { k };
-    let mut c = 1.0;
-    let mut acc = coef(idx(0), c);
+    let row = &crate::math::BINOMIALS[n * (n + 1) / 2..][..=n];
+    let mut acc = coef(idx(0), 1.0);
     let mut pw = Dd {
         h: 1.0,
         l: 0.0,
         b: 0.0,
     };
-    for k in 1..=n {
-        c = c * (n - k + 1) as f64 / k as f64; // C(n, k), exact
-        let w = coef(idx(k), c);
+    for (k, &c) in row.iter().enumerate().skip(1) {
+        let w = coef(idx(k), c as f64); // C(n, k) = C(n, n − k)
         let (p, pi) = fr.two_prod(acc.v);
         let (v, sg) = two_sum(p, w.v);
         let c1 = acc.e * r.h;
@@ -175,8 +169,9 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
     Comp { v: x, e, b: bnd }
 }
 
-/// The compensated point at `t` of the Bézier polygon `hi + lo` (`|V − hi − lo| ≤ err` per
-/// coordinate).
+/// The compensated point at `t` of the Bézier polygon `V` given by `hi` and the scaled low
+/// parts `lo` of [`super::bezier::residual`] (`C(n, i)·Vᵢ = fl(C(n, i)·hiᵢ) + loᵢ` within
+/// `C(n, i)·err`).
 #[inline(always)]
 pub(crate) fn eval<P: Point<Scalar = f64>, const B: bool>(
     hi: &[P],
@@ -184,10 +179,19 @@ pub(crate) fn eval<P: Point<Scalar = f64>, const B: bool>(
     err: P,
     t: f64,
 ) -> Comp<P, B> {
-    horner(hi.len() - 1, |i, c| scaled(c, hi[i], lo[i], err), t)
+    horner(
+        hi.len() - 1,
+        |i, c| Comp {
+            v: hi[i] * c,
+            e: lo[i],
+            b: if B { err * c } else { P::ORIGIN },
+        },
+        t,
+    )
 }
 
-/// The compensated first derivative `n Σ (Vᵢ₊₁ − Vᵢ) Bᵢ,ₙ₋₁(t)`: the differences in
+/// The compensated first derivative `n Σ (Vᵢ₊₁ − Vᵢ) Bᵢ,ₙ₋₁(t)`: the unscaled low parts
+/// `(loᵢ − π)/C(n, i)` (`(fl(C hiᵢ), π) = TwoProd(C(n, i), hiᵢ)`), the differences in
 /// double-double (TwoSum of the high parts plus the difference of the low parts), each scaled
 /// by the integer `n·C(n − 1, i)`.
 #[inline(always)]
@@ -199,14 +203,29 @@ pub(crate) fn deriv<P: Point<Scalar = f64>, const B: bool>(
 ) -> Comp<P, B> {
     let n = hi.len() - 1;
     let nf = n as f64;
+    let row = &crate::math::BINOMIALS[n * (n + 1) / 2..][..=n];
+    // Vᵢ − hiᵢ = (loᵢ − πᵢ)/C(n, i) within err + u(|loᵢ − πᵢ|/C + |unscaled|)
+    let unscaled = |i: usize| {
+        let c = row[i] as f64;
+        let (_, pi) = Factor::new(c).two_prod(hi[i]);
+        let d = lo[i] - pi;
+        let l = d * (1.0 / c);
+        let b = if B {
+            err + (abs(d) * (1.0 / c) + abs(l)) * (2.0 * U)
+        } else {
+            P::ORIGIN
+        };
+        (l, b)
+    };
     horner(
         n - 1,
         |i, c| {
+            let ((l0, b0), (l1, b1)) = (unscaled(i), unscaled(i + 1));
             let (dh, de) = two_sum(hi[i + 1], P::ORIGIN - hi[i]);
-            let dlo = lo[i + 1] - lo[i];
+            let dlo = l1 - l0;
             let dl = de + dlo;
             let derr = if B {
-                err * 2.0 + (abs(dlo) + abs(dl)) * U
+                b0 + b1 + (abs(dlo) + abs(dl)) * U
             } else {
                 P::ORIGIN
             };

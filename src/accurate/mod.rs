@@ -9,20 +9,23 @@
 //!
 //! | function | scheme (module) | a priori bound, `t ∈ [0, 1]` |
 //! |---|---|---|
-//! | [`eval`], [`deriv`] (what the curves' `eval_accurate` run) | compensated native schemes ([`native`](self)): Wang-Ball `⌊3n/2⌋`, Said-Ball `m(m+2)`/`(m+1)²`, de Casteljau `n(n+1)/2` interpolations; α/β as compensated blends | `|x − c| ≤ u|c| + 2γ²₃₍ₙ₊₁₎·A` (classic), `≤ u|c| + (2γ²₃₍ₙ₊₁₎ + 4u²)(1 + 2|p|)(A₀ + A₁)` (α, β) |
-//! | [`eval_bezier_dd`] | `V = P·M` in double-double, then compensated de Casteljau ([`bezier`](self)) | `|x − c| ≤ u|c| + (2γ²₃ₙ + γ₆₍ₙ₊₁₎·4u)·Ā` |
+//! | the curves' `eval_accurate`, `deriv_accurate`, `eval_with_error_bound`, `eval_accurate_certified`; [`eval_bezier_dd`] (the same without a cache) | compensated Volk–Schumaker ([`horner`](self)) on the double-double polygon `hi + lo` ([`bezier`](self)), cached at construction | `|x − c| ≤ u|c| + K_n·mag`, `K_n = γ₂ₙ₊₃γ₃ₙ₊₇ + γ²₆₍ₙ₊₂₎ + (2n + 8)u²` |
+//! | [`eval`], [`deriv`] (slices, no cache) | compensated native schemes ([`native`](self)): Wang-Ball `⌊3n/2⌋`, Said-Ball `m(m+2)`/`(m+1)²`, de Casteljau `n(n+1)/2` interpolations; α/β as compensated blends | `|x − c| ≤ u|c| + 2γ²₃₍ₙ₊₁₎·A` (classic), `≤ u|c| + (2γ²₃₍ₙ₊₁₎ + 4u²)(1 + 2|p|)(A₀ + A₁)` (α, β) |
 //!
 //! with `c = c(t)` the exact value (per coordinate), `γₖ = ku/(1 − ku)`, `A = Σᵢ |Pᵢ| fᵢ(t)`
 //! for a classic basis `f` (nonnegative on `[0, 1]`), `Aₖ = Σᵢ |Pᵢ| Kₖ,ᵢ(t)` for the two
 //! classic bases `K₀, K₁` of a blend with parameter `p` (`α` or `β`), and
-//! `Ā = Σⱼ (Σᵢ |Mᵢⱼ| |Pᵢ|) Bⱼ(t)`. Dividing by `|c|` gives the bound `u + c·u²·cond` with the
-//! condition numbers `cond = A/|c|`, `(1 + 2|p|)(A₀ + A₁)/|c|` and `Ā/|c|`, and the constant
-//! `c ≈ 18(n + 1)²` (`2·9(n+1)²` from `2γ²₃₍ₙ₊₁₎`). `tests/accurate.rs` checks every one of
+//! `mag = (1 + 2|p|)(A₀ + A₁)` (`A` for a classic basis), which bounds
+//! `Ā = Σⱼ (Σᵢ |Mᵢⱼ| |Pᵢ|) Bⱼ(t)` (the bases' Bernstein coefficients are nonnegative). Dividing
+//! by `|c|` gives the bound `u + c·u²·cond` with the condition numbers `cond = A/|c|` and
+//! `(1 + 2|p|)(A₀ + A₁)/|c|`, and the constants `c ≈ 6(n + 2)²` for the Volk–Schumaker path
+//! (`γ₂ₙ₊₃γ₃ₙ₊₇`; derivation in [`horner`](self)) and `c ≈ 18(n + 1)²` for the native schemes
+//! (`2·9(n+1)²` from `2γ²₃₍ₙ₊₁₎`). `tests/accurate.rs` checks every one of
 //! them against exact rational values on a fixed-seed sample (ill-conditioned points
 //! included), and ACCURACY.md reports the measured errors (*Compensated evaluation*).
 //!
-//! **Derivation** (sketch, after Jiang et al. 2010 and Graillat, Langlois & Louvet 2009). Each
-//! scheme is a network of interpolations `(1 − t)a + t b` ([`comp`](self) gives the
+//! **Derivation of the native schemes' bound** (sketch, after Jiang et al. 2010 and Graillat,
+//! Langlois & Louvet 2009). Each scheme is a network of interpolations `(1 − t)a + t b` ([`comp`](self) gives the
 //! compensated one). The values `v` are what the plain scheme computes; the correction `e`
 //! runs the same network, in floating point, on the exact local errors (`π₁, π₂, σ, ŝ·v_a`,
 //! each at most `u` times the interpolation's terms). So `v + e` differs from the exact value
@@ -44,15 +47,18 @@
 //! error-free transformation); certification is refused for `|x| < 2⁻⁹⁶⁰` unless the bound
 //! is 0, and an overflow gives a non-finite bound, never a certificate.
 //!
-//! **Cost** (BENCHMARKS.md, *Accurate evaluation*): one compensated interpolation is 2
-//! TwoProds (2 operations each with FMA, 13 with Dekker's product), 1 TwoSum (6) and 8
-//! operations, plus 11 for the running bound; measured 12–17× plain `eval` for the sextic
-//! curves with FMA, 28–54× without.
-//!
-//! **Which scheme `eval_accurate` runs**: the native schemes. They need no conversion (the
-//! double-double polygon costs `O(n²)` compensated products per call), are faster than
-//! [`eval_bezier_dd`] at every degree (BENCHMARKS.md) and their condition number is about
-//! the same on the study's cases (ACCURACY.md).
+//! **Which scheme the curves run, and the cache** (BENCHMARKS.md, *Accurate evaluation*):
+//! compensated Volk–Schumaker on the double-double polygon. Plain `eval` is Volk–Schumaker on
+//! the `f64` polygon cached at construction; the curves also cache the polygon's low parts
+//! (`n + 1` points) and one bound point, computed at construction by a compensated dot
+//! product per entry of `M` ([`bezier`](self)). Per call the compensated scheme then costs
+//! `n` compensated Horner steps (2 TwoProds, 1 TwoSum, 6 operations; with FMA a TwoProd is 2
+//! operations, with Dekker's product 11 with one factor pre-split), against the native
+//! schemes' 24 (α) or 36 (β) compensated interpolations for the sextic. The price is memory
+//! and construction time: `Curve<DVec2>` grows from 824 to 1 240 bytes, `AlphaCurve<DVec2>`
+//! and `BetaCurve<DVec2>` from 232 to 360, and construction (also `split`, `transform`, …)
+//! runs the `O(n²)` compensated residual (BENCHMARKS.md). The slice functions [`eval`] and
+//! [`deriv`] have no cache and run the native schemes (no `O(n²)` conversion per call).
 
 pub(crate) mod bezier;
 pub(crate) mod comp;
@@ -207,9 +213,19 @@ pub fn deriv<P: Point<Scalar = f64>>(
     Ok(deriv_unchecked::<P, true>(family, points, t))
 }
 
-/// The point at `t` by the Bézier path: the polygon `V = P·M` in double-double (exact
-/// integer numerators of `M`, compensated dot products), then compensated de Casteljau
-/// (module docs, second row). Validates like [`eval`].
+/// The point at `t` by the Bézier path without a cache: the polygon `V = P·M` in
+/// double-double (the `f64` polygon and its low parts by compensated dot products with the
+/// exact integer numerators of `M`), then compensated Volk–Schumaker (module docs, first
+/// row): bit for bit what the curves' `eval_accurate_certified` return, at the price of the
+/// `O(n²)` conversion per call. Validates like [`eval`].
+///
+/// ```
+/// use ballcurve::{accurate, Curve, Family};
+/// let p = [-1.0_f64, 2.0, -2.0, 1.0];
+/// let c = Curve::new(Family::SaidBall, &p)?;
+/// assert_eq!(accurate::eval_bezier_dd(Family::SaidBall, &p, 0.3)?, c.eval_accurate_certified(0.3));
+/// # Ok::<(), ballcurve::Error>(())
+/// ```
 ///
 /// ```
 /// use ballcurve::{accurate, Family};

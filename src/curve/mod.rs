@@ -12,6 +12,12 @@
 //! Exception, by measurement: a [`Curve`] of the Wang-Ball family evaluates natively on its
 //! control points ([`crate::algorithms::eval_wang_ball`], `⌊3n/2⌋` interpolations), which is
 //! faster.
+//! With the polygon every curve also caches its low parts and an error bound (the
+//! double-double polygon of [`crate::accurate`], one compensated dot product per entry of `M`
+//! at construction), on which `eval_accurate` & co run compensated Volk–Schumaker: this makes
+//! them a few times plain `eval` instead of tens of times, at the price of `n + 2` more points
+//! per curve (`Curve<DVec2>` 1 240 bytes instead of 824, the sextic types 360 instead of 232)
+//! and a slower construction (BENCHMARKS.md, *Accurate evaluation*).
 //! `eval` takes any `t`: outside `[0, 1]` the polynomial is extrapolated; NaN gives NaN.
 
 mod general;

@@ -34,8 +34,9 @@ macro_rules! curve_methods {
             }
 
             /// The point `p(t)` as if computed in twice the working precision and rounded
-            /// (compensated native schemes, `ballcurve::accurate`), as `Float64Array(dim)`:
-            /// relative error `≤ u + c·u²·cond` (`u = 2⁻⁵³`, `c ≈ 18 (n + 1)²`), so faithfully
+            /// (compensated Volk–Schumaker on the cached double-double Bézier polygon,
+            /// `ballcurve::accurate`), as `Float64Array(dim)`: relative error
+            /// `≤ u + c·u²·cond` (`u = 2⁻⁵³`, `c ≈ 6 (n + 2)²`), so faithfully
             /// rounded unless the point is extremely ill-conditioned (e.g. within `10⁻⁹` of a
             /// triple root). Bit for bit the native Rust `Curve::eval_accurate`. Throws
             /// `RangeError` if `t` is NaN or infinite.
