@@ -45,7 +45,7 @@ pub(crate) fn residual<P: Point>(family: Family, points: &[P], hi: &[P], lo: &mu
                         let (p, pi) = two_prod(w, x);
                         let (a, sg) = two_sum(acc, p);
                         acc = a;
-                        e = e + (pi + sg);
+                        e += pi + sg;
                         mag = mag + pi.abs() + sg.abs();
                     }
                 }

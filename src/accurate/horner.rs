@@ -81,9 +81,31 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
     let low = t <= 0.5;
     // r = a / b with a, b in double-double (one of the low parts is 0).
     let (a, b) = if low {
-        (Dd { h: t, l: 0.0, b: 0.0 }, Dd { h: s, l: s_err, b: 0.0 })
+        (
+            Dd {
+                h: t,
+                l: 0.0,
+                b: 0.0,
+            },
+            Dd {
+                h: s,
+                l: s_err,
+                b: 0.0,
+            },
+        )
     } else {
-        (Dd { h: s, l: s_err, b: 0.0 }, Dd { h: t, l: 0.0, b: 0.0 })
+        (
+            Dd {
+                h: s,
+                l: s_err,
+                b: 0.0,
+            },
+            Dd {
+                h: t,
+                l: 0.0,
+                b: 0.0,
+            },
+        )
     };
     let rh = a.h / b.h;
     let (q, qe) = Factor::new(rh).two_prod(b.h);

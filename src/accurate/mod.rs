@@ -246,5 +246,10 @@ pub fn eval_bezier_dd<P: Point<Scalar = f64>>(
     let (mut hi, mut lo) = ([P::ORIGIN; MAX_POINTS], [P::ORIGIN; MAX_POINTS]);
     crate::convert::to_bezier_unchecked(family, points, &mut hi[..=n]);
     let err = bezier::residual(family, points, &hi[..=n], &mut lo[..=n]);
-    Ok(finish::<P, true>(horner::eval(&hi[..=n], &lo[..=n], err, t)))
+    Ok(finish::<P, true>(horner::eval(
+        &hi[..=n],
+        &lo[..=n],
+        err,
+        t,
+    )))
 }
