@@ -63,10 +63,13 @@ fn ref_length(d: &dyn Fn(f64) -> DVec2, a: f64, b: f64, tol: f64, depth: u32) ->
     };
     let m = (a + b) / 2.0;
     let (whole, left, right) = (gl(a, b), gl(a, m), gl(m, b));
-    if (whole - left - right).abs() <= tol || depth > 40 {
+    // The same absolute `tol` per piece (halving it would chase rounding noise), with a
+    // floor of 8 ulps of the piece's length: the total error stays ≤ pieces × tol.
+    let floor = 8.0 * f64::EPSILON * (left + right).abs();
+    if (whole - left - right).abs() <= tol.max(floor) || depth > 40 {
         left + right
     } else {
-        ref_length(d, a, m, tol / 2.0, depth + 1) + ref_length(d, m, b, tol / 2.0, depth + 1)
+        ref_length(d, a, m, tol, depth + 1) + ref_length(d, m, b, tol, depth + 1)
     }
 }
 
@@ -170,7 +173,7 @@ fn main() {
         let (mut ea, mut eb) = (0.0f64, 0.0f64);
         for i in 0..ERR {
             let c = ours[i];
-            let r = ref_length(&|t| c.deriv(t), 0.0, 1.0, 1e-14, 0);
+            let r = ref_length(&|t| c.deriv(t), 0.0, 1.0, 1e-15, 0);
             ea = ea.max((c.arc_length(tol).unwrap_or(f64::NAN) - r).abs());
             eb = eb.max((kur[i].arclen(tol) - r).abs());
         }

@@ -174,6 +174,11 @@ fn sextic_types_implement_the_traits() {
         ParamCurveNearest::nearest(&a, q, 1e-9).t,
         ParamCurveNearest::nearest(&ca, q, 1e-9).t
     );
+    assert_eq!(
+        a.to_bezpath(1e-6).unwrap().elements(),
+        ca.to_bezpath(1e-6).unwrap().elements()
+    );
+    assert!(b.to_bezpath(-1.0).is_err());
     // subsegment stays an α-B curve with the same α, on the same piece of the curve.
     let s = a.subsegment(0.25..0.75);
     assert_eq!(s.alpha(), 0.25);

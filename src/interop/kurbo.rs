@@ -214,6 +214,14 @@ impl Shape for Curve<DVec2> {
 /// The kurbo traits of a sextic curve type, by delegation to its [`Curve`].
 macro_rules! sextic_kurbo {
     ($ty:ident, $param:ident) => {
+        impl crate::$ty<DVec2> {
+            /// [`Curve::to_bezpath`] of the curve: cubic pieces within Hausdorff distance
+            /// `tol`. Errors for a `tol` that is not finite and `> 0`.
+            pub fn to_bezpath(&self, tol: f64) -> Result<BezPath, Error> {
+                self.to_curve().to_bezpath(tol)
+            }
+        }
+
         impl ParamCurve for crate::$ty<DVec2> {
             #[inline]
             fn eval(&self, t: f64) -> Point {
