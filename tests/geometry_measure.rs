@@ -526,7 +526,7 @@ fn samples(c: &impl Param, m: usize) -> Vec<(f64, DVec2)> {
         .collect()
 }
 
-/// The distance from `q` to a curve: around each of the four nearest dense samples (near a
+/// The distance from `q` to a curve: around each of the twelve nearest dense samples (near a
 /// self-intersection the nearest may lie on the other branch), a golden-section search
 /// between that sample's neighbours, then Newton on `(p(t) − q)·p′(t) = 0`; the smallest
 /// distance seen.
@@ -536,7 +536,7 @@ fn distance_to_curve(c: &impl Param, dense: &[(f64, DVec2)], q: DVec2) -> f64 {
         .enumerate()
         .map(|(i, &(_, p))| ((p - q).length(), i))
         .collect();
-    let k = 4.min(near.len());
+    let k = 12.min(near.len());
     near.select_nth_unstable_by(k - 1, |a, b| a.0.total_cmp(&b.0));
     near[..k]
         .iter()
@@ -594,7 +594,10 @@ fn point_segment(q: DVec2, a: DVec2, b: DVec2) -> f64 {
 /// The measured Hausdorff distance between a curve and a polyline: dense curve samples to
 /// the polyline, and dense points of every segment to the curve.
 fn polyline_deviation(c: &Curve<DVec2>, poly: &[DVec2]) -> f64 {
-    let dense = samples(c, 4000);
+    // Dense enough that near a crossing of two fast branches one of the nearest samples
+    // lies on the branch that holds the nearest point (4000 samples missed it on a wild
+    // degree-9 curve, reporting 0.046 where 2·10⁵ brute-force samples give 0.0098 ≤ 0.01).
+    let dense = samples(c, 20_000);
     let to_poly = dense
         .iter()
         .map(|&(_, p)| {
