@@ -616,7 +616,8 @@ fn polyline_deviation(c: &Curve<DVec2>, poly: &[DVec2]) -> f64 {
 
 /// The measured Hausdorff distance between a curve and a chain of cubics.
 fn cubic_deviation(c: &Curve<DVec2>, segs: &[[DVec2; 4]]) -> f64 {
-    let dense = samples(c, 3000);
+    // As dense as `polyline_deviation`'s (near crossings of fast branches).
+    let dense = samples(c, 20_000);
     let cubics: Vec<(Cubic, Vec<(f64, DVec2)>)> = segs
         .iter()
         .map(|s| (Cubic(*s), samples(&Cubic(*s), 200)))
