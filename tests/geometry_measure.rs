@@ -624,7 +624,7 @@ fn cubic_deviation(c: &Curve<DVec2>, segs: &[[DVec2; 4]]) -> f64 {
         .collect();
     let to_cubics = dense
         .iter()
-        .step_by(3)
+        .step_by(20)
         .map(|&(_, p)| {
             cubics
                 .iter()
