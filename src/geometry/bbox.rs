@@ -1,5 +1,5 @@
 //! Bounding box and extrema: the tight axis-aligned box of the curve over `t ∈ [0, 1]`, from the
-//! end points and the roots of the hodograph's coordinates ([`super::roots`]).
+//! end points and the roots of the hodograph's coordinates (the shared root finder, `geometry/roots.rs`).
 
 use super::bezier::Bez;
 use super::roots::{for_each_root_where, Bernstein};
