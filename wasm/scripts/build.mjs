@@ -8,7 +8,7 @@
 //   3. npm binaryen's wasm-opt -O3 on each .wasm (never Debian's binaryen)
 //   4. pkg/node.js (Node ESM entry: the web build initialised synchronously from the bytes),
 //      pkg/cjs/package.json, pkg/package.json, pkg/README.md
-//   5. prints the .wasm sizes, raw and gzipped
+//   5. prints the .wasm sizes, raw and gzipped; fails over the budget (128 KiB raw, 48 KiB gzipped)
 //
 // Usage: node scripts/build.mjs   (or `npm run build` in wasm/);
 //        BALLCURVE_WASM_OPT_LEVEL=s npm run build   for a smaller, slower .wasm;
@@ -172,13 +172,15 @@ copyFileSync(join(crateDir, 'README.md'), join(pkgDir, 'README.md'));
 for (const s of sizes) {
   console.log(`${s.file}: ${s.raw} bytes raw (${(s.raw / 1024).toFixed(1)} KiB), ${s.gzip} bytes gzipped (${(s.gzip / 1024).toFixed(1)} KiB)`);
 }
-// The size budget of issue 4: 64 KiB raw, enforced for the default (simd128, opt-level 3)
-// build: a build over it fails. BALLCURVE_WASM_SIMD=0 and BALLCURVE_WASM_OPT_LEVEL builds
-// (benchmark variants) only report their size.
-const budget = 64 * 1024;
-const over = sizes.filter((s) => s.raw > budget);
-for (const s of over) console.error(`${s.file} is ${s.raw} bytes, over the ${budget}-byte budget`);
+// The size budget (issue 13): 128 KiB raw and 48 KiB gzipped, enforced for the default
+// (simd128, opt-level 3) build: a build over either fails. BALLCURVE_WASM_SIMD=0 and
+// BALLCURVE_WASM_OPT_LEVEL builds (benchmark variants) only report their size.
+const budget = { raw: 128 * 1024, gzip: 48 * 1024 };
+const over = sizes.filter((s) => s.raw > budget.raw || s.gzip > budget.gzip);
+for (const s of over) {
+  console.error(`${s.file} is ${s.raw} bytes raw, ${s.gzip} bytes gzipped: over the budget of ${budget.raw} raw, ${budget.gzip} gzipped`);
+}
 if (over.length > 0 && simd && !optLevel) {
-  throw new Error(`the .wasm is over its ${budget}-byte budget (wasm/scripts/build.mjs)`);
+  throw new Error(`the .wasm is over its budget (${budget.raw} bytes raw, ${budget.gzip} gzipped; wasm/scripts/build.mjs)`);
 }
 console.log(`built ${pkgDir} (ballcurve ${crate.version})`);
