@@ -253,6 +253,7 @@ function exercise(c, ok, args) {
     smp.free();
   }
   call('evalSamples(t)', () => c.evalSamples(t));
+  geometry(c, ok, args);
   const s = call('split', () => c.split(t));
   if (s) {
     assert.ok(Array.isArray(s.value) && s.value.length === 2, 'split: [left, right]');
@@ -265,9 +266,134 @@ function exercise(c, ok, args) {
   }
 }
 
+/** A tolerance the geometry accepts: a finite number > 0 (or omitted: the default). */
+const okTol = (tol) => tol === undefined || (typeof tol === 'number' && Number.isFinite(tol) && tol > 0);
+const inUnit = (v) => Array.from(v).every((x) => x >= 0 && x <= 1);
+const ascending = (v) => Array.from(v).every((x, i, a) => i === 0 || a[i - 1] <= x);
+
+/**
+ * Every geometry method with arbitrary arguments. Oracles: a refused tolerance or point
+ * always throws; an accepted call returns its documented shape; parameters lie in [0, 1]
+ * (ascending where documented) and numbers are finite for in-range curves; 2D-only methods
+ * refuse 3D curves (TypeError), `other` must be a live curve.
+ */
+function geometry(c, ok, { tol, q, other, digits }) {
+  const dim = c.dim;
+  const planar = dim === 2;
+  const b = call('bbox', () => c.bbox());
+  assert.ok(b, 'bbox never throws');
+  shape('bbox.min', b.value.min, dim);
+  shape('bbox.max', b.value.max, dim);
+  if (ok) {
+    finite('bbox', b.value.min);
+    for (let k = 0; k < dim; k++) assert.ok(b.value.min[k] <= b.value.max[k], 'bbox min ≤ max');
+  }
+  const e = call('extrema', () => c.extrema());
+  assert.ok(e, 'extrema never throws');
+  assert.ok(e.value instanceof Float64Array && inUnit(e.value) && ascending(e.value), 'extrema in [0, 1], ascending');
+  for (const [name, f] of [
+    ['length', () => c.length(tol)],
+    ['lengthRange', () => c.lengthRange(0.25, 0.75, tol)],
+    ['tAtLength', () => c.tAtLength(0, tol)],
+    ['selfIntersections', () => c.selfIntersections(tol)],
+  ]) {
+    const r = call(name, f);
+    if (!okTol(tol)) assert.ok(!r, `${name} accepted tol = ${describe(tol)}`);
+    if (!r) continue;
+    if (name === 'selfIntersections') {
+      assert.ok(planar, 'selfIntersections on a 3D curve');
+      assert.ok(r.value instanceof Float64Array && r.value.length % 2 === 0 && inUnit(r.value));
+    } else if (ok) {
+      assert.ok(Number.isFinite(r.value) && r.value >= 0, `${name} = ${r.value}`);
+    }
+  }
+  for (const [name, f] of [['area', () => c.area()], ['inflections', () => c.inflections()]]) {
+    const r = call(name, f);
+    assert.equal(Boolean(r), planar, `${name} on dim ${dim}`);
+    if (r && name === 'inflections') assert.ok(inUnit(r.value) && ascending(r.value));
+    if (r && name === 'area' && ok) assert.ok(Number.isFinite(r.value));
+  }
+  const k = call('curvature', () => c.curvature(0.5));
+  assert.ok(k && typeof k.value === 'number', 'curvature(0.5)');
+  const qn = (() => { try { return Float64Array.from(q); } catch { return null; } })();
+  const okQ = qn && (q instanceof Float64Array || Array.isArray(q)) && qn.length === dim &&
+    Array.from(qn).every(Number.isFinite);
+  const p = call('project', () => c.project(q, tol));
+  if (!okQ || !okTol(tol)) assert.ok(!p, `project accepted q = ${describe(q)}, tol = ${describe(tol)}`);
+  if (p) {
+    const { t, distance, point } = p.value;
+    assert.ok(t >= 0 && t <= 1 && distance >= 0, `project: t = ${t}, distance = ${distance}`);
+    shape('project.point', point, dim);
+  }
+  const l = call('intersectLine', () => c.intersectLine(q, [1, 2]));
+  if (!planar || !okQ) assert.ok(!l, 'intersectLine accepted');
+  if (l) assert.ok(inUnit(l.value) && ascending(l.value));
+  const x = call('intersect', () => c.intersect(other, tol));
+  if (!planar || !okTol(tol)) assert.ok(!x, 'intersect accepted');
+  if (x) {
+    assert.ok(x.value instanceof Float64Array && x.value.length % 2 === 0 && inUnit(x.value));
+    assert.ok(other && other.dim === 2, 'intersect with a non-curve');
+  }
+  // Output size grows as tol shrinks: the exports at tolerances no smaller than 1e-6 of the
+  // curve's size, and any tolerance that is refused.
+  const size = Math.max(1e-300, ...Array.from(b.value.max).map((v, i) => Math.abs(v - b.value.min[i])));
+  const exportTol = okTol(tol) && tol !== undefined ? Math.max(tol, 1e-6 * size) : tol;
+  for (const [name, f, per] of [
+    ['flatten', () => c.flatten(exportTol), dim],
+    ['toCubics', () => c.toCubics(exportTol), 4 * dim],
+    ['toSVGPath', () => c.toSVGPath(exportTol, digits), 0],
+  ]) {
+    const r = call(name, f);
+    if (!okTol(exportTol) || exportTol === undefined) assert.ok(!r, `${name} accepted tol = ${describe(exportTol)}`);
+    if (!r) continue;
+    if (per) {
+      assert.ok(r.value instanceof Float64Array && r.value.length % per === 0 && r.value.length >= per, name);
+    } else {
+      assert.ok(planar, 'toSVGPath on a 3D curve');
+      assert.match(r.value, /^M \S+ \S+( C( \S+)+)?$/, 'toSVGPath syntax');
+    }
+    if (ok) finite(name, per ? r.value : []);
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Properties
 // ---------------------------------------------------------------------------------------------
+
+const tolArb = fc.oneof(
+  { weight: 4, arbitrary: fc.constantFrom(undefined, 1e-9, 1e-6, 1e-3, 0.25, 1) },
+  { weight: 1, arbitrary: fc.double({ min: 1e-12, max: 10, noNaN: true }) },
+  { weight: 1, arbitrary: anyNumber },
+  { weight: 1, arbitrary: anything },
+);
+const digitsArb = fc.oneof(fc.constantFrom(undefined, 0, 2, 6, 15), fc.integer({ min: -2, max: 20 }), anyNumber, anything);
+const qArb = fc.oneof(
+  { weight: 3, arbitrary: fc.constantFrom(2, 3).chain((d) => fc.array(fc.double({ min: -10, max: 10, noNaN: true }), { minLength: d, maxLength: d })) },
+  { weight: 1, arbitrary: anything },
+);
+/** The `other` of intersect: a live 2D or 3D curve, a freed one, or anything. */
+const otherArb = fc.oneof(
+  { weight: 3, arbitrary: fc.constantFrom('2d', '3d', 'freed') },
+  { weight: 1, arbitrary: anything },
+);
+function makeOther(kind) {
+  if (kind === '2d') return new bc.Curve('bernstein', 3, [0, 1, 2, -1, 4, 3, 6, 0]);
+  if (kind === '3d') return new bc.Curve('wang-ball', 2, [0, 0, 0, 1, 1, 1, 2, 0, 1]);
+  if (kind === 'freed') {
+    const c = new bc.Curve('bernstein', 1, [0, 0, 1, 1]);
+    c.free();
+    return c;
+  }
+  return kind;
+}
+const withOther = (args, f) => {
+  const other = makeOther(args.other);
+  try {
+    return f({ ...args, other });
+  } finally {
+    if (other && typeof other === 'object' && other.__wbg_ptr) other.free();
+  }
+};
 
 const tsArb = fc.oneof(
   fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { maxLength: 40 }).map((a) => Float64Array.from(a)),
@@ -286,8 +412,9 @@ const properties = [
       t: tArb,
       ts: tsArb,
       sdim: fc.oneof(fc.constant(undefined), fc.constantFrom(2, 3), anything),
+      tol: tolArb, qp: qArb, other: otherArb, digits: digitsArb,
     }),
-    ({ which, pts, p, q, setTo, t, ts, sdim }) => {
+    ({ which, pts, p, q, setTo, t, ts, sdim, ...geo }) => {
       const Cls = which === 'alpha' ? bc.AlphaCurve : bc.BetaCurve;
       const param = which === 'alpha' ? p : q;
       const r = call(`new ${Cls.name}`, () => new Cls(pts, param));
@@ -295,7 +422,7 @@ const properties = [
       const c = r.value;
       const iv = bc.admissibleInterval(which, 6);
       assert.ok(param >= iv.lo && param <= iv.hi, `accepted ${which} = ${String(param)}`);
-      exercise(c, inRangePoints(pts), { t, ts, sdim });
+      withOther(geo, (g) => exercise(c, inRangePoints(pts), { t, ts, sdim, ...g, q: g.qp }));
       const before = c[which];
       if (!call(`set ${which}`, () => { c[which] = setTo; })) {
         assert.equal(c[which], before, 'failed setter changed the curve');
@@ -303,7 +430,10 @@ const properties = [
       c.free();
     }],
   ['Curve: constructor with any family, degree, points and parameter; every method',
-    fc.record({ family: familyArb, degree: degreeArb, t: tArb, ts: tsArb, setTo: anything })
+    fc.record({
+      family: familyArb, degree: degreeArb, t: tArb, ts: tsArb, setTo: anything,
+      tol: tolArb, qp: qArb, other: otherArb, digits: digitsArb,
+    })
       .chain((r) => {
         const n = Number.isInteger(r.degree) && r.degree >= 0 && r.degree <= 30 ? r.degree : 6;
         return fc.record({
@@ -312,13 +442,13 @@ const properties = [
           param: fc.oneof(paramArb(typeof r.family === 'string' ? r.family : 'alpha', n), fc.constant(undefined)),
         });
       }),
-    ({ family, degree, pts, param, t, ts, setTo }) => {
+    ({ family, degree, pts, param, t, ts, setTo, ...geo }) => {
       const r = call('new Curve', () => (param === undefined ? new bc.Curve(family, degree, pts) : new bc.Curve(family, degree, pts, param)));
       if (!r) return;
       const c = r.value;
       assert.equal(c.family, family);
       assert.equal(c.degree, toNumber(degree));
-      exercise(c, inRangePoints(pts) && (param === undefined || inRangeP(param)), { t, ts, sdim: undefined });
+      withOther(geo, (g) => exercise(c, inRangePoints(pts) && (param === undefined || inRangeP(param)), { t, ts, sdim: undefined, ...g, q: g.qp }));
       const before = c.parameter;
       if (!call('set parameter', () => { c.parameter = setTo; })) {
         assert.equal(c.parameter, before, 'failed setter changed the curve');

@@ -1,16 +1,19 @@
-// 100 000 create/evaluate/free cycles (including failed constructors and thrown errors) leave
-// the wasm memory size flat. Bound: after a warm-up of 1 000 cycles, the memory does not grow
+// 100 000 create/evaluate/free cycles (including failed constructors and thrown errors; every
+// tenth also runs every geometry export and its refusals) leave the wasm memory size flat. Bound: after a warm-up of 1 000 cycles, the memory does not grow
 // at all (`memory.buffer.byteLength` is unchanged; wasm memory can only grow, never shrink).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import init, { AlphaCurve, BetaCurve, Curve, basis } from './load.mjs';
 
-test('100 000 create/evaluate/free cycles: wasm memory stays flat', async () => {
+test('100 000 create/evaluate/geometry/free cycles: wasm memory stays flat', async () => {
   const wasm = await init(); // already initialised: returns the wasm exports at once
   const bytes = () => wasm.memory.buffer.byteLength;
   const P = new Float64Array([0, 0, 1, 2, 2, 0, 3, 2, 4, 0, 5, 2, 6, 0]);
   const Q = new Float64Array(30).map((_, i) => (i * 7) % 11);
   const bad = new Float64Array(13);
+  const S = new Float64Array([-1, 0, 2, 1, -2, 1, 1, 0]); // a cubic with a loop
+  const P3 = new Float64Array([0, 0, 0, 1, 2, 1, 2, 0, 2, 3, 2, 3, 4, 0, 4, 5, 2, 5, 6, 0, 6]);
+  const l3 = new Curve('said-ball', 2, [0, 0.5, 1, -1, 2, 0.5]);
   const ts = new Float64Array(16).map((_, i) => i / 15);
   let sink = 0;
   const cycle = (i) => {
@@ -30,6 +33,24 @@ test('100 000 create/evaluate/free cycles: wasm memory stays flat', async () => 
     sink += c.evalMany(ts)[9] + c.points[0];
     c.free();
     sink += basis('alpha', 6, t, 0.5)[3];
+    // The geometry (every tenth cycle): every export, its objects and arrays, its refusals.
+    if (i % 10 !== 0) return;
+    const g = new Curve('bernstein', 3, S);
+    const bb = g.bbox();
+    sink += bb.min[0] + bb.max[1] + g.extrema().length + g.length() + g.lengthRange(0, t, 1e-6);
+    sink += g.tAtLength(0.5) + g.area() + g.curvature(t) + g.inflections().length;
+    sink += g.project([1, 0.5]).distance + g.intersectLine([0, 0], [1, 0]).length;
+    sink += g.intersect(l3).length + g.selfIntersections().length;
+    sink += g.flatten(0.05).length + g.toCubics(0.01).length + g.toSVGPath(0.01, 3).length;
+    const a3 = new AlphaCurve(P3, 0.5);
+    sink += a3.bbox().max[2] + a3.length(1e-6) + a3.project([1, 1, 1]).t + a3.curvature(t) + a3.flatten(0.1).length;
+    assert.throws(() => a3.area(), TypeError);
+    assert.throws(() => g.intersect(a3), TypeError);
+    assert.throws(() => g.length(0), RangeError);
+    assert.throws(() => g.project([1]), RangeError);
+    a3.free();
+    g.free();
+    assert.throws(() => l3.intersect(g), TypeError); // g is freed now
     assert.throws(() => new AlphaCurve(bad, 0.5), RangeError);
     assert.throws(() => new Curve('nope', 3, Q), RangeError);
   };
@@ -39,4 +60,5 @@ test('100 000 create/evaluate/free cycles: wasm memory stays flat', async () => 
   const after = bytes();
   assert.ok(Number.isFinite(sink));
   assert.equal(after, before, `wasm memory grew from ${before} to ${after} bytes`);
+  l3.free();
 });
