@@ -5,6 +5,7 @@
 //        pkg/web/  --target web     ES module + init; browsers (<script type="module">,
 //                                   Vite and other bundlers) and the Node ESM entry
 //        pkg/cjs/  --target nodejs  CommonJS, for require('ballcurve')
+//      then every object pointer passed to the wasm is checked in JavaScript (guardFreed)
 //   3. npm binaryen's wasm-opt -O3 on each .wasm (never Debian's binaryen)
 //   4. pkg/node.js (Node ESM entry: the web build initialised synchronously from the bytes),
 //      pkg/cjs/package.json, pkg/package.json, pkg/README.md
@@ -100,6 +101,35 @@ const features = [
   ...(simd ? ['--enable-simd'] : []),
 ];
 
+// A freed object (or a foreign `this`) must throw in JavaScript, before the call enters the
+// wasm: wasm-bindgen passes its pointer 0 to the export, whose shim throws from inside the
+// wasm ("null pointer passed to rust") without restoring the wasm stack pointer, and after
+// some ten thousand such calls the module traps. So every object pointer passed to an export
+// (`wasm.f(this.__wbg_ptr, …)`, `samples.__wbg_ptr`) goes through `__wbg_live`, which throws
+// a TypeError naming it for 0 or a non-number.
+const LIVE = `
+function __wbg_live(obj, name) {
+    const ptr = obj.__wbg_ptr;
+    if (typeof ptr !== 'number' || ptr === 0) {
+        const what = name === 'this' ? \`this \${typeof obj?.constructor?.name === 'string' ? obj.constructor.name : 'object'}\` : name;
+        throw new TypeError(\`\${what} has been freed (free() was called) or is not an object of this package\`);
+    }
+    return ptr;
+}
+`;
+function guardFreed(file) {
+  let count = 0;
+  const text = readFileSync(file, 'utf8').replace(/\bwasm\.(\w+)\(([^()]*)\)/g, (call, name, args) => {
+    const guarded = args.replace(/\b(\w+)\.__wbg_ptr\b/g, (_, who) => {
+      count++;
+      return `__wbg_live(${who}, '${who}')`;
+    });
+    return `wasm.${name}(${guarded})`;
+  });
+  if (count === 0) throw new Error(`${file}: no object pointers found to guard (wasm-bindgen output changed?)`);
+  writeFileSync(file, `${text}${LIVE}`);
+}
+
 const sizes = [];
 for (const [dir, target] of [['web', 'web'], ['cjs', 'nodejs']]) {
   const outDir = join(pkgDir, dir);
@@ -107,6 +137,7 @@ for (const [dir, target] of [['web', 'web'], ['cjs', 'nodejs']]) {
     '--target', target, '--out-dir', outDir, '--out-name', outName,
     '--typescript', '--weak-refs', input,
   ]);
+  guardFreed(join(outDir, `${outName}.js`));
   const wasm = join(outDir, `${outName}_bg.wasm`);
   // --merge-similar-functions: one body for functions differing only in constants (the
   // 2D/3D and alpha/beta copies of cold code); --converge: repeat until no further gain.

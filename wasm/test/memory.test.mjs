@@ -3,7 +3,7 @@
 // at all (`memory.buffer.byteLength` is unchanged; wasm memory can only grow, never shrink).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import init, { AlphaCurve, BetaCurve, Curve, basis } from './load.mjs';
+import init, { AlphaCurve, BetaCurve, Curve, Samples, basis } from './load.mjs';
 
 test('100 000 create/evaluate/geometry/free cycles: wasm memory stays flat', async () => {
   const wasm = await init(); // already initialised: returns the wasm exports at once
@@ -61,4 +61,31 @@ test('100 000 create/evaluate/geometry/free cycles: wasm memory stays flat', asy
   assert.ok(Number.isFinite(sink));
   assert.equal(after, before, `wasm memory grew from ${before} to ${after} bytes`);
   l3.free();
+});
+
+test('100 000 calls on freed curves and Samples throw TypeError; the module stays usable', () => {
+  const P = new Float64Array([0, 0, 1, 2, 2, 0, 3, 2, 4, 0, 5, 2, 6, 0]);
+  const gone = [new AlphaCurve(P, 0.5), new BetaCurve(P, 0.5), new Curve('bernstein', 6, P)];
+  for (const c of gone) c.free();
+  const samples = new Samples(4, 2);
+  samples.free();
+  const live = new AlphaCurve(P, 0.5);
+  const fresh = new Samples(1, 2);
+  const calls = [
+    (c) => c.eval(0.5), (c) => c.evalMany([0.5]), (c) => c.toBezier(), (c) => c.points,
+    (c) => c.split(0.5), (c) => c.evalSamples(fresh), () => live.evalSamples(samples),
+    () => samples.ts, () => AlphaCurve.prototype.eval.call({}, 0.5),
+  ];
+  let typeErrors = 0;
+  for (let i = 0; i < 100000; i++) {
+    try {
+      calls[i % calls.length](gone[i % 3]);
+    } catch (e) {
+      if (e instanceof TypeError) typeErrors++;
+    }
+  }
+  assert.equal(typeErrors, 100000);
+  assert.deepEqual(Array.from(live.eval(0.5)), [3, 0.9375]);
+  live.free();
+  fresh.free();
 });
