@@ -1,6 +1,8 @@
 // Interactive demo of the ballcurve package: the paper's α-B and β-B curves (Tu & Yan 2022)
-// and the general-degree families, drawn as SVG. Every curve point, Bézier polygon,
-// construction and matrix comes from the WebAssembly package; this file only draws.
+// and the general-degree families, drawn as SVG, edited the way a vector editor does (hover
+// hit-testing, split on click, measurements). Every curve point, Bézier polygon,
+// construction, matrix, SVG path, box, length, area, curvature, nearest point, crossing and
+// flattening comes from the WebAssembly package; this file only draws.
 import init, {
   Curve,
   admissibleInterval,
@@ -10,7 +12,12 @@ import init, {
 } from './pkg/web/ballcurve.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
-const SAMPLES = 400;
+/** Tolerance of the drawn SVG paths, in SVG user units (≈ px): sub-pixel. */
+const PATH_TOL = 0.1;
+/** Hover hit radius, SVG user units. */
+const HOVER_RADIUS = 14;
+/** Teeth of the curvature comb per piece. */
+const COMB_TEETH = 96;
 const DEGREES = [2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12];
 /** The paper's parameter values of Figures 2 and 5. */
 const PAPER_VALUES = {
@@ -29,6 +36,9 @@ const INK = '#222222';
 const BEZIER = '#1f6fb4';
 const CURVE = '#c0282d';
 const CONSTRUCT = '#2a9d3c';
+const GEO = '#7b3294';
+const LINE = '#e08214';
+const SECOND = '#4d9221';
 /** Curves of a family (colour-blind safe order). */
 const PALETTE = ['#0072b2', '#e69f00', '#009e73', '#cc79a7', '#d55e00', '#56b4e9'];
 /** de Casteljau level k of n: from dark to light purple, so levels read as one ladder. */
@@ -55,9 +65,30 @@ const state = {
   degree: 6,
   param: 0.5,
   t: 0.5,
-  show: { bezier: false, family: false, casteljau: false },
+  show: {
+    bezier: false, family: false, casteljau: false,
+    bbox: false, extrema: false, inflections: false, comb: false, line: false, second: false, flatten: false,
+  },
+  /** The unique control points of all pieces: piece i is points[i·n … i·n + n]. */
   points: PAPER_POLYGON.map((p) => [...p]),
+  /** Number of curve pieces (each split adds one). */
+  pieces: 1,
+  /** log₁₀ of the flatten tolerance (world units). */
+  flatTol: -2,
+  /** The draggable line's two points (world units). */
+  line: [[0.5, 1.2], [8.5, 3.6]],
 };
+/** The second curve (a cubic Bézier, world units), for the intersections. */
+const SECOND_CURVE = [[0.4, 4.6], [3.2, -1.6], [5.8, 6.6], [8.6, 0.6]];
+/** Earlier (points, pieces), for undo (Escape). */
+const undo = [];
+/** The last pointer position over the drawing (client coordinates), or null. */
+let pointer = null;
+/** What the last render measured: the hover, length, area, flatten segments, marks. */
+let measured = { hover: null, length: NaN, area: NaN, segments: 0, crossings: 0, intersections: 0 };
+
+/** The control points of piece i. */
+const piecePoints = (i) => state.points.slice(i * state.degree, (i + 1) * state.degree + 1);
 
 const hasParam = (family) => family === 'alpha' || family === 'beta';
 
@@ -92,13 +123,16 @@ function resample(pts, n) {
 }
 
 const round = (x) => Math.round(x * 1000) / 1000;
+const round6 = (x) => Math.round(x * 1e6) / 1e6;
 
 function writeHash() {
   const show = Object.keys(state.show).filter((k) => state.show[k]).join(',');
-  const pts = state.points.map(([x, y]) => `${round(x)},${round(y)}`).join(';');
+  const pts = state.points.map(([x, y]) => `${round6(x)},${round6(y)}`).join(';');
   const parts = [`family=${state.family}`, `n=${state.degree}`];
   if (hasParam(state.family)) parts.push(`param=${round(state.param)}`);
-  parts.push(`t=${round(state.t)}`, `show=${show}`, `pts=${pts}`);
+  parts.push(`t=${round(state.t)}`, `show=${show}`, `tol=${state.flatTol}`);
+  if (state.pieces > 1) parts.push(`pieces=${state.pieces}`);
+  parts.push(`line=${state.line.flat().map(round).join(',')}`, `pts=${pts}`);
   const hash = `#${parts.join('&')}`;
   if (location.hash !== hash) history.replaceState(null, '', hash);
 }
@@ -118,10 +152,21 @@ function readHash() {
     const on = new Set(q.get('show').split(','));
     for (const k of Object.keys(state.show)) state.show[k] = on.has(k);
   }
+  const tol = Number.parseFloat(q.get('tol'));
+  if (tol >= -4 && tol <= 0) state.flatTol = tol;
+  const line = (q.get('line') || '').split(',').map(Number);
+  if (line.length === 4 && line.every(Number.isFinite)) state.line = [line.slice(0, 2), line.slice(2)];
+  const pieces = Number(q.get('pieces') ?? 1);
   const pts = (q.get('pts') || '').split(';').map((s) => s.split(',').map(Number));
-  const ok = pts.length === state.degree + 1 && pts.every((p) => p.length === 2 && p.every(Number.isFinite));
-  if (ok) state.points = pts;
-  else if (state.points.length !== state.degree + 1) state.points = zigzag(state.degree);
+  const ok = Number.isInteger(pieces) && pieces >= 1 && pts.length === pieces * state.degree + 1 &&
+    pts.every((p) => p.length === 2 && p.every(Number.isFinite));
+  if (ok) {
+    state.points = pts;
+    state.pieces = pieces;
+  } else if (state.points.length !== state.pieces * state.degree + 1) {
+    state.points = zigzag(state.degree);
+    state.pieces = 1;
+  }
   if (hasParam(state.family) && !admissible(state.family, state.degree, state.param)) state.param = 0.5;
 }
 
@@ -149,10 +194,28 @@ function pairs(a) {
   return out;
 }
 
-const TS = Float64Array.from({ length: SAMPLES + 1 }, (_, i) => i / SAMPLES);
+/** The SVG path of a curve of `family` through world points `pts`, from the package's
+ *  `toSVGPath` on the same curve in SVG user units (the families are affine invariant: the
+ *  curve of the mapped points is the mapped curve), within PATH_TOL (sub-pixel). */
+function svgPathOf(family, n, pts, param) {
+  const c = makeCurve(family, n, pts.map(toSvg), param);
+  try {
+    return c.toSVGPath(PATH_TOL, 2);
+  } finally {
+    c.free();
+  }
+}
 
-function sampled(curve) {
-  return pairs(curve.evalMany(TS));
+/** The curves of all pieces (the caller frees them). */
+function pieceCurves(family = state.family, param = state.param) {
+  const out = [];
+  try {
+    for (let i = 0; i < state.pieces; i++) out.push(makeCurve(family, state.degree, piecePoints(i), param));
+  } catch (e) {
+    for (const c of out) c.free();
+    throw e;
+  }
+  return out;
 }
 
 // ------------------------------------------------------------------------------------------
@@ -253,7 +316,7 @@ function setupLayers() {
     const [, Y] = toSvg([0, y]);
     el('line', { x1: 0, y1: Y, x2: VIEW.w, y2: Y }, grid);
   }
-  for (const name of ['family', 'bezier', 'polygon', 'curve', 'casteljau', 'point', 'labels', 'handles', 'legend']) {
+  for (const name of LAYERS) {
     layers[name] = el('g', { id: `layer-${name}` }, svg);
   }
 }
@@ -278,6 +341,7 @@ function syncHandles() {
       g.setPointerCapture(e.pointerId);
       g.classList.add('dragging');
       drag = { index: i, pointer: e.pointerId };
+      pointer = null;
     });
     g.addEventListener('pointermove', (e) => {
       if (!drag || drag.pointer !== e.pointerId) return;
@@ -287,6 +351,7 @@ function syncHandles() {
     const end = (e) => {
       if (!drag || drag.pointer !== e.pointerId) return;
       drag = null;
+      justDragged = true;
       g.classList.remove('dragging');
       writeHash();
     };
@@ -341,14 +406,16 @@ function legendBox(entries) {
   g.replaceChildren();
   el('rect', { x: 0, y: 0, width: VIEW.w, height: 118, fill: '#ffffff' }, g);
   el('line', { x1: 0, y1: 118, x2: VIEW.w, y2: 118, stroke: '#e4e4e4' }, g);
+  const rows = Math.max(5, Math.ceil(entries.length / 2));
+  const step = Math.min(21, 100 / (rows - 1));
   entries.forEach(([text, color, dash], k) => {
-    const x = 16 + Math.floor(k / 5) * 490;
-    const y = 24 + (k % 5) * 21;
+    const x = 16 + Math.floor(k / rows) * 490;
+    const y = 24 + (k % rows) * step;
     el('line', {
       x1: x, y1: y - 5, x2: x + 30, y2: y - 5, stroke: color, 'stroke-width': 3,
       ...(dash ? { 'stroke-dasharray': dash } : {}),
     }, g);
-    note(g, x + 40, y, text, INK, 14);
+    note(g, x + 40, y, text, INK, rows > 5 ? 12 : 14);
   });
 }
 
@@ -362,29 +429,28 @@ function drawFamily(legend) {
     : CLASSIC.map(([f, name]) => [f, undefined, name]);
   list.forEach(([family, value, text], k) => {
     const color = PALETTE[k % PALETTE.length];
-    const c = makeCurve(family, n, state.points, value);
-    try {
-      polyline(g, sampled(c), color, 2, { class: 'family-curve', 'data-param': value ?? family, opacity: 0.9 });
-    } finally {
-      c.free();
-    }
+    const d = Array.from({ length: state.pieces }, (_, i) => svgPathOf(family, n, piecePoints(i), value)).join(' ');
+    el('path', {
+      d, fill: 'none', stroke: color, 'stroke-width': 2, 'stroke-linecap': 'round',
+      class: 'family-curve', 'data-param': value ?? family, opacity: 0.9,
+    }, g);
     legend.push([`curve ${k + 1}: ${text}`, color, '']);
   });
 }
 
-function drawBezier(curve, legend) {
+function drawBezier(curve, P, legend, first) {
   const g = layers.bezier;
   const n = state.degree;
   const v = pairs(curve.toBezier());
-  const P = state.points;
   polyline(g, v, BEZIER, 1.6, { 'stroke-dasharray': '8 5', class: 'bezier-polygon' });
   v.forEach((q, i) => {
     dot(g, q, 3.5, BEZIER);
     const same = Math.hypot(q[0] - P[i][0], q[1] - P[i][1]) < 1e-9;
     if (!same) label(g, q, 'V', String(i), 14, isPeak(v, i) ? 26 : -12, BEZIER);
   });
-  legend.push(['equivalent Bézier polygon V', BEZIER, '8 5']);
+  if (first) legend.push(['equivalent Bézier polygon V', BEZIER, '8 5']);
   if (n !== 6 || !hasParam(state.family)) {
+    if (!first) return;
     note(g, VIEW.w - 12, VIEW.h - 12,
       'V₁/V₅ ratios and the V₃ (α) or V₂, V₄ (β) constructions: sextic α-B / β-B curves',
       '#777777', 12, 'end');
@@ -414,7 +480,7 @@ function drawBezier(curve, legend) {
     [v1, v3, v5].forEach(ring);
     ratioNote(v1, `${round(r1)} : ${round(r2)}`, -1);
     ratioNote(v5, `${round(r2)} : ${round(r1)}`, 1);
-    legend.push(['V₁ divides P₀P₁ in (1+α):(2−α); V₃ on the parallelogram', CONSTRUCT, '4 3']);
+    if (first) legend.push(['V₁ divides P₀P₁ in (1+α):(2−α); V₃ on the parallelogram', CONSTRUCT, '4 3']);
   } else {
     const geo = betaGeometry(f, state.param);
     const [v1, v2, v4, v5] = [geo.v1, geo.v2, geo.v4, geo.v5].map((a) => [a[0], a[1]]);
@@ -424,14 +490,14 @@ function drawBezier(curve, legend) {
     [v1, v2, v4, v5].forEach(ring);
     ratioNote(v1, `${round(r1)} : ${round(r2)}`, -1);
     ratioNote(v5, `${round(r2)} : ${round(r1)}`, 1);
-    legend.push(['V₁ divides Q₀Q₁ in (2+β):(1−β); V₂, V₄ parallelograms', CONSTRUCT, '4 3']);
+    if (first) legend.push(['V₁ divides Q₀Q₁ in (2+β):(1−β); V₂, V₄ parallelograms', CONSTRUCT, '4 3']);
   }
 }
 
-function drawCasteljau(curve, legend) {
+function drawCasteljau(curve, t, legend) {
   const g = layers.casteljau;
   const n = state.degree;
-  const all = pairs(curve.construction(state.t));
+  const all = pairs(curve.construction(t));
   let start = 0;
   const levels = [];
   for (let k = 0; k <= n; k++) {
@@ -449,10 +515,10 @@ function drawCasteljau(curve, legend) {
   legend.push([`de Casteljau levels 1…${n - 1} at t = ${round(state.t)}; the last is p(t)`, levelColor(1, n), '']);
 }
 
-function drawPoint(curve) {
+function drawPoint(curve, t) {
   const g = layers.point;
-  const p = curve.eval(state.t);
-  const d = curve.deriv(state.t);
+  const p = curve.eval(t);
+  const d = curve.deriv(t);
   const n = state.degree;
   const P = [p[0], p[1]];
   const tip = add(P, scale([d[0], d[1]], 1 / n));
@@ -464,6 +530,197 @@ function drawPoint(curve) {
   }, g);
   dot(g, P, 6, CURVE, INK, { id: 'curve-point' });
   return { p, d };
+}
+
+/** The piece that the slider's t falls in, and t on that piece. */
+function activePiece() {
+  const k = state.pieces;
+  const i = Math.min(k - 1, Math.floor(state.t * k));
+  return [i, Math.min(1, state.t * k - i)];
+}
+
+// ------------------------------------------------------------------------------------------
+// Geometry: hit-testing, measurements and overlays, all through the package
+
+/** The world point under client point (cx, cy), unclamped. */
+function clientToWorldRaw(cx, cy) {
+  const pt = svg.createSVGPoint();
+  pt.x = cx;
+  pt.y = cy;
+  const p = pt.matrixTransform(svg.getScreenCTM().inverse());
+  return fromSvg([p.x, p.y]);
+}
+
+/** The client point of world point p. */
+function worldToClient(p) {
+  const [X, Y] = toSvg(p);
+  const pt = svg.createSVGPoint();
+  pt.x = X;
+  pt.y = Y;
+  const c = pt.matrixTransform(svg.getScreenCTM());
+  return { x: c.x, y: c.y };
+}
+
+/**
+ * The nearest point of the curve (every piece, `project`: the global nearest point, not a
+ * sampled lookup) to the world point q, if within HOVER_RADIUS: { piece, t, distance, q,
+ * point, curvature }, distance in world units.
+ */
+function nearestOn(curves, q) {
+  let best = null;
+  curves.forEach((c, piece) => {
+    const r = c.project(q, 1e-9);
+    if (!best || r.distance < best.distance) {
+      best = { piece, t: r.t, distance: r.distance, q, point: [r.point[0], r.point[1]], curvature: c.curvature(r.t) };
+    }
+  });
+  return best && best.distance * 98 <= HOVER_RADIUS ? best : null;
+}
+
+function drawHover(h) {
+  const g = layers.hover;
+  if (!h) return;
+  polyline(g, [h.q, h.point], GEO, 1.2, { 'stroke-dasharray': '3 3', id: 'hover-line' });
+  dot(g, h.point, 5, '#ffffff', GEO, { id: 'hover-point', 'stroke-width': 2.4 });
+}
+
+/** Union of the pieces' bounding boxes (`bbox`), drawn dashed. */
+function drawBbox(curves, legend) {
+  let lo = [Infinity, Infinity];
+  let hi = [-Infinity, -Infinity];
+  for (const c of curves) {
+    const { min, max } = c.bbox();
+    lo = [Math.min(lo[0], min[0]), Math.min(lo[1], min[1])];
+    hi = [Math.max(hi[0], max[0]), Math.max(hi[1], max[1])];
+  }
+  polyline(layers.geometry, [lo, [hi[0], lo[1]], hi, [lo[0], hi[1]], lo], GEO, 1.2,
+    { 'stroke-dasharray': '6 4', id: 'bbox' });
+  legend.push(['bounding box (bbox)', GEO, '6 4']);
+}
+
+/** Markers at the parameters `ts(curve)` of every piece; returns how many. */
+function marks(curves, ts, cls, r, fill, stroke) {
+  let count = 0;
+  for (const c of curves) {
+    for (const t of ts(c)) {
+      const p = c.eval(t);
+      dot(layers.geometry, [p[0], p[1]], r, fill, stroke, { class: cls, 'stroke-width': 2 });
+      count++;
+    }
+  }
+  return count;
+}
+
+/** The curvature comb: normals scaled by the signed curvature, and their envelope. */
+function drawComb(curves, legend) {
+  const g = layers.geometry;
+  const teeth = [];
+  let kmax = 0;
+  for (const c of curves) {
+    for (let j = 0; j <= COMB_TEETH; j++) {
+      const t = j / COMB_TEETH;
+      const p = c.eval(t);
+      const d = c.deriv(t);
+      const k = c.curvature(t);
+      const len = Math.hypot(d[0], d[1]);
+      if (!(len > 0) || !Number.isFinite(k)) continue;
+      teeth.push([[p[0], p[1]], [d[1] / len, -d[0] / len], k]); // right-hand normal
+      kmax = Math.max(kmax, Math.abs(k));
+    }
+  }
+  if (!(kmax > 0)) return;
+  const s = 0.7 / kmax; // the longest tooth: 0.7 world units
+  const tips = teeth.map(([p, nrm, k]) => add(p, scale(nrm, k * s)));
+  teeth.forEach(([p], j) => polyline(g, [p, tips[j]], GEO, 0.8, { class: 'comb-tooth', opacity: 0.7 }));
+  polyline(g, tips, GEO, 1.4, { id: 'comb' });
+  legend.push([`curvature comb (curvature; longest tooth κ = ${kmax.toFixed(3)})`, GEO, '']);
+}
+
+/** The draggable line through state.line, across the view, and its crossings. */
+function drawLine(curves, legend) {
+  const g = layers.line;
+  const [a, b] = state.line;
+  const dir = sub(b, a);
+  const len = Math.hypot(...dir);
+  if (!(len > 0)) return 0;
+  const far = scale(dir, 40 / len);
+  polyline(g, [sub(a, far), add(a, far)], LINE, 1.6, { id: 'line' });
+  let count = 0;
+  for (const c of curves) {
+    for (const t of c.intersectLine(a, b)) {
+      const p = c.eval(t);
+      dot(g, [p[0], p[1]], 6, 'none', LINE, { class: 'crossing', 'stroke-width': 2.4 });
+      count++;
+    }
+  }
+  state.line.forEach((p, i) => {
+    const [x, y] = toSvg(p);
+    el('rect', {
+      x: fmt2(x - 6), y: fmt2(y - 6), width: 12, height: 12, fill: '#ffffff', stroke: LINE,
+      'stroke-width': 2, class: 'line-handle', 'data-index': i,
+    }, g);
+  });
+  legend.push([`line (drag its squares): ${count} crossing${count === 1 ? '' : 's'} (intersectLine)`, LINE, '']);
+  return count;
+}
+
+/** The second curve (a cubic Bézier) and its intersections with every piece. */
+function drawSecond(curves, legend) {
+  const g = layers.second;
+  const other = makeCurve('bernstein', 3, SECOND_CURVE);
+  let count = 0;
+  try {
+    el('path', {
+      d: svgPathOf('bernstein', 3, SECOND_CURVE), fill: 'none', stroke: SECOND, 'stroke-width': 2.2, id: 'second-curve',
+    }, g);
+    for (const c of curves) {
+      const tu = c.intersect(other, 1e-9);
+      for (let k = 0; k < tu.length; k += 2) {
+        const p = c.eval(tu[k]);
+        dot(g, [p[0], p[1]], 6, 'none', SECOND, { class: 'intersection', 'stroke-width': 2.4 });
+        count++;
+      }
+    }
+  } finally {
+    other.free();
+  }
+  legend.push([`second curve (cubic Bézier): ${count} intersection${count === 1 ? '' : 's'} (intersect)`, SECOND, '']);
+  return count;
+}
+
+/** The flattened polyline at the slider's tolerance (`flatten`); returns its segments. */
+function drawFlatten(curves, legend) {
+  const g = layers.flatten;
+  const tol = 10 ** state.flatTol;
+  let segments = 0;
+  for (const c of curves) {
+    const pts = pairs(c.flatten(tol));
+    segments += pts.length - 1;
+    polyline(g, pts, '#111111', 1, { class: 'flatten' });
+    for (const p of pts) dot(g, p, 2.2, '#111111');
+  }
+  legend.push([`flattened: ${segments} segments within ${tol.toPrecision(2)} (flatten)`, '#111111', '']);
+  return segments;
+}
+
+/** Length and area of the whole curve: the pieces' lengths and their areas plus the polygon
+ *  of the piece end points (the chord of the whole curve closes it). */
+function measure(curves) {
+  let length = 0;
+  let area = 0;
+  const ends = [];
+  curves.forEach((c, i) => {
+    length += c.length(1e-9);
+    area += c.area();
+    ends.push(piecePoints(i)[0]);
+  });
+  ends.push(state.points.at(-1));
+  for (let i = 0; i + 1 < ends.length; i++) {
+    area += (ends[i][0] * ends[i + 1][1] - ends[i + 1][0] * ends[i][1]) / 2;
+  }
+  const [a, b] = [ends.at(-1), ends[0]];
+  area += (a[0] * b[1] - b[0] * a[1]) / 2;
+  return { length, area };
 }
 
 let pending = false;
@@ -482,14 +739,16 @@ function showError(message) {
   errorBox.textContent = message || '';
 }
 
+const LAYERS = ['family', 'bezier', 'polygon', 'flatten', 'curve', 'geometry', 'second', 'line', 'casteljau', 'point', 'hover', 'labels', 'handles', 'legend'];
+
 function render() {
-  for (const name of ['family', 'bezier', 'polygon', 'curve', 'casteljau', 'point', 'labels']) {
-    layers[name].replaceChildren();
+  for (const name of LAYERS) {
+    if (name !== 'handles' && name !== 'legend') layers[name].replaceChildren();
   }
   const { family, degree: n, points } = state;
-  let curve;
+  let curves;
   try {
-    curve = makeCurve(family, n, points, state.param);
+    curves = pieceCurves();
   } catch (e) {
     showError(`${e.name}: ${e.message}`);
     drawHandles();
@@ -497,29 +756,54 @@ function render() {
   }
   showError('');
   const name = family === 'beta' ? 'Q' : 'P';
-  const legend = [[`control polygon ${name}₀…${name}${subscript(n)}`, INK, '']];
+  const legend = [[`control polygon ${name}₀…${name}${subscript(points.length - 1)}`, INK, '']];
   try {
     if (state.show.family) drawFamily(legend);
-    if (state.show.bezier) drawBezier(curve, legend);
+    if (state.show.bezier) curves.forEach((c, i) => drawBezier(c, piecePoints(i), legend, i === 0));
     polyline(layers.polygon, points, INK, 1.6, { id: 'control-polygon' });
-    polyline(layers.curve, sampled(curve), CURVE, 3, { id: 'curve' });
+    const d = curves.map((_, i) => svgPathOf(family, n, piecePoints(i), state.param)).join(' ');
+    el('path', {
+      d, fill: 'none', stroke: CURVE, 'stroke-width': 3, 'stroke-linejoin': 'round', 'stroke-linecap': 'round', id: 'curve',
+    }, layers.curve);
     const curveName = hasParam(family)
       ? `${FAMILY_NAMES[family]} curve, ${paramText(family, state.param)}`
       : `${FAMILY_NAMES[family]} curve`;
-    legend.splice(1, 0, [`${curveName} (n = ${n})`, CURVE, '']);
-    if (state.show.casteljau) drawCasteljau(curve, legend);
-    const v = state.show.bezier || state.show.casteljau ? pairs(curve.toBezier()) : [];
-    const coincide = points.map((p, i) => v[i] && Math.hypot(p[0] - v[i][0], p[1] - v[i][1]) < 1e-9);
-    drawLabels(points, name, coincide);
-    const { p, d } = drawPoint(curve);
+    const piecesText = state.pieces > 1 ? `, ${state.pieces} pieces (Escape: undo a split)` : '';
+    legend.splice(1, 0, [`${curveName} (n = ${n})${piecesText}`, CURVE, '']);
+    const [active, t] = activePiece();
+    if (state.show.casteljau) drawCasteljau(curves[active], t, legend);
+    if (state.pieces === 1) {
+      const v = state.show.bezier || state.show.casteljau ? pairs(curves[0].toBezier()) : [];
+      const coincide = points.map((p, i) => v[i] && Math.hypot(p[0] - v[i][0], p[1] - v[i][1]) < 1e-9);
+      drawLabels(points, name, coincide);
+    }
+    const { p, d: dp } = drawPoint(curves[active], t);
+    const m = { hover: null, segments: 0, crossings: 0, intersections: 0, ...measure(curves) };
+    if (state.show.bbox) drawBbox(curves, legend);
+    if (state.show.extrema) {
+      const k = marks(curves, (c) => c.extrema(), 'extremum', 4.5, GEO, GEO);
+      legend.push([`extrema: ${k} (extrema)`, GEO, '']);
+    }
+    if (state.show.inflections) {
+      const k = marks(curves, (c) => c.inflections(), 'inflection', 6, '#ffffff', GEO);
+      legend.push([`inflections: ${k} (inflections)`, GEO, '2 2']);
+    }
+    if (state.show.comb) drawComb(curves, legend);
+    if (state.show.line) m.crossings = drawLine(curves, legend);
+    if (state.show.second) m.intersections = drawSecond(curves, legend);
+    if (state.show.flatten) m.segments = drawFlatten(curves, legend);
+    if (pointer && !drag && !lineDrag) m.hover = nearestOn(curves, clientToWorldRaw(pointer.x, pointer.y));
+    drawHover(m.hover);
+    measured = m;
     legendBox(legend);
     drawHandles();
-    readouts(p, d);
+    readouts(p, dp);
+    geometryReadouts(m);
     matrix();
   } catch (e) {
     showError(`${e.name}: ${e.message}`);
   } finally {
-    curve.free();
+    for (const c of curves) c.free();
   }
 }
 
@@ -544,6 +828,20 @@ function readouts(p, d) {
   $('r-dp').textContent = vec(d);
   $('param-out').textContent = sym ? fmt(state.param) : '';
   $('t-out').textContent = fmt(state.t);
+}
+
+const sci = (v) => (Number.isFinite(v) ? v.toPrecision(8) : '—');
+
+function geometryReadouts(m) {
+  $('r-length').textContent = sci(m.length);
+  $('r-area').textContent = sci(m.area);
+  const h = m.hover;
+  $('r-hover').textContent = h
+    ? `t = ${h.t.toFixed(6)} (piece ${h.piece + 1}), distance ${h.distance.toFixed(6)}`
+    : '— (move the pointer near the curve)';
+  $('r-kappa').textContent = h ? sci(h.curvature) : '—';
+  $('r-segments').textContent = state.show.flatten ? String(m.segments) : '— (turn on "flattened")';
+  $('flat-tol-out').textContent = (10 ** state.flatTol).toPrecision(2);
 }
 
 const prettyInterval = (text) => text.replace(/-Infinity/g, '−∞').replace(/Infinity/g, '∞').replace(/-/g, '−');
@@ -604,10 +902,33 @@ function syncControls() {
   $('family').value = state.family;
   $('degree').value = String(state.degree);
   $('t').value = String(state.t);
-  $('show-bezier').checked = state.show.bezier;
-  $('show-family').checked = state.show.family;
-  $('show-casteljau').checked = state.show.casteljau;
+  for (const k of Object.keys(state.show)) $(`show-${k}`).checked = state.show[k];
+  $('flat-tol').value = String(state.flatTol);
   setupParamSlider();
+}
+
+let lineDrag = null;
+let justDragged = false;
+
+/** Splits the piece under client point (cx, cy), if the curve is within the hover radius. */
+function splitAt(cx, cy) {
+  const curves = pieceCurves();
+  try {
+    const h = nearestOn(curves, clientToWorldRaw(cx, cy));
+    if (!h || h.t < 1e-6 || h.t > 1 - 1e-6) return false;
+    const [l, r] = curves[h.piece].split(h.t);
+    const pts = [...pairs(l.points), ...pairs(r.points).slice(1)].map(([x, y]) => [round6(x), round6(y)]);
+    l.free();
+    r.free();
+    undo.push({ points: state.points.map((p) => [...p]), pieces: state.pieces });
+    const n = state.degree;
+    state.points.splice(h.piece * n, n + 1, ...pts);
+    state.pieces += 1;
+  } finally {
+    for (const c of curves) c.free();
+  }
+  changed();
+  return true;
 }
 
 function changed() {
@@ -653,6 +974,8 @@ function wire() {
   degree.addEventListener('change', (e) => {
     state.degree = Number(e.target.value);
     state.points = resample(state.points, state.degree);
+    state.pieces = 1;
+    undo.length = 0;
     if (hasParam(state.family) && !admissible(state.family, state.degree, state.param)) state.param = 0.5;
     syncControls();
     changed();
@@ -674,6 +997,59 @@ function wire() {
   }
   $('reset').addEventListener('click', () => {
     state.points = zigzag(state.degree);
+    state.pieces = 1;
+    undo.length = 0;
+    changed();
+  });
+  $('flat-tol').addEventListener('input', (e) => {
+    state.flatTol = Math.round(Number(e.target.value) * 100) / 100;
+    changed();
+  });
+  // Hover: the nearest point through `project`, recomputed at each render from the pointer.
+  svg.addEventListener('pointermove', (e) => {
+    if (lineDrag && lineDrag.pointer === e.pointerId) {
+      state.line[lineDrag.index] = clientToWorld(e.clientX, e.clientY);
+      scheduleRender();
+      return;
+    }
+    if (drag) return;
+    pointer = { x: e.clientX, y: e.clientY };
+    scheduleRender();
+  });
+  svg.addEventListener('pointerleave', () => {
+    pointer = null;
+    scheduleRender();
+  });
+  // The draggable line's squares (recreated at each render: the drawing holds the capture).
+  svg.addEventListener('pointerdown', (e) => {
+    const h = e.target.closest?.('.line-handle');
+    if (!h) return;
+    e.preventDefault();
+    svg.setPointerCapture(e.pointerId);
+    lineDrag = { index: Number(h.getAttribute('data-index')), pointer: e.pointerId };
+    pointer = null;
+  });
+  const endLine = (e) => {
+    if (!lineDrag || lineDrag.pointer !== e.pointerId) return;
+    lineDrag = null;
+    justDragged = true;
+    writeHash();
+  };
+  svg.addEventListener('pointerup', endLine);
+  svg.addEventListener('pointercancel', endLine);
+  // A click on the curve splits it there (`split` at the `project`ed t); Escape undoes it.
+  svg.addEventListener('click', (e) => {
+    if (justDragged || e.target.closest?.('.handle, .line-handle')) {
+      justDragged = false;
+      return;
+    }
+    splitAt(e.clientX, e.clientY);
+  });
+  window.addEventListener('keydown', (e) => {
+    if (e.key !== 'Escape' || undo.length === 0) return;
+    const last = undo.pop();
+    state.points = last.points;
+    state.pieces = last.pieces;
     changed();
   });
   $('export').addEventListener('click', exportSvg);
@@ -686,13 +1062,44 @@ function wire() {
 
 // ------------------------------------------------------------------------------------------
 
-/** Test hook: the page coordinates (clientX, clientY) of the draggable points. */
+/**
+ * Test hook: `handles()` the page coordinates (clientX, clientY) of the draggable points,
+ * `curvePoint(i, t)` those of p(t) on piece i, `state()` what the page shows: the number of
+ * pieces, the hover readout ({ t, distance, piece, q } or null), length, area, the flatten
+ * segment count, the crossings of the line, the intersections with the second curve, and
+ * the control points and family (to recompute any of it through the package).
+ */
 window.__ballcurveDemo = {
   handles() {
     return handles.map((h) => {
       const r = h.querySelector('.knob').getBoundingClientRect();
       return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
     });
+  },
+  curvePoint(i, t) {
+    const c = makeCurve(state.family, state.degree, piecePoints(i), state.param);
+    try {
+      const p = c.eval(t);
+      return worldToClient([p[0], p[1]]);
+    } finally {
+      c.free();
+    }
+  },
+  state() {
+    const h = measured.hover;
+    return {
+      pieces: state.pieces,
+      hover: h ? { t: h.t, distance: h.distance, piece: h.piece, q: [...h.q] } : null,
+      length: measured.length,
+      area: measured.area,
+      segments: measured.segments,
+      crossings: measured.crossings,
+      intersections: measured.intersections,
+      family: state.family,
+      degree: state.degree,
+      param: hasParam(state.family) ? state.param : undefined,
+      points: state.points.map((p) => [...p]),
+    };
   },
   ready: false,
 };

@@ -58,10 +58,17 @@ function assertClean() {
 const attr = (selector, name) => page.locator(selector).getAttribute(name);
 const count = (selector) => page.locator(selector).count();
 
-/** Vertices of an `M x,y L x,y …` path. */
+/** The coordinate pairs of a path (`M x,y L x,y …` or `M x y C x y …`), in order: the
+ *  first is the start point, the last the end point. */
 function pathPoints(d) {
-  return d.split(/[ML]/).map((s) => s.trim()).filter(Boolean).map((s) => s.split(',').map(Number));
+  const nums = (d.match(/-?\d*\.?\d+(?:e[-+]?\d+)?/gi) ?? []).map(Number);
+  const out = [];
+  for (let i = 0; i + 1 < nums.length; i += 2) out.push([nums[i], nums[i + 1]]);
+  return out;
 }
+
+const hook = (f, ...args) => page.evaluate(([name, a]) => window.__ballcurveDemo[name](...a), [f, args]);
+const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1]);
 
 /** Waits until the attribute differs from `old` (rendering happens on the next frame). */
 async function changedAttr(selector, name, old) {
@@ -127,7 +134,9 @@ describe('demo page', () => {
   it('loads without errors and draws the sextic α-B curve', async () => {
     await openPage();
     assert.equal(await count('#layer-handles .handle'), 7);
-    assert.equal(pathPoints(await attr('#curve', 'd')).length, 401);
+    // The curve is the package's toSVGPath: one M, then cubic pieces (C), not a polyline.
+    assert.match(await attr('#curve', 'd'), /^M -?[\d.]+ -?[\d.]+ C( -?[\d.]+)+$/);
+    assert.equal((pathPoints(await attr('#curve', 'd')).length - 1) % 3, 0);
     assert.equal(pathPoints(await attr('#control-polygon', 'd')).length, 7);
     assert.match(await page.locator('#r-param').textContent(), /^0\.500 .*\(−2\/3, 1\]/);
     assert.match(await page.locator('#r-p').textContent(), /^\(-?\d+\.\d{3}, -?\d+\.\d{3}\)$/);
@@ -136,13 +145,13 @@ describe('demo page', () => {
     // The curve starts at P0 and ends at P6.
     const curve = pathPoints(await attr('#curve', 'd'));
     const poly = pathPoints(await attr('#control-polygon', 'd'));
-    assert.deepEqual(curve[0], poly[0]);
-    assert.deepEqual(curve.at(-1), poly.at(-1));
+    assert.ok(dist(curve[0], poly[0]) < 0.011 && dist(curve.at(-1), poly.at(-1)) < 0.011);
     assertClean();
   });
 
   it('moving the parameter slider changes the curve and the readouts', async () => {
     const before = await attr('#curve', 'd');
+    const mid = await hook('curvePoint', 0, 0.5);
     const readout = await page.locator('#r-param').textContent();
     const box = await page.locator('#param').boundingBox();
     await page.mouse.click(box.x + box.width * 0.95, box.y + box.height / 2);
@@ -153,7 +162,8 @@ describe('demo page', () => {
     const [a, b] = [pathPoints(before), pathPoints(after)];
     assert.deepEqual(a[0], b[0]);
     assert.deepEqual(a.at(-1), b.at(-1));
-    assert.ok(Math.max(...a.map((p, i) => Math.hypot(p[0] - b[i][0], p[1] - b[i][1]))) > 3);
+    const mid2 = await hook('curvePoint', 0, 0.5);
+    assert.ok(Math.hypot(mid.x - mid2.x, mid.y - mid2.y) > 3, 'p(1/2) moves');
     assert.match(page.url(), /param=0\.9/);
     assertClean();
   });
@@ -163,6 +173,7 @@ describe('demo page', () => {
     assert.equal(handles.length, 7);
     const h = handles[3];
     const beforeCurve = pathPoints(await attr('#curve', 'd'));
+    const beforeMid = await hook('curvePoint', 0, 0.5);
     const beforePoly = await attr('#control-polygon', 'd');
     await page.mouse.move(h.x, h.y);
     await page.mouse.down();
@@ -173,9 +184,8 @@ describe('demo page', () => {
     const afterCurve = pathPoints(await attr('#curve', 'd'));
     // P3 went down the page, so the middle of the curve goes down too (p(1/2) is an
     // affine combination with a positive weight on P3).
-    const mid = middleIndex(beforeCurve);
-    assert.ok(afterCurve[mid][1] > beforeCurve[mid][1] + 5,
-      `curve middle ${beforeCurve[mid][1]} -> ${afterCurve[mid][1]}`);
+    const afterMid = await hook('curvePoint', 0, 0.5);
+    assert.ok(afterMid.y > beforeMid.y + 5, `curve middle ${beforeMid.y} -> ${afterMid.y}`);
     assert.deepEqual(afterCurve[0], beforeCurve[0]);
     assertClean();
   });
@@ -336,8 +346,172 @@ describe('demo page', () => {
     assertClean();
   });
 
+  it('hover shows the nearest point: its t is project\'s for the same point', async () => {
+    await openPage('#family=alpha&n=6&param=0.5&t=0.5&show=');
+    assert.equal((await hook('state')).hover, null);
+    const p = await hook('curvePoint', 0, 0.3);
+    await page.mouse.move(p.x, p.y - 5);
+    await page.waitForFunction(() => window.__ballcurveDemo.state().hover !== null, null, { timeout: 5000 });
+    const st = await hook('state');
+    // The package's project for the same query point, on a curve built from the page's state.
+    const t = await page.evaluate(async (s) => {
+      const m = await import('./pkg/web/ballcurve.js');
+      const c = new m.Curve(s.family, s.degree, s.points.flat(), s.param);
+      const r = c.project(s.hover.q, 1e-9);
+      c.free();
+      return r.t;
+    }, st);
+    assert.ok(Math.abs(st.hover.t - t) <= 1e-12, `readout t ${st.hover.t} vs project ${t}`);
+    // 5 px off p(0.3): the nearest point is near t = 0.3 and about 5 px (5/98 units) away.
+    assert.ok(Math.abs(st.hover.t - 0.3) < 0.02, `t = ${st.hover.t}`);
+    assert.ok(st.hover.distance > 0 && st.hover.distance < 6 / 98, `distance ${st.hover.distance}`);
+    assert.match(await page.locator('#r-hover').textContent(), new RegExp(`^t = ${st.hover.t.toFixed(6)} `));
+    assert.equal(await count('#hover-point'), 1);
+    assert.ok(Number.isFinite(st.length) && st.length > 9 && Number.isFinite(st.area));
+    await page.mouse.move(5, 5);
+    await page.waitForFunction(() => window.__ballcurveDemo.state().hover === null, null, { timeout: 5000 });
+    assertClean();
+  });
+
+  it('a click on the curve splits it there (one more piece); Escape undoes it', async () => {
+    const before = await hook('state');
+    const d = await attr('#curve', 'd');
+    const p = await hook('curvePoint', 0, 0.4);
+    await page.mouse.move(p.x, p.y);
+    await page.mouse.click(p.x, p.y);
+    await page.waitForFunction(() => window.__ballcurveDemo.state().pieces === 2, null, { timeout: 5000 });
+    assert.equal((await hook('handles')).length, 13);
+    // The new piece starts at the clicked point; the whole curve keeps its ends and length.
+    const q = await hook('curvePoint', 1, 0);
+    assert.ok(Math.hypot(q.x - p.x, q.y - p.y) < 1, 'the split point is the clicked point');
+    const after = await hook('state');
+    assert.ok(Math.abs(after.length - before.length) < 1e-5, `length ${before.length} -> ${after.length}`);
+    assert.ok(Math.abs(after.area - before.area) < 1e-5, `area ${before.area} -> ${after.area}`);
+    const [a, b] = [pathPoints(d), pathPoints(await attr('#curve', 'd'))];
+    assert.deepEqual(a[0], b[0]);
+    assert.deepEqual(a.at(-1), b.at(-1));
+    assert.match(page.url(), /pieces=2/);
+    await page.keyboard.press('Escape');
+    await page.waitForFunction(() => window.__ballcurveDemo.state().pieces === 1, null, { timeout: 5000 });
+    assert.equal((await hook('handles')).length, 7);
+    assert.equal(await attr('#curve', 'd'), d);
+    assertClean();
+  });
+
+  it('the curve path works as a Path2D: p(1/2) is in its stroke', async () => {
+    const inStroke = await page.evaluate(() => {
+      const demo = window.__ballcurveDemo;
+      const c = demo.curvePoint(0, 0.5);
+      const svg = document.getElementById('drawing');
+      const pt = svg.createSVGPoint();
+      pt.x = c.x;
+      pt.y = c.y;
+      const u = pt.matrixTransform(svg.getScreenCTM().inverse());
+      const ctx = document.createElement('canvas').getContext('2d');
+      ctx.lineWidth = 0.5;
+      const path = new Path2D(document.getElementById('curve').getAttribute('d'));
+      return [ctx.isPointInStroke(path, u.x, u.y), ctx.isPointInStroke(path, u.x, u.y + 5)];
+    });
+    assert.deepEqual(inStroke, [true, false]);
+    assertClean();
+  });
+
+  it('each geometry toggle changes the drawing', async () => {
+    const marks = {
+      bbox: '#bbox', extrema: '.extremum', inflections: '#layer-legend', comb: '#comb',
+      line: '#line', second: '#second-curve', flatten: '.flatten',
+    };
+    for (const [k, selector] of Object.entries(marks)) {
+      const before = await page.locator('#drawing').screenshot();
+      await page.locator(`#show-${k}`).check();
+      await page.waitForSelector(selector);
+      await page.waitForFunction((key) => location.hash.includes(key), k);
+      const after = await page.locator('#drawing').screenshot();
+      assert.notEqual(Buffer.compare(before, after), 0, `${k}: the drawing did not change`);
+      await page.locator(`#show-${k}`).uncheck();
+    }
+    assertClean();
+  });
+
+  it('bbox touches the curve on every side; crossings lie on the line; intersections on the second curve', async () => {
+    for (const k of ['bbox', 'line', 'second', 'extrema']) await page.locator(`#show-${k}`).check();
+    await page.waitForSelector('.intersection');
+    const st = await hook('state');
+    assert.ok(st.crossings >= 1 && st.intersections >= 1, `${st.crossings} crossings, ${st.intersections} intersections`);
+    const geo = await page.evaluate(() => {
+      const demo = window.__ballcurveDemo;
+      const pts = Array.from({ length: 1001 }, (_, i) => demo.curvePoint(0, i / 1000));
+      const circles = (sel) => [...document.querySelectorAll(sel)].map((c) => [Number(c.getAttribute('cx')), Number(c.getAttribute('cy'))]);
+      const line = document.getElementById('line').getAttribute('d');
+      const box = document.getElementById('bbox').getAttribute('d');
+      const svg = document.getElementById('drawing');
+      const toUser = ({ x, y }) => {
+        const pt = svg.createSVGPoint();
+        pt.x = x;
+        pt.y = y;
+        const u = pt.matrixTransform(svg.getScreenCTM().inverse());
+        return [u.x, u.y];
+      };
+      return { pts: pts.map(toUser), crossings: circles('.crossing'), intersections: circles('.intersection'), line, box };
+    });
+    const xs = geo.pts.map((p) => p[0]);
+    const ys = geo.pts.map((p) => p[1]);
+    const corners = pathPoints(geo.box);
+    const [bx0, bx1] = [Math.min(...corners.map((c) => c[0])), Math.max(...corners.map((c) => c[0]))];
+    const [by0, by1] = [Math.min(...corners.map((c) => c[1])), Math.max(...corners.map((c) => c[1]))];
+    for (const [lo, hi, v] of [[bx0, bx1, xs], [by0, by1, ys]]) {
+      assert.ok(Math.min(...v) >= lo - 0.02 && Math.max(...v) <= hi + 0.02, 'the box contains the curve');
+      assert.ok(Math.min(...v) - lo < 0.1 && hi - Math.max(...v) < 0.1, 'and touches it on both sides');
+    }
+    const [a, b] = pathPoints(geo.line);
+    for (const c of geo.crossings) {
+      const cross = Math.abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / dist(a, b);
+      assert.ok(cross < 0.02, `crossing ${c} is ${cross} off the line`);
+      assert.ok(Math.min(...geo.pts.map((p) => dist(p, c))) < 0.5, `crossing ${c} on the curve`);
+    }
+    // The second curve's closed form (cubic Bézier, world → SVG units: x·98 + 60, 640 − y·98).
+    const S = [[0.4, 4.6], [3.2, -1.6], [5.8, 6.6], [8.6, 0.6]].map(([x, y]) => [60 + 98 * x, 640 - 98 * y]);
+    const second = Array.from({ length: 2001 }, (_, i) => {
+      const u = i / 2000;
+      const w = [(1 - u) ** 3, 3 * u * (1 - u) ** 2, 3 * u * u * (1 - u), u ** 3];
+      return [0, 1].map((k) => w.reduce((s, wi, j) => s + wi * S[j][k], 0));
+    });
+    for (const c of geo.intersections) {
+      assert.ok(Math.min(...second.map((p) => dist(p, c))) < 0.5, `intersection ${c} on the second curve`);
+      assert.ok(Math.min(...geo.pts.map((p) => dist(p, c))) < 0.5, `intersection ${c} on the curve`);
+    }
+    // Dragging the line's square moves the line.
+    const sq = await page.locator('.line-handle[data-index="1"]').boundingBox();
+    await page.mouse.move(sq.x + sq.width / 2, sq.y + sq.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(sq.x + sq.width / 2 - 200, sq.y + sq.height / 2 + 120, { steps: 6 });
+    await page.mouse.up();
+    await changedAttr('#line', 'd', geo.line);
+    assert.equal((await hook('state')).pieces, 1, 'dragging the line does not split the curve');
+    for (const k of ['bbox', 'line', 'second', 'extrema']) await page.locator(`#show-${k}`).uncheck();
+    assertClean();
+  });
+
+  it('flatten: the segment count follows the tolerance slider', async () => {
+    await page.locator('#show-flatten').check();
+    await page.waitForSelector('.flatten');
+    await page.locator('#flat-tol').fill('-1');
+    await page.waitForFunction(() => location.hash.includes('tol=-1&'));
+    const coarse = (await hook('state')).segments;
+    await page.locator('#flat-tol').fill('-3');
+    await page.waitForFunction(() => location.hash.includes('tol=-3&'));
+    const fine = (await hook('state')).segments;
+    assert.ok(coarse >= 2 && fine > 3 * coarse, `${coarse} segments at 0.1, ${fine} at 0.001`);
+    assert.equal(await page.locator('#r-segments').textContent(), String(fine));
+    await page.locator('#show-flatten').uncheck();
+    assertClean();
+  });
+
   it('saves a screenshot of the page with the overlays on', async () => {
-    await openPage('#family=alpha&n=6&param=0.5&t=0.5&show=bezier,casteljau');
+    await openPage('#family=alpha&n=6&param=0.5&t=0.5&show=bezier,casteljau,bbox,comb,line,second');
+    const p = await hook('curvePoint', 0, 0.62);
+    await page.mouse.move(p.x + 3, p.y + 3);
+    await page.waitForFunction(() => window.__ballcurveDemo.state().hover !== null, null, { timeout: 5000 });
     await mkdir(dirname(SCREENSHOT), { recursive: true });
     await page.screenshot({ path: SCREENSHOT, fullPage: true });
     assert.ok((await stat(SCREENSHOT)).size > 10000);
@@ -345,7 +519,3 @@ describe('demo page', () => {
   });
 });
 
-/** Index of the middle sample of a sampled curve. */
-function middleIndex(curve) {
-  return Math.floor(curve.length / 2);
-}
