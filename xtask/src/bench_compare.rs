@@ -30,8 +30,17 @@
 //! (`≤ 1e−12 ×` polygon size). Output: a table on stdout, `target/bench-compare/results.md`,
 //! and the scaling plot `target/bench-compare/bench_scaling.svg` (or `--svg PATH`).
 //!
-//! Options: `--quick` (N ∈ {10³, 10⁶}, 7 reps; default 15), `--reps R`, `--sizes N,N,…`, `--no-python`,
-//! `--no-node`, `--no-wasm`, `--svg PATH`, `--strict` (fail when a target is missed).
+//! **Geometry table** (issue 13): `bench/compare_geometry.mjs` runs the same 1000 random cubic
+//! Béziers (100 × 100 box, fixed seed) through bezier-js and through the simd128 package's
+//! `length`, `project`, `bbox`, `intersectLine` and curve–curve `intersect`, timing each call
+//! and measuring its error against the 40-digit reference of `bench/geometry_reference.py`
+//! (`bench/data/geometry_cubics.json`, computed in mpmath); [`GEOMETRY_TARGETS`] are judged
+//! on the median time per call, and on every result of ours being within its tolerance.
+//!
+//! Options: `--quick` (N ∈ {10³, 10⁶}, 7 reps; default 15; the geometry on its quick set),
+//! `--reps R`, `--sizes N,N,…`, `--no-python`, `--no-node`, `--no-wasm`, `--geometry-only`
+//! (only the geometry table: the simd128 build, no evaluation timings), `--svg PATH`,
+//! `--strict` (fail when a target is missed).
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -72,6 +81,16 @@ const TARGETS: [(&str, &str, &str, f64, bool); 4] = [
     ),
 ];
 
+/// The issue-13 targets of the geometry table: `(operation, bezier-js time / ours ≥ bound)`;
+/// `length` must be no slower (≥ 1) while guaranteeing 1e−9.
+const GEOMETRY_TARGETS: [(&str, f64); 5] = [
+    ("bbox", 20.0),
+    ("project", 10.0),
+    ("intersect", 100.0),
+    ("intersectLine", 2.0),
+    ("length", 1.0),
+];
+
 /// Ratios printed next to the targets, at N = 10⁶, not judged: the wasm batch calls on
 /// JavaScript-owned arrays, `(description, numerator, denominator)`.
 const REFERENCE: [(&str, &str, &str); 2] = [
@@ -100,6 +119,8 @@ struct Options {
     wasm: bool,
     svg: Option<PathBuf>,
     strict: bool,
+    quick: bool,
+    geometry_only: bool,
 }
 
 fn parse(args: &[String]) -> Result<Options, String> {
@@ -111,6 +132,8 @@ fn parse(args: &[String]) -> Result<Options, String> {
         wasm: true,
         svg: None,
         strict: false,
+        quick: false,
+        geometry_only: false,
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -123,7 +146,9 @@ fn parse(args: &[String]) -> Result<Options, String> {
             "--quick" => {
                 o.sizes = vec![1_000, 1_000_000];
                 o.reps = 7;
+                o.quick = true;
             }
+            "--geometry-only" => o.geometry_only = true,
             "--reps" => {
                 o.reps = value("--reps")?
                     .parse()
@@ -235,20 +260,18 @@ fn python_env(root: &Path) -> Result<(PathBuf, String), String> {
     Ok((py, versions.trim().to_string()))
 }
 
-/// `target/bench-node/node_modules` with bezier-js.
+/// `bench/node_modules` with bezier-js (pinned in `bench/package.json`; `npm ci` when missing).
 fn node_env(root: &Path) -> Result<(PathBuf, String), String> {
-    let dir = root.join("target").join("bench-node");
+    let dir = root.join("bench");
     let modules = dir.join("node_modules");
     let pkg = modules.join("bezier-js").join("package.json");
     if !pkg.exists() {
-        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        status(
-            Command::new("npm")
-                .arg("install")
-                .arg("--prefix")
-                .arg(&dir)
-                .args(["--no-audit", "--no-fund", "--silent", "bezier-js"]),
-        )?;
+        status(Command::new("npm").current_dir(&dir).args([
+            "ci",
+            "--no-audit",
+            "--no-fund",
+            "--silent",
+        ]))?;
     }
     let text = std::fs::read_to_string(&pkg).map_err(|e| format!("{}: {e}", pkg.display()))?;
     let version = text
@@ -263,7 +286,8 @@ fn node_env(root: &Path) -> Result<(PathBuf, String), String> {
 /// shipped flags, wasm-opt), simd128 and scalar (`BALLCURVE_WASM_SIMD=0`), into
 /// `target/bench-wasm/<label>/` (separate cargo target dirs); the `--target nodejs` builds
 /// (`<label>/cjs/`) with their labels. Installs `wasm/node_modules` (binaryen) if missing.
-fn wasm_builds(root: &Path) -> Result<Vec<(PathBuf, &'static str)>, String> {
+/// `simd_only`: the simd128 build alone.
+fn wasm_builds(root: &Path, simd_only: bool) -> Result<Vec<(PathBuf, &'static str)>, String> {
     let wasm_dir = root.join("wasm");
     if !wasm_dir
         .join("node_modules")
@@ -280,6 +304,9 @@ fn wasm_builds(root: &Path) -> Result<Vec<(PathBuf, &'static str)>, String> {
     let base = root.join("target").join("bench-wasm");
     let mut pkgs = Vec::new();
     for (label, simd) in [("scalar", "0"), ("simd128", "1")] {
+        if simd_only && simd == "0" {
+            continue;
+        }
         let out = base.join(label);
         let mut build = Command::new("node");
         build
@@ -327,6 +354,24 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let root = root();
     let work = root.join("target").join("bench-compare");
     std::fs::create_dir_all(&work).map_err(|e| format!("{}: {e}", work.display()))?;
+    if opts.geometry_only {
+        println!("== bezier-js (bench/node_modules) and the simd128 wasm build");
+        let (modules, version) = node_env(&root)?;
+        let builds = wasm_builds(&root, true)?;
+        let simd = builds
+            .iter()
+            .find(|b| b.1 == "simd128")
+            .ok_or("no simd128 build")?;
+        let (section, missed) = geometry(&modules, &version, &simd.0, opts.quick)?;
+        print!("{section}");
+        let md = work.join("geometry.md");
+        std::fs::write(&md, &section).map_err(|e| format!("{}: {e}", md.display()))?;
+        println!("wrote {}", md.display());
+        if opts.strict && missed > 0 {
+            return Err(format!("{missed} geometry target(s) missed"));
+        }
+        return Ok(());
+    }
 
     println!("== building the native timing harness (examples/bench_batch.rs, release)");
     status(Command::new("cargo").current_dir(&root).args([
@@ -366,7 +411,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
         None
     };
     let node = if opts.node {
-        println!("== bezier-js (target/bench-node)");
+        println!("== bezier-js (bench/node_modules)");
         match node_env(&root) {
             Ok((m, v)) => {
                 notes.push(format!("bezier-js {v}"));
@@ -382,7 +427,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     };
     let wasm = if opts.wasm && node.is_some() {
         println!("== ballcurve wasm (scalar and simd128 builds)");
-        match wasm_builds(&root) {
+        match wasm_builds(&root, opts.geometry_only) {
             Ok(p) => p,
             Err(e) => {
                 notes.push(format!("wasm not measured: {e}"));
@@ -532,7 +577,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     }
     let load_after = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
 
-    let report = report(
+    let mut report = report(
         &opts,
         &table,
         &mem,
@@ -541,6 +586,18 @@ pub fn run(args: &[String]) -> Result<(), String> {
         &load_before,
         &load_after,
     );
+    let mut geometry_missed = 0;
+    if let (Some(m), Some(simd)) = (&node, wasm.iter().find(|w| w.1 == "simd128")) {
+        println!("== geometry: bezier-js against the simd128 package");
+        let version = notes
+            .iter()
+            .find_map(|n| n.strip_prefix("bezier-js "))
+            .unwrap_or("?")
+            .to_string();
+        let (section, missed) = geometry(m, &version, &simd.0, opts.quick)?;
+        report.push_str(&section);
+        geometry_missed = missed;
+    }
     print!("{report}");
     let md = work.join("results.md");
     std::fs::write(&md, &report).map_err(|e| format!("{}: {e}", md.display()))?;
@@ -555,10 +612,127 @@ pub fn run(args: &[String]) -> Result<(), String> {
         .iter()
         .filter(|(_, ok)| *ok == Some(false))
         .count();
-    if opts.strict && missed > 0 {
-        return Err(format!("{missed} target(s) missed"));
+    if opts.strict && missed + geometry_missed > 0 {
+        return Err(format!("{} target(s) missed", missed + geometry_missed));
     }
     Ok(())
+}
+
+/// One `GEO` line of `bench/compare_geometry.mjs`.
+struct GeoRow {
+    op: String,
+    lib: String,
+    median_ns: f64,
+    best_ns: f64,
+    max_err: String,
+    median_err: String,
+    violations: usize,
+    mismatches: usize,
+    cases: usize,
+}
+
+/// Runs the geometry comparison on the `--target nodejs` package `cjs` with bezier-js from
+/// `modules`; returns the report section and the number of missed [`GEOMETRY_TARGETS`].
+fn geometry(
+    modules: &Path,
+    bezier_js: &str,
+    cjs: &Path,
+    quick: bool,
+) -> Result<(String, usize), String> {
+    let script = root().join("bench").join("compare_geometry.mjs");
+    let mut cmd = Command::new("node");
+    cmd.env("NODE_PATH", modules).arg(&script).arg(cjs);
+    if quick {
+        cmd.arg("--quick");
+    }
+    let text = output(&mut cmd)?;
+    let rows: Vec<GeoRow> = text
+        .lines()
+        .filter_map(|l| {
+            let f: Vec<&str> = l.split_whitespace().collect();
+            match f[..] {
+                ["GEO", op, lib, med, best, max, mederr, viol, mism, cases] => Some(GeoRow {
+                    op: op.into(),
+                    lib: lib.into(),
+                    median_ns: med.parse().ok()?,
+                    best_ns: best.parse().ok()?,
+                    max_err: max.into(),
+                    median_err: mederr.into(),
+                    violations: viol.parse().ok()?,
+                    mismatches: mism.parse().ok()?,
+                    cases: cases.parse().ok()?,
+                }),
+                _ => None,
+            }
+        })
+        .collect();
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find_map(|l| l.strip_prefix("model name"))
+                .map(|v| v.trim_start_matches([' ', '\t', ':']).to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".into());
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "\n## Geometry: bezier-js {bezier_js} against ballcurve's wasm (simd128) in Node {}\n",
+        output(Command::new("node").arg("--version"))
+            .unwrap_or_default()
+            .trim()
+    );
+    let _ = writeln!(
+        s,
+        "Machine: {cpu}. Random cubic Béziers in a 100 × 100 box (bench/data/geometry_cubics.json{}); \
+         time per call, median [best] of the timed passes; error against the 40-digit mpmath \
+         reference (bench/geometry_reference.py), absolute: length units, parameters for the \
+         crossings. ballcurve at tol 1e-9.\n",
+        if quick { ", quick set" } else { "" }
+    );
+    let _ = writeln!(s, "| operation | bezier-js µs/call | ballcurve µs/call | speed-up | bezier-js max / median error | ballcurve max / median error | ballcurve outside tol | wrong count (bezier-js / ballcurve) | cases |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
+    let mut missed = 0;
+    let mut targets = Vec::new();
+    for (op, bound) in GEOMETRY_TARGETS {
+        let find = |lib: &str| rows.iter().find(|r| r.op == op && r.lib == lib);
+        let (Some(b), Some(o)) = (find("bezier-js"), find("ballcurve")) else {
+            targets.push(format!("- {op}: not measured"));
+            missed += 1;
+            continue;
+        };
+        let ratio = b.median_ns / o.median_ns;
+        let _ = writeln!(
+            s,
+            "| {op} | {:.3} [{:.3}] | {:.3} [{:.3}] | {ratio:.1}× | {} / {} | {} / {} | {} | {} / {} | {} |",
+            b.median_ns / 1e3,
+            b.best_ns / 1e3,
+            o.median_ns / 1e3,
+            o.best_ns / 1e3,
+            b.max_err,
+            b.median_err,
+            o.max_err,
+            o.median_err,
+            o.violations,
+            b.mismatches,
+            o.mismatches,
+            o.cases
+        );
+        let ok = ratio >= bound && o.violations == 0;
+        if !ok {
+            missed += 1;
+        }
+        targets.push(format!(
+            "- {op}: ≥ {bound} × bezier-js with every result within tol: {ratio:.1}×, {} result(s) outside tol: {}",
+            o.violations,
+            if ok { "MET" } else { "MISSED" }
+        ));
+    }
+    let _ = writeln!(s, "\nTargets (median time per call):\n");
+    for t in targets {
+        let _ = writeln!(s, "{t}");
+    }
+    Ok((s, missed))
 }
 
 /// The order and labels of the methods in tables and plots.

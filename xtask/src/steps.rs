@@ -30,8 +30,10 @@ pub const WASM_BINDGEN_VERSION: &str = "0.2.130";
 /// Rust targets the checks build for.
 pub const RUST_TARGETS: [&str; 2] = ["wasm32-unknown-unknown", "x86_64-unknown-none"];
 /// Directories with a `package.json` whose npm dependencies, `build` and `test` scripts are
-/// installed and run (in this order) when the `package.json` exists.
-pub const NPM_DIRS: [&str; 2] = ["wasm", "demo"];
+/// installed and run (in this order) when the `package.json` exists. `bench`'s test is the
+/// geometry comparison's quick set against the built `wasm/pkg` (every result of ours within
+/// its tolerance of the 40-digit reference; timings printed, not judged).
+pub const NPM_DIRS: [&str; 3] = ["wasm", "demo", "bench"];
 /// Executions per fuzz target in the smoke run.
 pub const FUZZ_SMOKE_RUNS: u32 = 20_000;
 
