@@ -10,7 +10,7 @@
 // smoke run (`npm test` in bench/: the quick set against the built wasm/pkg).
 //
 // Operations (bezier-js name ↔ ours): length() ↔ length(1e-9); project(q) ↔ project(q)
-// (tol 1e-9); bbox() ↔ bbox(); intersects(line) ↔ intersectLine(a, b); intersects(curve) ↔
+// (tol 1e-9; error: the distance of the returned point from q, minus the true minimum); bbox() ↔ bbox(); intersects(line) ↔ intersectLine(a, b); intersects(curve) ↔
 // intersect(other) (tol 1e-9). bezier-js's line is a segment: both get the reference line's
 // points moved 10⁴ apart along it, far outside the 100 × 100 box, so the segment is the line
 // there. Each operation runs once untimed over all cases, then `reps` timed passes; the time
@@ -96,9 +96,20 @@ const ops = [
   {
     name: 'project',
     n: count,
-    ours: (c) => c.ours.project(c.q, TOL).distance,
-    theirs: (c) => c.theirs.project({ x: c.q[0], y: c.q[1] }).d,
-    err: (c, v) => ({ e: Math.abs(v - c.ref.nearest[1]) }),
+    ours: (c) => {
+      const r = c.ours.project(c.q, TOL);
+      return [r.point[0], r.point[1], r.distance];
+    },
+    theirs: (c) => {
+      const r = c.theirs.project({ x: c.q[0], y: c.q[1] });
+      return [r.x, r.y, r.d];
+    },
+    // The distance of the point returned (bezier-js's own `d` can be far off: up to 2.9
+    // length units below the true minimum on this set); ours must also report it within tol.
+    err: (c, [x, y, d]) => {
+      const e = Math.abs(Math.hypot(x - c.q[0], y - c.q[1]) - c.ref.nearest[1]);
+      return { e, pos: Math.max(e, Math.abs(d - c.ref.nearest[1])) };
+    },
   },
   {
     name: 'bbox',
