@@ -123,11 +123,12 @@ function resample(pts, n) {
 }
 
 const round = (x) => Math.round(x * 1000) / 1000;
-const round6 = (x) => Math.round(x * 1e6) / 1e6;
+/** Control points are kept (and written to the hash) to 1e-9: a split is exact to that. */
+const roundPt = (x) => Math.round(x * 1e9) / 1e9;
 
 function writeHash() {
   const show = Object.keys(state.show).filter((k) => state.show[k]).join(',');
-  const pts = state.points.map(([x, y]) => `${round6(x)},${round6(y)}`).join(';');
+  const pts = state.points.map(([x, y]) => `${roundPt(x)},${roundPt(y)}`).join(';');
   const parts = [`family=${state.family}`, `n=${state.degree}`];
   if (hasParam(state.family)) parts.push(`param=${round(state.param)}`);
   parts.push(`t=${round(state.t)}`, `show=${show}`, `tol=${state.flatTol}`);
@@ -917,7 +918,7 @@ function splitAt(cx, cy) {
     const h = nearestOn(curves, clientToWorldRaw(cx, cy));
     if (!h || h.t < 1e-6 || h.t > 1 - 1e-6) return false;
     const [l, r] = curves[h.piece].split(h.t);
-    const pts = [...pairs(l.points), ...pairs(r.points).slice(1)].map(([x, y]) => [round6(x), round6(y)]);
+    const pts = [...pairs(l.points), ...pairs(r.points).slice(1)].map(([x, y]) => [roundPt(x), roundPt(y)]);
     l.free();
     r.free();
     undo.push({ points: state.points.map((p) => [...p]), pieces: state.pieces });

@@ -385,8 +385,8 @@ describe('demo page', () => {
     const q = await hook('curvePoint', 1, 0);
     assert.ok(Math.hypot(q.x - p.x, q.y - p.y) < 1, 'the split point is the clicked point');
     const after = await hook('state');
-    assert.ok(Math.abs(after.length - before.length) < 1e-5, `length ${before.length} -> ${after.length}`);
-    assert.ok(Math.abs(after.area - before.area) < 1e-5, `area ${before.area} -> ${after.area}`);
+    assert.ok(Math.abs(after.length - before.length) < 1e-6, `length ${before.length} -> ${after.length}`);
+    assert.ok(Math.abs(after.area - before.area) < 1e-6, `area ${before.area} -> ${after.area}`);
     const [a, b] = [pathPoints(d), pathPoints(await attr('#curve', 'd'))];
     assert.deepEqual(a[0], b[0]);
     assert.deepEqual(a.at(-1), b.at(-1));
