@@ -25,8 +25,17 @@
 #[allow(dead_code)]
 pub(crate) mod bezier;
 mod fixed;
+pub(crate) mod roots;
 
+mod bbox;
+mod inflection;
+mod intersect;
+mod nearest;
+
+pub use bbox::EXTREMA_CAPACITY;
 pub use fixed::FixedVec;
+pub use inflection::INFLECTION_CAPACITY;
+pub use intersect::{INTERSECTION_CAPACITY, LINE_CAPACITY, SELF_INTERSECTION_CAPACITY};
 
 use glam::{DVec2, DVec3, Vec2, Vec3};
 
