@@ -13,8 +13,8 @@
 // (tol 1e-9; error: the distance of the returned point from q, minus the true minimum); bbox() ↔ bbox(); intersects(line) ↔ intersectLine(a, b); intersects(curve) ↔
 // intersect(other) (tol 1e-9). bezier-js's line is a segment: both get the reference line's
 // points moved 10⁴ apart along it, far outside the 100 × 100 box, so the segment is the line
-// there. Each operation runs once untimed over all cases, then `reps` timed passes; the time
-// per call is the median pass / cases. `--quick`: 200 cubics, 20 pairs, 3 reps (CI smoke).
+// there. Each operation runs once untimed over all cases, then `reps` timed passes of each
+// library, interleaved; the time per call is the median pass / cases. `--quick`: 200 cubics, 20 pairs, 3 reps (CI smoke).
 //
 // Prints `GEO op lib ns_per_call best_ns max_err median_err violations mismatches cases` lines
 // (time per call: median and best pass):
@@ -165,24 +165,36 @@ const ops = [
   },
 ];
 
-function time(op, which) {
-  const f = op[which];
-  const results = [];
-  for (let i = 0; i < op.n; i++) results.push(f(cases[i], i)); // untimed: results, warm-up
-  const samples = [];
-  for (let r = 0; r < reps; r++) {
-    const t0 = process.hrtime.bigint();
-    for (let i = 0; i < op.n; i++) f(cases[i], i);
-    samples.push(Number(process.hrtime.bigint() - t0) / op.n);
+/** Both libraries on `op`, interleaved pass by pass (a shared machine's load hits both). */
+function time(op) {
+  const libs = ['ours', 'theirs'];
+  const out = {};
+  for (const which of libs) {
+    const results = [];
+    for (let i = 0; i < op.n; i++) results.push(op[which](cases[i], i)); // untimed: results, warm-up
+    out[which] = { results, samples: [] };
   }
-  samples.sort((a, b) => a - b);
-  return { ns: samples[samples.length >> 1], best: samples[0], results };
+  for (let r = 0; r < reps; r++) {
+    for (const which of libs) {
+      const f = op[which];
+      const t0 = process.hrtime.bigint();
+      for (let i = 0; i < op.n; i++) f(cases[i], i);
+      out[which].samples.push(Number(process.hrtime.bigint() - t0) / op.n);
+    }
+  }
+  for (const which of libs) {
+    const v = out[which].samples.sort((a, b) => a - b);
+    out[which].ns = v[v.length >> 1];
+    out[which].best = v[0];
+  }
+  return out;
 }
 
 let failed = 0;
 for (const op of ops) {
+  const timed = time(op);
   for (const which of ['ours', 'theirs']) {
-    const { ns, best, results } = time(op, which);
+    const { ns, best, results } = timed[which];
     const errs = [];
     let violations = 0;
     let mismatches = 0;
