@@ -291,11 +291,15 @@ function geometry(c, ok, { tol, q, other, digits }) {
   const e = call('extrema', () => c.extrema());
   assert.ok(e, 'extrema never throws');
   assert.ok(e.value instanceof Float64Array && inUnit(e.value) && ascending(e.value), 'extrema in [0, 1], ascending');
+  // The work of the searches (intersections, exports) grows as tol shrinks against the
+  // curve's size: they get tolerances no smaller than 1e-6 of it (and any refused one).
+  const size = Math.max(1e-300, ...Array.from(b.value.max).map((v, i) => Math.abs(v - b.value.min[i])));
+  const searchTol = okTol(tol) && tol !== undefined ? Math.max(tol, 1e-6 * size) : tol;
   for (const [name, f] of [
     ['length', () => c.length(tol)],
     ['lengthRange', () => c.lengthRange(0.25, 0.75, tol)],
     ['tAtLength', () => c.tAtLength(0, tol)],
-    ['selfIntersections', () => c.selfIntersections(tol)],
+    ['selfIntersections', () => c.selfIntersections(searchTol)],
   ]) {
     const r = call(name, f);
     if (!okTol(tol)) assert.ok(!r, `${name} accepted tol = ${describe(tol)}`);
@@ -328,23 +332,19 @@ function geometry(c, ok, { tol, q, other, digits }) {
   const l = call('intersectLine', () => c.intersectLine(q, [1, 2]));
   if (!planar || !okQ) assert.ok(!l, 'intersectLine accepted');
   if (l) assert.ok(inUnit(l.value) && ascending(l.value));
-  const x = call('intersect', () => c.intersect(other, tol));
-  if (!planar || !okTol(tol)) assert.ok(!x, 'intersect accepted');
+  const x = call('intersect', () => c.intersect(other, searchTol));
+  if (!planar || !okTol(searchTol)) assert.ok(!x, 'intersect accepted');
   if (x) {
     assert.ok(x.value instanceof Float64Array && x.value.length % 2 === 0 && inUnit(x.value));
     assert.ok(other && other.dim === 2, 'intersect with a non-curve');
   }
-  // Output size grows as tol shrinks: the exports at tolerances no smaller than 1e-6 of the
-  // curve's size, and any tolerance that is refused.
-  const size = Math.max(1e-300, ...Array.from(b.value.max).map((v, i) => Math.abs(v - b.value.min[i])));
-  const exportTol = okTol(tol) && tol !== undefined ? Math.max(tol, 1e-6 * size) : tol;
   for (const [name, f, per] of [
-    ['flatten', () => c.flatten(exportTol), dim],
-    ['toCubics', () => c.toCubics(exportTol), 4 * dim],
-    ['toSVGPath', () => c.toSVGPath(exportTol, digits), 0],
+    ['flatten', () => c.flatten(searchTol), dim],
+    ['toCubics', () => c.toCubics(searchTol), 4 * dim],
+    ['toSVGPath', () => c.toSVGPath(searchTol, digits), 0],
   ]) {
     const r = call(name, f);
-    if (!okTol(exportTol) || exportTol === undefined) assert.ok(!r, `${name} accepted tol = ${describe(exportTol)}`);
+    if (!okTol(searchTol) || searchTol === undefined) assert.ok(!r, `${name} accepted tol = ${describe(searchTol)}`);
     if (!r) continue;
     if (per) {
       assert.ok(r.value instanceof Float64Array && r.value.length % per === 0 && r.value.length >= per, name);
