@@ -424,7 +424,7 @@ describe('demo page', () => {
     for (const [k, selector] of Object.entries(marks)) {
       const before = await page.locator('#drawing').screenshot();
       await page.locator(`#show-${k}`).check();
-      await page.waitForSelector(selector);
+      await page.waitForSelector(selector, { state: 'attached' });
       await page.waitForFunction((key) => location.hash.includes(key), k);
       const after = await page.locator('#drawing').screenshot();
       assert.notEqual(Buffer.compare(before, after), 0, `${k}: the drawing did not change`);
@@ -494,7 +494,7 @@ describe('demo page', () => {
 
   it('flatten: the segment count follows the tolerance slider', async () => {
     await page.locator('#show-flatten').check();
-    await page.waitForSelector('.flatten');
+    await page.waitForSelector('.flatten', { state: 'attached' });
     await page.locator('#flat-tol').fill('-1');
     await page.waitForFunction(() => location.hash.includes('tol=-1&'));
     const coarse = (await hook('state')).segments;
