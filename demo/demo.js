@@ -157,17 +157,17 @@ function readHash() {
   if (tol >= -4 && tol <= 0) state.flatTol = tol;
   const line = (q.get('line') || '').split(',').map(Number);
   if (line.length === 4 && line.every(Number.isFinite)) state.line = [line.slice(0, 2), line.slice(2)];
-  const pieces = Number(q.get('pieces') ?? 1);
+  let pieces = Number(q.get('pieces') ?? 1);
+  if (!Number.isInteger(pieces) || pieces < 1) pieces = 1;
   const pts = (q.get('pts') || '').split(';').map((s) => s.split(',').map(Number));
-  const ok = Number.isInteger(pieces) && pieces >= 1 && pts.length === pieces * state.degree + 1 &&
-    pts.every((p) => p.length === 2 && p.every(Number.isFinite));
+  const ok = pts.length === pieces * state.degree + 1 && pts.every((p) => p.length === 2 && p.every(Number.isFinite));
   if (ok) {
     state.points = pts;
-    state.pieces = pieces;
-  } else if (state.points.length !== state.pieces * state.degree + 1) {
+  } else if (state.points.length !== pieces * state.degree + 1) {
     state.points = zigzag(state.degree);
-    state.pieces = 1;
+    pieces = 1;
   }
+  state.pieces = pieces;
   if (hasParam(state.family) && !admissible(state.family, state.degree, state.param)) state.param = 0.5;
 }
 
