@@ -5,7 +5,8 @@
 //        pkg/web/  --target web     ES module + init; browsers (<script type="module">,
 //                                   Vite and other bundlers) and the Node ESM entry
 //        pkg/cjs/  --target nodejs  CommonJS, for require('ballcurve')
-//      then every object pointer passed to the wasm is checked in JavaScript (guardFreed)
+//      then every object pointer passed to the wasm is checked in JavaScript (guardFreed),
+//      and the geometry glue (scripts/glue.js) is appended
 //   3. npm binaryen's wasm-opt -O3 on each .wasm (never Debian's binaryen)
 //   4. pkg/node.js (Node ESM entry: the web build initialised synchronously from the bytes),
 //      pkg/cjs/package.json, pkg/package.json, pkg/README.md
@@ -117,6 +118,10 @@ function __wbg_live(obj, name) {
     return ptr;
 }
 `;
+// The geometry glue (scripts/glue.js): bbox, project and intersectLine read their results
+// from the wasm's scratch buffer. Appended to each generated module.
+const GLUE = readFileSync(join(here, 'glue.js'), 'utf8');
+
 function guardFreed(file) {
   let count = 0;
   const text = readFileSync(file, 'utf8').replace(/\bwasm\.(\w+)\(([^()]*)\)/g, (call, name, args) => {
@@ -127,7 +132,7 @@ function guardFreed(file) {
     return `wasm.${name}(${guarded})`;
   });
   if (count === 0) throw new Error(`${file}: no object pointers found to guard (wasm-bindgen output changed?)`);
-  writeFileSync(file, `${text}${LIVE}`);
+  writeFileSync(file, `${text}${LIVE}\n${GLUE}`);
 }
 
 const sizes = [];

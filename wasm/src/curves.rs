@@ -112,6 +112,107 @@ macro_rules! curve_methods {
                 self.inner.construction(t)
             }
 
+            /// `bbox()` (scripts/glue.js): the box into the scratch buffer; returns `dim`.
+            #[wasm_bindgen(js_name = "__bbox", skip_typescript)]
+            pub fn bbox_raw(&self) -> usize {
+                self.inner.bbox_raw()
+            }
+
+            /// `project(q, tol)` (scripts/glue.js): `q` as its length and first three entries.
+            #[wasm_bindgen(js_name = "__project", skip_typescript)]
+            pub fn project_raw(
+                &self,
+                len: f64,
+                x: f64,
+                y: f64,
+                z: f64,
+                tol: Option<f64>,
+            ) -> Result<usize, Error> {
+                self.inner.project_raw([len, x, y, z], tol)
+            }
+
+            /// `intersectLine(a, b)` (scripts/glue.js): each point as its length and first
+            /// two entries.
+            #[wasm_bindgen(js_name = "__intersectLine", skip_typescript)]
+            pub fn intersect_line_raw(
+                &self,
+                la: f64,
+                ax: f64,
+                ay: f64,
+                lb: f64,
+                bx: f64,
+                by: f64,
+            ) -> Result<usize, Error> {
+                self.inner
+                    .intersect_line_raw([la, ax, ay, 0.0], [lb, bx, by, 0.0])
+            }
+
+            /// The parameters in `(0, 1)` where the derivative of a coordinate vanishes (the
+            /// candidates of the box's faces), ascending, as `Float64Array`.
+            pub fn extrema(&self) -> Float64Array {
+                self.inner.extrema()
+            }
+
+            /// The arc length `∫₀¹ |p′(t)| dt`, within `tol` (absolute, length units; default
+            /// `1e-9`). Throws `RangeError` if `tol` is not a finite number `> 0`.
+            pub fn length(&self, tol: Option<f64>) -> Result<f64, Error> {
+                self.inner.length(None, tol)
+            }
+
+            /// The arc length from `t0` to `t1` (`∫ |p′|`, negative when `t1 < t0`), within
+            /// `tol` (default `1e-9`). Throws `RangeError` for a bad `t0`, `t1` or `tol`.
+            #[wasm_bindgen(js_name = lengthRange)]
+            pub fn length_range(&self, t0: f64, t1: f64, tol: Option<f64>) -> Result<f64, Error> {
+                self.inner.length(Some((t0, t1)), tol)
+            }
+
+            /// The parameter `t` whose arc length from `0` is `s` (`0 ≤ s ≤ length()`), within
+            /// `tol` in length (default `1e-9`): `|lengthRange(0, t) − s| ≤ tol`. Throws
+            /// `RangeError` for `s` outside `[0, length]` or a bad `tol`.
+            #[wasm_bindgen(js_name = tAtLength)]
+            pub fn t_at_length(&self, s: f64, tol: Option<f64>) -> Result<f64, Error> {
+                self.inner.t_at_length(s, tol)
+            }
+
+            /// The signed area between the curve and its chord from `p(1)` back to `p(0)`
+            /// (positive counter-clockwise; exact from the Bézier polygon, Green's theorem).
+            /// 2D only: throws `TypeError` for a 3D curve.
+            pub fn area(&self) -> Result<f64, Error> {
+                self.inner.area()
+            }
+
+            /// The curvature at `t`: signed `(x′y″ − y′x″) / |p′|³` in 2D (positive turning
+            /// left), `|p′ × p″| / |p′|³` in 3D. Throws `RangeError` for a non-finite `t`.
+            pub fn curvature(&self, t: f64) -> Result<f64, Error> {
+                self.inner.curvature(t)
+            }
+
+            /// The parameters in `(0, 1)` where the curvature changes sign, ascending. 2D
+            /// only: throws `TypeError` for a 3D curve.
+            pub fn inflections(&self) -> Result<Float64Array, Error> {
+                self.inner.inflections()
+            }
+
+            /// The intersections with `other` (any curve of this package, any family and
+            /// degree): `Float64Array [t0, u0, t1, u1, …]` with `this.eval(tₖ) = other.eval(uₖ)`,
+            /// each point within `tol` on both curves (default `1e-9`). 2D only: throws
+            /// `TypeError` if either curve is 3D, `other` is not a curve or has been freed.
+            pub fn intersect(
+                &self,
+                #[wasm_bindgen(unchecked_param_type = "AlphaCurve | BetaCurve | Curve")]
+                other: &JsValue,
+                tol: Option<f64>,
+            ) -> Result<Float64Array, Error> {
+                self.inner.intersect(other, tol)
+            }
+
+            /// The self-intersections: `Float64Array [t0, u0, …]` with `tₖ < uₖ` and
+            /// `eval(tₖ) = eval(uₖ)` within `tol` (default `1e-9`). 2D only.
+            #[wasm_bindgen(js_name = selfIntersections)]
+            pub fn self_intersections(&self, tol: Option<f64>) -> Result<Float64Array, Error> {
+                self.inner.self_intersections(tol)
+            }
+
             /// The control points, flat, as given to the constructor (or produced by `split`).
             #[wasm_bindgen(getter)]
             pub fn points(&self) -> Float64Array {
@@ -137,6 +238,42 @@ macro_rules! curve_methods {
             #[wasm_bindgen(getter)]
             pub fn degree(&self) -> usize {
                 self.inner.degree()
+            }
+        }
+    };
+}
+
+/// The export methods every curve class shares (`export.rs`).
+macro_rules! export_methods {
+    ($class:ident) => {
+        #[wasm_bindgen]
+        impl $class {
+            /// A polyline from `p(0)` to `p(1)` within Hausdorff distance `tol` of the curve,
+            /// its points flat (`dim` numbers each). Throws `RangeError` if `tol` is not a
+            /// finite number `> 0` or would need more than 2²⁴ numbers.
+            pub fn flatten(&self, tol: f64) -> Result<Float64Array, Error> {
+                self.inner.flatten(tol)
+            }
+
+            /// Cubic Bézier pieces within Hausdorff distance `tol` of the curve, G1 where it is
+            /// smooth: flat, 4 control points per piece (`4 · dim` numbers; each piece starts
+            /// where the previous ends). Throws `RangeError` for a bad `tol`.
+            #[wasm_bindgen(js_name = toCubics)]
+            pub fn to_cubics(&self, tol: f64) -> Result<Float64Array, Error> {
+                self.inner.to_cubics(tol)
+            }
+
+            /// The SVG path data of `toCubics(tol)`: `"M x0 y0 C x1 y1 x2 y2 x3 y3 …"`, usable
+            /// as `<path d>` and `new Path2D(d)`; coordinates rounded to `digits` decimals (an
+            /// integer 0..=15; default: the shortest text that reads back as the exact number).
+            /// 2D only: throws `TypeError` for a 3D curve, `RangeError` for bad `tol`/`digits`.
+            #[wasm_bindgen(js_name = toSVGPath)]
+            pub fn to_svg_path(
+                &self,
+                tol: f64,
+                digits: Option<f64>,
+            ) -> Result<js_sys::JsString, Error> {
+                self.inner.to_svg_path(tol, digits)
             }
         }
     };
@@ -208,6 +345,7 @@ macro_rules! sextic_class {
         }
 
         curve_methods!($class);
+        export_methods!($class);
     };
 }
 
@@ -335,3 +473,4 @@ impl Curve {
 }
 
 curve_methods!(Curve);
+export_methods!(Curve);

@@ -48,6 +48,12 @@ pub enum Error {
     },
     /// A shape parameter given to, or asked of, a classic family.
     NoParameter(&'static str),
+    /// A 2D-only operation on a 3D curve (`this` or the argument named).
+    NotPlanar(&'static str),
+    /// An argument that is not a curve of this package.
+    CurveType(&'static str),
+    /// A curve argument that has been freed.
+    Freed(&'static str),
     /// An output array of this many numbers could not be allocated.
     OutOfMemory(usize),
     /// A `fromJSON` argument of the wrong shape.
@@ -201,6 +207,13 @@ impl fmt::Display for Error {
                 "family \"{family}\" has no shape parameter; only \"alpha\" and \"beta\" have one"
             ),
             Error::Json(e) => e.fmt(f),
+            Error::NotPlanar(name) => {
+                write!(f, "{name} is a 3D curve; allowed: a 2D curve (dim = 2)")
+            }
+            Error::CurveType(name) => {
+                write!(f, "{name} must be an AlphaCurve, BetaCurve or Curve")
+            }
+            Error::Freed(name) => write!(f, "{name} has been freed (free() was called)"),
             Error::OutOfMemory(len) => {
                 write!(f, "cannot allocate an output array of {len} numbers")
             }
@@ -293,7 +306,10 @@ impl Error {
             | Error::OutType
             | Error::FamilyType
             | Error::MissingParameter { .. }
-            | Error::NoParameter(_) => Kind::Type,
+            | Error::NoParameter(_)
+            | Error::NotPlanar(_)
+            | Error::CurveType(_)
+            | Error::Freed(_) => Kind::Type,
             Error::Json(JsonError::Family { .. } | JsonError::PointLength { .. }) => Kind::Range,
             Error::Json(_) => Kind::Type,
             _ => Kind::Range,

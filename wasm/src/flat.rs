@@ -53,6 +53,12 @@ pub(crate) fn to_flat(pts: &[DVec3], dim: usize) -> Float64Array {
     Float64Array::from(buf.get(..len).unwrap_or_default())
 }
 
+/// The coordinates of one point (`dim` of them) as a new `Float64Array`.
+#[inline(never)]
+pub(crate) fn point_flat(p: DVec3, dim: usize) -> Float64Array {
+    Float64Array::from(&p.to_array()[..dim.clamp(1, 3)])
+}
+
 /// The most points a flat result holds: the de Casteljau triangle of degree 24.
 const MAX_TRIANGLE: usize = MAX_POINTS * (MAX_POINTS + 1) / 2;
 
@@ -131,6 +137,9 @@ pub(crate) struct Shape {
     /// The batch evaluators, prepared at the first `evalMany` / `derivMany`.
     eval: OnceCell<Batch>,
     deriv: OnceCell<Batch>,
+    /// The planar curve of a 2D shape's Bézier polygon, made at the first 2D-only geometry
+    /// call (`geometry.rs`).
+    pub(crate) planar: OnceCell<Curve<DVec2>>,
 }
 
 impl Shape {
@@ -149,6 +158,7 @@ impl Shape {
             dim,
             eval: OnceCell::new(),
             deriv: OnceCell::new(),
+            planar: OnceCell::new(),
         }
     }
 
@@ -195,14 +205,14 @@ impl Shape {
     #[inline(never)]
     pub(crate) fn eval(&self, t: f64) -> Result<Float64Array, Error> {
         check_t(t)?;
-        Ok(to_flat(&[self.curve.eval(t)], self.dim))
+        Ok(point_flat(self.curve.eval(t), self.dim))
     }
 
     /// The first derivative at `t`.
     #[inline(never)]
     pub(crate) fn deriv(&self, t: f64) -> Result<Float64Array, Error> {
         check_t(t)?;
-        Ok(to_flat(&[self.curve.deriv(t)], self.dim))
+        Ok(point_flat(self.curve.deriv(t), self.dim))
     }
 
     /// The de Casteljau triangle at `t`, level by level, flat.

@@ -8,7 +8,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::args::{check_t, degree_arg, family_arg, numbers};
 use crate::error::Error;
-use crate::flat::{points_arg, to_flat};
+use crate::flat::{point_flat, points_arg};
 
 /// The seven α-B basis functions at `t` (paper Definition 1, eq. 1, SPEC errata applied),
 /// `bᵢ(t) = (1 − α) Wᵢ(t) + α Sᵢ(t)`, as `Float64Array(7)`; e.g.
@@ -189,7 +189,7 @@ fn points_object(
         js_sys::Reflect::set(&o, &JsValue::from_str(key), &value).map_err(Error::Js)
     };
     for (key, p) in keys.iter().zip(pts) {
-        set(key, to_flat(&[*p], dim).into())?;
+        set(key, point_flat(*p, dim).into())?;
     }
     set("ratio", Float64Array::from(&[ratio.0, ratio.1][..]).into())?;
     Ok(o.into())

@@ -5,6 +5,10 @@
 //! - classes [`AlphaCurve`], [`BetaCurve`] (the paper's sextic curves) and [`Curve`] (any
 //!   family, degree 1..=24), each holding a 2D or 3D core curve ([`ballcurve::AlphaCurve`],
 //!   [`ballcurve::BetaCurve`], [`ballcurve::Curve`] over `DVec2`/`DVec3`);
+//! - the geometry of every curve (`bbox`, `extrema`, `length`, `lengthRange`, `tAtLength`,
+//!   `area`, `curvature`, `inflections`, `project`, `intersectLine`, `intersect`,
+//!   `selfIntersections`, `flatten`, `toCubics`, `toSVGPath`), through the core's
+//!   [`ballcurve::geometry`];
 //! - class [`Samples`]: parameter and point buffers in the module's memory, evaluated in place
 //!   by the curves' `evalSamples` / `derivSamples` (batch evaluation with no copy);
 //! - functions `alphaBasis`, `betaBasis`, `alphaMatrix`, `betaMatrix`, `basis`, `basisDeriv`,
@@ -18,8 +22,10 @@
 mod args;
 mod curves;
 mod error;
+mod export;
 mod flat;
 mod functions;
+mod geometry;
 mod interval;
 mod json;
 mod many;
@@ -76,6 +82,42 @@ export interface AdmissibleInterval {
   /** The exact interval, e.g. `"(-2/3, 1]"`. */
   text: string;
 }
+
+/** A bounding box (see `bbox`): the componentwise minimum and maximum, `Float64Array(dim)` each. */
+export interface BoundingBox {
+  min: Float64Array;
+  max: Float64Array;
+}
+
+/** The nearest point of a curve to a query point (see `project`). */
+export interface Projection {
+  /** The parameter of the nearest point, in `[0, 1]`. */
+  t: number;
+  /** Its distance to the query point. */
+  distance: number;
+  /** The nearest point `eval(t)`, `Float64Array(dim)`. */
+  point: Float64Array;
+}
+
+/** The geometry methods of every curve class that the package's JavaScript glue implements. */
+interface CurveGeometryGlue {
+  /** The tight bounding box of the curve over `t ∈ [0, 1]`: `{ min, max }`, each a
+   *  `Float64Array(dim)` (the box of the end points and of the points at `extrema()`). */
+  bbox(): BoundingBox;
+  /** The globally nearest point of the curve (`t ∈ [0, 1]`) to `q` (`dim` numbers):
+   *  `{ t, distance, point }`, the distance within `tol` of the true minimum (default
+   *  `1e-9`), `point = eval(t)`. Throws `RangeError` for a `q` of the wrong length or with a
+   *  non-finite entry, or a `tol` that is not a finite number `> 0`; `TypeError` if `q` is not
+   *  an array. */
+  project(q: Float64Array | number[], tol?: number): Projection;
+  /** Every `t ∈ [0, 1]` where the curve meets the infinite line through the points `a ≠ b`
+   *  (2 numbers each), ascending, a tangential touching once. 2D only: throws `TypeError`
+   *  for a 3D curve, `RangeError` for bad `a`, `b`. */
+  intersectLine(a: Float64Array | number[], b: Float64Array | number[]): Float64Array;
+}
+export interface AlphaCurve extends CurveGeometryGlue {}
+export interface BetaCurve extends CurveGeometryGlue {}
+export interface Curve extends CurveGeometryGlue {}
 
 /** The geometric meaning of α (see `alphaGeometry`); each point is a `Float64Array(dim)`. */
 export interface AlphaGeometry {
