@@ -12,8 +12,9 @@
 //! 5. β-B curves for β = 0, 1/3, 2/3, 1 (curve 1 Said-Ball, curve 4 Bézier).
 //! 6. The geometric drawing method at β = 0, t = 1/2.
 //!
-//! Every drawn point comes from the library: curves from `AlphaCurve::eval` /
-//! `BetaCurve::eval` (sampled at [`SAMPLES`] parameters), `V` from `to_bezier`, the
+//! Every drawn point comes from the library: curves as cubic Bézier `C` paths within
+//! [`CUBIC_TOL`] page units of the curve (the core's `Curve::to_cubics` on the curve in page
+//! coordinates), `V` from `to_bezier`, the
 //! constructions from `construction::{alpha_geometry, beta_geometry}` and the triangles from
 //! `construction(t)`. The SVG markup carries `class` and `data-*` attributes (`curve`,
 //! `data-param`, `data-level`) so tests can find each element.
@@ -39,8 +40,9 @@ pub const POLYGON: [(f64, f64); 7] = [
     (9.0, 1.0),
 ];
 
-/// Number of parameter values at which each curve is sampled (uniform in `[0, 1]`).
-pub const SAMPLES: usize = 400;
+/// Hausdorff tolerance of the cubic pieces of each drawn curve, in page units (px): the
+/// coordinates are printed with 4 decimals (≤ 0.00008 more), so every path is within 0.01 px.
+pub const CUBIC_TOL: f64 = 0.005;
 
 /// The paper's α values of Figure 2.
 pub const FIG2_ALPHAS: [(f64, &str); 5] = [
@@ -115,13 +117,6 @@ fn polygon() -> [DVec2; 7] {
 
 fn err(e: ballcurve::Error) -> String {
     format!("figures: {e}")
-}
-
-/// `f` at `SAMPLES` uniform parameters in `[0, 1]`, both ends included.
-fn sample(f: impl Fn(f64) -> DVec2) -> Vec<DVec2> {
-    (0..SAMPLES)
-        .map(|i| f(i as f64 / (SAMPLES - 1) as f64))
-        .collect()
 }
 
 // ---------------------------------------------------------------------------------------
@@ -207,6 +202,39 @@ impl Svg {
             self.body,
             "  <path {attrs} d=\"{d}\" fill=\"none\" stroke=\"{color}\" stroke-width=\"{width}\" stroke-linejoin=\"round\" stroke-linecap=\"round\"{dash}/>"
         );
+    }
+
+    /// The curve `c` as a `<path>` of cubic Bézier pieces (`M … C …`) within [`CUBIC_TOL`]
+    /// page units: the core's `to_cubics` on the curve whose control points are the page
+    /// points of `c`'s (the same curve mapped, since the map is affine and every basis sums
+    /// to 1), with `attrs` (class, data-*).
+    fn curve(&mut self, c: &Curve<DVec2>, color: &str, width: f64, attrs: &str) -> Result<()> {
+        let pts: Vec<DVec2> = c
+            .points()
+            .iter()
+            .map(|p| {
+                let (x, y) = self.map(*p);
+                DVec2::new(x, y)
+            })
+            .collect();
+        let page = Curve::new(c.family(), &pts).map_err(err)?;
+        let mut d = String::new();
+        page.to_cubics(CUBIC_TOL, |[a, b, e, f]| {
+            if d.is_empty() {
+                let _ = write!(d, "M{:.4},{:.4}", a.x, a.y);
+            }
+            let _ = write!(
+                d,
+                " C{:.4},{:.4} {:.4},{:.4} {:.4},{:.4}",
+                b.x, b.y, e.x, e.y, f.x, f.y
+            );
+        })
+        .map_err(err)?;
+        let _ = writeln!(
+            self.body,
+            "  <path {attrs} d=\"{d}\" fill=\"none\" stroke=\"{color}\" stroke-width=\"{width}\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>"
+        );
+        Ok(())
     }
 
     fn dot(&mut self, p: DVec2, r: f64, fill: &str, stroke: &str) {
@@ -413,7 +441,6 @@ fn fig1() -> Result<String> {
     let c = AlphaCurve::new(p, alpha).map_err(err)?;
     let v = c.to_bezier();
     let g = alpha_geometry(&p, alpha);
-    let curve = sample(|t| c.eval(t));
     let mut extent: Vec<DVec2> = p.to_vec();
     extent.extend_from_slice(&v);
     let mut svg = Svg::new(&extent);
@@ -431,7 +458,12 @@ fn fig1() -> Result<String> {
 
     control_polygon(&mut svg, &p, "P", Some(&v));
     bezier_polygon(&mut svg, &v, &p);
-    svg.path(&curve, CURVE, 2.6, None, "class=\"curve\" data-param=\"0\"");
+    svg.curve(
+        &c.to_curve(),
+        CURVE,
+        2.6,
+        "class=\"curve\" data-param=\"0\"",
+    )?;
 
     // V1, V5 (eq. 7b, 7f) and V3 from the construction, ringed to show they coincide with V.
     for q in [g.v1, g.v3, g.v5] {
@@ -516,17 +548,15 @@ fn curve_family(f: &FamilyFigure, title: &str, caption: &str) -> Result<String> 
     for (k, (param, text)) in f.params.iter().enumerate() {
         let c = Curve::new((f.family)(*param), &p).map_err(err)?;
         let color = PALETTE[k % PALETTE.len()];
-        let pts = sample(|t| c.eval(t));
-        svg.path(
-            &pts,
+        svg.curve(
+            &c,
             color,
             2.2,
-            None,
             &format!(
                 "class=\"curve\" data-param=\"{param}\" data-label=\"{}\"",
                 k + 1
             ),
-        );
+        )?;
         let name = match f.classic.iter().find(|(i, _)| *i == k) {
             Some((_, name)) => format!(" ({name})"),
             None => String::new(),
@@ -565,17 +595,17 @@ fn drawing_method(
     p: [DVec2; 7],
     v: [DVec2; 7],
     levels: Vec<Vec<DVec2>>,
-    curve: Vec<DVec2>,
+    curve: &Curve<DVec2>,
     name: &str,
     point_name: &str,
     curve_text: String,
-) -> Svg {
+) -> Result<Svg> {
     let mut extent = p.to_vec();
     extent.extend_from_slice(&v);
     let mut svg = Svg::new(&extent);
     control_polygon(&mut svg, &p, name, Some(&v));
     bezier_polygon(&mut svg, &v, &p);
-    svg.path(&curve, CURVE, 2.4, None, "class=\"curve\"");
+    svg.curve(curve, CURVE, 2.4, "class=\"curve\"")?;
     triangle(&mut svg, &levels);
     let point = levels.last().and_then(|l| l.first()).copied();
     if let Some(pt) = point {
@@ -592,7 +622,7 @@ fn drawing_method(
         );
     }
     svg.legend(curve_text, CURVE, "");
-    svg
+    Ok(svg)
 }
 
 fn fig3() -> Result<String> {
@@ -604,11 +634,11 @@ fn fig3() -> Result<String> {
         p,
         c.to_bezier(),
         levels,
-        sample(|t| c.eval(t)),
+        &c.to_curve(),
         "P",
         "p(1/2)",
         "α-B curve, α = 1 (sextic Said-Ball); the last level is the point p(1/2)".into(),
-    );
+    )?;
     Ok(svg.finish(
         "Figure 3. Geometric drawing of the α-B curve (α = 1, t = 1/2)",
         "Tu & Yan 2022, Figure 3: compute V = P·M(1), then six levels of de Casteljau at t = 1/2.",
@@ -621,7 +651,6 @@ fn fig4() -> Result<String> {
     let c = BetaCurve::new(q, beta).map_err(err)?;
     let v = c.to_bezier();
     let g = beta_geometry(&q, beta);
-    let curve = sample(|t| c.eval(t));
     let mut extent = q.to_vec();
     extent.extend_from_slice(&v);
     let mut svg = Svg::new(&extent);
@@ -633,7 +662,12 @@ fn fig4() -> Result<String> {
 
     control_polygon(&mut svg, &q, "Q", Some(&v));
     bezier_polygon(&mut svg, &v, &q);
-    svg.path(&curve, CURVE, 2.6, None, "class=\"curve\" data-param=\"0\"");
+    svg.curve(
+        &c.to_curve(),
+        CURVE,
+        2.6,
+        "class=\"curve\" data-param=\"0\"",
+    )?;
     for pt in [g.v1, g.v2, g.v4, g.v5] {
         svg.dot(pt, 7.0, "none", CONSTRUCT);
     }
@@ -703,11 +737,11 @@ fn fig6() -> Result<String> {
         q,
         c.to_bezier(),
         levels,
-        sample(|t| c.eval(t)),
+        &c.to_curve(),
         "Q",
         "q(1/2)",
         "β-B curve, β = 0 (sextic Said-Ball); the last level is the point q(1/2)".into(),
-    );
+    )?;
     Ok(svg.finish(
         "Figure 6. Geometric drawing of the β-B curve (β = 0, t = 1/2)",
         "Tu & Yan 2022, Figure 6: compute V = Q·N(0), then six levels of de Casteljau at t = 1/2.",
@@ -848,15 +882,75 @@ mod tests {
         Some(&element[start..start + len])
     }
 
-    /// The vertices of a path `d` made of `M x,y L x,y …`.
+    /// The points of a path `d` made of `M x,y L x,y …` or `M x,y C x,y x,y x,y …`, in
+    /// order (the first is the start, the last the end).
     fn path_points(d: &str) -> Vec<(f64, f64)> {
-        d.split(['M', 'L'])
+        d.split(['M', 'L', 'C', ' '])
             .filter(|s| !s.trim().is_empty())
             .map(|s| {
                 let (x, y) = s.trim().split_once(',').unwrap();
                 (x.parse().unwrap(), y.parse().unwrap())
             })
             .collect()
+    }
+
+    /// The cubic pieces of a `M x,y C x,y x,y x,y …` path.
+    fn cubic_pieces(d: &str) -> Vec<[(f64, f64); 4]> {
+        assert!(
+            d.starts_with('M') && d.contains(" C"),
+            "not a cubic path: {d}"
+        );
+        let pts = path_points(d);
+        assert_eq!((pts.len() - 1) % 3, 0, "{d}");
+        (0..(pts.len() - 1) / 3)
+            .map(|k| [pts[3 * k], pts[3 * k + 1], pts[3 * k + 2], pts[3 * k + 3]])
+            .collect()
+    }
+
+    /// `m + 1` points of each cubic piece (Bernstein form), in order.
+    fn sample_pieces(pieces: &[[(f64, f64); 4]], m: usize) -> Vec<(f64, f64)> {
+        let mut out = Vec::new();
+        for p in pieces {
+            for j in 0..=m {
+                let u = j as f64 / m as f64;
+                let s = 1.0 - u;
+                let w = [s * s * s, 3.0 * s * s * u, 3.0 * s * u * u, u * u * u];
+                let x = (0..4).map(|i| w[i] * p[i].0).sum();
+                let y = (0..4).map(|i| w[i] * p[i].1).sum();
+                out.push((x, y));
+            }
+        }
+        out
+    }
+
+    /// Distance from `q` to the segment `a`–`b`.
+    fn seg_dist(q: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let l2 = dx * dx + dy * dy;
+        let u = if l2 > 0.0 {
+            (((q.0 - a.0) * dx + (q.1 - a.1) * dy) / l2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        dist(q, (a.0 + u * dx, a.1 + u * dy))
+    }
+
+    /// The largest distance from a point of `from` to the polyline `to`, both running the
+    /// same way along one curve: each point is searched in a window around the previous
+    /// point's nearest segment.
+    fn one_sided(from: &[(f64, f64)], to: &[(f64, f64)]) -> f64 {
+        let (mut cursor, mut worst) = (0_usize, 0.0_f64);
+        for q in from {
+            let lo = cursor.saturating_sub(300);
+            let hi = (cursor + 300).min(to.len() - 1);
+            let (k, d) = (lo..hi).map(|k| (k, seg_dist(*q, to[k], to[k + 1]))).fold(
+                (cursor, f64::INFINITY),
+                |b, c| if c.1 < b.1 { c } else { b },
+            );
+            cursor = k;
+            worst = worst.max(d);
+        }
+        worst
     }
 
     fn dist(a: (f64, f64), b: (f64, f64)) -> f64 {
@@ -893,7 +987,7 @@ mod tests {
             let curves = elements(&svg, "path", "class=\"curve\"");
             assert!(!curves.is_empty(), "{name}");
             for c in curves {
-                assert_eq!(path_points(attr(c, "d").unwrap()).len(), SAMPLES, "{name}");
+                assert!(!cubic_pieces(attr(c, "d").unwrap()).is_empty(), "{name}");
             }
             assert!(svg.contains("class=\"legend\""), "{name}");
         }
@@ -923,15 +1017,15 @@ mod tests {
                 c[0],
                 polygon[0]
             );
-            assert!(dist(c[SAMPLES - 1], polygon[6]) < 0.011);
+            assert!(dist(c[c.len() - 1], polygon[6]) < 0.011);
         }
+        let sampled: Vec<Vec<(f64, f64)>> = elements(svg, "path", "class=\"curve\"")
+            .into_iter()
+            .map(|c| sample_pieces(&cubic_pieces(attr(c, "d").unwrap()), 16))
+            .collect();
         for i in 0..5 {
             for j in i + 1..5 {
-                let gap = curves[i]
-                    .iter()
-                    .zip(&curves[j])
-                    .map(|(a, b)| dist(*a, *b))
-                    .fold(0.0, f64::max);
+                let gap = one_sided(&sampled[i], &sampled[j]);
                 assert!(gap > 5.0, "curves {i} and {j} are only {gap} apart");
             }
         }
@@ -944,6 +1038,38 @@ mod tests {
             "α = 1 (sextic Said-Ball)",
         ] {
             assert!(svg.contains(text), "{text}");
+        }
+    }
+
+    /// Every curve of Figures 2 and 5 is within 0.01 px of the exact curve, both ways: the
+    /// path's points (256 per cubic piece) against a 20 001-point polyline of the curve in
+    /// page coordinates (`eval`; its chords are within 1e-4 px of the curve), and back.
+    #[test]
+    fn curve_paths_are_within_a_hundredth_of_a_pixel() {
+        let figs = all().unwrap();
+        let p = polygon();
+        let page = Svg::new(&p);
+        let cases: [(usize, fn(f64) -> Family, &[(f64, &str)]); 2] = [
+            (1, Family::Alpha, &FIG2_ALPHAS),
+            (4, Family::Beta, &FIG5_BETAS),
+        ];
+        for (fig, family, params) in cases {
+            let paths = elements(&figs[fig].1, "path", "class=\"curve\"");
+            assert_eq!(paths.len(), params.len());
+            for ((param, _), path) in params.iter().zip(paths) {
+                let c = Curve::new(family(*param), &p).unwrap();
+                let exact: Vec<(f64, f64)> = (0..=20_000)
+                    .map(|i| page.map(c.eval(i as f64 / 20_000.0)))
+                    .collect();
+                let drawn = sample_pieces(&cubic_pieces(attr(path, "d").unwrap()), 256);
+                let there = one_sided(&drawn, &exact);
+                let back = one_sided(&exact, &drawn);
+                assert!(
+                    there <= 0.01 && back <= 0.01,
+                    "fig{} {param}: {there} px path → curve, {back} px curve → path",
+                    fig + 1
+                );
+            }
         }
     }
 
