@@ -33,3 +33,17 @@ impl Float for f64 {
         libm::ceil(self)
     }
 }
+
+/// `x` clamped to `[lo, hi]` (NaN stays NaN), without `f64::clamp`'s check of `lo ≤ hi`: that
+/// check's panic message formats floats, which links some 20 KiB of Rust float formatting
+/// into the `.wasm` (the package formats numbers in JavaScript; `wasm/src/error.rs`).
+#[inline]
+pub(crate) fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
+    if x < lo {
+        lo
+    } else if x > hi {
+        hi
+    } else {
+        x
+    }
+}

@@ -259,7 +259,7 @@ fn newton_step<P: Point>(c: &Curve<P>, hodo: &Curve<P>, t: f64, d: P) -> f64 {
     if den.is_nan() || den <= 0.0 {
         return t;
     }
-    let u = (t - dot(r, d1) / den).clamp(0.0, 1.0);
+    let u = crate::float::clamp(t - dot(r, d1) / den, 0.0, 1.0);
     if norm(c.eval(s(u)) - d) < norm(r) {
         u
     } else {

@@ -269,7 +269,7 @@ fn assess<V: Vector>(
         }
         if 0.5 * h * quadrature::error_bound(big_m, rho2, rho2m) <= budget {
             let len = gauss(&d[..=k], h, RULES[idx], 1.0);
-            return Some((Method::Gauss(idx), len.clamp(lo, hi)));
+            return Some((Method::Gauss(idx), crate::float::clamp(len, lo, hi)));
         }
     }
     None
@@ -338,7 +338,7 @@ impl<V: Vector> Piece<'_, V> {
         let h = self.t1 - self.t0;
         let (mut a, mut b) = (0.0f64, 1.0f64);
         let mut u = if self.length > 0.0 {
-            (r / self.length).clamp(0.0, 1.0)
+            crate::float::clamp(r / self.length, 0.0, 1.0)
         } else {
             0.0
         };

@@ -41,10 +41,12 @@ pub(crate) fn coord_extrema<V: Vector, const M: usize>(
     f: impl FnMut(f64),
 ) {
     // Small arrays for low degrees (the hodograph has n coefficients).
-    if b.degree() <= 8 {
+    if !super::roots::COMPACT && b.degree() <= 8 {
         coord_extrema_in::<V, M, 8>(b, k, wanted, f)
-    } else {
+    } else if !super::roots::COMPACT {
         coord_extrema_in::<V, M, 25>(b, k, wanted, f)
+    } else {
+        coord_extrema_in::<V, M, { super::roots::MAX_COEFFS }>(b, k, wanted, f)
     }
 }
 
@@ -140,7 +142,7 @@ impl<P: GeoPoint> Curve<P> {
                 out.push(t);
             });
         }
-        out.as_mut_slice().sort_unstable_by(f64::total_cmp);
+        out.sort_by(|x, y| x.total_cmp(y).is_lt());
         let mut last = f64::NEG_INFINITY;
         out.retain(|&t| {
             let keep = t - last > SAME_ROOT;

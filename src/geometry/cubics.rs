@@ -106,7 +106,11 @@ fn pieces<V: Vector>(
         emit(c);
         return;
     }
-    let k = Float::ceil(1.1 * Float::sqrt(Float::sqrt(e / tol))).clamp(2.0, 8.0) as usize;
+    let k = crate::float::clamp(
+        Float::ceil(1.1 * Float::sqrt(Float::sqrt(e / tol))),
+        2.0,
+        8.0,
+    ) as usize;
     let mut rem = *w;
     let mut left = *w;
     for i in 0..k - 1 {

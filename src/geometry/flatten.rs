@@ -206,7 +206,7 @@ impl Density {
         }
         let i = self.cursor;
         let frac = if self.inv[i] > 0.0 {
-            ((target - self.cum[i]) * self.inv[i]).clamp(0.0, 1.0)
+            crate::float::clamp((target - self.cum[i]) * self.inv[i], 0.0, 1.0)
         } else {
             1.0
         };
@@ -290,7 +290,7 @@ pub(crate) fn flatten_bez<V: Vector>(b: &Bez<V>, tol: f64, margin: f64, mut emit
             // largest float): either way the segment is taken, so the loop always ends.
             match dev {
                 Some(dev) if dev.is_finite() && h >= 1e-12 => {
-                    let shrink = (0.95 * Float::sqrt(tol_eff / dev)).clamp(0.1, 0.95);
+                    let shrink = crate::float::clamp(0.95 * Float::sqrt(tol_eff / dev), 0.1, 0.95);
                     next = cur + h * shrink;
                 }
                 _ => {

@@ -44,10 +44,13 @@ pub(crate) fn curvature_numerator<const N: usize>(b: &Bez<DVec2>) -> Option<Bern
 /// The inflections of `b` in `(0, 1)`, ascending ([`Curve::inflections`]).
 pub(crate) fn inflections_bez(b: &Bez<DVec2>) -> FixedVec<f64, INFLECTION_CAPACITY> {
     // 2n − 2 coefficients: small arrays for low degrees.
-    match b.degree() {
-        0..=5 => inflections_in::<8>(b),
-        6..=13 => inflections_in::<24>(b),
-        _ => inflections_in::<{ super::roots::MAX_COEFFS }>(b),
+    let n = b.degree();
+    if !super::roots::COMPACT && n <= 5 {
+        inflections_in::<8>(b)
+    } else if !super::roots::COMPACT && n <= 13 {
+        inflections_in::<24>(b)
+    } else {
+        inflections_in::<{ super::roots::MAX_COEFFS }>(b)
     }
 }
 

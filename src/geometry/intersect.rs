@@ -6,7 +6,7 @@ use glam::DVec2;
 use super::bbox::coord_extrema;
 use super::bezier::Bez;
 use super::nearest::nearest_bez;
-use super::roots::{for_each_root, Bernstein, U};
+use super::roots::{for_each_root, Bernstein, COMPACT, MAX_COEFFS, U};
 use super::{check_point, check_tol, FixedVec, Planar};
 use crate::curve::Curve;
 use crate::error::Error;
@@ -67,6 +67,11 @@ fn line_distance<const N: usize>(b: &Bez<DVec2>, a: DVec2, d: DVec2) -> Bernstei
 type Hit = (f64, f64, f64);
 
 /// The split parameters of `b` into x- and y-monotone pieces: `0`, the extrema, `1`.
+/// The order of solution pairs: by `t`, then `u`.
+fn by_t_then_u(x: &(f64, f64), y: &(f64, f64)) -> bool {
+    x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)).is_lt()
+}
+
 fn monotone_cuts<const N: usize>(b: &Bez<DVec2, N>) -> FixedVec<f64, 50> {
     let mut cuts: FixedVec<f64, 50> = FixedVec::new();
     cuts.push(0.0);
@@ -76,7 +81,7 @@ fn monotone_cuts<const N: usize>(b: &Bez<DVec2, N>) -> FixedVec<f64, 50> {
         });
     }
     cuts.push(1.0);
-    cuts.as_mut_slice().sort_unstable_by(f64::total_cmp);
+    cuts.sort_by(|x, y| x.total_cmp(y).is_lt());
     let mut last = f64::NEG_INFINITY;
     cuts.retain(|&t| {
         let keep = t - last > 1e-12 || t == 1.0 && last < 1.0;
@@ -366,9 +371,7 @@ impl<'a, const N: usize> Search<'a, N> {
 
     /// The solutions, sorted by `t`, then `u`.
     fn sorted(mut self) -> FixedVec<(f64, f64), INTERSECTION_CAPACITY> {
-        self.out
-            .as_mut_slice()
-            .sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)));
+        self.out.sort_by(by_t_then_u);
         self.out
     }
 }
@@ -380,7 +383,7 @@ pub(crate) fn intersect_bez(
     tol: f64,
 ) -> FixedVec<(f64, f64), INTERSECTION_CAPACITY> {
     // Small polygons for low degrees.
-    if a.degree().max(b.degree()) <= 7 {
+    if !COMPACT && a.degree().max(b.degree()) <= 7 {
         intersect_in::<8>(&a.resized(), &b.resized(), tol)
     } else {
         intersect_in(a, b, tol)
@@ -407,7 +410,7 @@ pub(crate) fn self_intersections_bez(
     a: &Bez<DVec2>,
     tol: f64,
 ) -> FixedVec<(f64, f64), SELF_INTERSECTION_CAPACITY> {
-    if a.degree() <= 7 {
+    if !COMPACT && a.degree() <= 7 {
         self_intersections_in::<8>(&a.resized(), tol)
     } else {
         self_intersections_in(a, tol)
@@ -442,8 +445,7 @@ fn self_intersections_in<const N: usize>(
             out.push((t, u));
         }
     }
-    out.as_mut_slice()
-        .sort_unstable_by(|x: &(f64, f64), y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)));
+    out.sort_by(by_t_then_u);
     out
 }
 
@@ -490,10 +492,12 @@ impl<P: Planar> Curve<P> {
         let mut push = |t| {
             out.push(t);
         };
-        let found = if bez.degree() <= 7 {
+        let found = if !COMPACT && bez.degree() <= 7 {
             for_each_root(&line_distance::<8>(&bez, a, d), &mut push)
-        } else {
+        } else if !COMPACT {
             for_each_root(&line_distance::<25>(&bez, a, d), &mut push)
+        } else {
+            for_each_root(&line_distance::<MAX_COEFFS>(&bez, a, d), &mut push)
         };
         if !found {
             out.push(0.0);

@@ -128,10 +128,13 @@ fn box_distance<V: Vector>(b: &Bez<V>, q: V) -> f64 {
 /// `tol > 0` of the true minimum ([`Curve::nearest`]).
 pub(crate) fn nearest_bez<V: Vector>(b: &Bez<V>, q: V, tol: f64) -> (f64, f64) {
     // D has 2n + 1 coefficients: small arrays for low degrees.
-    match b.degree() {
-        0..=3 => nearest_in::<V, 8>(b, q, tol),
-        4..=7 => nearest_in::<V, 16>(b, q, tol),
-        _ => nearest_in::<V, { super::roots::MAX_COEFFS }>(b, q, tol),
+    let n = b.degree();
+    if !super::roots::COMPACT && n <= 3 {
+        nearest_in::<V, 8>(b, q, tol)
+    } else if !super::roots::COMPACT && n <= 7 {
+        nearest_in::<V, 16>(b, q, tol)
+    } else {
+        nearest_in::<V, { super::roots::MAX_COEFFS }>(b, q, tol)
     }
 }
 

@@ -45,6 +45,13 @@ use super::fixed::FixedVec;
 /// Largest number of coefficients (degree `≤ 48`: `|p(t) − q|²` of a degree-24 curve).
 pub(crate) const MAX_COEFFS: usize = 49;
 
+/// With the `compact` feature, every operation uses one capacity ([`MAX_COEFFS`]
+/// coefficients, 25 control points) whatever the degree, instead of small arrays for low
+/// degrees: one compiled copy of each routine (the `.wasm` of the npm package), at some speed
+/// for low degrees. The dispatches test this constant, so the unused capacities are never
+/// instantiated.
+pub(crate) const COMPACT: bool = cfg!(feature = "compact");
+
 /// Unit roundoff `2⁻⁵³`.
 pub(crate) const U: f64 = f64::EPSILON * 0.5;
 
@@ -501,10 +508,13 @@ pub(crate) struct RootSet {
 }
 
 /// The collector of [`roots`]: isolated roots and merged clusters, in ascending order.
-struct Collector<'a, F, W, const N: usize> {
-    out: F,
+///
+/// Not generic over the callbacks (`dyn`: one root per call, nothing to inline), so that the
+/// subdivision is compiled once per capacity `N`, not once per call site.
+struct Collector<'a, const N: usize> {
+    out: &'a mut dyn FnMut(f64),
     /// Whether a simple root where `p` falls (`true`: from `+` to `−`) or rises is wanted.
-    want: W,
+    want: &'a dyn Fn(bool) -> bool,
     /// The last parameter passed to `out`.
     last: f64,
     /// The whole polynomial on `[0, 1]`.
@@ -514,7 +524,7 @@ struct Collector<'a, F, W, const N: usize> {
     visits: usize,
 }
 
-impl<F: FnMut(f64), W: Fn(bool) -> bool, const N: usize> Collector<'_, F, W, N> {
+impl<const N: usize> Collector<'_, N> {
     fn push(&mut self, t: f64) {
         if self.last != t {
             self.last = t;
@@ -657,11 +667,21 @@ pub(crate) fn for_each_root_where<const N: usize>(
     want: impl Fn(bool) -> bool,
     mut f: impl FnMut(f64),
 ) -> bool {
+    collect(p, &want, &mut f)
+}
+
+/// [`for_each_root_where`] with the callbacks behind `dyn` (compiled once per capacity).
+#[inline(never)]
+fn collect<const N: usize>(
+    p: &Bernstein<N>,
+    want: &dyn Fn(bool) -> bool,
+    f: &mut dyn FnMut(f64),
+) -> bool {
     if p.classify() == Class::Flat {
         return false;
     }
     if p.k <= 2 && p.coeffs().iter().all(|x| x.abs() > p.err) {
-        if let Some(done) = low_degree(p, &want, &mut f) {
+        if let Some(done) = low_degree(p, want, f) {
             return done;
         }
     }
@@ -683,8 +703,8 @@ pub(crate) fn for_each_root_where<const N: usize>(
 /// discriminant is within `10⁻⁸` of its scale (two roots too close for the formula).
 fn low_degree<const N: usize>(
     p: &Bernstein<N>,
-    want: impl Fn(bool) -> bool,
-    f: &mut impl FnMut(f64),
+    want: &dyn Fn(bool) -> bool,
+    f: &mut dyn FnMut(f64),
 ) -> Option<bool> {
     let c = p.coeffs();
     if p.k == 0 {

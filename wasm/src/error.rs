@@ -48,6 +48,14 @@ pub enum Error {
     },
     /// A shape parameter given to, or asked of, a classic family.
     NoParameter(&'static str),
+    /// A 2D-only operation on a 3D curve (`this` or the argument named).
+    NotPlanar(&'static str),
+    /// An argument that is not a curve of this package.
+    CurveType(&'static str),
+    /// A curve argument that has been freed.
+    Freed(&'static str),
+    /// An optional numeric argument (a tolerance) that is neither omitted nor a number.
+    NumberType(&'static str),
     /// An output array of this many numbers could not be allocated.
     OutOfMemory(usize),
     /// A `fromJSON` argument of the wrong shape.
@@ -201,6 +209,16 @@ impl fmt::Display for Error {
                 "family \"{family}\" has no shape parameter; only \"alpha\" and \"beta\" have one"
             ),
             Error::Json(e) => e.fmt(f),
+            Error::NotPlanar(name) => {
+                write!(f, "{name} is a 3D curve; allowed: a 2D curve (dim = 2)")
+            }
+            Error::CurveType(name) => {
+                write!(f, "{name} must be an AlphaCurve, BetaCurve or Curve")
+            }
+            Error::Freed(name) => write!(f, "{name} has been freed (free() was called)"),
+            Error::NumberType(name) => {
+                write!(f, "{name} must be a number (or omitted for the default)")
+            }
             Error::OutOfMemory(len) => {
                 write!(f, "cannot allocate an output array of {len} numbers")
             }
@@ -295,7 +313,11 @@ impl Error {
             | Error::MissingParameter { .. }
             | Error::NoParameter(_)
             // an argument of the wrong kind (a classic family where α or β is needed)
-            | Error::Core(ballcurve::Error::Unsupported { .. }) => Kind::Type,
+            | Error::Core(ballcurve::Error::Unsupported { .. })
+            | Error::NotPlanar(_)
+            | Error::CurveType(_)
+            | Error::Freed(_)
+            | Error::NumberType(_) => Kind::Type,
             Error::Json(JsonError::Family { .. } | JsonError::PointLength { .. }) => Kind::Range,
             Error::Json(_) => Kind::Type,
             _ => Kind::Range,

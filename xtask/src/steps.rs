@@ -30,8 +30,10 @@ pub const WASM_BINDGEN_VERSION: &str = "0.2.130";
 /// Rust targets the checks build for.
 pub const RUST_TARGETS: [&str; 2] = ["wasm32-unknown-unknown", "x86_64-unknown-none"];
 /// Directories with a `package.json` whose npm dependencies, `build` and `test` scripts are
-/// installed and run (in this order) when the `package.json` exists.
-pub const NPM_DIRS: [&str; 2] = ["wasm", "demo"];
+/// installed and run (in this order) when the `package.json` exists. `bench`'s test is the
+/// geometry comparison's quick set against the built `wasm/pkg` (every result of ours within
+/// its tolerance of the 40-digit reference; timings printed, not judged).
+pub const NPM_DIRS: [&str; 3] = ["wasm", "demo", "bench"];
 /// The consumer apps of the npm package (its own `package.json` and lockfile): installed with
 /// the other npm directories, tested after the package is built.
 pub const CONSUMER_DIR: &str = "wasm/consumer";
@@ -75,10 +77,14 @@ pub fn all() -> Vec<Step> {
         // The feature-gated integrations (issue 14): tests/approx.rs, tests/serde.rs (their
         // `required-features` leave them out of the plain `test`) and the modules' doc tests.
         Step::check("test:features", |ctx| {
-            let features = "-p ballcurve --features approx,serde,kurbo";
+            // `compact` too (the npm package's geometry: one array capacity for every degree),
+            // with the exact root-finder references of geometry_roots.
+            let features = "-p ballcurve --features approx,serde,kurbo,compact";
             cargo(
                 ctx,
-                &format!("test {features} --test approx --test serde --test kurbo"),
+                &format!(
+                    "test {features} --test approx --test serde --test kurbo --test geometry_roots"
+                ),
             )?;
             cargo(
                 ctx,
