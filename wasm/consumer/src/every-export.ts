@@ -20,6 +20,7 @@ import init, {
   type AdmissibleInterval,
   type AlphaGeometry,
   type BetaGeometry,
+  type CurveJSON,
   type Family,
   type InitInput,
   type InitOutput,
@@ -62,6 +63,13 @@ export async function everything(bytes: SyncInitInput, url: InitInput): Promise<
     sum += point[0] + tangent[1] + many.length + derivs.length + bezier.length + triangle.length;
     sum += curve.degree + curve.dim + curve.points.length + samples.points[0] + samples.dim;
   }
+  const json: CurveJSON = a.toJSON();
+  const copies: [AlphaCurve, BetaCurve, Curve] = [
+    AlphaCurve.fromJSON(json),
+    BetaCurve.fromJSON(JSON.stringify(b)),
+    Curve.fromJSON(c.toJSON()),
+  ];
+  sum += json.points.length + copies[0].degree + copies[1].degree + copies[2].degree;
   const [left, right]: [AlphaCurve, AlphaCurve] = a.split(0.5);
   const halves: [BetaCurve, BetaCurve] = b.split(0.25);
   const pieces: [Curve, Curve] = c.split(0.75);
