@@ -190,11 +190,7 @@ impl Shape {
 
     /// The arc length over `[t0, t1]` (`None`: `[0, 1]`) within `tol`.
     #[inline(never)]
-    pub(crate) fn length(
-        &self,
-        range: Option<(f64, f64)>,
-        tol: JsValue,
-    ) -> Result<f64, Error> {
+    pub(crate) fn length(&self, range: Option<(f64, f64)>, tol: JsValue) -> Result<f64, Error> {
         let tol = tol_arg(tol)?;
         Ok(match range {
             None => self.curve().arc_length(tol)?,
@@ -262,11 +258,7 @@ impl Shape {
 
     /// `[t0, u0, t1, u1, …]` with `this(t) = other(u)` (2D); `other` any curve of this package.
     #[inline(never)]
-    pub(crate) fn intersect(
-        &self,
-        other: &JsValue,
-        tol: JsValue,
-    ) -> Result<Float64Array, Error> {
+    pub(crate) fn intersect(&self, other: &JsValue, tol: JsValue) -> Result<Float64Array, Error> {
         let c = self.planar("this")?;
         let o = planar_of(other)?;
         Ok(pairs_flat(&c.intersect(&o, tol_arg(tol)?)?))

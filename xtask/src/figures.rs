@@ -1049,7 +1049,8 @@ mod tests {
         let figs = all().unwrap();
         let p = polygon();
         let page = Svg::new(&p);
-        let cases: [(usize, fn(f64) -> Family, &[(f64, &str)]); 2] = [
+        type Case<'a> = (usize, fn(f64) -> Family, &'a [(f64, &'a str)]);
+        let cases: [Case; 2] = [
             (1, Family::Alpha, &FIG2_ALPHAS),
             (4, Family::Beta, &FIG5_BETAS),
         ];
