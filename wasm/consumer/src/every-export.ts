@@ -20,10 +20,12 @@ import init, {
   type AdmissibleInterval,
   type AlphaGeometry,
   type BetaGeometry,
+  type BoundingBox,
   type CurveJSON,
   type Family,
   type InitInput,
   type InitOutput,
+  type Projection,
   type SyncInitInput,
 } from 'ballcurve';
 
@@ -62,6 +64,30 @@ export async function everything(bytes: SyncInitInput, url: InitInput): Promise<
     const triangle: Float64Array = curve.construction(0.5);
     sum += point[0] + tangent[1] + many.length + derivs.length + bezier.length + triangle.length;
     sum += curve.degree + curve.dim + curve.points.length + samples.points[0] + samples.dim;
+  }
+  // The geometry toolkit, with its declared result types.
+  for (const curve of [a, b, c, d]) {
+    const box: BoundingBox = curve.bbox();
+    const near: Projection = curve.project([1, 1], 1e-9);
+    const crossings: Float64Array = curve.intersectLine([0, 1], new Float64Array([6, 1]));
+    const hits: Float64Array = curve.intersect(a);
+    const lists: Float64Array[] = [
+      curve.extrema(),
+      curve.inflections(),
+      curve.selfIntersections(),
+      curve.flatten(1e-3),
+      curve.toCubics(1e-3),
+    ];
+    const measures: number[] = [
+      curve.length(),
+      curve.lengthRange(0.25, 0.75, 1e-6),
+      curve.tAtLength(1),
+      curve.area(),
+      curve.curvature(0.5),
+    ];
+    const path: string = curve.toSVGPath(1e-3, 3) + curve.toSVGPath(1e-3);
+    sum += box.min[0] + box.max[1] + near.t + near.distance + near.point[0] + crossings.length;
+    sum += hits.length + lists.length + measures.length + path.length;
   }
   const json: CurveJSON = a.toJSON();
   const copies: [AlphaCurve, BetaCurve, Curve] = [
