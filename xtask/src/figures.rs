@@ -411,6 +411,20 @@ fn bezier_polygon(svg: &mut Svg, v: &[DVec2], p: &[DVec2]) {
     }
 }
 
+/// The control polygon `pts` (named `name`), the Bézier polygon `v` and the curve `c` over
+/// them: the common layers of the construction figures (1 and 4).
+fn polygons_and_curve(
+    svg: &mut Svg,
+    pts: &[DVec2],
+    name: &str,
+    v: &[DVec2],
+    c: &Curve<DVec2>,
+) -> Result<()> {
+    control_polygon(svg, pts, name, Some(v));
+    bezier_polygon(svg, v, pts);
+    svg.curve(c, CURVE, 2.6, "class=\"curve\" data-param=\"0\"")
+}
+
 /// The parallelogram on `o` with edges along `da` and `db` whose far corner is `corner`
 /// (the paper's reading of eq. 8, 16, 17): the edges are the components of `corner − o`
 /// along `da` and `db`, so the drawing uses the library's `V` point and no retyped weights.
@@ -456,14 +470,7 @@ fn fig1() -> Result<String> {
         svg.label(q, &[("Q", sub), ("′", "")], 18.0, 16.0, CONSTRUCT);
     }
 
-    control_polygon(&mut svg, &p, "P", Some(&v));
-    bezier_polygon(&mut svg, &v, &p);
-    svg.curve(
-        &c.to_curve(),
-        CURVE,
-        2.6,
-        "class=\"curve\" data-param=\"0\"",
-    )?;
+    polygons_and_curve(&mut svg, &p, "P", &v, &c.to_curve())?;
 
     // V1, V5 (eq. 7b, 7f) and V3 from the construction, ringed to show they coincide with V.
     for q in [g.v1, g.v3, g.v5] {
@@ -660,14 +667,7 @@ fn fig4() -> Result<String> {
     parallelogram(&mut svg, q[1], q[0] - q[1], q[2] - q[1], g.v2);
     parallelogram(&mut svg, q[5], q[4] - q[5], q[6] - q[5], g.v4);
 
-    control_polygon(&mut svg, &q, "Q", Some(&v));
-    bezier_polygon(&mut svg, &v, &q);
-    svg.curve(
-        &c.to_curve(),
-        CURVE,
-        2.6,
-        "class=\"curve\" data-param=\"0\"",
-    )?;
+    polygons_and_curve(&mut svg, &q, "Q", &v, &c.to_curve())?;
     for pt in [g.v1, g.v2, g.v4, g.v5] {
         svg.dot(pt, 7.0, "none", CONSTRUCT);
     }
