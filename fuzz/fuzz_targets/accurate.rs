@@ -54,10 +54,20 @@ fn run<P: Point<Scalar = f64>>(inp: &mut Input) {
             }
         }
     }
-    // The curve methods: the same values as the free functions.
+    // The curve methods (compensated Volk–Schumaker on the cached double-double Bézier
+    // polygon, another scheme than the free `eval`): a certified bound of their own, so both
+    // results lie within the sum of their bounds of the same exact value.
     if let Ok(c) = Curve::new(family, &pts) {
         let r = c.eval_accurate_certified(t);
-        assert_eq!(format!("{r:?}"), format!("{:?}", results[0].1.as_ref().ok().copied().unwrap_or(r)));
+        if let (true, Ok(a)) = (ok && t_in_range(t), &results[0].1) {
+            assert!(coords(r.value).all(f64::is_finite), "curve: {r:?}");
+            assert!(coords(r.bound).all(|b| b.is_finite() && b >= 0.0), "curve: {r:?}");
+            for k in 0..P::DIM {
+                let d = (a.value.coord(k) - r.value.coord(k)).abs();
+                let s = (a.bound.coord(k) + r.bound.coord(k)) * (1.0 + 1e-15);
+                assert!(d <= s, "free eval {a:?} and curve {r:?} farther apart than their bounds");
+            }
+        }
         let _ = (c.eval_accurate(t), c.deriv_accurate(t), c.eval_with_error_bound(t));
     }
 }
