@@ -14,24 +14,15 @@ use std::time::Duration;
 
 use ballcurve::glam::DVec2;
 use ballcurve::{Curve, Family};
+use ballcurve_exact::Rng;
 use criterion::{criterion_main, Criterion};
 use kurbo::{CubicBez, ParamCurveExtrema, ParamCurveNearest, Point as KPoint};
 
 const CURVES: usize = 1000;
 
-/// SplitMix64 in `[0, 1)`.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn point(&mut self) -> DVec2 {
-        DVec2::new(100.0 * self.next(), 100.0 * self.next())
-    }
+/// A random point in the 100 × 100 box.
+fn point(r: &mut Rng) -> DVec2 {
+    DVec2::new(100.0 * r.unit(), 100.0 * r.unit())
 }
 
 fn kp(p: DVec2) -> KPoint {
@@ -49,13 +40,13 @@ struct Case {
 }
 
 fn cases() -> Vec<Case> {
-    let mut r = Rng(1);
+    let mut r = Rng::new(1);
     (0..CURVES)
         .map(|i| {
-            let p: Vec<DVec2> = (0..4).map(|_| r.point()).collect();
-            let o: Vec<DVec2> = (0..4).map(|_| r.point()).collect();
-            let s: Vec<DVec2> = (0..7).map(|_| r.point()).collect();
-            let s2: Vec<DVec2> = (0..7).map(|_| r.point()).collect();
+            let p: Vec<DVec2> = (0..4).map(|_| point(&mut r)).collect();
+            let o: Vec<DVec2> = (0..4).map(|_| point(&mut r)).collect();
+            let s: Vec<DVec2> = (0..7).map(|_| point(&mut r)).collect();
+            let s2: Vec<DVec2> = (0..7).map(|_| point(&mut r)).collect();
             let fam = if i % 2 == 0 {
                 Family::Alpha(0.5)
             } else {
@@ -67,8 +58,8 @@ fn cases() -> Vec<Case> {
                 kurbo: CubicBez::new(kp(p[0]), kp(p[1]), kp(p[2]), kp(p[3])),
                 sextic: Curve::new(fam, &s).unwrap(),
                 other_sextic: Curve::new(fam, &s2).unwrap(),
-                q: r.point(),
-                line: (r.point(), r.point()),
+                q: point(&mut r),
+                line: (point(&mut r), point(&mut r)),
             }
         })
         .collect()

@@ -16,30 +16,20 @@ use std::path::Path;
 use ballcurve::glam::DVec2;
 use ballcurve::spline::Spline;
 use ballcurve::{fit, Family};
+use ballcurve_exact::Rng;
 
-/// SplitMix64, for deterministic noise.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// Approximately normal (sum of four uniforms, variance 1).
-    fn gauss(&mut self) -> f64 {
-        ((0..4).map(|_| self.next()).sum::<f64>() - 2.0) * 3f64.sqrt()
-    }
+/// Approximately normal (sum of four uniforms, variance 1), for deterministic noise.
+fn gauss(r: &mut Rng) -> f64 {
+    ((0..4).map(|_| r.unit()).sum::<f64>() - 2.0) * 3f64.sqrt()
 }
 
 /// The data sets, generated deterministically.
 fn generate() -> Vec<(&'static str, &'static str, Vec<DVec2>)> {
     use std::f64::consts::PI;
-    let mut rng = Rng(2026);
+    let mut rng = Rng::new(2026);
     let circle = (0..64)
         .map(|i| {
-            let a = 2.0 * PI * i as f64 / SAMPLES as f64;
+            let a = 2.0 * PI * i as f64 / 64.0;
             DVec2::new(a.cos(), a.sin())
         })
         .collect();
@@ -58,14 +48,17 @@ fn generate() -> Vec<(&'static str, &'static str, Vec<DVec2>)> {
         s += 0.6 + 0.4 * (7.0 * u).sin().abs();
         let x = s / 200.0;
         let y = 0.25 * (2.5 * PI * x).sin() + 0.08 * (9.0 * x + 1.0).cos();
-        stroke.push(DVec2::new(x + 1e-3 * rng.gauss(), y + 1e-3 * rng.gauss()));
+        stroke.push(DVec2::new(
+            x + 1e-3 * gauss(&mut rng),
+            y + 1e-3 * gauss(&mut rng),
+        ));
     }
     // A handwritten loop (a cursive "l"): a trochoid arc.
     let loops = (0..200)
         .map(|i| {
             let a = 3.0 * PI * i as f64 / 199.0;
             DVec2::new(0.15 * a - 0.35 * a.sin(), 0.5 - 0.5 * a.cos())
-                + DVec2::new(rng.gauss(), rng.gauss()) * 5e-4
+                + DVec2::new(gauss(&mut rng), gauss(&mut rng)) * 5e-4
         })
         .collect();
     // A noisy scan of an egg-shaped outline (an open contour), noise 0.2 % of the size.
@@ -73,7 +66,8 @@ fn generate() -> Vec<(&'static str, &'static str, Vec<DVec2>)> {
         .map(|i| {
             let a = 1.9 * PI * i as f64 / 399.0;
             let r = 1.0 + 0.15 * a.cos() + 0.05 * (3.0 * a).sin();
-            DVec2::new(r * a.cos(), 0.8 * r * a.sin()) + DVec2::new(rng.gauss(), rng.gauss()) * 4e-3
+            DVec2::new(r * a.cos(), 0.8 * r * a.sin())
+                + DVec2::new(gauss(&mut rng), gauss(&mut rng)) * 4e-3
         })
         .collect();
     vec![

@@ -19,7 +19,8 @@ pub const fn binomial(n: usize, k: usize) -> u64 {
 
 /// Rows `0..=48` of Pascal's triangle in `f64` (`BINOMIAL_F64[n][k] = C(n, k)`, 0 for
 /// `k > n`): exact, since `C(48, 24) < 2⁵³`. A table, so that hot loops (Bernstein evaluation,
-/// products, Newton) index instead of dividing.
+/// products, Newton, the compensated Horner steps of [`crate::accurate`]) index instead of
+/// dividing on their dependency chains.
 pub(crate) static BINOMIAL_F64: [[f64; 49]; 49] = binomial_table();
 
 const fn binomial_table() -> [[f64; 49]; 49] {
@@ -45,23 +46,6 @@ pub const fn gcd(mut a: u64, mut b: u64) -> u64 {
     }
     a
 }
-
-/// `C(n, k)` for `n ≤ 24` as a triangular table (row `n` starts at `n(n + 1)/2`), for the
-/// compensated Horner steps ([`crate::accurate`]), which read one entry per step instead of
-/// updating it by a division on their dependency chain.
-pub(crate) const BINOMIALS: [u32; 325] = {
-    let mut t = [0u32; 325];
-    let mut n = 0;
-    while n <= 24 {
-        let mut k = 0;
-        while k <= n {
-            t[n * (n + 1) / 2 + k] = binomial(n, k) as u32;
-            k += 1;
-        }
-        n += 1;
-    }
-    t
-};
 
 #[cfg(test)]
 mod tests {

@@ -13,9 +13,9 @@
 //! Properties (proptest): random degree `1..=24`, family and admissible parameter, points in
 //! `[−100, 100]`.
 
+use ballcurve_exact::cases::make_family;
 use ballcurve_exact::rational as common;
 
-use ballcurve::domain::{self, Interval};
 use ballcurve::glam::{DVec2, DVec3, Vec2};
 use ballcurve::{Curve, Error, Family};
 use common::{f64_to_q, q_to_f64, Fam, Kind, Poly, Q};
@@ -24,26 +24,6 @@ use num_traits::{One, Signed, Zero};
 use proptest::prelude::*;
 
 // ------------------------------------------------------------------ curve generation
-
-fn param_in(iv: Interval, u: f64) -> f64 {
-    let lo = iv.lo_f64();
-    if lo.is_finite() {
-        let a = lo + 0.03 * (1.0 - lo);
-        (a + (1.0 - a) * u).min(1.0)
-    } else {
-        -3.0 + 6.0 * u
-    }
-}
-
-fn make_family(n: usize, kind: u8, u: f64) -> Family {
-    match kind {
-        0 => Family::Bernstein,
-        1 => Family::SaidBall,
-        2 => Family::WangBall,
-        3 => Family::Alpha(param_in(domain::alpha(n), u)),
-        _ => Family::Beta(param_in(domain::beta(n), u)),
-    }
-}
 
 fn twin(f: Family) -> Fam {
     match f {

@@ -3,10 +3,10 @@
 //! (Sturm-sequence root isolation of the exact polynomials of sextic α/β curves with rational
 //! points and parameters) and proptest properties over every family and degree.
 
+use ballcurve_exact::cases::make_family;
 use ballcurve_exact::rational as common;
 mod geometry_support;
 
-use ballcurve::domain::{self, Interval};
 use ballcurve::glam::{DVec2, DVec3};
 use ballcurve::{Curve, Error, Family};
 use common::{f64_to_q, q_to_f64, Fam, Kind, Poly, Rng, Q};
@@ -234,26 +234,6 @@ fn exact_crossings_of_sextics_with_a_segment_curve() {
 // ------------------------------------------------------------------------------------------
 // Properties over every family and degree
 // ------------------------------------------------------------------------------------------
-
-fn param_in(iv: Interval, u: f64) -> f64 {
-    let lo = iv.lo_f64();
-    if lo.is_finite() {
-        let a = lo + 0.03 * (1.0 - lo);
-        (a + (1.0 - a) * u).min(1.0)
-    } else {
-        -3.0 + 6.0 * u
-    }
-}
-
-fn make_family(n: usize, kind: u8, u: f64) -> Family {
-    match kind {
-        0 => Family::Bernstein,
-        1 => Family::SaidBall,
-        2 => Family::WangBall,
-        3 => Family::Alpha(param_in(domain::alpha(n), u)),
-        _ => Family::Beta(param_in(domain::beta(n), u)),
-    }
-}
 
 prop_compose! {
     /// A planar curve of any family and degree `1..=max_n`, points in `[−100, 100]²`.

@@ -10,11 +10,12 @@
 //! quantity; "size" is the polygon size `max_i ‖P_i‖_∞`. For `f32` points (`Vec2`) the
 //! tolerances use `ε₃₂ = 2⁻²³` instead.
 
+use ballcurve_exact::cases::{make_family, param_in};
 use ballcurve_exact::rational as common;
 
 use ballcurve::basis::{self, Family};
 use ballcurve::construction::{alpha_geometry, beta_geometry};
-use ballcurve::domain::{self, Interval};
+use ballcurve::domain;
 use ballcurve::glam::{DMat2, DVec2, DVec3, Mat2, Vec2};
 use ballcurve::{convert, eval, AlphaCurve, BetaCurve, Curve, Point, Scalar};
 use common::{f64_to_q, fam_of, q_to_f64, Q};
@@ -28,27 +29,6 @@ const EPS32: f64 = f32::EPSILON as f64;
 /// overrides it, e.g. for a longer local run).
 fn config() -> ProptestConfig {
     ProptestConfig::default()
-}
-
-/// Maps `u ∈ [0, 1]` into the admissible interval as described in the module docs.
-fn param_in(iv: Interval, u: f64) -> f64 {
-    let lo = iv.lo_f64();
-    if lo.is_finite() {
-        let a = lo + 0.03 * (1.0 - lo);
-        (a + (1.0 - a) * u).min(1.0)
-    } else {
-        -3.0 + 6.0 * u
-    }
-}
-
-fn make_family(n: usize, kind: u8, u: f64) -> Family {
-    match kind {
-        0 => Family::Bernstein,
-        1 => Family::SaidBall,
-        2 => Family::WangBall,
-        3 => Family::Alpha(param_in(domain::alpha(n), u)),
-        _ => Family::Beta(param_in(domain::beta(n), u)),
-    }
 }
 
 fn unit() -> impl Strategy<Value = f64> {

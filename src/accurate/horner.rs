@@ -132,7 +132,7 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
     let fr = Factor::new(r.h);
     let fb = Factor::new(b.h);
     let idx = |k: usize| if low { n - k } else { k };
-    let row = &crate::math::BINOMIALS[n * (n + 1) / 2..][..=n];
+    let row = &crate::math::BINOMIAL_F64[n][..=n];
     let mut acc = coef(idx(0), 1.0);
     let mut pw = Dd {
         h: 1.0,
@@ -140,7 +140,7 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
         b: 0.0,
     };
     for (k, &c) in row.iter().enumerate().skip(1) {
-        let w = coef(idx(k), c as f64); // C(n, k) = C(n, n − k)
+        let w = coef(idx(k), c); // C(n, k) = C(n, n − k)
         let (p, pi) = fr.two_prod(acc.v);
         let (v, sg) = two_sum(p, w.v);
         let c1 = acc.e * r.h;
@@ -225,10 +225,10 @@ pub(crate) fn deriv<P: Point<Scalar = f64>, const B: bool>(
 ) -> Comp<P, B> {
     let n = hi.len() - 1;
     let nf = n as f64;
-    let row = &crate::math::BINOMIALS[n * (n + 1) / 2..][..=n];
+    let row = &crate::math::BINOMIAL_F64[n][..=n];
     // Vᵢ − hiᵢ = (loᵢ − πᵢ)/C(n, i) within err + u(|loᵢ − πᵢ|/C + |unscaled|)
     let unscaled = |i: usize| {
-        let c = row[i] as f64;
+        let c = row[i];
         let (_, pi) = Factor::new(c).two_prod(hi[i]);
         let d = lo[i] - pi;
         let l = d * (1.0 / c);

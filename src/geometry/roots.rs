@@ -341,28 +341,25 @@ impl<const N: usize> Bernstein<N> {
     /// Divides out a root at 0: with `c₀` replaced by 0 (a change of at most `|c₀|`, within
     /// `err` when the caller checked), `p = t·q`, `qᵢ = cᵢ₊₁·k/(i + 1)`.
     fn deflate_start(&self) -> Self {
-        let k = self.k;
-        let kf = k as f64;
-        let mut c = [0.0; N];
-        for (i, x) in c.iter_mut().enumerate().take(k) {
-            *x = self.c[i + 1] * (kf / (i + 1) as f64);
-        }
-        let q = Bernstein {
-            k: k - 1,
-            c,
-            err: 0.0,
-        };
-        let err = kf * self.err + gamma(2) * q.max_abs();
-        Bernstein { err, ..q }
+        self.deflated(|i| (i + 1, i + 1))
     }
 
     /// Divides out a root at 1: `p = (1 − t)·q`, `qᵢ = cᵢ·k/(k − i)`.
     fn deflate_end(&self) -> Self {
         let k = self.k;
+        self.deflated(|i| (i, k - i))
+    }
+
+    /// The quotient `qᵢ = c_{src(i)}·k/div(i)`, `i < k` (`at(i) = (src, div)`), of degree
+    /// `k − 1`, with its error bound: `k·err` carried, plus two roundings of each `qᵢ`.
+    #[inline]
+    fn deflated(&self, at: impl Fn(usize) -> (usize, usize)) -> Self {
+        let k = self.k;
         let kf = k as f64;
         let mut c = [0.0; N];
         for (i, x) in c.iter_mut().enumerate().take(k) {
-            *x = self.c[i] * (kf / (k - i) as f64);
+            let (src, div) = at(i);
+            *x = self.c[src] * (kf / div as f64);
         }
         let q = Bernstein {
             k: k - 1,

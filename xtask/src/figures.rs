@@ -425,6 +425,32 @@ fn polygons_and_curve(
     svg.curve(c, CURVE, 2.6, "class=\"curve\" data-param=\"0\"")
 }
 
+/// The constructed points `rings`, ringed (they coincide with Bézier vertices), and the
+/// ratios `r1 : r2` at `v1` and `r2 : r1` at `v5` in which they divide their edges.
+fn construction_marks(svg: &mut Svg, rings: &[DVec2], v1: DVec2, v5: DVec2, (r1, r2): (f64, f64)) {
+    for q in rings {
+        svg.dot(*q, 7.0, "none", CONSTRUCT);
+    }
+    let (x, y) = svg.map(v1);
+    svg.note(
+        x - 12.0,
+        y,
+        &format!("{r1:.0} : {r2:.0}"),
+        13.0,
+        CONSTRUCT,
+        "end",
+    );
+    let (x, y) = svg.map(v5);
+    svg.note(
+        x + 12.0,
+        y,
+        &format!("{r2:.0} : {r1:.0}"),
+        13.0,
+        CONSTRUCT,
+        "start",
+    );
+}
+
 /// The parallelogram on `o` with edges along `da` and `db` whose far corner is `corner`
 /// (the paper's reading of eq. 8, 16, 17): the edges are the components of `corner − o`
 /// along `da` and `db`, so the drawing uses the library's `V` point and no retyped weights.
@@ -473,28 +499,7 @@ fn fig1() -> Result<String> {
     polygons_and_curve(&mut svg, &p, "P", &v, &c.to_curve())?;
 
     // V1, V5 (eq. 7b, 7f) and V3 from the construction, ringed to show they coincide with V.
-    for q in [g.v1, g.v3, g.v5] {
-        svg.dot(q, 7.0, "none", CONSTRUCT);
-    }
-    let (r1, r2) = g.ratio;
-    let (x, y) = svg.map(g.v1);
-    svg.note(
-        x - 12.0,
-        y,
-        &format!("{r1:.0} : {r2:.0}"),
-        13.0,
-        CONSTRUCT,
-        "end",
-    );
-    let (x, y) = svg.map(g.v5);
-    svg.note(
-        x + 12.0,
-        y,
-        &format!("{r2:.0} : {r1:.0}"),
-        13.0,
-        CONSTRUCT,
-        "start",
-    );
+    construction_marks(&mut svg, &[g.v1, g.v3, g.v5], g.v1, g.v5, g.ratio);
 
     svg.legend("control polygon P₀…P₆ of the α-B curve", INK, "");
     svg.legend(
@@ -668,28 +673,7 @@ fn fig4() -> Result<String> {
     parallelogram(&mut svg, q[5], q[4] - q[5], q[6] - q[5], g.v4);
 
     polygons_and_curve(&mut svg, &q, "Q", &v, &c.to_curve())?;
-    for pt in [g.v1, g.v2, g.v4, g.v5] {
-        svg.dot(pt, 7.0, "none", CONSTRUCT);
-    }
-    let (r1, r2) = g.ratio;
-    let (x, y) = svg.map(g.v1);
-    svg.note(
-        x - 12.0,
-        y,
-        &format!("{r1:.0} : {r2:.0}"),
-        13.0,
-        CONSTRUCT,
-        "end",
-    );
-    let (x, y) = svg.map(g.v5);
-    svg.note(
-        x + 12.0,
-        y,
-        &format!("{r2:.0} : {r1:.0}"),
-        13.0,
-        CONSTRUCT,
-        "start",
-    );
+    construction_marks(&mut svg, &[g.v1, g.v2, g.v4, g.v5], g.v1, g.v5, g.ratio);
 
     svg.legend("control polygon Q₀…Q₆ of the β-B curve", INK, "");
     svg.legend(

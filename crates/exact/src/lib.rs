@@ -11,9 +11,11 @@
 //!   reference needs is one), the random cases and the evaluation paths of the accuracy study
 //!   — used by `cargo xtask accuracy` and `tests/accuracy.rs`.
 //!
-//! Both decode `f64` through [`closed_forms::f64_parts`] and draw random cases from the one
+//! [`cases`] maps proptest's numbers to admissible families (the property tests' one
+//! generator). Both decode `f64` through [`closed_forms::f64_parts`] and draw random cases from the one
 //! [`Rng`].
 
+pub mod cases;
 pub mod closed_forms;
 pub mod dyadic;
 #[cfg(feature = "rational")]
