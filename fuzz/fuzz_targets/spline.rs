@@ -56,7 +56,9 @@ fuzz_target!(|data: &[u8]| {
         Ok(()) => {}
         Err(e) => {
             check_error(&e);
-            assert_eq!(spline, before, "unchanged on error");
+            // Compared as Debug text: bit for bit, NaN included (the compensated evaluation's
+            // cached residuals are NaN for points near the largest float, and NaN ≠ NaN).
+            assert_eq!(format!("{spline:?}"), format!("{before:?}"), "unchanged on error");
         }
     }
 });

@@ -440,35 +440,84 @@ impl<const N: usize> Bernstein<N> {
         // taken as given: Newton converges to the root of the computed polynomial).
         let noise = gamma(4 * (k + 1)) * self.max_abs();
         let mut prev_step = f64::INFINITY;
-        for _ in 0..128 {
-            let (f, df) = prepared.eval(x);
-            if f.abs() <= noise {
-                // One more Newton step from a root within rounding, if it stays in the bracket.
-                let nx = x - f / df;
-                return if nx > a && nx < b { nx } else { x };
-            }
-            if (f < 0.0) == neg_at_a {
-                a = x;
-            } else {
-                b = x;
-            }
-            let small = 2.0 * f64::EPSILON * x.abs().max(f64::MIN_POSITIVE);
-            if b - a <= small {
-                return 0.5 * (a + b);
-            }
-            let step = f / df;
-            let nx = x - step;
-            // Newton while it stays in the bracket and its steps at least halve; else bisect.
-            if nx > a && nx < b && step.abs() <= 0.5 * prev_step {
-                if step.abs() <= small {
-                    return nx;
+        let (x, _, _) = 'search: {
+            for _ in 0..128 {
+                let (f, df) = prepared.eval(x);
+                if f.abs() <= noise {
+                    // One more Newton step from a root within rounding, if it stays in the
+                    // bracket.
+                    let nx = x - f / df;
+                    break 'search (if nx > a && nx < b { nx } else { x }, a, b);
                 }
-                prev_step = step.abs();
-                x = nx;
-            } else {
-                x = 0.5 * (a + b);
-                prev_step = b - a;
+                if (f < 0.0) == neg_at_a {
+                    a = x;
+                } else {
+                    b = x;
+                }
+                let small = 2.0 * f64::EPSILON * x.abs().max(f64::MIN_POSITIVE);
+                if b - a <= small {
+                    break 'search (0.5 * (a + b), a, b);
+                }
+                let step = f / df;
+                let nx = x - step;
+                // Newton while it stays in the bracket and its steps at least halve; else
+                // bisect.
+                if nx > a && nx < b && step.abs() <= 0.5 * prev_step {
+                    if step.abs() <= small {
+                        break 'search (nx, a, b);
+                    }
+                    prev_step = step.abs();
+                    x = nx;
+                } else {
+                    x = 0.5 * (a + b);
+                    prev_step = b - a;
+                }
             }
+            (x, a, b)
+        };
+        x
+    }
+}
+
+impl<const N: usize> Bernstein<N> {
+    /// Newton steps from `x ∈ (lo, hi)`, a root of this polynomial isolated in `(lo, hi)`
+    /// and refined on a subdivided piece, on the **compensated** value of this (the whole)
+    /// polynomial — compensated Volk–Schumaker ([`crate::accurate`]): as if in twice the
+    /// working precision, its coefficients taken as exact — with the slope from the plain
+    /// evaluation; at most 3 steps, each kept only while it stays in `(lo, hi)` and shrinks
+    /// the compensated `|p|`. The piece's coefficients carry the rounding of the subdivision
+    /// (`err`, relative to the whole polynomial's size), which moves a root where `p′` is
+    /// small — near a double root — by `≈ err/|p′|`; this removes that error (`ACCURACY.md`,
+    /// "Compensated root refinement").
+    pub(crate) fn polish_compensated(&self, mut x: f64, (lo, hi): (f64, f64)) -> f64 {
+        let k = self.k;
+        let bk = binomials(k);
+        let (mut h, mut l) = ([0.0; N], [0.0; N]);
+        for i in 0..=k {
+            h[i] = self.c[i];
+            // C(k, i)·cᵢ = fl(C(k, i)·cᵢ) + l exactly (TwoProd).
+            l[i] = crate::accurate::eft::two_prod(bk[i], self.c[i]).1;
+        }
+        let value = |t: f64| {
+            let r = crate::accurate::horner::eval::<f64, false>(&h[..=k], &l[..=k], 0.0, t);
+            r.v + r.e
+        };
+        let prepared = Scaled::new(self);
+        let mut f = value(x);
+        for _ in 0..3 {
+            if f == 0.0 {
+                break;
+            }
+            let (_, df) = prepared.eval(x);
+            let nx = x - f / df;
+            if !(nx > lo && nx < hi) || nx == x {
+                break;
+            }
+            let nf = value(nx);
+            if nf.abs() >= f.abs() {
+                break;
+            }
+            (x, f) = (nx, nf);
         }
         x
     }
@@ -519,6 +568,8 @@ struct Collector<'a, const N: usize> {
     /// A pending cluster `(lo, hi, best t, |p(best t)|)`.
     cluster: Option<(f64, f64, f64, f64)>,
     visits: usize,
+    /// Polish ill-conditioned isolated roots on the whole polynomial's compensated value.
+    compensate: bool,
 }
 
 impl<const N: usize> Collector<'_, N> {
@@ -627,7 +678,19 @@ impl<const N: usize> Collector<'_, N> {
             Class::OneRoot => {
                 if (self.want)(p.c[0] > 0.0) {
                     let s = p.refine_root();
-                    self.root(lo + (hi - lo) * s);
+                    let mut t = lo + (hi - lo) * s;
+                    // The piece's coefficient error can move the root by `≈ err/|p′|` (in
+                    // `s`): when that is beyond `256ε` of `t` (near a double root; a simple
+                    // root of a piece of the first levels: a few ε), polish on the whole
+                    // polynomial.
+                    if self.compensate && hi - lo < 1.0 {
+                        let slope = p.deriv().eval(s).abs();
+                        let moved = (k_err(p) / slope) * (hi - lo);
+                        if moved > 256.0 * f64::EPSILON * t.abs() {
+                            t = self.poly.polish_compensated(t, (lo, hi));
+                        }
+                    }
+                    self.root(t);
                 }
             }
             Class::Unknown => {
@@ -647,6 +710,11 @@ impl<const N: usize> Collector<'_, N> {
     }
 }
 
+/// The rounding bound of a piece's value: its coefficient error plus the evaluation's.
+fn k_err<const N: usize>(p: &Bernstein<N>) -> f64 {
+    p.err + gamma(4 * (p.k + 1)) * p.max_abs()
+}
+
 /// Calls `f` with every root of `p` in `[0, 1]`, ascending (module docs: isolation, clusters,
 /// guarantee); returns `false` (and calls nothing) when `p` vanishes.
 pub(crate) fn for_each_root<const N: usize>(p: &Bernstein<N>, f: impl FnMut(f64)) -> bool {
@@ -664,7 +732,7 @@ pub(crate) fn for_each_root_where<const N: usize>(
     want: impl Fn(bool) -> bool,
     mut f: impl FnMut(f64),
 ) -> bool {
-    collect(p, &want, &mut f)
+    collect(p, &want, &mut f, true)
 }
 
 /// [`for_each_root_where`] with the callbacks behind `dyn` (compiled once per capacity).
@@ -673,6 +741,7 @@ fn collect<const N: usize>(
     p: &Bernstein<N>,
     want: &dyn Fn(bool) -> bool,
     f: &mut dyn FnMut(f64),
+    compensate: bool,
 ) -> bool {
     if p.classify() == Class::Flat {
         return false;
@@ -689,6 +758,7 @@ fn collect<const N: usize>(
         poly: p,
         cluster: None,
         visits: 0,
+        compensate,
     };
     c.visit(p, 0.0, 1.0);
     c.flush();
@@ -830,6 +900,113 @@ mod tests {
         assert_eq!(got.len(), 20, "{got:?}");
         for (g, r) in got.iter().zip(&rs) {
             assert!((g - r).abs() < 1e-10, "{g} vs {r}");
+        }
+    }
+
+    /// The compensated polish on near-double roots. Cubics `K·(t − r₁)(t − r₂)(t + 1)` in
+    /// Bernstein form (`r₂ = r₁ + δ`), their coefficients rounded to integers (`K = 2⁵²`,
+    /// exact in `f64`): the computed polynomial is the exact one, and its roots are found by
+    /// bisection on the exact sign (`BigInt`, `t = m/2⁶⁴`) to `2⁻⁶⁴`. The roots are isolated by
+    /// the root finder without and with the compensated polish. The polish must never be
+    /// worse (beyond 2 ulps) and must leave every root within 2 ulps; `--nocapture` prints the
+    /// table of ACCURACY.md ("Compensated root refinement").
+    #[test]
+    fn compensated_polish_near_double_roots() {
+        use num_bigint::BigInt;
+        // The exact sign of Σ cᵢ C(3, i) tⁱ (1 − t)³⁻ⁱ at t = m/2⁶⁴, times 2¹⁹².
+        let sign_at = |c: &[f64; 4], m: u64| {
+            let t = BigInt::from(m);
+            let s: BigInt = (BigInt::from(1u8) << 64usize) - &t;
+            let mut sum = BigInt::from(0u8);
+            for (i, ci) in c.iter().enumerate() {
+                let w = BigInt::from(*ci as i64) * BigInt::from([1u8, 3, 3, 1][i]);
+                sum += w * t.pow(i as u32) * s.pow(3 - i as u32);
+            }
+            sum.sign()
+        };
+        // The root in [lo, hi] (a sign change there) to 2⁻⁶⁴, as f64.
+        let exact_root = |c: &[f64; 4], lo: f64, hi: f64| {
+            let scale = 18446744073709551616.0; // 2⁶⁴
+            let (mut a, mut b) = ((lo * scale) as u64, (hi * scale) as u64);
+            let sa = sign_at(c, a);
+            while b - a > 1 {
+                let m = a + (b - a) / 2;
+                if sign_at(c, m) == sa {
+                    a = m;
+                } else {
+                    b = m;
+                }
+            }
+            a as f64 / scale
+        };
+        let mut seed = 0x2026_1217u64;
+        let mut unit = move || {
+            seed = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = seed;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        };
+        std::println!(
+            "| δ = r₂ − r₁ | roots | plain: max / median error (ulps of r) | polished: max / median (ulps) | roots polished |"
+        );
+        std::println!("|---|---|---|---|---|");
+        for e in 1..=6 {
+            let delta = 10f64.powi(-e);
+            let (mut plain, mut comp, mut polished) = (Vec::new(), Vec::new(), 0usize);
+            for _ in 0..300 {
+                let r1 = 0.1 + 0.7 * unit();
+                let r2 = r1 + delta;
+                // (t − r₁)(t − r₂)(t + 1): its Bernstein coefficients (blossom at 0/1 triples).
+                let blossom = |u: [f64; 3]| {
+                    let (e1, e2, e3) = (
+                        u[0] + u[1] + u[2],
+                        u[0] * u[1] + u[0] * u[2] + u[1] * u[2],
+                        u[0] * u[1] * u[2],
+                    );
+                    // t³ − (r₁ + r₂ − 1)t² + (r₁r₂ − r₁ − r₂)t + r₁r₂, blossomed.
+                    let (b2, b1, b0) = (-(r1 + r2 - 1.0), r1 * r2 - r1 - r2, r1 * r2);
+                    e3 + b2 * e2 / 3.0 + b1 * e1 / 3.0 + b0
+                };
+                let k = (1u64 << 52) as f64 / 4.0;
+                let c = [
+                    (k * blossom([0.0, 0.0, 0.0])).round(),
+                    (k * blossom([0.0, 0.0, 1.0])).round(),
+                    (k * blossom([0.0, 1.0, 1.0])).round(),
+                    (k * blossom([1.0, 1.0, 1.0])).round(),
+                ];
+                let p = Bernstein::<4>::new(&c, 0.0);
+                let found = |compensate: bool| {
+                    let mut v = Vec::new();
+                    assert!(collect(&p, &|_| true, &mut |t| v.push(t), compensate));
+                    v
+                };
+                let (plain_roots, comp_roots) = (found(false), found(true));
+                assert_eq!(plain_roots.len(), comp_roots.len());
+                for (&tp, &tc) in plain_roots.iter().zip(&comp_roots) {
+                    // The exact root next to tp: bracketed within 2⁻³⁰ (the roots are ≥ δ apart).
+                    let w = (delta * 0.25).min(1e-9);
+                    let r = exact_root(&c, tp - w, tp + w);
+                    let ulp = f64::EPSILON * r;
+                    let (ep, ec) = ((tp - r).abs() / ulp, (tc - r).abs() / ulp);
+                    assert!(
+                        ec <= ep.max(2.0),
+                        "δ = {delta:e}, r = {r}: {ec} ulps > {ep}"
+                    );
+                    assert!(ec <= 2.0, "δ = {delta:e}, r = {r}: {ec} ulps");
+                    polished += usize::from(tp != tc);
+                    plain.push(ep);
+                    comp.push(ec);
+                }
+            }
+            let stats = |v: &mut Vec<f64>| {
+                v.sort_by(f64::total_cmp);
+                (v[v.len() - 1], v[v.len() / 2])
+            };
+            let (n, (pm, pmed), (cm, cmed)) = (plain.len(), stats(&mut plain), stats(&mut comp));
+            std::println!(
+                "| 1e-{e} | {n} | {pm:.3e} / {pmed:.3e} | {cm:.2} / {cmed:.2} | {polished} |"
+            );
         }
     }
 
