@@ -418,6 +418,11 @@ impl<const N: usize> Bernstein<N> {
     /// step, is replaced by bisection), until `|p|` is below its rounding bound (then one last
     /// step) or the step or the bracket is below a few ulps of `t`.
     pub(crate) fn refine_root(&self) -> f64 {
+        self.refine_root_with_slope().0
+    }
+
+    /// [`Bernstein::refine_root`] and `|p′|` there.
+    pub(crate) fn refine_root_with_slope(&self) -> (f64, f64) {
         let k = self.k;
         let neg_at_a = self.c[0] < 0.0;
         let (mut a, mut b) = (0.0f64, 1.0f64);
@@ -475,7 +480,7 @@ impl<const N: usize> Bernstein<N> {
             }
             (x, a, b)
         };
-        x
+        (x, prepared.eval(x).1.abs())
     }
 }
 
@@ -677,14 +682,13 @@ impl<const N: usize> Collector<'_, N> {
             Class::Flat => self.cluster_of(p, lo, hi),
             Class::OneRoot => {
                 if (self.want)(p.c[0] > 0.0) {
-                    let s = p.refine_root();
+                    let (s, slope) = p.refine_root_with_slope();
                     let mut t = lo + (hi - lo) * s;
                     // The piece's coefficient error can move the root by `≈ err/|p′|` (in
                     // `s`): when that is beyond `256ε` of `t` (near a double root; a simple
                     // root of a piece of the first levels: a few ε), polish on the whole
                     // polynomial.
                     if self.compensate && hi - lo < 1.0 {
-                        let slope = p.deriv().eval(s).abs();
                         let moved = (k_err(p) / slope) * (hi - lo);
                         if moved > 256.0 * f64::EPSILON * t.abs() {
                             t = self.poly.polish_compensated(t, (lo, hi));
@@ -732,10 +736,18 @@ pub(crate) fn for_each_root_where<const N: usize>(
     want: impl Fn(bool) -> bool,
     mut f: impl FnMut(f64),
 ) -> bool {
+    // Degrees 1 and 2 with certain coefficients in closed form, before the (not inlined)
+    // general isolation: the common case of the boxes of cubics pays no call into it.
+    if p.k <= 2 && p.coeffs().iter().all(|x| x.abs() > p.err) {
+        if let Some(done) = low_degree(p, &want, &mut f) {
+            return done;
+        }
+    }
     collect(p, &want, &mut f, true)
 }
 
-/// [`for_each_root_where`] with the callbacks behind `dyn` (compiled once per capacity).
+/// The general isolation of [`for_each_root_where`] (after its closed forms), with the
+/// callbacks behind `dyn` (compiled once per capacity).
 #[inline(never)]
 fn collect<const N: usize>(
     p: &Bernstein<N>,
@@ -745,11 +757,6 @@ fn collect<const N: usize>(
 ) -> bool {
     if p.classify() == Class::Flat {
         return false;
-    }
-    if p.k <= 2 && p.coeffs().iter().all(|x| x.abs() > p.err) {
-        if let Some(done) = low_degree(p, want, f) {
-            return done;
-        }
     }
     let mut c = Collector {
         out: f,
