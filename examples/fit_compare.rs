@@ -8,7 +8,7 @@
 //! ```
 //!
 //! Every count is checked: each data point's distance to the fitted spline is bounded by a
-//! point of the spline found by sampling and Newton refinement, and must be ≤ tol.
+//! point of the spline (`Curve::nearest` per segment), and must be ≤ tol.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -130,68 +130,19 @@ fn read_data(dir: &Path) -> Vec<(String, Vec<DVec2>)> {
         .collect()
 }
 
-/// Samples per segment of the distance check.
-const SAMPLES: usize = 512;
-
-/// Damped Newton steps from `(t, e)` towards the nearest point (halving a step until it
-/// improves); every accepted iterate is a point of the curve.
-fn refine(
-    c: &ballcurve::Curve<DVec2>,
-    h: &ballcurve::Curve<DVec2>,
-    d: DVec2,
-    t: &mut f64,
-    e: &mut f64,
-) {
-    for _ in 0..30 {
-        let r = c.eval(*t) - d;
-        let den = h.eval(*t).length_squared() + r.dot(h.deriv(*t));
-        let mut step = if den > 0.0 {
-            r.dot(h.eval(*t)) / den
-        } else {
-            0.0
-        };
-        let mut moved = false;
-        for _ in 0..30 {
-            let u = (*t - step).clamp(0.0, 1.0);
-            let x = (c.eval(u) - d).length();
-            if x < *e {
-                (*t, *e, moved) = (u, x, true);
-                break;
-            }
-            step *= 0.5;
-        }
-        if !moved {
-            break;
-        }
-    }
-}
-
-/// Distance bound of `d` to the spline (sampling + Newton; a point of the curve).
+/// Distance bound of `d` to the spline: the smallest distance to a point of the spline that
+/// the geometry toolkit's global nearest point returns per segment (`Curve::nearest`: within
+/// 1e-12 of the true minimum, and itself a point of the curve, so its distance bounds the true
+/// one from above).
 fn distance_bound(s: &Spline<DVec2>, d: DVec2) -> f64 {
-    let mut best = f64::INFINITY;
-    for c in s.segments() {
-        // the curve lies in the box of its Bézier polygon (convex hull)
-        let v = c.bezier_points();
-        let (lo, hi) = v
-            .iter()
-            .fold((v[0], v[0]), |(a, b), &p| (a.min(p), b.max(p)));
-        if (d.clamp(lo, hi) - d).length() >= best {
-            continue;
-        }
-        best = best.min({
-            let h = c.hodograph();
-            let (mut t, mut e) = (0.0, f64::INFINITY);
-            for i in 0..=SAMPLES {
-                let x = (c.eval(i as f64 / SAMPLES as f64) - d).length();
-                if x < e {
-                    (t, e) = (i as f64 / SAMPLES as f64, x);
-                }
-            }
-            refine(c, &h, d, &mut t, &mut e);
-            e
-        });
-    }
-    best
+    s.segments()
+        .iter()
+        .filter_map(|c| {
+            c.nearest(d, 1e-12)
+                .ok()
+                .map(|(t, _)| (c.eval(t) - d).length())
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 fn main() {

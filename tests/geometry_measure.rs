@@ -18,22 +18,12 @@ use ballcurve_exact::rational as common;
 
 use ballcurve::glam::{DVec2, DVec3, Vec2};
 use ballcurve::{Curve, Error, Family};
-use common::{f64_to_q, q_to_f64, Fam, Kind, Poly, Q};
+use common::{f64_to_q, q_to_f64, Fam, Poly, Q};
 use num_bigint::BigInt;
 use num_traits::{One, Signed, Zero};
 use proptest::prelude::*;
 
 // ------------------------------------------------------------------ curve generation
-
-fn twin(f: Family) -> Fam {
-    match f {
-        Family::Bernstein => Fam::Classic(Kind::Bernstein),
-        Family::SaidBall => Fam::Classic(Kind::Said),
-        Family::WangBall => Fam::Classic(Kind::Wang),
-        Family::Alpha(a) => Fam::Alpha(f64_to_q(a)),
-        Family::Beta(b) => Fam::Beta(f64_to_q(b)),
-    }
-}
 
 prop_compose! {
     /// A planar curve: degree `1..=max_n`, any family, points in `[−100, 100]²`.
@@ -62,7 +52,7 @@ fn polygon_length<V: Copy + core::ops::Sub<Output = V>>(pts: &[V], len: impl Fn(
 /// The exact coordinate polynomials `Σ Pᵢ,ₖ fᵢ(t)` of a planar curve (its `f64` control
 /// points taken exactly).
 fn exact_coords(c: &Curve<DVec2>) -> [Poly; 2] {
-    let basis = twin(c.family()).polys(c.degree());
+    let basis = Fam::of(c.family()).polys(c.degree());
     let coord = |k: usize| {
         basis
             .iter()

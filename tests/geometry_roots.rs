@@ -9,7 +9,7 @@ mod geometry_support;
 
 use ballcurve::glam::{DVec2, DVec3};
 use ballcurve::{Curve, Error, Family};
-use common::{f64_to_q, q_to_f64, Fam, Kind, Poly, Rng, Q};
+use common::{f64_to_q, q_to_f64, Fam, Poly, Rng, Q};
 use geometry_support::{close, coords, roots01, roots_open, Root};
 use num_traits::Signed;
 use proptest::prelude::*;
@@ -32,16 +32,6 @@ fn sextic_families() -> Vec<Family> {
     ]
 }
 
-fn twin(f: Family) -> Fam {
-    match f {
-        Family::Bernstein => Fam::Classic(Kind::Bernstein),
-        Family::SaidBall => Fam::Classic(Kind::Said),
-        Family::WangBall => Fam::Classic(Kind::Wang),
-        Family::Alpha(a) => Fam::Alpha(f64_to_q(a)),
-        Family::Beta(b) => Fam::Beta(f64_to_q(b)),
-    }
-}
-
 /// A curve with integer points in `[−10, 10]²` and its exact coordinate polynomials.
 fn exact_case(f: Family, rng: &mut Rng) -> (Curve<DVec2>, Vec<Poly>) {
     let pts: Vec<DVec2> = (0..7)
@@ -54,7 +44,7 @@ fn exact_case(f: Family, rng: &mut Rng) -> (Curve<DVec2>, Vec<Poly>) {
         .collect();
     let c = Curve::new(f, &pts).unwrap();
     let qpts: Vec<Vec<Q>> = pts.iter().map(|p| common::dvec2_q(*p)).collect();
-    (c, coords(&twin(f), &qpts))
+    (c, coords(&Fam::of(f), &qpts))
 }
 
 fn assert_roots(got: &[f64], exact: &[Root], tol: f64, what: &str) {

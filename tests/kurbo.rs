@@ -91,9 +91,9 @@ fn a_cubic_exports_as_itself() {
     assert!(c.to_bezpath(f64::NAN).is_err());
 }
 
-#[test]
-fn sextic_path_stays_within_tolerance() {
-    let p = [
+/// The zigzag sextic polygon of the sextic tests.
+fn sextic_polygon() -> [DVec2; 7] {
+    [
         (0., 0.),
         (1., 3.),
         (2.5, -1.),
@@ -102,7 +102,12 @@ fn sextic_path_stays_within_tolerance() {
         (7., 2.5),
         (8., 0.),
     ]
-    .map(|(x, y)| DVec2::new(x, y));
+    .map(|(x, y)| DVec2::new(x, y))
+}
+
+#[test]
+fn sextic_path_stays_within_tolerance() {
+    let p = sextic_polygon();
     for c in [
         AlphaCurve::new(p, 0.25).unwrap().to_curve(),
         BetaCurve::new(p, -0.5).unwrap().to_curve(),
@@ -140,16 +145,7 @@ fn bad_accuracy_does_not_panic() {
 
 #[test]
 fn sextic_types_implement_the_traits() {
-    let p = [
-        (0., 0.),
-        (1., 3.),
-        (2.5, -1.),
-        (4., 4.),
-        (5.5, -0.5),
-        (7., 2.5),
-        (8., 0.),
-    ]
-    .map(|(x, y)| DVec2::new(x, y));
+    let p = sextic_polygon();
     let a = AlphaCurve::new(p, 0.25).unwrap();
     let b = BetaCurve::new(p, -0.5).unwrap();
     let (ca, cb) = (a.to_curve(), b.to_curve());
