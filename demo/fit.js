@@ -5,13 +5,17 @@
 // Every energy, optimum, spline and fit comes from the WebAssembly package.
 //
 // demo.js calls `installFit(host)` once after `init()`, with
-//   host.curve()      → { family, degree, points: [[x, y], …], param } of the main view
+//   host.curve()      → { family, degree, points: [[x, y], …], param, pieces } of the main
+//                       view (after a split, `pieces` > 1 and `points` holds every piece's)
 //   host.setParam(v)  sets the main view's shape parameter (slider, curve, URL)
 // The energy plot follows the main view by watching its SVG for re-renders, so demo.js needs
 // no other hook.
-import {
+// The package's second module, `ballcurve/fit` (its own .wasm; the main view uses the first).
+import initFit, {
   Curve, Spline, admissibleInterval, fitSpline, minEnergyParameter,
-} from './pkg/web/ballcurve.js';
+} from './pkg/web/ballcurve_fit.js';
+
+await initFit();
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 const SYMBOL = { alpha: 'α', beta: 'β' };
@@ -88,10 +92,17 @@ function installEnergy(host) {
   }, box);
 
   function update() {
-    const { family, degree, points, param } = host.curve();
+    const { family, degree, points, param, pieces } = host.curve();
     box.hidden = !hasParam(family);
     plot.replaceChildren();
     if (box.hidden) return;
+    if (pieces > 1) {
+      // The energy tools take one curve's control points; a split view has several curves.
+      out.textContent = 'energy tools: one piece only (Escape undoes the split)';
+      button.disabled = true;
+      delete button.dataset.optimum;
+      return;
+    }
     const flat = Float64Array.from(points.flat());
     const [lo, hi] = plotRange(family, degree);
     const xs = grid(lo, hi, 120);
@@ -142,7 +153,8 @@ function installEnergy(host) {
   }
 
   button.addEventListener('click', () => {
-    const { family, points } = host.curve();
+    const { family, points, pieces } = host.curve();
+    if (pieces > 1) return;
     try {
       host.setParam(minEnergyParameter(family, Float64Array.from(points.flat())));
     } catch (e) {

@@ -13,6 +13,7 @@
 //! `[0, 1]`: the sum is a convex-like Horner recurrence whose rounding error stays of the order
 //! of the polygon size times a few ulps. The curve types cache their Bézier points and use it.
 
+use crate::algorithms::{Interp, Val};
 use crate::basis::{check_degree, Family, MAX_POINTS};
 use crate::error::Error;
 use crate::point::{Point, Scalar};
@@ -67,12 +68,20 @@ pub fn de_casteljau<P: Point>(bezier: &[P], t: P::Scalar) -> Result<P, Error> {
 }
 
 pub(crate) fn de_casteljau_unchecked<P: Point>(bezier: &[P], t: P::Scalar) -> P {
-    let n = bezier.len() - 1;
-    let mut w = [P::ORIGIN; MAX_POINTS];
-    w[..=n].copy_from_slice(bezier);
+    de_casteljau_scheme(bezier.len() - 1, |i| Val(bezier[i]), t).0
+}
+
+/// De Casteljau's `n` levels of interpolation on any [`Interp`] quantity; `p(i)` is Bézier
+/// point `i`, `n ≤ 24` (the compensated version runs the same scheme).
+#[inline(always)]
+pub(crate) fn de_casteljau_scheme<I: Interp>(n: usize, p: impl Fn(usize) -> I, t: I::S) -> I {
+    let mut w = [p(0); MAX_POINTS];
+    for (i, x) in w.iter_mut().enumerate().take(n + 1) {
+        *x = p(i);
+    }
     for level in 1..=n {
         for i in 0..=n - level {
-            w[i] = w[i].lerp_to(w[i + 1], t);
+            w[i] = w[i].lerp(w[i + 1], t);
         }
     }
     w[0]
@@ -95,16 +104,15 @@ pub(crate) fn horner_unchecked<P: Point>(bezier: &[P], t: P::Scalar) -> P {
     let n = bezier.len() - 1;
     let one = P::Scalar::ONE;
     let s = one - t;
-    // C(n, i) as exact integers, updated incrementally.
-    let mut c: u64 = 1;
+    // C(n, i), exact (a table row: no divisions in the loop).
+    let c = &crate::math::BINOMIAL_F64[n][..=n];
     if t <= P::Scalar::HALF {
         // sⁿ Σ C(n,i) Vᵢ (t/s)ⁱ, Horner from i = n down.
         let u = t / s;
         let mut acc = bezier[n];
         let mut sn = one;
         for i in (0..n).rev() {
-            c = c * (i as u64 + 1) / (n - i) as u64; // C(n, i) from C(n, i + 1)
-            acc = acc * u + bezier[i] * P::Scalar::from_f64(c as f64);
+            acc = acc * u + bezier[i] * P::Scalar::from_f64(c[i]);
             sn = sn * s;
         }
         acc * sn
@@ -113,10 +121,8 @@ pub(crate) fn horner_unchecked<P: Point>(bezier: &[P], t: P::Scalar) -> P {
         let v = s / t;
         let mut acc = bezier[0];
         let mut tn = one;
-        for (k, b) in bezier.get(1..).unwrap_or(&[]).iter().enumerate() {
-            let i = k + 1;
-            c = c * (n - i + 1) as u64 / i as u64; // C(n, i) from C(n, i − 1)
-            acc = acc * v + *b * P::Scalar::from_f64(c as f64);
+        for (b, &ci) in bezier.iter().zip(c).skip(1) {
+            acc = acc * v + *b * P::Scalar::from_f64(ci);
             tn = tn * t;
         }
         acc * tn

@@ -6,16 +6,8 @@
 pub(crate) trait Float: Sized {
     /// Square root.
     fn sqrt(self) -> Self;
-    /// Largest integer ≤ `self`.
-    fn floor(self) -> Self;
     /// Smallest integer ≥ `self`.
     fn ceil(self) -> Self;
-    /// Cube root.
-    fn cbrt(self) -> Self;
-    /// Arc cosine.
-    fn acos(self) -> Self;
-    /// Cosine.
-    fn cos(self) -> Self;
 }
 
 #[cfg(feature = "std")]
@@ -25,24 +17,8 @@ impl Float for f64 {
         f64::sqrt(self)
     }
     #[inline(always)]
-    fn floor(self) -> f64 {
-        f64::floor(self)
-    }
-    #[inline(always)]
     fn ceil(self) -> f64 {
         f64::ceil(self)
-    }
-    #[inline(always)]
-    fn cbrt(self) -> f64 {
-        f64::cbrt(self)
-    }
-    #[inline(always)]
-    fn acos(self) -> f64 {
-        f64::acos(self)
-    }
-    #[inline(always)]
-    fn cos(self) -> f64 {
-        f64::cos(self)
     }
 }
 
@@ -53,23 +29,21 @@ impl Float for f64 {
         libm::sqrt(self)
     }
     #[inline(always)]
-    fn floor(self) -> f64 {
-        libm::floor(self)
-    }
-    #[inline(always)]
     fn ceil(self) -> f64 {
         libm::ceil(self)
     }
-    #[inline(always)]
-    fn cbrt(self) -> f64 {
-        libm::cbrt(self)
-    }
-    #[inline(always)]
-    fn acos(self) -> f64 {
-        libm::acos(self)
-    }
-    #[inline(always)]
-    fn cos(self) -> f64 {
-        libm::cos(self)
+}
+
+/// `x` clamped to `[lo, hi]` (NaN stays NaN), without `f64::clamp`'s check of `lo ≤ hi`: that
+/// check's panic message formats floats, which links some 20 KiB of Rust float formatting
+/// into the `.wasm` (the package formats numbers in JavaScript; `wasm/src/error.rs`).
+#[inline]
+pub(crate) fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
+    if x < lo {
+        lo
+    } else if x > hi {
+        hi
+    } else {
+        x
     }
 }

@@ -3,13 +3,13 @@
 //! (Sturm-sequence root isolation of the exact polynomials of sextic α/β curves with rational
 //! points and parameters) and proptest properties over every family and degree.
 
+use ballcurve_exact::cases::make_family;
 use ballcurve_exact::rational as common;
 mod geometry_support;
 
-use ballcurve::domain::{self, Interval};
 use ballcurve::glam::{DVec2, DVec3};
 use ballcurve::{Curve, Error, Family};
-use common::{f64_to_q, q_to_f64, Fam, Kind, Poly, Rng, Q};
+use common::{f64_to_q, q_to_f64, Fam, Poly, Rng, Q};
 use geometry_support::{close, coords, roots01, roots_open, Root};
 use num_traits::Signed;
 use proptest::prelude::*;
@@ -32,16 +32,6 @@ fn sextic_families() -> Vec<Family> {
     ]
 }
 
-fn twin(f: Family) -> Fam {
-    match f {
-        Family::Bernstein => Fam::Classic(Kind::Bernstein),
-        Family::SaidBall => Fam::Classic(Kind::Said),
-        Family::WangBall => Fam::Classic(Kind::Wang),
-        Family::Alpha(a) => Fam::Alpha(f64_to_q(a)),
-        Family::Beta(b) => Fam::Beta(f64_to_q(b)),
-    }
-}
-
 /// A curve with integer points in `[−10, 10]²` and its exact coordinate polynomials.
 fn exact_case(f: Family, rng: &mut Rng) -> (Curve<DVec2>, Vec<Poly>) {
     let pts: Vec<DVec2> = (0..7)
@@ -54,7 +44,7 @@ fn exact_case(f: Family, rng: &mut Rng) -> (Curve<DVec2>, Vec<Poly>) {
         .collect();
     let c = Curve::new(f, &pts).unwrap();
     let qpts: Vec<Vec<Q>> = pts.iter().map(|p| common::dvec2_q(*p)).collect();
-    (c, coords(&twin(f), &qpts))
+    (c, coords(&Fam::of(f), &qpts))
 }
 
 fn assert_roots(got: &[f64], exact: &[Root], tol: f64, what: &str) {
@@ -182,29 +172,58 @@ fn exact_line_crossings_of_sextics() {
     assert!(total > 20, "the cases have crossings to compare ({total})");
 }
 
+#[test]
+fn exact_crossings_of_sextics_with_a_segment_curve() {
+    // intersect() against a degree-1 curve along a line: its t are the exact roots of the
+    // signed distance (Sturm isolation), its u the exact projection (p(t) − A)·D / |D|².
+    let mut rng = Rng(17);
+    let mut total = 0;
+    for f in sextic_families() {
+        for _ in 0..4 {
+            let (c, xy) = exact_case(f, &mut rng);
+            let a = DVec2::new(
+                rng.uniform(-4.0, 4.0).round(),
+                rng.uniform(-4.0, 4.0).round(),
+            );
+            let d = DVec2::new(
+                rng.uniform(1.0, 5.0).round(),
+                rng.uniform(-5.0, 5.0).round(),
+            );
+            let (a0, a1) = (a - 16.0 * d, a + 16.0 * d); // covers the curve's box
+            let seg = Curve::bezier(&[a0, a1]).unwrap();
+            let (ax, ay, dx, dy) = (f64_to_q(a.x), f64_to_q(a.y), f64_to_q(d.x), f64_to_q(d.y));
+            let dist = &(&xy[1] - &Poly::constant(ay)).scale(&dx)
+                - &(&xy[0] - &Poly::constant(ax)).scale(&dy);
+            let exact: Vec<Root> = roots01(&dist).into_iter().filter(|r| r.odd).collect();
+            total += exact.len();
+            let tu = c.intersect(&seg, 1e-10).unwrap();
+            let ts: Vec<f64> = tu.iter().map(|x| x.0).collect();
+            assert_roots(
+                &ts,
+                &exact,
+                1e-12,
+                &format!("segment {f:?} {:?}", c.points()),
+            );
+            let (a0x, a0y) = (f64_to_q(a0.x), f64_to_q(a0.y));
+            let (ex, ey) = (f64_to_q(a1.x - a0.x), f64_to_q(a1.y - a0.y));
+            let len2 = &ex * &ex + &ey * &ey;
+            for (&(_, u), r) in tu.iter().zip(&exact) {
+                let t = r.mid();
+                let proj = ((xy[0].eval(&t) - &a0x) * &ex + (xy[1].eval(&t) - &a0y) * &ey) / &len2;
+                assert!(
+                    (f64_to_q(u) - &proj).abs() <= f64_to_q(1e-12),
+                    "u {u} vs {}",
+                    q_to_f64(&proj)
+                );
+            }
+        }
+    }
+    assert!(total > 10, "the cases have crossings ({total})");
+}
+
 // ------------------------------------------------------------------------------------------
 // Properties over every family and degree
 // ------------------------------------------------------------------------------------------
-
-fn param_in(iv: Interval, u: f64) -> f64 {
-    let lo = iv.lo_f64();
-    if lo.is_finite() {
-        let a = lo + 0.03 * (1.0 - lo);
-        (a + (1.0 - a) * u).min(1.0)
-    } else {
-        -3.0 + 6.0 * u
-    }
-}
-
-fn make_family(n: usize, kind: u8, u: f64) -> Family {
-    match kind {
-        0 => Family::Bernstein,
-        1 => Family::SaidBall,
-        2 => Family::WangBall,
-        3 => Family::Alpha(param_in(domain::alpha(n), u)),
-        _ => Family::Beta(param_in(domain::beta(n), u)),
-    }
-}
 
 prop_compose! {
     /// A planar curve of any family and degree `1..=max_n`, points in `[−100, 100]²`.

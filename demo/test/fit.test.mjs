@@ -72,6 +72,16 @@ describe('demo fitting tools', () => {
     // β-B too
     await page.selectOption('#family', 'beta');
     await page.waitForFunction(() => /optimum β/.test(document.getElementById('min-energy-out').textContent));
+    // A split view has several curves: the energy tools say so and wait for the undo.
+    const p = await page.evaluate(() => window.__ballcurveDemo.curvePoint(0, 0.4));
+    await page.mouse.move(p.x, p.y);
+    await page.mouse.click(p.x, p.y);
+    await page.waitForFunction(() => window.__ballcurveDemo.state().pieces === 2, null, { timeout: 5000 });
+    await page.waitForFunction(() => document.getElementById('min-energy').disabled
+      && /one piece only/.test(document.getElementById('min-energy-out').textContent), null, { timeout: 5000 });
+    await page.keyboard.press('Escape');
+    await page.waitForFunction(() => !document.getElementById('min-energy').disabled
+      && /optimum β/.test(document.getElementById('min-energy-out').textContent), null, { timeout: 5000 });
     assertClean();
   });
 

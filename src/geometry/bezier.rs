@@ -10,18 +10,30 @@ use crate::basis::MAX_POINTS;
 use crate::eval::{hodograph_into, horner_unchecked};
 
 /// A Bézier polygon of degree `n` (`n + 1` points, `0 ≤ n ≤ 24`) in `f64`.
+///
+/// The capacity `N` (points, `n < N`; default 25) lets an operation on low degrees subdivide
+/// small arrays ([`Bez::resized`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Bez<V> {
+pub(crate) struct Bez<V, const N: usize = MAX_POINTS> {
     n: usize,
-    v: [V; MAX_POINTS],
+    v: [V; N],
 }
 
-impl<V: Vector> Bez<V> {
+impl<V: Vector, const N: usize> Bez<V, N> {
+    /// The same polygon with capacity `M` (`degree < M`; extra points are dropped otherwise).
+    #[inline]
+    pub(crate) fn resized<const M: usize>(&self) -> Bez<V, M> {
+        let mut v = [V::ORIGIN; M];
+        let n = self.n.min(M - 1);
+        v[..=n].copy_from_slice(&self.v[..=n]);
+        Bez { n, v }
+    }
+
     /// The polygon of `points` (`1 ≤ len ≤ 25`), widened to `f64`.
     #[inline]
     pub(crate) fn from_points<P: GeoPoint<F64 = V>>(points: &[P]) -> Self {
-        let mut v = [V::ORIGIN; MAX_POINTS];
-        let n = points.len().clamp(1, MAX_POINTS) - 1;
+        let mut v = [V::ORIGIN; N];
+        let n = points.len().clamp(1, N) - 1;
         for (dst, src) in v.iter_mut().zip(points.iter()).take(n + 1) {
             *dst = src.to_f64v();
         }
@@ -30,9 +42,10 @@ impl<V: Vector> Bez<V> {
 
     /// The polygon of `f64` points (`1 ≤ len ≤ 25`).
     #[inline]
+    #[cfg_attr(not(any(test, feature = "kurbo")), allow(dead_code))]
     pub(crate) fn new(points: &[V]) -> Self {
-        let mut v = [V::ORIGIN; MAX_POINTS];
-        let n = points.len().clamp(1, MAX_POINTS) - 1;
+        let mut v = [V::ORIGIN; N];
+        let n = points.len().clamp(1, N) - 1;
         v[..=n].copy_from_slice(&points[..=n]);
         Bez { n, v }
     }
@@ -71,7 +84,7 @@ impl<V: Vector> Bez<V> {
     /// zero polygon of degree 0.
     #[inline]
     pub(crate) fn hodograph(&self) -> Self {
-        let mut v = [V::ORIGIN; MAX_POINTS];
+        let mut v = [V::ORIGIN; N];
         if self.n == 0 {
             return Bez { n: 0, v };
         }
@@ -84,8 +97,8 @@ impl<V: Vector> Bez<V> {
     pub(crate) fn split(&self, t: f64) -> (Self, Self) {
         let n = self.n;
         let mut w = self.v;
-        let mut left = [V::ORIGIN; MAX_POINTS];
-        let mut right = [V::ORIGIN; MAX_POINTS];
+        let mut left = [V::ORIGIN; N];
+        let mut right = [V::ORIGIN; N];
         left[0] = w[0];
         right[n] = w[n];
         for level in 1..=n {
@@ -96,6 +109,22 @@ impl<V: Vector> Bez<V> {
             right[n - level] = w[n - level];
         }
         (Bez { n, v: left }, Bez { n, v: right })
+    }
+
+    /// Splits at `t` in place (de Casteljau): `self` becomes the polygon of `[t, 1]`, `left`
+    /// receives that of `[0, t]` (the same points as [`split`](Self::split), without the
+    /// copies: the walks that cut a curve left to right keep one remainder).
+    #[inline]
+    pub(crate) fn split_in_place(&mut self, t: f64, left: &mut Self) {
+        let n = self.n;
+        left.n = n;
+        left.v[0] = self.v[0];
+        for level in 1..=n {
+            for i in 0..=n - level {
+                self.v[i] = self.v[i].lerp_to(self.v[i + 1], t);
+            }
+            left.v[level] = self.v[0];
+        }
     }
 
     /// The polygon of the part `[t0, t1]` reparametrised to `[0, 1]` (`t0 < t1`; reversed
@@ -123,8 +152,8 @@ impl<V: Vector> Bez<V> {
     /// The same curve traversed backwards.
     #[inline]
     pub(crate) fn reversed(&self) -> Self {
-        let mut v = [V::ORIGIN; MAX_POINTS];
-        for (dst, src) in v.iter_mut().zip(self.points().iter().rev()) {
+        let mut v = [V::ORIGIN; N];
+        for (dst, src) in v.iter_mut().zip(self.v[..=self.n].iter().rev()) {
             *dst = *src;
         }
         Bez { n: self.n, v }
@@ -143,15 +172,6 @@ impl<V: Vector> Bez<V> {
         (lo, hi)
     }
 
-    /// Length of the control polygon `Σ |Vᵢ₊₁ − Vᵢ|` (an upper bound of the arc length).
-    #[inline]
-    pub(crate) fn polygon_length(&self) -> f64 {
-        self.points()
-            .windows(2)
-            .map(|w| (w[1] - w[0]).length())
-            .sum()
-    }
-
     /// Largest absolute coordinate of the control points (the scale for rounding margins).
     #[inline]
     pub(crate) fn max_abs(&self) -> f64 {
@@ -163,12 +183,76 @@ impl<V: Vector> Bez<V> {
 
     /// Coordinate `k` of every control point: the scalar Bernstein coefficients of `bₖ(t)`.
     #[inline]
-    pub(crate) fn coord(&self, k: usize) -> ([f64; MAX_POINTS], usize) {
-        let mut c = [0.0; MAX_POINTS];
+    pub(crate) fn coord(&self, k: usize) -> ([f64; N], usize) {
+        let mut c = [0.0; N];
         for (dst, p) in c.iter_mut().zip(self.points()) {
             *dst = p.coord(k);
         }
         (c, self.n)
+    }
+}
+
+/// A Bézier polygon prepared for repeated evaluation of `b`, `b′` and `b″` at one parameter:
+/// the polygons of the hodographs and the binomials `C(n, i)` as `f64`, so that one pass of
+/// Volk–Schumaker (one division `t/(1−t)` or `(1−t)/t`, shared by the three) gives all three.
+pub(crate) struct Jet<V> {
+    b: [Bez<V>; 3],
+    binom: [[f64; MAX_POINTS]; 3],
+}
+
+impl<V: Vector> Jet<V> {
+    /// Prepares `b` (degree `n ≥ 0`; derivatives of order above `n` are zero).
+    pub(crate) fn new(b: &Bez<V>) -> Self {
+        let h1 = b.hodograph();
+        let h2 = h1.hodograph();
+        let mut binom = [[0.0; MAX_POINTS]; 3];
+        for (k, poly) in [b, &h1, &h2].iter().enumerate() {
+            let d = poly.degree();
+            for (i, c) in binom[k].iter_mut().enumerate().take(d + 1) {
+                *c = crate::math::binomial(d, i) as f64;
+            }
+        }
+        Jet {
+            b: [*b, h1, h2],
+            binom,
+        }
+    }
+
+    /// `[b(t), b′(t), b″(t)]`, for `t ∈ [0, 1]`.
+    #[inline]
+    pub(crate) fn at(&self, t: f64) -> [V; 3] {
+        let s = 1.0 - t;
+        let mut out = [V::ORIGIN; 3];
+        let low = t <= 0.5;
+        let u = if low { t / s } else { s / t };
+        let w = if low { s } else { t };
+        for (k, o) in out.iter_mut().enumerate() {
+            let pts = self.b[k].points();
+            let d = pts.len() - 1;
+            let c = &self.binom[k];
+            let mut acc = V::ORIGIN;
+            let mut wd = 1.0;
+            if low {
+                for i in (0..=d).rev() {
+                    acc = acc * u + pts[i] * c[i];
+                }
+            } else {
+                for i in 0..=d {
+                    acc = acc * u + pts[i] * c[i];
+                }
+            }
+            for _ in 0..d {
+                wd *= w;
+            }
+            *o = acc * wd;
+        }
+        if self.b[0].degree() < 2 {
+            out[2] = V::ORIGIN;
+        }
+        if self.b[0].degree() < 1 {
+            out[1] = V::ORIGIN;
+        }
+        out
     }
 }
 
@@ -195,6 +279,9 @@ mod tests {
         assert!(close(r.eval(0.5), b.eval(0.625)));
         assert!(close(l.end(), b.eval(0.25)));
         assert_eq!(l.end(), r.start());
+        let (mut right, mut left) = (b, b);
+        right.split_in_place(0.25, &mut left);
+        assert_eq!((left, right), (l, r));
     }
 
     #[test]
@@ -208,6 +295,20 @@ mod tests {
         let r = b.subsegment(0.75, 0.25);
         assert_eq!(r.start(), s.end());
         assert_eq!(b.subsegment(0.0, 1.0), b);
+    }
+
+    #[test]
+    fn jet_gives_value_and_derivatives() {
+        let b = sample();
+        let jet = Jet::new(&b);
+        let (h1, h2) = (b.hodograph(), b.hodograph().hodograph());
+        for t in [0.0, 0.2, 0.5, 0.7, 1.0] {
+            let [p, d1, d2] = jet.at(t);
+            let close = |a: DVec2, b: DVec2| (a - b).length() <= 1e-13;
+            assert!(close(p, b.eval(t)) && close(d1, h1.eval(t)) && close(d2, h2.eval(t)));
+        }
+        assert_eq!(jet.at(1.0)[0], b.end());
+        assert_eq!(jet.at(0.0)[0], b.start());
     }
 
     #[test]

@@ -77,6 +77,22 @@ impl<T: Copy, const N: usize> FixedVec<T, N> {
         &mut self.items[..self.len]
     }
 
+    /// Sorts the values by `less` (stable insertion sort: the lists are short and mostly
+    /// ordered already — roots come ascending per piece — and it is a few hundred bytes of
+    /// code, where `sort_unstable_by` is some 10 KiB in the `.wasm`).
+    pub(crate) fn sort_by(&mut self, mut less: impl FnMut(&T, &T) -> bool) {
+        let v = self.as_mut_slice();
+        for i in 1..v.len() {
+            let x = v[i];
+            let mut j = i;
+            while j > 0 && less(&x, &v[j - 1]) {
+                v[j] = v[j - 1];
+                j -= 1;
+            }
+            v[j] = x;
+        }
+    }
+
     /// Keeps the values for which `keep` is true, in order.
     pub fn retain(&mut self, mut keep: impl FnMut(&T) -> bool) {
         let mut j = 0;

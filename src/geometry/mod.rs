@@ -21,16 +21,24 @@
 //! Bounded results come in fixed-capacity [`FixedVec`]s (no allocation; capacity from the
 //! degree bound of the problem), unbounded output (flattening, cubic pieces) through callbacks.
 
-// The shared layer is used by the operations; until each lands, parts of it are unused.
-#[allow(dead_code)]
+// The shared layer.
 pub(crate) mod bezier;
 mod fixed;
+pub(crate) mod quadrature;
 pub(crate) mod roots;
 
-mod bbox;
-mod inflection;
-mod intersect;
-mod nearest;
+// One module per operation (public for their documentation: what each tolerance bounds).
+pub mod arclen;
+pub mod area;
+pub mod bbox;
+pub mod cubics;
+pub mod curvature;
+pub mod flatten;
+pub mod inflection;
+pub mod intersect;
+pub mod nearest;
+#[cfg(feature = "std")]
+pub mod svg;
 
 pub use bbox::EXTREMA_CAPACITY;
 pub use fixed::FixedVec;
@@ -61,6 +69,12 @@ pub trait Vector: Point<Scalar = f64> + sealed::Sealed {
     fn length(self) -> f64 {
         crate::float::Float::sqrt(self.dot(self))
     }
+    /// The cross product as the curvature takes it: signed `a.x b.y − a.y b.x` in 2D,
+    /// the norm `|a × b|` in 3D (space has no orientation to sign it by).
+    fn curvature_cross(self, other: Self) -> f64;
+    /// The squared norm of the cross product, `|a × b|² = |a|²|b|² − (a·b)²` without the
+    /// cancellation (`(a.x b.y − a.y b.x)²` in 2D).
+    fn cross_sq(self, other: Self) -> f64;
     /// Componentwise minimum.
     fn min_v(self, other: Self) -> Self;
     /// Componentwise maximum.
@@ -80,6 +94,15 @@ impl Vector for DVec2 {
         } else {
             c
         }
+    }
+    #[inline(always)]
+    fn curvature_cross(self, o: Self) -> f64 {
+        self.x * o.y - self.y * o.x
+    }
+    #[inline(always)]
+    fn cross_sq(self, o: Self) -> f64 {
+        let c = self.x * o.y - self.y * o.x;
+        c * c
     }
     #[inline(always)]
     fn min_v(self, o: Self) -> Self {
@@ -102,6 +125,15 @@ impl Vector for DVec3 {
         crate::float::Float::sqrt(c.x * c.x + c.y * c.y + c.z * c.z)
     }
     #[inline(always)]
+    fn curvature_cross(self, o: Self) -> f64 {
+        self.cross_norm(o)
+    }
+    #[inline(always)]
+    fn cross_sq(self, o: Self) -> f64 {
+        let c = self.cross(o);
+        c.x * c.x + c.y * c.y + c.z * c.z
+    }
+    #[inline(always)]
     fn min_v(self, o: Self) -> Self {
         DVec3::min(self, o)
     }
@@ -117,6 +149,9 @@ impl Vector for DVec3 {
 pub trait GeoPoint: Point + sealed::Sealed {
     /// The `f64` vector of the same dimension.
     type F64: Vector;
+    /// The unit roundoff of [`from_f64v`](Self::from_f64v): 0 for `f64` points, `2⁻²⁴` for
+    /// `f32` points (what a guaranteed tolerance must leave room for in the output).
+    const ROUNDING: f64;
     /// Exact widening to `f64`.
     fn to_f64v(self) -> Self::F64;
     /// Rounding back from `f64`.
@@ -124,6 +159,7 @@ pub trait GeoPoint: Point + sealed::Sealed {
 }
 
 impl GeoPoint for DVec2 {
+    const ROUNDING: f64 = 0.0;
     type F64 = DVec2;
     #[inline(always)]
     fn to_f64v(self) -> DVec2 {
@@ -136,6 +172,7 @@ impl GeoPoint for DVec2 {
 }
 
 impl GeoPoint for DVec3 {
+    const ROUNDING: f64 = 0.0;
     type F64 = DVec3;
     #[inline(always)]
     fn to_f64v(self) -> DVec3 {
@@ -148,6 +185,7 @@ impl GeoPoint for DVec3 {
 }
 
 impl GeoPoint for Vec2 {
+    const ROUNDING: f64 = 1.0 / 16_777_216.0;
     type F64 = DVec2;
     #[inline(always)]
     fn to_f64v(self) -> DVec2 {
@@ -160,6 +198,7 @@ impl GeoPoint for Vec2 {
 }
 
 impl GeoPoint for Vec3 {
+    const ROUNDING: f64 = 1.0 / 16_777_216.0;
     type F64 = DVec3;
     #[inline(always)]
     fn to_f64v(self) -> DVec3 {
@@ -177,7 +216,6 @@ pub trait Planar: GeoPoint<F64 = DVec2> {}
 impl Planar for DVec2 {}
 impl Planar for Vec2 {}
 
-#[allow(dead_code)] // used by the operations as they land
 /// Checks a tolerance: finite and `> 0`, else [`Error::Range`] naming `name`.
 pub(crate) fn check_tol(name: &'static str, tol: f64) -> Result<f64, Error> {
     if tol.is_finite() && tol > 0.0 {
@@ -191,7 +229,6 @@ pub(crate) fn check_tol(name: &'static str, tol: f64) -> Result<f64, Error> {
     }
 }
 
-#[allow(dead_code)] // used by the operations as they land
 /// Checks that a query point is finite, else [`Error::NonFinite`] naming `name`.
 pub(crate) fn check_point<V: Vector>(name: &'static str, q: V) -> Result<V, Error> {
     if q.is_finite_point() {

@@ -2,10 +2,12 @@
 //! subdivision with the variation-diminishing sign test, and a safeguarded Newton refinement.
 //!
 //! Every geometry operation that needs the zeros of a polynomial (extrema: a hodograph
-//! coordinate; inflections: `x′y″ − y′x″`; nearest point: `(p − q)·p′`; line crossings: the
-//! signed distance) builds a [`Bernstein`] polynomial — products, sums, derivatives are exact
-//! in form, and each carries a **running bound `err` on the absolute error of its
-//! coefficients** — and calls [`roots`].
+//! coordinate; inflections: `x′y″ − y′x″`; nearest point: the derivative of `|p − q|²`,
+//! `2(p − q)·p′`; line crossings: the signed distance) builds a [`Bernstein`] polynomial —
+//! products, sums, derivatives are exact in form, and each carries a **running bound `err` on
+//! the absolute error of its coefficients** — and calls [`for_each_root`] (or [`roots`]), or,
+//! for the nearest point, walks its own branch and bound over the same primitives
+//! ([`Bernstein::classify`], [`Bernstein::split_half`], [`Bernstein::refine_root`]).
 //!
 //! **Isolation** (Lane–Riesenfeld subdivision): `p(t) = Σ cᵢ Bᵢᵏ(t)` on an interval lies in the
 //! convex hull of its coefficients, and has at most as many roots in the open interval as the
@@ -21,24 +23,34 @@
 //! - otherwise halved (de Casteljau at ½), down to a width of `2⁻⁴⁴`, below which it is a
 //!   cluster too.
 //!
-//! A coefficient `c₀` (or `cₖ`) within `err` of 0 at an end of an interval, with all the others
-//! clearly nonzero (beyond `(k + 1)·err`), is a simple root at that end within rounding: it is reported and divided out
-//! (`p = t·q`, *deflation*), so simple roots at `0`, `1` and the split points cost nothing
-//! extra (a multiple root there has `c₁` uncertain too and is found as a cluster). Adjacent clusters merge; each cluster
-//! reports one parameter, the point of smallest `|p|` among its ends, its middle and the root
-//! of `p′` in it (a double root is found as the simple root of `p′`).
+//! Degrees 1 and 2 with every coefficient certain and (for 2) well-separated roots are solved
+//! in closed form (then one Newton step). A coefficient `c₀` (or `cₖ`) within `err` of 0 at an
+//! end of an interval, with all the others clearly nonzero (beyond `(k + 1)·err`), is a simple
+//! root at that end within rounding: it is reported and divided out (`p = t·q`, *deflation*),
+//! so simple roots at `0`, `1` and the split points cost nothing extra (a multiple root there
+//! has `c₁` uncertain too and is found as a cluster). Adjacent clusters merge; a cluster
+//! reports the root of `p′` in it when `p′` changes sign across it (a double root is a simple
+//! root of `p′`), else a sign change of `p` (odd multiplicity), else the point of smallest `|p|`
+//! among its ends and middles.
 //!
-//! **Guarantee**: every root of the exact polynomial in `[0, 1]` lies in a discarded-free part,
-//! so it is reported — as an isolated root (refined to a few ulps), or inside a cluster whose
-//! reported parameter is within the cluster's width of it (a cluster is where `|p|` is below the
-//! rounding bound `err`: roots closer together than that are not distinguishable from the
-//! coefficients and come out once). A polynomial with every coefficient within `err` of 0
-//! *vanishes* ([`RootSet::vanishes`]); no roots are listed for it.
+//! **Guarantee**: every root of the exact polynomial in `[0, 1]` lies in a part that is not
+//! discarded, so it is reported — as an isolated root (refined to a few ulps), or inside a
+//! cluster whose reported parameter is within the cluster's width of it (a cluster is where
+//! `|p|` is below the rounding bound `err`: roots closer together than that are not
+//! distinguishable from the coefficients and come out once). A polynomial with every
+//! coefficient within `err` of 0 *vanishes*: no roots are listed for it.
 
 use super::fixed::FixedVec;
 
 /// Largest number of coefficients (degree `≤ 48`: `|p(t) − q|²` of a degree-24 curve).
 pub(crate) const MAX_COEFFS: usize = 49;
+
+/// With the `compact` feature, every operation uses one capacity ([`MAX_COEFFS`]
+/// coefficients, 25 control points) whatever the degree, instead of small arrays for low
+/// degrees: one compiled copy of each routine (the `.wasm` of the npm package), at some speed
+/// for low degrees. The dispatches test this constant, so the unused capacities are never
+/// instantiated.
+pub(crate) const COMPACT: bool = cfg!(feature = "compact");
 
 /// Unit roundoff `2⁻⁵³`.
 pub(crate) const U: f64 = f64::EPSILON * 0.5;
@@ -54,10 +66,13 @@ pub(crate) const BUDGET: usize = 4096;
 /// A polynomial `p(t) = Σᵢ cᵢ Bᵢᵏ(t)` of degree `k ≤ 48` in Bernstein form, with a bound `err` on
 /// the absolute error of every coefficient (the exact polynomial has coefficients within `err`
 /// of `cᵢ`).
+///
+/// The capacity `N` (coefficients, `k < N ≤ 49`) is chosen by the caller from the degree, so
+/// that low degrees copy and subdivide small arrays.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Bernstein {
+pub(crate) struct Bernstein<const N: usize = MAX_COEFFS> {
     k: usize,
-    c: [f64; MAX_COEFFS],
+    c: [f64; N],
     err: f64,
 }
 
@@ -76,16 +91,11 @@ pub(crate) enum Class {
     Unknown,
 }
 
-/// `C(k, i)`, `i = 0..=k`, exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`).
-#[inline]
-fn binomials(k: usize) -> [f64; MAX_COEFFS] {
-    let mut b = [0.0; MAX_COEFFS];
-    let mut c: u64 = 1;
-    for (i, x) in b.iter_mut().enumerate().take(k + 1) {
-        *x = c as f64;
-        c = c * (k - i) as u64 / (i as u64 + 1);
-    }
-    b
+/// `C(k, i)`, `i = 0..=k`, exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`; a row of
+/// [`crate::math::BINOMIAL_F64`]).
+#[inline(always)]
+fn binomials(k: usize) -> &'static [f64] {
+    &crate::math::BINOMIAL_F64[k][..=k]
 }
 
 /// The root in `[0, 1]` of `c₀(1 − t)² + 2c₁t(1 − t) + c₂t²` when `c₀`, `c₂` have opposite
@@ -109,12 +119,84 @@ fn gamma(m: usize) -> f64 {
     1.01 * m as f64 * U
 }
 
-impl Bernstein {
+/// A polynomial prepared for repeated evaluation of value and derivative (Newton): the
+/// coefficients times their binomials, `aᵢ = C(k, i)·cᵢ` and `bᵢ = C(k − 1, i)·(cᵢ₊₁ − cᵢ)`, so
+/// that each evaluation is two Volk–Schumaker Horner passes without divisions:
+/// `p = sᵏ Σ aᵢ (t/s)ⁱ`, `p′ = k sᵏ⁻¹ Σ bᵢ (t/s)ⁱ` for `t ≤ ½` (in `s/t` and powers of `t`
+/// above).
+struct Scaled<const N: usize> {
+    k: usize,
+    a: [f64; N],
+    b: [f64; N],
+}
+
+impl<const N: usize> Scaled<N> {
+    fn new(p: &Bernstein<N>) -> Self {
+        let k = p.k;
+        let (bk, bd) = (binomials(k), binomials(k.saturating_sub(1)));
+        let (mut a, mut b) = ([0.0; N], [0.0; N]);
+        for i in 0..=k {
+            a[i] = bk[i] * p.c[i];
+            if i < k {
+                b[i] = bd[i] * (p.c[i + 1] - p.c[i]);
+            }
+        }
+        Scaled { k, a, b }
+    }
+
+    fn eval(&self, t: f64) -> (f64, f64) {
+        let k = self.k;
+        if k == 0 {
+            return (self.a[0], 0.0);
+        }
+        let s = 1.0 - t;
+        let (a, b) = (&self.a[..=k], &self.b[..k]);
+        if t <= 0.5 {
+            let u = t / s;
+            let (mut p, mut q) = (a[k], b[k - 1]);
+            for &x in a[..k].iter().rev() {
+                p = p * u + x;
+            }
+            for &x in b[..k - 1].iter().rev() {
+                q = q * u + x;
+            }
+            let sk1 = powi(s, k - 1);
+            (p * sk1 * s, k as f64 * q * sk1)
+        } else {
+            let v = s / t;
+            let (mut p, mut q) = (a[0], b[0]);
+            for &x in &a[1..] {
+                p = p * v + x;
+            }
+            for &x in &b[1..] {
+                q = q * v + x;
+            }
+            let tk1 = powi(t, k - 1);
+            (p * tk1 * t, k as f64 * q * tk1)
+        }
+    }
+}
+
+/// `xⁿ` by repeated squaring.
+#[inline]
+fn powi(mut x: f64, mut n: usize) -> f64 {
+    let mut r = 1.0;
+    while n > 0 {
+        if n & 1 == 1 {
+            r *= x;
+        }
+        x *= x;
+        n >>= 1;
+    }
+    r
+}
+
+impl<const N: usize> Bernstein<N> {
     /// The polynomial with coefficients `c` (`1 ≤ len ≤ 49`) and coefficient error bound `err`.
     #[inline]
     pub(crate) fn new(c: &[f64], err: f64) -> Self {
-        let len = c.len().clamp(1, MAX_COEFFS);
-        let mut a = [0.0; MAX_COEFFS];
+        let len = c.len().clamp(1, N);
+        let mut a = [0.0; N];
         a[..len.min(c.len())].copy_from_slice(&c[..len.min(c.len())]);
         Bernstein {
             k: len - 1,
@@ -126,8 +208,8 @@ impl Bernstein {
     /// The polynomial from a closure `i ↦ (cᵢ, error bound of cᵢ)`, `i = 0..=k`.
     #[inline]
     pub(crate) fn from_fn(k: usize, mut f: impl FnMut(usize) -> (f64, f64)) -> Self {
-        let k = k.min(MAX_COEFFS - 1);
-        let mut c = [0.0; MAX_COEFFS];
+        let k = k.min(N - 1);
+        let mut c = [0.0; N];
         let mut err: f64 = 0.0;
         for (i, x) in c.iter_mut().enumerate().take(k + 1) {
             let (v, e) = f(i);
@@ -175,58 +257,14 @@ impl Bernstein {
         crate::eval::horner_unchecked(self.coeffs(), t)
     }
 
-    /// `(p(t), p′(t))`, `t ∈ [0, 1]`, by two Volk–Schumaker Horner passes (`p` on the
-    /// coefficients, `p′` on their differences), in `O(k)` without copying.
-    pub(crate) fn eval_with_deriv(&self, t: f64) -> (f64, f64) {
-        let k = self.k;
-        let c = &self.c[..=k];
-        if k == 0 {
-            return (c[0], 0.0);
-        }
-        let s = 1.0 - t;
-        let d = |i: usize| c[i + 1] - c[i];
-        // Binomials C(k, i) and C(k − 1, i), updated incrementally (exact integers).
-        let (mut bk, mut bd): (u64, u64) = (1, 1);
-        if t <= 0.5 {
-            let u = t / s;
-            let (mut p, mut q) = (c[k], d(k - 1));
-            let mut sn = 1.0;
-            for i in (0..k).rev() {
-                bk = bk * (i as u64 + 1) / (k - i) as u64;
-                p = p * u + c[i] * bk as f64;
-                if i < k - 1 {
-                    bd = bd * (i as u64 + 1) / (k - 1 - i) as u64;
-                    q = q * u + d(i) * bd as f64;
-                }
-                sn *= s;
-            }
-            // sn = s^k; p′ carries s^(k−1) = s^k / s (s ≥ ½ here).
-            (p * sn, k as f64 * q * (sn / s))
-        } else {
-            let v = s / t;
-            let (mut p, mut q) = (c[0], d(0));
-            let mut tn = 1.0;
-            for (i, &ci) in c.iter().enumerate().take(k + 1).skip(1) {
-                bk = bk * (k - i + 1) as u64 / i as u64;
-                p = p * v + ci * bk as f64;
-                if i < k {
-                    bd = bd * (k - i) as u64 / i as u64;
-                    q = q * v + d(i) * bd as f64;
-                }
-                tn *= t;
-            }
-            (p * tn, k as f64 * q * (tn / t))
-        }
-    }
-
     /// The derivative `p′ = k Σ (cᵢ₊₁ − cᵢ) Bᵢᵏ⁻¹` (degree `k − 1`; the zero constant for `k = 0`).
     pub(crate) fn deriv(&self) -> Self {
         let k = self.k;
         if k == 0 {
-            return Bernstein::new(&[0.0], 0.0);
+            return Self::new(&[0.0], 0.0);
         }
         let kf = k as f64;
-        let mut c = [0.0; MAX_COEFFS];
+        let mut c = [0.0; N];
         for (i, x) in c.iter_mut().enumerate().take(k) {
             *x = kf * (self.c[i + 1] - self.c[i]);
         }
@@ -243,11 +281,11 @@ impl Bernstein {
     /// The product `p·q` (degree `k + l ≤ 48`): `(pq)ₘ = Σ_{i+j=m} C(k,i)C(l,j)/C(k+l,m) pᵢ qⱼ`.
     /// The weights of each `m` are positive and sum to 1, so the error is at most
     /// `‖p‖·err_q + ‖q‖·err_p + err_p·err_q` plus `γ(k+l+4)·‖p‖·‖q‖` of rounding.
-    pub(crate) fn mul(&self, o: &Self) -> Self {
+    pub(crate) fn mul<const M: usize>(&self, o: &Bernstein<M>) -> Self {
         let (k, l) = (self.k, o.k);
-        let m = (k + l).min(MAX_COEFFS - 1);
-        let (bk, bl, bm) = (binomials(k), binomials(l), binomials(k + l));
-        let mut c = [0.0; MAX_COEFFS];
+        let m = (k + l).min(N - 1);
+        let (bk, bl, bm) = (binomials(k), binomials(l), binomials(m));
+        let mut c = [0.0; N];
         for i in 0..=k {
             let a = self.c[i] * bk[i];
             for j in 0..=l.min(m - i) {
@@ -282,8 +320,8 @@ impl Bernstein {
     pub(crate) fn split_half(&self) -> (Self, Self) {
         let k = self.k;
         let mut w = self.c;
-        let mut left = [0.0; MAX_COEFFS];
-        let mut right = [0.0; MAX_COEFFS];
+        let mut left = [0.0; N];
+        let mut right = [0.0; N];
         left[0] = w[0];
         right[k] = w[k];
         for level in 1..=k {
@@ -303,28 +341,25 @@ impl Bernstein {
     /// Divides out a root at 0: with `c₀` replaced by 0 (a change of at most `|c₀|`, within
     /// `err` when the caller checked), `p = t·q`, `qᵢ = cᵢ₊₁·k/(i + 1)`.
     fn deflate_start(&self) -> Self {
-        let k = self.k;
-        let kf = k as f64;
-        let mut c = [0.0; MAX_COEFFS];
-        for (i, x) in c.iter_mut().enumerate().take(k) {
-            *x = self.c[i + 1] * (kf / (i + 1) as f64);
-        }
-        let q = Bernstein {
-            k: k - 1,
-            c,
-            err: 0.0,
-        };
-        let err = kf * self.err + gamma(2) * q.max_abs();
-        Bernstein { err, ..q }
+        self.deflated(|i| (i + 1, i + 1))
     }
 
     /// Divides out a root at 1: `p = (1 − t)·q`, `qᵢ = cᵢ·k/(k − i)`.
     fn deflate_end(&self) -> Self {
         let k = self.k;
+        self.deflated(|i| (i, k - i))
+    }
+
+    /// The quotient `qᵢ = c_{src(i)}·k/div(i)`, `i < k` (`at(i) = (src, div)`), of degree
+    /// `k − 1`, with its error bound: `k·err` carried, plus two roundings of each `qᵢ`.
+    #[inline]
+    fn deflated(&self, at: impl Fn(usize) -> (usize, usize)) -> Self {
+        let k = self.k;
         let kf = k as f64;
-        let mut c = [0.0; MAX_COEFFS];
+        let mut c = [0.0; N];
         for (i, x) in c.iter_mut().enumerate().take(k) {
-            *x = self.c[i] * (kf / (k - i) as f64);
+            let (src, div) = at(i);
+            *x = self.c[src] * (kf / div as f64);
         }
         let q = Bernstein {
             k: k - 1,
@@ -377,12 +412,17 @@ impl Bernstein {
     }
 
     /// The root in `(0, 1)` of a polynomial with `c₀` and `cₖ` of certain opposite signs
-    /// ([`Class::OneRoot`]): Newton's method from the crossing of the chord `c₀ → cₖ` (for
-    /// `k = 2` from the closed form, so that one step polishes it),
+    /// ([`Class::OneRoot`]): Newton's method from the zero crossing of the control polygon
+    /// (for `k = 2` from the closed form, so that one step polishes it),
     /// safeguarded by the bracket (a step outside it, or one not at most half the previous
     /// step, is replaced by bisection), until `|p|` is below its rounding bound (then one last
     /// step) or the step or the bracket is below a few ulps of `t`.
     pub(crate) fn refine_root(&self) -> f64 {
+        self.refine_root_with_slope().0
+    }
+
+    /// [`Bernstein::refine_root`] and `|p′|` there.
+    pub(crate) fn refine_root_with_slope(&self) -> (f64, f64) {
         let k = self.k;
         let neg_at_a = self.c[0] < 0.0;
         let (mut a, mut b) = (0.0f64, 1.0f64);
@@ -390,8 +430,14 @@ impl Bernstein {
         let mut x = if k == 2 {
             quadratic_root(c0, self.c[1], ck)
         } else {
-            c0 / (c0 - ck)
+            // Where the control polygon crosses zero (its one sign change).
+            let c = self.coeffs();
+            let j = (0..k)
+                .find(|&j| (c[j] < 0.0) != (c[j + 1] < 0.0))
+                .unwrap_or(0);
+            (j as f64 + c[j] / (c[j] - c[j + 1])) / k as f64
         };
+        let prepared = Scaled::new(self);
         if !(x > 0.0 && x < 1.0) {
             x = 0.5;
         }
@@ -399,35 +445,84 @@ impl Bernstein {
         // taken as given: Newton converges to the root of the computed polynomial).
         let noise = gamma(4 * (k + 1)) * self.max_abs();
         let mut prev_step = f64::INFINITY;
-        for _ in 0..128 {
-            let (f, df) = self.eval_with_deriv(x);
-            if f.abs() <= noise {
-                // One more Newton step from a root within rounding, if it stays in the bracket.
-                let nx = x - f / df;
-                return if nx > a && nx < b { nx } else { x };
-            }
-            if (f < 0.0) == neg_at_a {
-                a = x;
-            } else {
-                b = x;
-            }
-            let small = 2.0 * f64::EPSILON * x.abs().max(f64::MIN_POSITIVE);
-            if b - a <= small {
-                return 0.5 * (a + b);
-            }
-            let step = f / df;
-            let nx = x - step;
-            // Newton while it stays in the bracket and its steps at least halve; else bisect.
-            if nx > a && nx < b && step.abs() <= 0.5 * prev_step {
-                if step.abs() <= small {
-                    return nx;
+        let (x, _, _) = 'search: {
+            for _ in 0..128 {
+                let (f, df) = prepared.eval(x);
+                if f.abs() <= noise {
+                    // One more Newton step from a root within rounding, if it stays in the
+                    // bracket.
+                    let nx = x - f / df;
+                    break 'search (if nx > a && nx < b { nx } else { x }, a, b);
                 }
-                prev_step = step.abs();
-                x = nx;
-            } else {
-                x = 0.5 * (a + b);
-                prev_step = b - a;
+                if (f < 0.0) == neg_at_a {
+                    a = x;
+                } else {
+                    b = x;
+                }
+                let small = 2.0 * f64::EPSILON * x.abs().max(f64::MIN_POSITIVE);
+                if b - a <= small {
+                    break 'search (0.5 * (a + b), a, b);
+                }
+                let step = f / df;
+                let nx = x - step;
+                // Newton while it stays in the bracket and its steps at least halve; else
+                // bisect.
+                if nx > a && nx < b && step.abs() <= 0.5 * prev_step {
+                    if step.abs() <= small {
+                        break 'search (nx, a, b);
+                    }
+                    prev_step = step.abs();
+                    x = nx;
+                } else {
+                    x = 0.5 * (a + b);
+                    prev_step = b - a;
+                }
             }
+            (x, a, b)
+        };
+        (x, prepared.eval(x).1.abs())
+    }
+}
+
+impl<const N: usize> Bernstein<N> {
+    /// Newton steps from `x ∈ (lo, hi)`, a root of this polynomial isolated in `(lo, hi)`
+    /// and refined on a subdivided piece, on the **compensated** value of this (the whole)
+    /// polynomial — compensated Volk–Schumaker ([`crate::accurate`]): as if in twice the
+    /// working precision, its coefficients taken as exact — with the slope from the plain
+    /// evaluation; at most 3 steps, each kept only while it stays in `(lo, hi)` and shrinks
+    /// the compensated `|p|`. The piece's coefficients carry the rounding of the subdivision
+    /// (`err`, relative to the whole polynomial's size), which moves a root where `p′` is
+    /// small — near a double root — by `≈ err/|p′|`; this removes that error (`ACCURACY.md`,
+    /// "Compensated root refinement").
+    pub(crate) fn polish_compensated(&self, mut x: f64, (lo, hi): (f64, f64)) -> f64 {
+        let k = self.k;
+        let bk = binomials(k);
+        let (mut h, mut l) = ([0.0; N], [0.0; N]);
+        for i in 0..=k {
+            h[i] = self.c[i];
+            // C(k, i)·cᵢ = fl(C(k, i)·cᵢ) + l exactly (TwoProd).
+            l[i] = crate::accurate::eft::two_prod(bk[i], self.c[i]).1;
+        }
+        let value = |t: f64| {
+            let r = crate::accurate::horner::eval::<f64, false>(&h[..=k], &l[..=k], 0.0, t);
+            r.v + r.e
+        };
+        let prepared = Scaled::new(self);
+        let mut f = value(x);
+        for _ in 0..3 {
+            if f == 0.0 {
+                break;
+            }
+            let (_, df) = prepared.eval(x);
+            let nx = x - f / df;
+            if !(nx > lo && nx < hi) || nx == x {
+                break;
+            }
+            let nf = value(nx);
+            if nf.abs() >= f.abs() {
+                break;
+            }
+            (x, f) = (nx, nf);
         }
         x
     }
@@ -464,19 +559,29 @@ pub(crate) struct RootSet {
 }
 
 /// The collector of [`roots`]: isolated roots and merged clusters, in ascending order.
-struct Collector<'a> {
-    out: FixedVec<f64, MAX_COEFFS>,
+///
+/// Not generic over the callbacks (`dyn`: one root per call, nothing to inline), so that the
+/// subdivision is compiled once per capacity `N`, not once per call site.
+struct Collector<'a, const N: usize> {
+    out: &'a mut dyn FnMut(f64),
+    /// Whether a simple root where `p` falls (`true`: from `+` to `−`) or rises is wanted.
+    want: &'a dyn Fn(bool) -> bool,
+    /// The last parameter passed to `out`.
+    last: f64,
     /// The whole polynomial on `[0, 1]`.
-    poly: &'a Bernstein,
+    poly: &'a Bernstein<N>,
     /// A pending cluster `(lo, hi, best t, |p(best t)|)`.
     cluster: Option<(f64, f64, f64, f64)>,
     visits: usize,
+    /// Polish ill-conditioned isolated roots on the whole polynomial's compensated value.
+    compensate: bool,
 }
 
-impl Collector<'_> {
+impl<const N: usize> Collector<'_, N> {
     fn push(&mut self, t: f64) {
-        if self.out.last() != Some(&t) {
-            self.out.push(t);
+        if self.last != t {
+            self.last = t;
+            (self.out)(t);
         }
     }
 
@@ -522,7 +627,7 @@ impl Collector<'_> {
     }
 
     /// Reports the cluster `[lo, hi]` of `p` (local parameter on `[0, 1]`).
-    fn cluster_of(&mut self, p: &Bernstein, lo: f64, hi: f64) {
+    fn cluster_of(&mut self, p: &Bernstein<N>, lo: f64, hi: f64) {
         let w = hi - lo;
         let k = p.degree();
         let mut best = (lo, p.coeffs()[0].abs());
@@ -543,10 +648,10 @@ impl Collector<'_> {
         self.cluster(lo, hi, best.0, best.1);
     }
 
-    fn visit(&mut self, input: &Bernstein, lo: f64, hi: f64) {
+    fn visit(&mut self, input: &Bernstein<N>, lo: f64, hi: f64) {
         self.visits += 1;
         // The deflated quotient, when there is one (no copy otherwise).
-        let mut quotient: Bernstein;
+        let mut quotient: Bernstein<N>;
         let mut p = input;
         // Roots at the ends (within rounding): report and divide out.
         let mut end_roots = 0;
@@ -576,8 +681,21 @@ impl Collector<'_> {
             Class::Positive | Class::Negative => {}
             Class::Flat => self.cluster_of(p, lo, hi),
             Class::OneRoot => {
-                let s = p.refine_root();
-                self.root(lo + (hi - lo) * s);
+                if (self.want)(p.c[0] > 0.0) {
+                    let (s, slope) = p.refine_root_with_slope();
+                    let mut t = lo + (hi - lo) * s;
+                    // The piece's coefficient error can move the root by `≈ err/|p′|` (in
+                    // `s`): when that is beyond `256ε` of `t` (near a double root; a simple
+                    // root of a piece of the first levels: a few ε), polish on the whole
+                    // polynomial.
+                    if self.compensate && hi - lo < 1.0 {
+                        let moved = (k_err(p) / slope) * (hi - lo);
+                        if moved > 256.0 * f64::EPSILON * t.abs() {
+                            t = self.poly.polish_compensated(t, (lo, hi));
+                        }
+                    }
+                    self.root(t);
+                }
             }
             Class::Unknown => {
                 if hi - lo <= MIN_WIDTH || self.visits >= BUDGET {
@@ -596,25 +714,116 @@ impl Collector<'_> {
     }
 }
 
-/// Every root of `p` in `[0, 1]`, ascending (module docs: isolation, clusters, guarantee).
-pub(crate) fn roots(p: &Bernstein) -> RootSet {
+/// The rounding bound of a piece's value: its coefficient error plus the evaluation's.
+fn k_err<const N: usize>(p: &Bernstein<N>) -> f64 {
+    p.err + gamma(4 * (p.k + 1)) * p.max_abs()
+}
+
+/// Calls `f` with every root of `p` in `[0, 1]`, ascending (module docs: isolation, clusters,
+/// guarantee); returns `false` (and calls nothing) when `p` vanishes.
+pub(crate) fn for_each_root<const N: usize>(p: &Bernstein<N>, f: impl FnMut(f64)) -> bool {
+    for_each_root_where(p, |_| true, f)
+}
+
+/// [`for_each_root`], skipping the simple roots (isolated, or of the closed forms) where `p`
+/// falls from `+` to `−` when `want(true)` is false, and those where it rises when
+/// `want(false)` is: a skipped root costs no refinement (the bounding box needs only the
+/// maxima of a coordinate, or only its minima, where only one side of its control polygon
+/// overhangs the end points). Roots at the ends and clusters (where the direction is not
+/// certain) are always reported.
+pub(crate) fn for_each_root_where<const N: usize>(
+    p: &Bernstein<N>,
+    want: impl Fn(bool) -> bool,
+    mut f: impl FnMut(f64),
+) -> bool {
+    // Degrees 1 and 2 with certain coefficients in closed form, before the (not inlined)
+    // general isolation: the common case of the boxes of cubics pays no call into it.
+    if p.k <= 2 && p.coeffs().iter().all(|x| x.abs() > p.err) {
+        if let Some(done) = low_degree(p, &want, &mut f) {
+            return done;
+        }
+    }
+    collect(p, &want, &mut f, true)
+}
+
+/// The general isolation of [`for_each_root_where`] (after its closed forms), with the
+/// callbacks behind `dyn` (compiled once per capacity).
+#[inline(never)]
+fn collect<const N: usize>(
+    p: &Bernstein<N>,
+    want: &dyn Fn(bool) -> bool,
+    f: &mut dyn FnMut(f64),
+    compensate: bool,
+) -> bool {
+    if p.classify() == Class::Flat {
+        return false;
+    }
     let mut c = Collector {
-        out: FixedVec::new(),
+        out: f,
+        want,
+        last: f64::NAN,
         poly: p,
         cluster: None,
         visits: 0,
+        compensate,
     };
-    if p.classify() == Class::Flat {
-        return RootSet {
-            roots: c.out,
-            vanishes: true,
-        };
-    }
     c.visit(p, 0.0, 1.0);
     c.flush();
+    true
+}
+
+/// Degrees 1 and 2 with every coefficient certain (so no root at 0 or 1) in closed form, each
+/// root polished by one Newton step; `None` (use the general isolation) for a quadratic whose
+/// discriminant is within `10⁻⁸` of its scale (two roots too close for the formula).
+fn low_degree<const N: usize>(
+    p: &Bernstein<N>,
+    want: &dyn Fn(bool) -> bool,
+    f: &mut dyn FnMut(f64),
+) -> Option<bool> {
+    let c = p.coeffs();
+    if p.k == 0 {
+        return Some(true);
+    }
+    if p.k == 1 {
+        if (c[0] < 0.0) != (c[1] < 0.0) && want(c[0] > 0.0) {
+            f(c[0] / (c[0] - c[1]));
+        }
+        return Some(true);
+    }
+    let (a, b, cc) = (c[0] - 2.0 * c[1] + c[2], 2.0 * (c[1] - c[0]), c[0]);
+    let disc = b * b - 4.0 * a * cc;
+    let scale = b * b + (4.0 * a * cc).abs();
+    if disc.abs() <= 1e-8 * scale {
+        return None;
+    }
+    if disc < 0.0 {
+        return Some(true);
+    }
+    let q = -0.5 * (b + b.signum() * crate::float::Float::sqrt(disc));
+    let (mut r1, mut r2) = (q / a, cc / q);
+    if r1 > r2 {
+        core::mem::swap(&mut r1, &mut r2);
+    }
+    for r in [r1, r2] {
+        // Falling where the derivative 2ar + b is negative.
+        if r > 0.0 && r < 1.0 && want(2.0 * a * r + b < 0.0) {
+            let (v, d) = ((a * r + b) * r + cc, 2.0 * a * r + b);
+            let x = r - v / d;
+            f(if x > 0.0 && x < 1.0 { x } else { r });
+        }
+    }
+    Some(true)
+}
+
+/// Every root of `p` in `[0, 1]`, ascending, as a list ([`for_each_root`]).
+pub(crate) fn roots<const N: usize>(p: &Bernstein<N>) -> RootSet {
+    let mut out = FixedVec::new();
+    let vanishes = !for_each_root(p, |t| {
+        out.push(t);
+    });
     RootSet {
-        roots: c.out,
-        vanishes: false,
+        roots: out,
+        vanishes,
     }
 }
 
@@ -624,9 +833,10 @@ mod tests {
 
     /// `Π (t − rᵢ)` in Bernstein form, as a product of exact linear factors.
     fn product(rs: &[f64]) -> Bernstein {
-        rs.iter().fold(Bernstein::new(&[1.0], 0.0), |p, &r| {
-            p.mul(&Bernstein::new(&[-r, 1.0 - r], 0.0))
-        })
+        rs.iter()
+            .fold(Bernstein::<MAX_COEFFS>::new(&[1.0], 0.0), |p, &r| {
+                p.mul(&Bernstein::<2>::new(&[-r, 1.0 - r], 0.0))
+            })
     }
 
     fn found(p: &Bernstein) -> Vec<f64> {
@@ -700,10 +910,117 @@ mod tests {
         }
     }
 
+    /// The compensated polish on near-double roots. Cubics `K·(t − r₁)(t − r₂)(t + 1)` in
+    /// Bernstein form (`r₂ = r₁ + δ`), their coefficients rounded to integers (`K = 2⁵²`,
+    /// exact in `f64`): the computed polynomial is the exact one, and its roots are found by
+    /// bisection on the exact sign (`BigInt`, `t = m/2⁶⁴`) to `2⁻⁶⁴`. The roots are isolated by
+    /// the root finder without and with the compensated polish. The polish must never be
+    /// worse (beyond 2 ulps) and must leave every root within 2 ulps; `--nocapture` prints the
+    /// table of ACCURACY.md ("Compensated root refinement").
+    #[test]
+    fn compensated_polish_near_double_roots() {
+        use num_bigint::BigInt;
+        // The exact sign of Σ cᵢ C(3, i) tⁱ (1 − t)³⁻ⁱ at t = m/2⁶⁴, times 2¹⁹².
+        let sign_at = |c: &[f64; 4], m: u64| {
+            let t = BigInt::from(m);
+            let s: BigInt = (BigInt::from(1u8) << 64usize) - &t;
+            let mut sum = BigInt::from(0u8);
+            for (i, ci) in c.iter().enumerate() {
+                let w = BigInt::from(*ci as i64) * BigInt::from([1u8, 3, 3, 1][i]);
+                sum += w * t.pow(i as u32) * s.pow(3 - i as u32);
+            }
+            sum.sign()
+        };
+        // The root in [lo, hi] (a sign change there) to 2⁻⁶⁴, as f64.
+        let exact_root = |c: &[f64; 4], lo: f64, hi: f64| {
+            let scale = 18446744073709551616.0; // 2⁶⁴
+            let (mut a, mut b) = ((lo * scale) as u64, (hi * scale) as u64);
+            let sa = sign_at(c, a);
+            while b - a > 1 {
+                let m = a + (b - a) / 2;
+                if sign_at(c, m) == sa {
+                    a = m;
+                } else {
+                    b = m;
+                }
+            }
+            a as f64 / scale
+        };
+        let mut seed = 0x2026_1217u64;
+        let mut unit = move || {
+            seed = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = seed;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        };
+        std::println!(
+            "| δ = r₂ − r₁ | roots | plain: max / median error (ulps of r) | polished: max / median (ulps) | roots polished |"
+        );
+        std::println!("|---|---|---|---|---|");
+        for e in 1..=6 {
+            let delta = 10f64.powi(-e);
+            let (mut plain, mut comp, mut polished) = (Vec::new(), Vec::new(), 0usize);
+            for _ in 0..300 {
+                let r1 = 0.1 + 0.7 * unit();
+                let r2 = r1 + delta;
+                // (t − r₁)(t − r₂)(t + 1): its Bernstein coefficients (blossom at 0/1 triples).
+                let blossom = |u: [f64; 3]| {
+                    let (e1, e2, e3) = (
+                        u[0] + u[1] + u[2],
+                        u[0] * u[1] + u[0] * u[2] + u[1] * u[2],
+                        u[0] * u[1] * u[2],
+                    );
+                    // t³ − (r₁ + r₂ − 1)t² + (r₁r₂ − r₁ − r₂)t + r₁r₂, blossomed.
+                    let (b2, b1, b0) = (-(r1 + r2 - 1.0), r1 * r2 - r1 - r2, r1 * r2);
+                    e3 + b2 * e2 / 3.0 + b1 * e1 / 3.0 + b0
+                };
+                let k = (1u64 << 52) as f64 / 4.0;
+                let c = [
+                    (k * blossom([0.0, 0.0, 0.0])).round(),
+                    (k * blossom([0.0, 0.0, 1.0])).round(),
+                    (k * blossom([0.0, 1.0, 1.0])).round(),
+                    (k * blossom([1.0, 1.0, 1.0])).round(),
+                ];
+                let p = Bernstein::<4>::new(&c, 0.0);
+                let found = |compensate: bool| {
+                    let mut v = Vec::new();
+                    assert!(collect(&p, &|_| true, &mut |t| v.push(t), compensate));
+                    v
+                };
+                let (plain_roots, comp_roots) = (found(false), found(true));
+                assert_eq!(plain_roots.len(), comp_roots.len());
+                for (&tp, &tc) in plain_roots.iter().zip(&comp_roots) {
+                    // The exact root next to tp: bracketed within 2⁻³⁰ (the roots are ≥ δ apart).
+                    let w = (delta * 0.25).min(1e-9);
+                    let r = exact_root(&c, tp - w, tp + w);
+                    let ulp = f64::EPSILON * r;
+                    let (ep, ec) = ((tp - r).abs() / ulp, (tc - r).abs() / ulp);
+                    assert!(
+                        ec <= ep.max(2.0),
+                        "δ = {delta:e}, r = {r}: {ec} ulps > {ep}"
+                    );
+                    assert!(ec <= 2.0, "δ = {delta:e}, r = {r}: {ec} ulps");
+                    polished += usize::from(tp != tc);
+                    plain.push(ep);
+                    comp.push(ec);
+                }
+            }
+            let stats = |v: &mut Vec<f64>| {
+                v.sort_by(f64::total_cmp);
+                (v[v.len() - 1], v[v.len() / 2])
+            };
+            let (n, (pm, pmed), (cm, cmed)) = (plain.len(), stats(&mut plain), stats(&mut comp));
+            std::println!(
+                "| 1e-{e} | {n} | {pm:.3e} / {pmed:.3e} | {cm:.2} / {cmed:.2} | {polished} |"
+            );
+        }
+    }
+
     #[test]
     fn vanishing_and_rootless() {
-        assert!(roots(&Bernstein::new(&[0.0, 0.0, 0.0], 0.0)).vanishes);
-        let r = roots(&Bernstein::new(&[1.0, -0.5, 1.0], 0.0));
+        assert!(roots(&Bernstein::<3>::new(&[0.0, 0.0, 0.0], 0.0)).vanishes);
+        let r = roots(&Bernstein::<3>::new(&[1.0, -0.5, 1.0], 0.0));
         assert!(!r.vanishes);
         assert!(r.roots.is_empty());
     }

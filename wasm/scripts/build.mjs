@@ -1,14 +1,20 @@
-// Builds the npm package `ballcurve` into wasm/pkg/:
+// Builds the npm package `ballcurve` into wasm/pkg/. The package has two modules, each its
+// own .wasm: `ballcurve` (the curves, their geometry, batch evaluation) and `ballcurve/fit`
+// (the same API plus fitting and splines: the wrapper's feature `fit`), so that a page that
+// only draws and measures curves does not download the fitting code. Steps 1–3 run for each:
 //
-//   1. cargo build -p ballcurve-wasm --target wasm32-unknown-unknown --release
+//   1. cargo build -p ballcurve-wasm --target wasm32-unknown-unknown --release [--features fit]
 //   2. wasm-bindgen (the pinned CLI 0.2.130) for two targets, --typescript --weak-refs:
 //        pkg/web/  --target web     ES module + init; browsers (<script type="module">,
 //                                   Vite and other bundlers) and the Node ESM entry
 //        pkg/cjs/  --target nodejs  CommonJS, for require('ballcurve')
+//      then every object pointer passed to the wasm is checked in JavaScript (guardFreed),
+//      and the geometry glue (scripts/glue.js) is appended
 //   3. npm binaryen's wasm-opt -O3 on each .wasm (never Debian's binaryen)
-//   4. pkg/node.js (Node ESM entry: the web build initialised synchronously from the bytes),
-//      pkg/cjs/package.json, pkg/package.json, pkg/README.md
-//   5. prints the .wasm sizes, raw and gzipped; fails over the budget (68 KiB gzipped, 160 KiB raw)
+//   4. pkg/node.js and pkg/node-fit.js (Node ESM entries: the web builds initialised
+//      synchronously from the bytes), pkg/cjs/package.json, pkg/package.json, pkg/README.md
+//   5. prints the .wasm sizes, raw and gzipped; fails over each module's ceiling (main: 78 KiB
+//      gzipped, 184 KiB raw; fit: 106 KiB gzipped, 246 KiB raw)
 //
 // Usage: node scripts/build.mjs   (or `npm run build` in wasm/);
 //        BALLCURVE_WASM_OPT_LEVEL=s npm run build   for a smaller, slower .wasm;
@@ -25,7 +31,11 @@ const WASM_BINDGEN_VERSION = '0.2.130';
 const here = dirname(fileURLToPath(import.meta.url));
 const crateDir = join(here, '..');
 const pkgDir = process.env.BALLCURVE_WASM_OUT ? resolve(process.env.BALLCURVE_WASM_OUT) : join(crateDir, 'pkg');
-const outName = 'ballcurve';
+// The two modules: output name and the wrapper's cargo features.
+const modules = [
+  { outName: 'ballcurve', features: [] },
+  { outName: 'ballcurve_fit', features: ['fit'] },
+];
 
 function run(cmd, args, opts = {}) {
   console.error(`$ ${cmd} ${args.join(' ')}`);
@@ -76,14 +86,17 @@ if (simd) {
 // The core crate's own code (constructors, conversions, matrices, errors: everything but the
 // batch kernel, which is generic and compiled into the wrapper at opt-level 3) at opt-level
 // "z": 3.6 KiB smaller, evalMany as fast (same-run comparison, issue 4 note).
-run('cargo', [
-  'build', '--config', 'profile.release.package.ballcurve.opt-level="z"',
-  '-p', 'ballcurve-wasm', '--target', 'wasm32-unknown-unknown', '--release',
-], {
-  stdio: ['ignore', 'inherit', 'inherit'],
-  env: cargoEnv,
-});
-const input = join(meta.target_directory, 'wasm32-unknown-unknown', 'release', 'ballcurve_wasm.wasm');
+function cargoBuild(features) {
+  run('cargo', [
+    'build', '--config', 'profile.release.package.ballcurve.opt-level="z"',
+    '-p', 'ballcurve-wasm', '--target', 'wasm32-unknown-unknown', '--release',
+    ...(features.length > 0 ? ['--features', features.join(',')] : []),
+  ], {
+    stdio: ['ignore', 'inherit', 'inherit'],
+    env: cargoEnv,
+  });
+  return join(meta.target_directory, 'wasm32-unknown-unknown', 'release', 'ballcurve_wasm.wasm');
+}
 
 rmSync(pkgDir, { recursive: true, force: true });
 mkdirSync(pkgDir, { recursive: true });
@@ -100,31 +113,70 @@ const features = [
   ...(simd ? ['--enable-simd'] : []),
 ];
 
+// A freed object (or a foreign `this`) must throw in JavaScript, before the call enters the
+// wasm: wasm-bindgen passes its pointer 0 to the export, whose shim throws from inside the
+// wasm ("null pointer passed to rust") without restoring the wasm stack pointer, and after
+// some ten thousand such calls the module traps. So every object pointer passed to an export
+// (`wasm.f(this.__wbg_ptr, …)`, `samples.__wbg_ptr`) goes through `__wbg_live`, which throws
+// a TypeError naming it for 0 or a non-number.
+const LIVE = `
+function __wbg_live(obj, name) {
+    const ptr = obj.__wbg_ptr;
+    if (typeof ptr !== 'number' || ptr === 0) {
+        const what = name === 'this' ? \`this \${typeof obj?.constructor?.name === 'string' ? obj.constructor.name : 'object'}\` : name;
+        throw new TypeError(\`\${what} has been freed (free() was called) or is not an object of this package\`);
+    }
+    return ptr;
+}
+`;
+// The geometry glue (scripts/glue.js): bbox, project and intersectLine read their results
+// from the wasm's scratch buffer. Appended to each generated module.
+const GLUE = readFileSync(join(here, 'glue.js'), 'utf8');
+
+function guardFreed(file) {
+  let count = 0;
+  const text = readFileSync(file, 'utf8').replace(/\bwasm\.(\w+)\(([^()]*)\)/g, (call, name, args) => {
+    const guarded = args.replace(/\b(\w+)\.__wbg_ptr\b/g, (_, who) => {
+      count++;
+      return `__wbg_live(${who}, '${who}')`;
+    });
+    return `wasm.${name}(${guarded})`;
+  });
+  if (count === 0) throw new Error(`${file}: no object pointers found to guard (wasm-bindgen output changed?)`);
+  writeFileSync(file, `${text}${LIVE}\n${GLUE}`);
+}
+
 const sizes = [];
-for (const [dir, target] of [['web', 'web'], ['cjs', 'nodejs']]) {
-  const outDir = join(pkgDir, dir);
-  run('wasm-bindgen', [
-    '--target', target, '--out-dir', outDir, '--out-name', outName,
-    '--typescript', '--weak-refs', input,
-  ]);
-  const wasm = join(outDir, `${outName}_bg.wasm`);
-  // --merge-similar-functions: one body for functions differing only in constants (the
-  // 2D/3D and alpha/beta copies of cold code); --converge: repeat until no further gain.
-  run(wasmOpt, [
-    '-O3', '--merge-similar-functions', '--converge', '--strip-producers', '--strip-target-features',
-    ...features, wasm, '-o', wasm,
-  ]);
-  const bytes = readFileSync(wasm);
-  sizes.push({ file: `pkg/${dir}/${outName}_bg.wasm`, raw: bytes.length, gzip: gzipSync(bytes, { level: 9 }).length });
+for (const { outName, features: cargoFeatures } of modules) {
+  // Each module's wasm-bindgen runs right after its cargo build (both builds write the same file).
+  const input = cargoBuild(cargoFeatures);
+  for (const [dir, target] of [['web', 'web'], ['cjs', 'nodejs']]) {
+    const outDir = join(pkgDir, dir);
+    run('wasm-bindgen', [
+      '--target', target, '--out-dir', outDir, '--out-name', outName,
+      '--typescript', '--weak-refs', input,
+    ]);
+    guardFreed(join(outDir, `${outName}.js`));
+    const wasm = join(outDir, `${outName}_bg.wasm`);
+    // --merge-similar-functions: one body for functions differing only in constants (the
+    // 2D/3D and alpha/beta copies of cold code); --converge: repeat until no further gain.
+    run(wasmOpt, [
+      '-O3', '--merge-similar-functions', '--converge', '--strip-producers', '--strip-target-features',
+      ...features, wasm, '-o', wasm,
+    ]);
+    const bytes = readFileSync(wasm);
+    sizes.push({ module: outName, file: `pkg/${dir}/${outName}_bg.wasm`, raw: bytes.length, gzip: gzipSync(bytes, { level: 9 }).length });
+  }
 }
 
 // The nodejs target is CommonJS; the package is "type": "module".
 writeFileSync(join(pkgDir, 'cjs', 'package.json'), `${JSON.stringify({ type: 'commonjs' }, null, 2)}\n`);
 
-writeFileSync(
-  join(pkgDir, 'node.js'),
-  `// Node entry of \`ballcurve\` (ES module): the web build, initialised synchronously from the
-// .wasm file next to it, so \`import { AlphaCurve } from 'ballcurve'\` needs no init call.
+function nodeEntry(file, outName, what) {
+  writeFileSync(
+    join(pkgDir, file),
+    `// Node entry of \`${what}\` (ES module): the web build, initialised synchronously from the
+// .wasm file next to it, so \`import { AlphaCurve } from '${what}'\` needs no init call.
 // \`init()\` and \`initSync()\` are re-exported and return at once (already initialised).
 import { readFileSync } from 'node:fs';
 import { initSync } from './web/${outName}.js';
@@ -134,9 +186,13 @@ initSync({ module: readFileSync(new URL('./web/${outName}_bg.wasm', import.meta.
 export * from './web/${outName}.js';
 export { default } from './web/${outName}.js';
 `,
-);
+  );
+}
+nodeEntry('node.js', 'ballcurve', 'ballcurve');
+nodeEntry('node-fit.js', 'ballcurve_fit', 'ballcurve/fit');
 
-const webTypes = `./web/${outName}.d.ts`;
+const webTypes = './web/ballcurve.d.ts';
+const fitTypes = './web/ballcurve_fit.d.ts';
 const pkgJson = {
   name: 'ballcurve',
   version: crate.version,
@@ -149,24 +205,35 @@ const pkgJson = {
   // No module of the package runs for its effects alone: node.js initialises the wasm for its
   // own exports, so a bundler that keeps any of them keeps it. Bundlers may drop the rest.
   sideEffects: false,
-  main: `./cjs/${outName}.js`,
-  module: `./web/${outName}.js`,
+  main: './cjs/ballcurve.js',
+  module: './web/ballcurve.js',
   types: webTypes,
   exports: {
     '.': {
       node: {
         import: { types: webTypes, default: './node.js' },
-        require: { types: `./cjs/${outName}.d.ts`, default: `./cjs/${outName}.js` },
+        require: { types: './cjs/ballcurve.d.ts', default: './cjs/ballcurve.js' },
       },
       types: webTypes,
-      browser: `./web/${outName}.js`,
-      default: `./web/${outName}.js`,
+      browser: './web/ballcurve.js',
+      default: './web/ballcurve.js',
     },
-    './web': { types: webTypes, default: `./web/${outName}.js` },
-    './ballcurve_bg.wasm': `./web/${outName}_bg.wasm`,
+    './fit': {
+      node: {
+        import: { types: fitTypes, default: './node-fit.js' },
+        require: { types: './cjs/ballcurve_fit.d.ts', default: './cjs/ballcurve_fit.js' },
+      },
+      types: fitTypes,
+      browser: './web/ballcurve_fit.js',
+      default: './web/ballcurve_fit.js',
+    },
+    './web': { types: webTypes, default: './web/ballcurve.js' },
+    './web/fit': { types: fitTypes, default: './web/ballcurve_fit.js' },
+    './ballcurve_bg.wasm': './web/ballcurve_bg.wasm',
+    './ballcurve_fit_bg.wasm': './web/ballcurve_fit_bg.wasm',
     './package.json': './package.json',
   },
-  files: ['node.js', 'web/', 'cjs/', 'README.md'],
+  files: ['node.js', 'node-fit.js', 'web/', 'cjs/', 'README.md'],
   engines: { node: '>=18' },
 };
 writeFileSync(join(pkgDir, 'package.json'), `${JSON.stringify(pkgJson, null, 2)}\n`);
@@ -175,18 +242,30 @@ copyFileSync(join(crateDir, 'README.md'), join(pkgDir, 'README.md'));
 for (const s of sizes) {
   console.log(`${s.file}: ${s.raw} bytes raw (${(s.raw / 1024).toFixed(1)} KiB), ${s.gzip} bytes gzipped (${(s.gzip / 1024).toFixed(1)} KiB)`);
 }
-// The size budget (issue 14: 48 KiB gzipped, 128 KiB raw; issue 4's was 64 KiB raw), raised
-// for issue 16 to 68 KiB gzipped — what a browser downloads — and 160 KiB raw: fitting,
-// splines and least-energy interpolation (fitCurve, fitSpline, Spline) add 34 KiB gzipped,
-// 81 KiB raw to the 30 KiB / 72 KiB of the curves (measured 2026-12-17). Enforced for the
-// default (simd128, opt-level 3) build: a build over either fails. BALLCURVE_WASM_SIMD=0 and
-// BALLCURVE_WASM_OPT_LEVEL builds (benchmark variants) only report their size.
-const budget = { raw: 160 * 1024, gzip: 68 * 1024 };
-const over = sizes.filter((s) => s.raw > budget.raw || s.gzip > budget.gzip);
+// The size ceilings, enforced for the default (simd128, opt-level 3) build: a build over either
+// number fails. BALLCURVE_WASM_SIMD=0 and BALLCURVE_WASM_OPT_LEVEL builds (benchmark variants)
+// only report their size. Issue 13's target for the main module with the geometry toolkit is
+// 48 KiB gzipped and 128 KiB raw; it is not met (wasm/README.md, "Size": what the bytes are
+// and what was cut). Each ceiling is today's size plus a small margin, so that any growth is
+// a decision, not an accident. The fit module is a superset of the main one (the curves and
+// their geometry as well as fitting and splines), loaded only by pages that fit.
+const target = { raw: 128 * 1024, gzip: 48 * 1024 };
+const budgets = {
+  ballcurve: { raw: 184 * 1024, gzip: 78 * 1024 },
+  ballcurve_fit: { raw: 246 * 1024, gzip: 106 * 1024 },
+};
+for (const s of sizes) {
+  if (s.module === 'ballcurve' && (s.raw > target.raw || s.gzip > target.gzip)) {
+    const budget = budgets[s.module];
+    console.log(`${s.file}: over issue 13's target of ${target.raw} raw, ${target.gzip} gzipped (ceiling ${budget.raw} raw, ${budget.gzip} gzipped)`);
+  }
+}
+const over = sizes.filter((s) => s.raw > budgets[s.module].raw || s.gzip > budgets[s.module].gzip);
 for (const s of over) {
+  const budget = budgets[s.module];
   console.error(`${s.file} is ${s.raw} bytes raw, ${s.gzip} gzipped: over the budget of ${budget.raw} raw, ${budget.gzip} gzipped`);
 }
 if (over.length > 0 && simd && !optLevel) {
-  throw new Error(`the .wasm is over its budget of ${budget.raw} bytes raw, ${budget.gzip} gzipped (wasm/scripts/build.mjs)`);
+  throw new Error(`${over.map((s) => s.file).join(', ')}: over the size ceiling (wasm/scripts/build.mjs)`);
 }
 console.log(`built ${pkgDir} (ballcurve ${crate.version})`);

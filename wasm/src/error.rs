@@ -48,12 +48,21 @@ pub enum Error {
     },
     /// A shape parameter given to, or asked of, a classic family.
     NoParameter(&'static str),
+    /// A 2D-only operation on a 3D curve (`this` or the argument named).
+    NotPlanar(&'static str),
+    /// An argument that is not a curve of this package.
+    CurveType(&'static str),
+    /// A curve argument that has been freed.
+    Freed(&'static str),
+    /// An optional numeric argument (a tolerance) that is neither omitted nor a number.
+    NumberType(&'static str),
     /// An output array of this many numbers could not be allocated.
     OutOfMemory(usize),
     /// A `fromJSON` argument of the wrong shape.
     Json(JsonError),
     /// An exception raised by a JavaScript built-in.
     Js(JsValue),
+    #[cfg(feature = "fit")]
     /// A name argument (continuity, energy, ends) that is not one of `allowed`: `value` is
     /// the string given (`RangeError`), `None` when it is not a string (`TypeError`).
     Choice {
@@ -64,6 +73,7 @@ pub enum Error {
         /// The allowed names.
         allowed: &'static [&'static str],
     },
+    #[cfg(feature = "fit")]
     /// A flat point sequence whose length is not a multiple of its stride (`dim`, or
     /// `dim + 1` for `[t, x, y, …]` samples).
     Stride {
@@ -74,6 +84,7 @@ pub enum Error {
         /// The length given.
         actual: usize,
     },
+    #[cfg(feature = "fit")]
     /// A `dim` argument other than 2 or 3.
     Dim(f64),
 }
@@ -223,9 +234,20 @@ impl fmt::Display for Error {
                 "family \"{family}\" has no shape parameter; only \"alpha\" and \"beta\" have one"
             ),
             Error::Json(e) => e.fmt(f),
+            Error::NotPlanar(name) => {
+                write!(f, "{name} is a 3D curve; allowed: a 2D curve (dim = 2)")
+            }
+            Error::CurveType(name) => {
+                write!(f, "{name} must be an AlphaCurve, BetaCurve or Curve")
+            }
+            Error::Freed(name) => write!(f, "{name} has been freed (free() was called)"),
+            Error::NumberType(name) => {
+                write!(f, "{name} must be a number (or omitted for the default)")
+            }
             Error::OutOfMemory(len) => {
                 write!(f, "cannot allocate an output array of {len} numbers")
             }
+            #[cfg(feature = "fit")]
             Error::Choice {
                 name,
                 value,
@@ -241,6 +263,7 @@ impl fmt::Display for Error {
                 }
                 Ok(())
             }
+            #[cfg(feature = "fit")]
             Error::Stride {
                 name,
                 stride,
@@ -250,6 +273,7 @@ impl fmt::Display for Error {
                 "{name} has length {actual}; expected a multiple of {stride} (flat entries of \
                  {stride} numbers)"
             ),
+            #[cfg(feature = "fit")]
             Error::Dim(d) => {
                 f.write_str("dim = ")?;
                 write_f64(f, *d)?;
@@ -345,9 +369,14 @@ impl Error {
             | Error::FamilyType
             | Error::MissingParameter { .. }
             | Error::NoParameter(_)
-            | Error::Choice { value: None, .. }
             // an argument of the wrong kind (a classic family where α or β is needed)
-            | Error::Core(ballcurve::Error::Unsupported { .. }) => Kind::Type,
+            | Error::Core(ballcurve::Error::Unsupported { .. })
+            | Error::NotPlanar(_)
+            | Error::CurveType(_)
+            | Error::Freed(_)
+            | Error::NumberType(_) => Kind::Type,
+            #[cfg(feature = "fit")]
+            Error::Choice { value: None, .. } => Kind::Type,
             Error::Json(JsonError::Family { .. } | JsonError::PointLength { .. }) => Kind::Range,
             Error::Json(_) => Kind::Type,
             _ => Kind::Range,

@@ -53,6 +53,12 @@ pub(crate) fn to_flat(pts: &[DVec3], dim: usize) -> Float64Array {
     Float64Array::from(buf.get(..len).unwrap_or_default())
 }
 
+/// The coordinates of one point (`dim` of them) as a new `Float64Array`.
+#[inline(never)]
+pub(crate) fn point_flat(p: DVec3, dim: usize) -> Float64Array {
+    Float64Array::from(&p.to_array()[..dim.clamp(1, 3)])
+}
+
 /// The most points a flat result holds: the de Casteljau triangle of degree 24.
 const MAX_TRIANGLE: usize = MAX_POINTS * (MAX_POINTS + 1) / 2;
 
@@ -131,6 +137,9 @@ pub(crate) struct Shape {
     /// The batch evaluators, prepared at the first `evalMany` / `derivMany`.
     eval: OnceCell<Batch>,
     deriv: OnceCell<Batch>,
+    /// The planar curve of a 2D shape's Bézier polygon, made at the first 2D-only geometry
+    /// call (`geometry.rs`).
+    pub(crate) planar: OnceCell<Curve<DVec2>>,
 }
 
 impl Shape {
@@ -149,6 +158,7 @@ impl Shape {
             dim,
             eval: OnceCell::new(),
             deriv: OnceCell::new(),
+            planar: OnceCell::new(),
         }
     }
 
@@ -195,14 +205,44 @@ impl Shape {
     #[inline(never)]
     pub(crate) fn eval(&self, t: f64) -> Result<Float64Array, Error> {
         check_t(t)?;
-        Ok(to_flat(&[self.curve.eval(t)], self.dim))
+        Ok(point_flat(self.curve.eval(t), self.dim))
     }
 
     /// The first derivative at `t`.
     #[inline(never)]
     pub(crate) fn deriv(&self, t: f64) -> Result<Float64Array, Error> {
         check_t(t)?;
-        Ok(to_flat(&[self.curve.deriv(t)], self.dim))
+        Ok(point_flat(self.curve.deriv(t), self.dim))
+    }
+
+    /// The compensated point (or derivative) at `t`, flat.
+    #[inline(never)]
+    pub(crate) fn accurate(&self, t: f64, deriv: bool) -> Result<Float64Array, Error> {
+        check_t(t)?;
+        // the certified versions (bit for bit the same values): one compiled copy of the
+        // compensated schemes per quantity type instead of two
+        let p = if deriv {
+            self.curve.deriv_accurate_certified(t).value
+        } else {
+            self.curve.eval_accurate_certified(t).value
+        };
+        Ok(to_flat(&[p], self.dim))
+    }
+
+    /// The JavaScript array `[point, bound, faithful]` of the compensated point at `t`
+    /// (faithfulness over the first `dim` coordinates: the `z = 0` of a 2D curve, an exact 0,
+    /// is not asked).
+    #[inline(never)]
+    pub(crate) fn accurate_with_bound(&self, t: f64) -> Result<Array, Error> {
+        check_t(t)?;
+        let r = self.curve.eval_accurate_certified(t);
+        let (v, b) = (r.value.to_array(), r.bound.to_array());
+        let faithful = (0..self.dim).all(|k| ballcurve::accurate::certifies_faithful(v[k], b[k]));
+        Ok(Array::of3(
+            &to_flat(&[r.value], self.dim),
+            &to_flat(&[r.bound], self.dim),
+            &JsValue::from_bool(faithful),
+        ))
     }
 
     /// The de Casteljau triangle at `t`, level by level, flat.

@@ -9,13 +9,22 @@
 // such calls the module must still compute correct values, and replaying the same calls must
 // not grow the wasm memory.
 //
+// The package's two modules each get their properties: `ballcurve` every curve, basis and
+// geometry call; `ballcurve/fit` (its own .wasm, a superset) the fitting and spline calls.
+//
 // Deterministic: fixed seeds (FASTCHECK_RUNS overrides the number of runs per property).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fc from 'fast-check';
-import init, * as bc from './load.mjs';
+import init, * as mainModule from './load.mjs';
+import initFit, * as fitModule from './load-fit.mjs';
 
-const wasm = await init();
+const modules = [
+  { name: 'ballcurve', bc: mainModule, wasm: await init(), fit: false },
+  { name: 'ballcurve/fit', bc: fitModule, wasm: await initFit(), fit: true },
+];
+/** The module under test (the properties call through it). */
+let bc = mainModule;
 const RUNS = Number(process.env.FASTCHECK_RUNS ?? 1000);
 const SEED = 20261213;
 
@@ -202,7 +211,10 @@ function exercise(c, ok, args) {
   if (ok) finite('toBezier', v);
   const { t, ts } = args;
   const okT = ok && inRangeT(t);
-  for (const [name, f] of [['eval', () => c.eval(t)], ['deriv', () => c.deriv(t)]]) {
+  for (const [name, f] of [
+    ['eval', () => c.eval(t)], ['deriv', () => c.deriv(t)],
+    ['evalAccurate', () => c.evalAccurate(t)], ['derivAccurate', () => c.derivAccurate(t)],
+  ]) {
     const r = call(name, f);
     if (r) {
       shape(name, r.value, dim);
@@ -210,6 +222,19 @@ function exercise(c, ok, args) {
     } else {
       // Only a t that is not a finite number (after JavaScript's own conversion) is refused.
       assert.ok(!Number.isFinite(toNumber(t)), `${name}(${describe(t)}) refused`);
+    }
+  }
+  // evalWithErrorBound: [evalAccurate bit for bit, nonnegative bounds, a boolean]
+  const eb = call('evalWithErrorBound', () => c.evalWithErrorBound(t));
+  if (eb) {
+    const [p, b, f] = eb.value;
+    shape('evalWithErrorBound point', p, dim);
+    shape('evalWithErrorBound bound', b, dim);
+    assert.equal(typeof f, 'boolean');
+    assert.deepEqual(p, c.evalAccurate(t), 'evalWithErrorBound ≡ evalAccurate');
+    if (okT) {
+      finite('evalWithErrorBound', p);
+      assert.ok(Array.from(b).every((x) => x >= 0), 'bound ≥ 0');
     }
   }
   const r = call('construction', () => c.construction(t));
@@ -253,6 +278,7 @@ function exercise(c, ok, args) {
     smp.free();
   }
   call('evalSamples(t)', () => c.evalSamples(t));
+  geometry(c, ok, args);
   const s = call('split', () => c.split(t));
   if (s) {
     assert.ok(Array.isArray(s.value) && s.value.length === 2, 'split: [left, right]');
@@ -265,9 +291,134 @@ function exercise(c, ok, args) {
   }
 }
 
+/** A tolerance the geometry accepts: a finite number > 0 (or omitted: the default). */
+const okTol = (tol) => tol === undefined || (typeof tol === 'number' && Number.isFinite(tol) && tol > 0);
+const inUnit = (v) => Array.from(v).every((x) => x >= 0 && x <= 1);
+const ascending = (v) => Array.from(v).every((x, i, a) => i === 0 || a[i - 1] <= x);
+
+/**
+ * Every geometry method with arbitrary arguments. Oracles: a refused tolerance or point
+ * always throws; an accepted call returns its documented shape; parameters lie in [0, 1]
+ * (ascending where documented) and numbers are finite for in-range curves; 2D-only methods
+ * refuse 3D curves (TypeError), `other` must be a live curve.
+ */
+function geometry(c, ok, { tol, q, other, digits }) {
+  const dim = c.dim;
+  const planar = dim === 2;
+  const b = call('bbox', () => c.bbox());
+  assert.ok(b, 'bbox never throws');
+  shape('bbox.min', b.value.min, dim);
+  shape('bbox.max', b.value.max, dim);
+  if (ok) {
+    finite('bbox', b.value.min);
+    for (let k = 0; k < dim; k++) assert.ok(b.value.min[k] <= b.value.max[k], 'bbox min ≤ max');
+  }
+  const e = call('extrema', () => c.extrema());
+  assert.ok(e, 'extrema never throws');
+  assert.ok(e.value instanceof Float64Array && inUnit(e.value) && ascending(e.value), 'extrema in [0, 1], ascending');
+  // The work of the searches (intersections, exports) grows as tol shrinks against the
+  // curve's size: they get tolerances no smaller than 1e-6 of it (and any refused one).
+  const size = Math.max(1e-300, ...Array.from(b.value.max).map((v, i) => Math.abs(v - b.value.min[i])));
+  const searchTol = okTol(tol) && tol !== undefined ? Math.max(tol, 1e-6 * size) : tol;
+  for (const [name, f] of [
+    ['length', () => c.length(tol)],
+    ['lengthRange', () => c.lengthRange(0.25, 0.75, tol)],
+    ['tAtLength', () => c.tAtLength(0, tol)],
+    ['selfIntersections', () => c.selfIntersections(searchTol)],
+  ]) {
+    const r = call(name, f);
+    if (!okTol(tol)) assert.ok(!r, `${name} accepted tol = ${describe(tol)}`);
+    if (!r) continue;
+    if (name === 'selfIntersections') {
+      assert.ok(planar, 'selfIntersections on a 3D curve');
+      assert.ok(r.value instanceof Float64Array && r.value.length % 2 === 0 && inUnit(r.value));
+    } else if (ok) {
+      assert.ok(Number.isFinite(r.value) && r.value >= 0, `${name} = ${r.value}`);
+    }
+  }
+  for (const [name, f] of [['area', () => c.area()], ['inflections', () => c.inflections()]]) {
+    const r = call(name, f);
+    assert.equal(Boolean(r), planar, `${name} on dim ${dim}`);
+    if (r && name === 'inflections') assert.ok(inUnit(r.value) && ascending(r.value));
+    if (r && name === 'area' && ok) assert.ok(Number.isFinite(r.value));
+  }
+  const k = call('curvature', () => c.curvature(0.5));
+  assert.ok(k && typeof k.value === 'number', 'curvature(0.5)');
+  const qn = (() => { try { return Float64Array.from(q); } catch { return null; } })();
+  const okQ = qn && (q instanceof Float64Array || Array.isArray(q)) && qn.length === dim &&
+    Array.from(qn).every(Number.isFinite);
+  const p = call('project', () => c.project(q, tol));
+  if (!okQ || !okTol(tol)) assert.ok(!p, `project accepted q = ${describe(q)}, tol = ${describe(tol)}`);
+  if (p) {
+    const { t, distance, point } = p.value;
+    assert.ok(t >= 0 && t <= 1 && distance >= 0, `project: t = ${t}, distance = ${distance}`);
+    shape('project.point', point, dim);
+  }
+  const l = call('intersectLine', () => c.intersectLine(q, [1, 2]));
+  if (!planar || !okQ) assert.ok(!l, 'intersectLine accepted');
+  if (l) assert.ok(inUnit(l.value) && ascending(l.value));
+  const x = call('intersect', () => c.intersect(other, searchTol));
+  if (!planar || !okTol(searchTol)) assert.ok(!x, 'intersect accepted');
+  if (x) {
+    assert.ok(x.value instanceof Float64Array && x.value.length % 2 === 0 && inUnit(x.value));
+    assert.ok(other && other.dim === 2, 'intersect with a non-curve');
+  }
+  for (const [name, f, per] of [
+    ['flatten', () => c.flatten(searchTol), dim],
+    ['toCubics', () => c.toCubics(searchTol), 4 * dim],
+    ['toSVGPath', () => c.toSVGPath(searchTol, digits), 0],
+  ]) {
+    const r = call(name, f);
+    if (!okTol(searchTol) || searchTol === undefined) assert.ok(!r, `${name} accepted tol = ${describe(searchTol)}`);
+    if (!r) continue;
+    if (per) {
+      assert.ok(r.value instanceof Float64Array && r.value.length % per === 0 && r.value.length >= per, name);
+    } else {
+      assert.ok(planar, 'toSVGPath on a 3D curve');
+      assert.match(r.value, /^M \S+ \S+( C( \S+)+)?$/, 'toSVGPath syntax');
+    }
+    if (ok) finite(name, per ? r.value : []);
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Properties
 // ---------------------------------------------------------------------------------------------
+
+const tolArb = fc.oneof(
+  { weight: 4, arbitrary: fc.constantFrom(undefined, 1e-9, 1e-6, 1e-3, 0.25, 1) },
+  { weight: 1, arbitrary: fc.double({ min: 1e-12, max: 10, noNaN: true }) },
+  { weight: 1, arbitrary: anyNumber },
+  { weight: 1, arbitrary: anything },
+);
+const digitsArb = fc.oneof(fc.constantFrom(undefined, 0, 2, 6, 15), fc.integer({ min: -2, max: 20 }), anyNumber, anything);
+const qArb = fc.oneof(
+  { weight: 3, arbitrary: fc.constantFrom(2, 3).chain((d) => fc.array(fc.double({ min: -10, max: 10, noNaN: true }), { minLength: d, maxLength: d })) },
+  { weight: 1, arbitrary: anything },
+);
+/** The `other` of intersect: a live 2D or 3D curve, a freed one, or anything. */
+const otherArb = fc.oneof(
+  { weight: 3, arbitrary: fc.constantFrom('2d', '3d', 'freed') },
+  { weight: 1, arbitrary: anything },
+);
+function makeOther(kind) {
+  if (kind === '2d') return new bc.Curve('bernstein', 3, [0, 1, 2, -1, 4, 3, 6, 0]);
+  if (kind === '3d') return new bc.Curve('wang-ball', 2, [0, 0, 0, 1, 1, 1, 2, 0, 1]);
+  if (kind === 'freed') {
+    const c = new bc.Curve('bernstein', 1, [0, 0, 1, 1]);
+    c.free();
+    return c;
+  }
+  return kind;
+}
+const withOther = (args, f) => {
+  const other = makeOther(args.other);
+  try {
+    return f({ ...args, other });
+  } finally {
+    if (other && typeof other === 'object' && other.__wbg_ptr) other.free();
+  }
+};
 
 const tsArb = fc.oneof(
   fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { maxLength: 40 }).map((a) => Float64Array.from(a)),
@@ -286,8 +437,9 @@ const properties = [
       t: tArb,
       ts: tsArb,
       sdim: fc.oneof(fc.constant(undefined), fc.constantFrom(2, 3), anything),
+      tol: tolArb, qp: qArb, other: otherArb, digits: digitsArb,
     }),
-    ({ which, pts, p, q, setTo, t, ts, sdim }) => {
+    ({ which, pts, p, q, setTo, t, ts, sdim, ...geo }) => {
       const Cls = which === 'alpha' ? bc.AlphaCurve : bc.BetaCurve;
       const param = which === 'alpha' ? p : q;
       const r = call(`new ${Cls.name}`, () => new Cls(pts, param));
@@ -295,7 +447,7 @@ const properties = [
       const c = r.value;
       const iv = bc.admissibleInterval(which, 6);
       assert.ok(param >= iv.lo && param <= iv.hi, `accepted ${which} = ${String(param)}`);
-      exercise(c, inRangePoints(pts), { t, ts, sdim });
+      withOther(geo, (g) => exercise(c, inRangePoints(pts), { t, ts, sdim, ...g, q: g.qp }));
       const before = c[which];
       if (!call(`set ${which}`, () => { c[which] = setTo; })) {
         assert.equal(c[which], before, 'failed setter changed the curve');
@@ -303,7 +455,10 @@ const properties = [
       c.free();
     }],
   ['Curve: constructor with any family, degree, points and parameter; every method',
-    fc.record({ family: familyArb, degree: degreeArb, t: tArb, ts: tsArb, setTo: anything })
+    fc.record({
+      family: familyArb, degree: degreeArb, t: tArb, ts: tsArb, setTo: anything,
+      tol: tolArb, qp: qArb, other: otherArb, digits: digitsArb,
+    })
       .chain((r) => {
         const n = Number.isInteger(r.degree) && r.degree >= 0 && r.degree <= 30 ? r.degree : 6;
         return fc.record({
@@ -312,13 +467,13 @@ const properties = [
           param: fc.oneof(paramArb(typeof r.family === 'string' ? r.family : 'alpha', n), fc.constant(undefined)),
         });
       }),
-    ({ family, degree, pts, param, t, ts, setTo }) => {
+    ({ family, degree, pts, param, t, ts, setTo, ...geo }) => {
       const r = call('new Curve', () => (param === undefined ? new bc.Curve(family, degree, pts) : new bc.Curve(family, degree, pts, param)));
       if (!r) return;
       const c = r.value;
       assert.equal(c.family, family);
       assert.equal(c.degree, toNumber(degree));
-      exercise(c, inRangePoints(pts) && (param === undefined || inRangeP(param)), { t, ts, sdim: undefined });
+      withOther(geo, (g) => exercise(c, inRangePoints(pts) && (param === undefined || inRangeP(param)), { t, ts, sdim: undefined, ...g, q: g.qp }));
       const before = c.parameter;
       if (!call('set parameter', () => { c.parameter = setTo; })) {
         assert.equal(c.parameter, before, 'failed setter changed the curve');
@@ -373,7 +528,7 @@ const properties = [
         }
       }
     }],
-  ['minEnergyParameter / bestParameter / withMinEnergy',
+  ['minEnergyParameter / bestParameter / withMinEnergy', 'fit',
     fc.record({
       family: fc.oneof(fc.constantFrom('alpha', 'beta'), familyArb),
       pts: fc.integer({ min: 1, max: 26 }).chain(points),
@@ -401,7 +556,7 @@ const properties = [
         c.value.free();
       }
     }],
-  ['fitCurve / fitSpline / Spline.interpolate and every Spline method',
+  ['fitCurve / fitSpline / Spline.interpolate and every Spline method', 'fit',
     fc.record({
       family: familyArb,
       degree: fc.oneof(fc.integer({ min: 1, max: 9 }), degreeArb),
@@ -466,24 +621,38 @@ function stillUsable() {
   c.free();
 }
 
-const runAll = () => {
-  for (const [name, arb, prop] of properties) {
+/** The properties of module `m`: the fitting ones (tagged 'fit') for the fit module, the rest
+ *  for the main one. */
+const propertiesOf = (m) => properties
+  .map((p) => (p[1] === 'fit' ? { fit: true, arb: p[2], prop: p[3] } : { fit: false, arb: p[1], prop: p[2] }))
+  .filter((p) => p.fit === m.fit);
+
+const runAll = (m) => {
+  bc = m.bc;
+  for (const { arb, prop } of propertiesOf(m)) {
     fc.assert(fc.property(arb, prop), { seed: SEED, numRuns: RUNS, endOnFailure: true, includeErrorInReport: true });
     stillUsable();
   }
 };
 
-test('every call returns a correct-shaped result or throws an Error; memory stays bounded', () => {
-  runAll();
+for (const m of modules) test(`${m.name}: every call returns a correct-shaped result or throws an Error; memory stays bounded`, () => {
+  const { wasm } = m;
+  calls = 0;
+  thrown = 0;
+  // A first pass, then the same calls again (same seeds) to settle the allocator: its free
+  // lists after one pass can make the second pass's largest requests take one more page (seen:
+  // 64 KiB once, then flat for four more passes). Then a third pass must not grow the memory:
+  // a leak would (wasm memory never shrinks; the passes make tens of thousands of calls).
+  runAll(m);
+  runAll(m);
   const after1 = wasm.memory.buffer.byteLength;
-  // The same calls again (same seeds): a leak would grow the memory; wasm memory never shrinks.
-  runAll();
+  runAll(m);
   const after2 = wasm.memory.buffer.byteLength;
   assert.equal(after2, after1, `wasm memory grew from ${after1} to ${after2} bytes on replay`);
   assert.ok(after2 <= 64 * 2 ** 20, `wasm memory ${after2} bytes`);
   stillUsable();
   console.log(
-    `fastcheck: ${properties.length} properties × ${RUNS} runs × 2 passes, ${calls} API calls ` +
+    `fastcheck ${m.name}: ${propertiesOf(m).length} properties × ${RUNS} runs × 3 passes, ${calls} API calls ` +
       `(${thrown} threw an Error, none trapped), wasm memory ${after2} bytes, flat on replay`,
   );
 });

@@ -7,7 +7,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import init, {
   AlphaCurve, BetaCurve, Curve, Spline, bestParameter, fitCurve, fitSpline, minEnergyParameter,
-} from './load.mjs';
+} from './load-fit.mjs';
 
 const ZIGZAG = [0, 0, 1, 2, 2, 0, 3, 2, 4, 0, 5, 2, 6, 0];
 const WAVE = [0, 0, 1, 1.5, 2.5, 1, 3, -1, 4.5, -0.5, 5, 1, 6, 0];
@@ -358,4 +358,32 @@ test('20 000 interpolate/fit/free cycles keep the wasm memory flat', async () =>
   for (let i = 0; i < 20000; i++) cycle(i);
   assert.ok(Number.isFinite(sink));
   assert.equal(bytes(), before, `wasm memory grew from ${before} to ${bytes()} bytes`);
+});
+
+test('two modules: ballcurve/fit is a superset of ballcurve, which carries no fitting', async () => {
+  const main = await import('./load.mjs');
+  const fit = await import('./load-fit.mjs');
+  const mainKeys = Object.keys(main).sort();
+  const missing = mainKeys.filter((k) => !(k in fit));
+  assert.deepEqual(missing, [], 'exports of ballcurve missing from ballcurve/fit');
+  for (const k of ['Spline', 'fitCurve', 'fitSpline', 'minEnergyParameter', 'bestParameter']) {
+    assert.ok(k in fit, `ballcurve/fit exports ${k}`);
+    assert.ok(!(k in main), `ballcurve does not export ${k}`);
+  }
+  const P = new Float64Array(ZIGZAG);
+  const a = new main.AlphaCurve(P, 0.5);
+  const f = new fit.AlphaCurve(P, 0.5);
+  assert.equal(typeof a.withMinEnergy, 'undefined');
+  assert.equal(typeof a.energy, 'undefined');
+  // Same core, same numbers.
+  for (const t of [0, 0.125, 0.5, 0.9]) assert.deepEqual(Array.from(f.eval(t)), Array.from(a.eval(t)));
+  assert.deepEqual(Array.from(f.bbox()), Array.from(a.bbox()));
+  // Curves are read by value across modules (toBezier), so geometry between them works...
+  const other = new main.Curve('bernstein', 1, new Float64Array([0, 2, 6, -1]));
+  assert.deepEqual(Array.from(f.intersect(other)), Array.from(a.intersect(other)));
+  // ...while a class argument of the other module is refused in JavaScript, not trapped.
+  const s = new main.Samples(4);
+  assert.throws(() => f.evalSamples(s), (e) => e instanceof Error && !(e instanceof WebAssembly.RuntimeError));
+  assert.deepEqual(Array.from(f.eval(0.5)), [3, 0.9375], 'fit module still usable');
+  for (const o of [a, f, other, s]) o.free();
 });

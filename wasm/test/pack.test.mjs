@@ -46,11 +46,11 @@ after(() => {
 
 test('the tarball holds the package files and nothing else', () => {
   const files = JSON.parse(npm(['pack', '--dry-run', '--json'], pkgDir))[0].files.map((f) => f.path).sort();
+  const module = (dir, name) => [`${dir}/${name}.d.ts`, `${dir}/${name}.js`, `${dir}/${name}_bg.wasm`, `${dir}/${name}_bg.wasm.d.ts`];
   assert.deepEqual(files, [
-    'README.md', 'cjs/ballcurve.d.ts', 'cjs/ballcurve.js', 'cjs/ballcurve_bg.wasm',
-    'cjs/ballcurve_bg.wasm.d.ts', 'cjs/package.json', 'node.js', 'package.json',
-    'web/ballcurve.d.ts', 'web/ballcurve.js', 'web/ballcurve_bg.wasm', 'web/ballcurve_bg.wasm.d.ts',
-  ]);
+    'README.md', ...module('cjs', 'ballcurve'), ...module('cjs', 'ballcurve_fit'), 'cjs/package.json',
+    'node-fit.js', 'node.js', 'package.json', ...module('web', 'ballcurve'), ...module('web', 'ballcurve_fit'),
+  ].sort());
   const meta = JSON.parse(readFileSync(join(project, 'node_modules/ballcurve/package.json'), 'utf8'));
   assert.equal(meta.name, 'ballcurve');
   assert.match(meta.version, /^\d+\.\d+\.\d+/);
@@ -59,7 +59,8 @@ test('the tarball holds the package files and nothing else', () => {
   assert.ok(meta.keywords.includes('webassembly') && meta.keywords.includes('bezier'), `${meta.keywords}`);
   assert.match(meta.engines.node, /^>=\d+$/);
   assert.equal(meta.repository, undefined, 'no invented repository URL');
-  for (const types of [meta.types, meta.exports['.'].types, meta.exports['.'].node.require.types]) {
+  for (const types of [meta.types, meta.exports['.'].types, meta.exports['.'].node.require.types,
+    meta.exports['./fit'].types, meta.exports['./fit'].node.require.types]) {
     assert.ok(existsSync(join(project, 'node_modules/ballcurve', types)), types);
   }
 });
@@ -98,6 +99,31 @@ test('Node CommonJS: require("ballcurve") works', () => {
   assert.ok(near(out, EXPECT.alpha), `${out}`);
 });
 
+// The zig-zag's least-bending α (β = 1 polygon's energy is the same quadratic in any module):
+// what `ballcurve/fit` returns from ESM and CommonJS alike, and the main module has no fitting.
+test('Node ESM and CommonJS: "ballcurve/fit" (the second module) fits; "ballcurve" has no fitting', () => {
+  writeFileSync(join(project, 'fit.mjs'), `
+    import { AlphaCurve, minEnergyParameter, Spline } from 'ballcurve/fit';
+    import * as main from 'ballcurve';
+    const P = new Float64Array(${JSON.stringify(ZIGZAG)});
+    const a = minEnergyParameter('alpha', P);
+    const s = Spline.interpolate('alpha', 6, [0, 0, 1, 1, 2, 0], 'C2', 'natural', 0.5);
+    console.log(JSON.stringify({ a, same: new AlphaCurve(P, a).withMinEnergy().alpha === a,
+      end: Array.from(s.eval(2)), main: 'minEnergyParameter' in main || 'Spline' in main }));
+  `);
+  writeFileSync(join(project, 'fit.cjs'), `
+    const { minEnergyParameter } = require('ballcurve/fit');
+    console.log(JSON.stringify({ a: minEnergyParameter('alpha', new Float64Array(${JSON.stringify(ZIGZAG)})) }));
+  `);
+  const esm = JSON.parse(execFileSync('node', ['fit.mjs'], { cwd: project, encoding: 'utf8' }));
+  const cjs = JSON.parse(execFileSync('node', ['fit.cjs'], { cwd: project, encoding: 'utf8' }));
+  assert.equal(typeof esm.a, 'number');
+  assert.equal(esm.a, cjs.a);
+  assert.equal(esm.same, true);
+  assert.deepEqual(esm.end, [2, 0]);
+  assert.equal(esm.main, false);
+});
+
 const MIME = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.wasm': 'application/wasm', '.json': 'application/json' };
 
 /** A static file server for `root` on 127.0.0.1 (random port). */
@@ -116,11 +142,15 @@ function serve(root) {
 
 test('browser: the web ES module from <script type="module"> in headless Chromium', async () => {
   const page = `<!doctype html><meta charset="utf-8"><title>ballcurve</title>
-<pre id="alpha"></pre><pre id="beta"></pre><pre id="error"></pre><pre id="after"></pre>
-<script type="importmap">{ "imports": { "ballcurve": "./node_modules/ballcurve/web/ballcurve.js" } }</script>
+<pre id="alpha"></pre><pre id="beta"></pre><pre id="error"></pre><pre id="after"></pre><pre id="fit"></pre>
+<script type="importmap">{ "imports": { "ballcurve": "./node_modules/ballcurve/web/ballcurve.js",
+  "ballcurve/fit": "./node_modules/ballcurve/web/ballcurve_fit.js" } }</script>
 <script type="module">
   import init, { AlphaCurve, BetaCurve } from 'ballcurve';
+  import initFit, { Spline } from 'ballcurve/fit';
   await init();
+  await initFit();
+  document.getElementById('fit').textContent = JSON.stringify(Array.from(Spline.interpolate('alpha', 6, [0, 0, 1, 1, 2, 0], 'C2', 'natural', 0.5).eval(1)));
   const P = new Float64Array(${JSON.stringify(ZIGZAG)});
   document.getElementById('alpha').textContent = JSON.stringify(Array.from(new AlphaCurve(P, 0.5).eval(0.5)));
   document.getElementById('beta').textContent = JSON.stringify(Array.from(new BetaCurve(P, 1).evalMany([0.5])));
@@ -145,20 +175,23 @@ test('browser: the web ES module from <script type="module"> in headless Chromiu
     assert.ok(near(JSON.parse(await text('beta')), EXPECT.beta), await text('beta'));
     assert.match(await text('error'), /^RangeError: points has length 13; expected 14/);
     assert.deepEqual(JSON.parse(await text('after')), [6, 0]);
+    assert.deepEqual(JSON.parse(await text('fit')), [1, 1]);
   } finally {
     await browser.close();
     server.close();
   }
 });
 
-test('wasm/README.md quotes the size of the built .wasm', () => {
+test('wasm/README.md quotes the size of both built .wasm files', () => {
   // The default build (simd128, opt-level 3) is what the README describes; other builds
   // (BALLCURVE_WASM_SIMD=0, BALLCURVE_WASM_OPT_LEVEL) skip this check.
   if (process.env.BALLCURVE_WASM_SIMD === '0' || process.env.BALLCURVE_WASM_OPT_LEVEL) return;
-  const bytes = readFileSync(join(pkgDir, 'web', 'ballcurve_bg.wasm'));
-  const gzip = gzipSync(bytes, { level: 9 }).length;
   const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8').replace(/\s+/g, ' ');
   const group = (n) => String(n).replace(/\B(?=(\d{3})+(?!\d))/g, ' ');
-  const quoted = `The \`.wasm\` is ${group(bytes.length)} bytes raw, ${group(gzip)} gzipped`;
-  assert.ok(readme.includes(quoted), `wasm/README.md should say "${quoted}" (Performance)`);
+  for (const [name, what] of [['ballcurve', 'The `.wasm`'], ['ballcurve_fit', 'The `ballcurve/fit` `.wasm`']]) {
+    const bytes = readFileSync(join(pkgDir, 'web', `${name}_bg.wasm`));
+    const gzip = gzipSync(bytes, { level: 9 }).length;
+    const quoted = `${what} is ${group(bytes.length)} bytes raw, ${group(gzip)} gzipped`;
+    assert.ok(readme.includes(quoted), `wasm/README.md should say "${quoted}" (Performance)`);
+  }
 });

@@ -21,8 +21,9 @@ use crate::{figures, serve, Result};
 
 /// The package's web build, relative to `wasm/pkg/` and to `target/demo/pkg/`.
 const WEB_BUILD: &str = "web";
-/// The WebAssembly file of the web build (its presence and age decide whether to rebuild).
-const WASM_FILE: &str = "ballcurve_bg.wasm";
+/// The WebAssembly files of the web build: the main module and `ballcurve/fit` (built last by
+/// `npm run build`, so its presence and age decide whether to rebuild).
+const WASM_FILES: [&str; 2] = ["ballcurve_bg.wasm", "ballcurve_fit_bg.wasm"];
 
 /// Entries of `demo/` that belong to the browser test or document it, not to the page.
 const NOT_SERVED: [&str; 5] = [
@@ -64,7 +65,7 @@ pub fn build(root: &Path) -> Result<PathBuf> {
 /// Builds `wasm/pkg/` with npm when it is missing or older than the Rust sources.
 fn build_package(root: &Path) -> Result {
     let wasm = root.join("wasm");
-    let marker = wasm.join("pkg").join("web").join(WASM_FILE);
+    let marker = wasm.join("pkg").join("web").join(WASM_FILES[1]);
     let sources = [
         root.join("src"),
         wasm.join("src"),
@@ -130,12 +131,14 @@ pub fn assemble(root: &Path, out: &Path, figs: &Path) -> Result {
     }
     copy_dir(&page, out, &NOT_SERVED)?;
     let pkg = root.join("wasm").join("pkg").join(WEB_BUILD);
-    if !pkg.join(WASM_FILE).is_file() {
-        return Err(format!(
-            "{} is missing (run `npm run build` in wasm/)",
-            pkg.join(WASM_FILE).display()
-        )
-        .into());
+    for file in WASM_FILES {
+        if !pkg.join(file).is_file() {
+            return Err(format!(
+                "{} is missing (run `npm run build` in wasm/)",
+                pkg.join(file).display()
+            )
+            .into());
+        }
     }
     copy_dir(&pkg, &out.join("pkg").join(WEB_BUILD), &[])?;
     copy_dir(figs, &out.join("figures"), &[])

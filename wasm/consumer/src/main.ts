@@ -1,6 +1,8 @@
 // A tiny app as a new user writes it: the package by name, Vite's production build. It goes
 // through every entry of the package's `exports` map a bundler resolves: "." (the browser
-// condition), "./web", "./ballcurve_bg.wasm" (as an asset URL) and "./package.json".
+// condition), "./web", "./ballcurve_bg.wasm" (as an asset URL) and "./package.json"; then it
+// loads the second module "./fit" on demand (a dynamic import: its own chunk and .wasm, found
+// by its default init through `import.meta.url`).
 import init, { AlphaCurve, BetaCurve, Curve, admissibleInterval } from 'ballcurve';
 import * as web from 'ballcurve/web';
 import wasmUrl from 'ballcurve/ballcurve_bg.wasm?url';
@@ -27,7 +29,16 @@ try {
   alpha.free();
   beta.free();
   bezier.free();
-  out.textContent = JSON.stringify(result);
+  const fit = await import('ballcurve/fit');
+  await fit.default();
+  const spline = fit.Spline.interpolate('alpha', 6, [0, 0, 1, 1, 2, 0], 'C2', 'natural', 0.5);
+  const fitted = {
+    through: Array.from(spline.eval(1)),
+    optimum: fit.minEnergyParameter('alpha', zigzag),
+    separate: fit.AlphaCurve !== AlphaCurve,
+  };
+  spline.free();
+  out.textContent = JSON.stringify({ ...result, fitted });
 } catch (e) {
   out.textContent = JSON.stringify({ error: String(e) });
 }

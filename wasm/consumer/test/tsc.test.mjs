@@ -52,3 +52,18 @@ test('src/every-export.ts imports every export of the package', () => {
   const missing = names.filter((n) => !imported.has(n));
   assert.deepEqual(missing, [], 'exports not used by src/every-export.ts');
 });
+
+test('src/every-fit-export.ts imports every export ballcurve/fit adds', () => {
+  const exportsOf = (file) => [...readFileSync(join(installed, 'web', file), 'utf8')
+    .matchAll(/^export (?:declare )?(?:class|function|interface|type|enum|const) (\w+)/gm)].map((m) => m[1]);
+  const main = new Set(exportsOf('ballcurve.d.ts'));
+  const fit = exportsOf('ballcurve_fit.d.ts');
+  const missingFromFit = [...main].filter((n) => !fit.includes(n));
+  assert.deepEqual(missingFromFit, [], 'ballcurve/fit is a superset of ballcurve');
+  const added = fit.filter((n) => !main.has(n));
+  assert.ok(added.includes('Spline') && added.includes('fitSpline'), `${added}`);
+  const src = readFileSync(join(root, 'src', 'every-fit-export.ts'), 'utf8');
+  const imported = new Set(src.match(/^import[^;]*from 'ballcurve\/fit';/ms)?.[0].match(/\w+/g));
+  const missing = added.filter((n) => !imported.has(n));
+  assert.deepEqual(missing, [], 'exports not used by src/every-fit-export.ts');
+});

@@ -42,19 +42,24 @@ after(async () => {
   rmSync(outDir, { recursive: true, force: true });
 });
 
-test('vite build: one hashed .wasm asset, minified JS, no source maps', () => {
+test('vite build: the two modules\' hashed .wasm assets, a chunk for ballcurve/fit, minified JS, no source maps', () => {
   const assets = readdirSync(join(outDir, 'assets'));
-  const wasm = assets.filter((f) => f.endsWith('.wasm'));
-  assert.equal(wasm.length, 1, `assets: ${assets}`);
+  const wasm = assets.filter((f) => f.endsWith('.wasm')).sort();
+  assert.equal(wasm.length, 2, `assets: ${assets}`);
   assert.match(wasm[0], /^ballcurve_bg-[\w-]+\.wasm$/);
+  assert.match(wasm[1], /^ballcurve_fit_bg-[\w-]+\.wasm$/);
   const js = assets.filter((f) => f.endsWith('.js'));
-  assert.equal(js.length, 1, `assets: ${assets}`);
+  assert.equal(js.length, 2, `assets (the app, and the dynamically imported ballcurve/fit): ${assets}`);
   assert.ok(!assets.some((f) => f.endsWith('.map')), 'production build without source maps');
-  const code = readFileSync(join(outDir, 'assets', js[0]), 'utf8');
-  assert.ok(code.split('\n').length < 20, 'minified');
-  const bytes = readFileSync(join(outDir, 'assets', wasm[0]));
-  const original = readFileSync(join(root, 'node_modules', 'ballcurve', 'web', 'ballcurve_bg.wasm'));
-  assert.ok(bytes.equals(original), 'the asset is the package\'s .wasm, unchanged');
+  for (const f of js) {
+    const code = readFileSync(join(outDir, 'assets', f), 'utf8');
+    assert.ok(code.split('\n').length < 20, `${f} minified`);
+  }
+  for (const [asset, name] of [[wasm[0], 'ballcurve_bg.wasm'], [wasm[1], 'ballcurve_fit_bg.wasm']]) {
+    const bytes = readFileSync(join(outDir, 'assets', asset));
+    const original = readFileSync(join(root, 'node_modules', 'ballcurve', 'web', name));
+    assert.ok(bytes.equals(original), `the asset ${asset} is the package's ${name}, unchanged`);
+  }
 });
 
 test('the built page computes the curves in headless Chromium', async () => {
@@ -85,7 +90,10 @@ test('the built page computes the curves in headless Chromium', async () => {
     assert.equal(result.sameModule, true, '"." and "./web" are one module');
     const meta = JSON.parse(readFileSync(join(root, 'node_modules', 'ballcurve', 'package.json'), 'utf8'));
     assert.equal(result.version, meta.version);
-    assert.deepEqual(wasmTypes, ['application/wasm']);
+    assert.deepEqual(result.fitted.through, [1, 1], 'the spline passes through the data');
+    assert.ok(result.fitted.optimum > -2 / 3 && result.fitted.optimum <= 1, `${result.fitted.optimum}`);
+    assert.equal(result.fitted.separate, true, 'ballcurve/fit is its own module');
+    assert.deepEqual(wasmTypes, ['application/wasm', 'application/wasm']);
   } finally {
     await browser.close();
   }

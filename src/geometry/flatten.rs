@@ -1,0 +1,391 @@
+//! Flattening: a polyline within a guaranteed Hausdorff distance of the curve, with close to
+//! the fewest segments (adaptive), or with uniform parameter steps from Wang's bound.
+//!
+//! **Adaptive** ([`Curve::flatten`]). A chord of a short arc with curvature `κ` and length
+//! `Δs` deviates by `≈ κΔs²/8`, so the fewest on-curve vertices for a tolerance `tol` are
+//! spaced evenly in `F(t) = ∫₀ᵗ √|p′×p″| / √|p′| dt` (`= ∫ √|κ| ds`), `√(8·tol)` apart: the
+//! asymptotic optimum `F(1)/√(8·tol)` segments (SPEC §9). `F` is estimated cheaply (a 2-point
+//! Gauss rule on `max(16, 4n)` intervals, piecewise linear); each segment is planned
+//! `√(8·σ·tol)` further in `F` (`σ = 0.85` leaves room for the estimate's error and the
+//! curvature's variation) and **verified**: a segment that fails is shortened (by the
+//! square root of the ratio, the bounds being quadratic in the length) and verified again.
+//! Never is an unverified segment emitted. The verification first tries a quick bound from
+//! `p′`, `p″` at the segment's ends (see `flatten_bez`), then the tight bound below.
+//!
+//! **The per-segment bound.** The segment's Bézier polygon `W₀…Wₙ` (de Casteljau) has
+//! signed distances `dᵢ` to the chord line `W₀Wₙ`, `d₀ = dₙ = 0`, so the distance of the curve to that line is the Bernstein polynomial
+//! `d(t) = Σ dᵢBᵢⁿ(t) = t(1−t)·Σⱼ gⱼ Bⱼⁿ⁻²(t)`, `gⱼ = dⱼ₊₁·n(n−1)/((j+1)(n−1−j))`, hence
+//! `|d(t)| ≤ ¼·maxⱼ|gⱼ|` (exact for a parabola, asymptotically tight; in 3D the `dᵢ` are the
+//! perpendicular vectors and the bound holds for their norms). Where the polygon's
+//! projections on the chord leave it by at most `o`, the curve's do too (convex hull), so the
+//! distance to the *segment* is at most `√((¼ max|gⱼ|)² + o²)`. That bounds the distance
+//! from the arc to the segment; the other direction follows because the arc's projection
+//! onto the chord line covers the segment (it joins its two ends), each segment point being
+//! within `|d(t)|` of the arc point projecting onto it. So the Hausdorff distance of each
+//! arc to its segment, and of the curve to the polyline, is at most the bound.
+//!
+//! **Uniform** ([`Curve::flatten_uniform`]): vertices `p(i/N)` with
+//! `N = ⌈√(n(n−1)·maxᵢ|Δ²Vᵢ| / (8·tol))⌉` — a linear interpolant in `t` of step `h` deviates
+//! by at most `h²/8·max|p″|` and `|p″| ≤ n(n−1)·max|Δ²Vᵢ|` (SPEC §9). Cheap and guaranteed, but
+//! more segments where the curvature varies.
+//!
+//! **Rounding** is accounted for: the bound is compared with `tol` minus a margin covering
+//! the evaluations and de Casteljau splits, the bound's own arithmetic and (for `f32`
+//! points) the rounding of the emitted vertices; a `tol` not above four times that margin
+//! (about `10⁻¹³` times the coordinates in `f64`, `10⁻⁶` in `f32`) is refused. The bounds
+//! are computed without overflow for coordinates up to about `10¹⁵⁰`; beyond, where squares
+//! of lengths overflow, a segment whose bound is not finite is taken as is (the call
+//! still ends and never panics, but the tolerance is then not guaranteed).
+
+use super::bezier::{Bez, Jet};
+use super::{check_tol, GeoPoint, Vector};
+use crate::basis::MAX_POINTS;
+use crate::error::Error;
+use crate::float::Float;
+use crate::Curve;
+
+/// The planned deviation as a fraction of the tolerance.
+const SIGMA: f64 = 0.85;
+
+/// The rounding margin of the flattening and cubic export of `b`, and the refusal of a `tol`
+/// not above four times it.
+pub(crate) fn margin<P: GeoPoint>(b: &Bez<P::F64>, tol: f64) -> Result<f64, Error> {
+    let tol = check_tol("tol", tol)?;
+    let n = b.degree() as f64;
+    // Euclidean norm ≤ 2 × ∞-norm in 2D and 3D; an evaluation or a split errs by ≤ (n + 1)ε
+    // of it per point, and the bounds' arithmetic by a few ε more.
+    let scale = 2.0 * b.max_abs();
+    let m = (32.0 * (n + 1.0) * f64::EPSILON + 2.0 * P::ROUNDING) * scale;
+    if tol > 4.0 * m {
+        Ok(m)
+    } else {
+        Err(Error::Range {
+            name: "tol",
+            value: tol,
+            allowed: "a finite number > 0 above the rounding level of the curve's coordinates \
+                      (about 1e-13 times them for f64 points, 1e-6 for f32)",
+        })
+    }
+}
+
+/// The weights `(n(n−1)/(i(n−i)))²` of the deviation bound for one degree (module docs:
+/// `gᵢ₋₁ = dᵢ·n(n−1)/(i(n−i))`).
+pub(crate) struct Weights {
+    w2: [f64; MAX_POINTS],
+}
+
+impl Weights {
+    pub(crate) fn new(n: usize) -> Self {
+        let mut w2 = [0.0; MAX_POINTS];
+        for (i, w) in w2.iter_mut().enumerate().take(n).skip(1) {
+            let g = (n * (n - 1)) as f64 / (i * (n - i)) as f64;
+            *w = g * g;
+        }
+        Weights { w2 }
+    }
+
+    /// An upper bound of the Hausdorff distance between the curve of the Bézier polygon `w`
+    /// and the segment `w₀wₙ` (module docs), or `None` when it is at most `tol`. With the
+    /// unit chord `ĉ` and `v = wᵢ − w₀`: `|dᵢ| = |ĉ × v|`, and the projection leaves the
+    /// segment where `ĉ·v < 0` or `ĉ·v > |c|`.
+    #[inline]
+    pub(crate) fn exceeds<V: Vector>(&self, w: &Bez<V>, tol: f64) -> Option<f64> {
+        let pts = w.points();
+        let n = pts.len() - 1;
+        if n <= 1 {
+            return None;
+        }
+        let a = pts[0];
+        let c = pts[n] - a;
+        let l2 = c.dot(c);
+        if l2.is_nan() || l2 <= 0.0 {
+            // A closed (or zero-length) piece: the convex hull's distance to the point.
+            let d = pts.iter().map(|p| (*p - a).length()).fold(0.0, f64::max);
+            return if d <= tol { None } else { Some(d) };
+        }
+        // With the unit chord ĉ (squares stay in range): ĉ·v and |ĉ × v|.
+        let l = Float::sqrt(l2);
+        let e = c * (1.0 / l);
+        let (mut g2, mut lo, mut hi) = (0.0f64, 0.0f64, l);
+        for (p, w2) in pts[1..n].iter().zip(&self.w2[1..n]) {
+            let v = *p - a;
+            let u = v.dot(e);
+            g2 = g2.max(e.cross_sq(v) * w2);
+            lo = lo.min(u);
+            hi = hi.max(u);
+        }
+        // ¼·max|gⱼ| ≤ tol  ⇔  max gⱼ² ≤ 16·tol².
+        let inside = lo >= 0.0 && hi <= l;
+        if inside && g2 <= 16.0 * tol * tol {
+            return None;
+        }
+        let line = 0.25 * Float::sqrt(g2);
+        let dev = if inside {
+            line
+        } else {
+            let over = (-lo).max(hi - l);
+            Float::sqrt(line * line + over * over)
+        };
+        if dev <= tol {
+            None
+        } else {
+            Some(dev)
+        }
+    }
+}
+
+/// The piecewise linear estimate of `F(t) = ∫₀ᵗ √|p′×p″|/√|p′|` on `K = max(16, 4n)` equal
+/// intervals (at most 50).
+struct Density {
+    k: usize,
+    cum: [f64; 2 * MAX_POINTS + 1],
+    /// `1/(cum[i+1] − cum[i])` (0 for an empty interval).
+    inv: [f64; 2 * MAX_POINTS],
+    /// Interval of the last inverse lookup (targets only increase).
+    cursor: usize,
+}
+
+impl Density {
+    fn new<V: Vector>(jet: &Jet<V>, n: usize) -> Self {
+        let k = (4 * n).clamp(16, 2 * MAX_POINTS);
+        let f = |t: f64| {
+            let [_, d1, d2] = jet.at(t);
+            let speed = d1.length();
+            if speed > 0.0 {
+                Float::sqrt(d1.cross_norm(d2) / speed)
+            } else {
+                0.0
+            }
+        };
+        let mut cum = [0.0; 2 * MAX_POINTS + 1];
+        let dt = 1.0 / k as f64;
+        // 2-point Gauss nodes (1 ± 1/√3)/2 of each interval.
+        let r = 0.5 / Float::sqrt(3.0);
+        let (x0, x1) = (0.5 - r, 0.5 + r);
+        for i in 0..k {
+            let a = i as f64 * dt;
+            cum[i + 1] = cum[i] + 0.5 * dt * (f(a + x0 * dt) + f(a + x1 * dt));
+        }
+        if !cum[k].is_finite() {
+            // Overflow (coordinates near the largest float): plan uniformly in t.
+            for (i, c) in cum.iter_mut().enumerate().take(k + 1) {
+                *c = i as f64 / k as f64;
+            }
+        }
+        let mut inv = [0.0; 2 * MAX_POINTS];
+        for i in 0..k {
+            let w = cum[i + 1] - cum[i];
+            inv[i] = if w > 0.0 { 1.0 / w } else { 0.0 };
+        }
+        Density {
+            k,
+            cum,
+            inv,
+            cursor: 0,
+        }
+    }
+
+    fn total(&self) -> f64 {
+        self.cum[self.k]
+    }
+
+    /// `F(t)`.
+    fn at(&self, t: f64) -> f64 {
+        let x = t * self.k as f64;
+        let i = (x as usize).min(self.k - 1);
+        self.cum[i] + (x - i as f64) * (self.cum[i + 1] - self.cum[i])
+    }
+
+    /// The `t` with `F(t) = target` (`0 ≤ target < total`).
+    fn inverse(&mut self, target: f64) -> f64 {
+        while self.cursor > 0 && self.cum[self.cursor] > target {
+            self.cursor -= 1;
+        }
+        while self.cursor + 1 < self.k && self.cum[self.cursor + 1] <= target {
+            self.cursor += 1;
+        }
+        let i = self.cursor;
+        let frac = if self.inv[i] > 0.0 {
+            crate::float::clamp((target - self.cum[i]) * self.inv[i], 0.0, 1.0)
+        } else {
+            1.0
+        };
+        (i as f64 + frac) / self.k as f64
+    }
+}
+
+/// The largest norm of the `k`-th differences of a polygon times `n!/(n−k)!`: a bound of
+/// `|b⁽ᵏ⁾|` on `[0, 1]` (the convex hull of the `k`-th hodograph).
+fn derivative_bound<V: Vector>(b: &Bez<V>, k: usize) -> f64 {
+    let n = b.degree();
+    if k > n {
+        return 0.0;
+    }
+    let mut d = *b;
+    for _ in 0..k {
+        d = d.hodograph();
+    }
+    d.points().iter().map(|p| p.length()).fold(0.0, f64::max)
+}
+
+/// The adaptive flattening of `b` (module docs): calls `emit` with `b(0)`, then each
+/// vertex, the last being exactly `b(1)`; every segment within `tol − margin`.
+///
+/// Each candidate segment `[a, c]` (width `h`, chord `q = p(c) − p(a)`, unit `q̂`) is first
+/// tested with the derivatives at its two ends and the global bounds `M₃ ≥ |p‴|`,
+/// `M₄ ≥ |p⁗|`: the distance `d(s)` of the arc to the chord line has `d(0) = d(1) = 0` and
+/// `d″ = h²·p″×q̂`, which is the linear interpolant of its end values `h²A`, `h²B` up to
+/// `h⁴/8·M₄` (exact for a cubic, `M₄ = 0`); so `|d| ≤ h²·min(max(A, B)/8, 0.06416(A + B))
+/// + h⁴M₄/64` (Green's function of `d″`); where `p′·q̂ > 0` on the segment (its end values minus `h²/8·M₃`) the
+/// arc's projection onto the chord is monotone, so the distance to the line is the distance
+/// to the segment. A segment failing this quick test gets the tight sub-polygon bound
+/// ([`Weights::exceeds`]) before it is shortened.
+pub(crate) fn flatten_bez<V: Vector>(b: &Bez<V>, tol: f64, margin: f64, mut emit: impl FnMut(V)) {
+    emit(b.start());
+    if b.degree() <= 1 {
+        emit(b.end());
+        return;
+    }
+    let tol_eff = tol - margin;
+    let weights = Weights::new(b.degree());
+    let jet = Jet::new(b);
+    let (m3, m4) = (derivative_bound(b, 3), derivative_bound(b, 4));
+    let mut density = Density::new(&jet, b.degree());
+    let total = density.total();
+    let step = Float::sqrt(8.0 * SIGMA * tol_eff);
+    let (mut cur, mut f_cur) = (0.0f64, 0.0f64);
+    let [mut p_cur, mut d1_cur, mut d2_cur] = jet.at(0.0); // p_cur = b(0) exactly
+    loop {
+        let target = f_cur + step;
+        let mut next = if target >= total - 0.25 * step {
+            1.0
+        } else {
+            density.inverse(target).max(cur + (1.0 - cur) * 1e-9)
+        };
+        loop {
+            let [p, d1, d2] = jet.at(next);
+            let p = if next >= 1.0 { b.end() } else { p };
+            let q = p - p_cur;
+            let l = q.length();
+            let h = next - cur;
+            let slack = 0.125 * h * h;
+            // Scaled by |q|: with A, B the end values of |p″×q| (d″ = h²·p″×q̂ is linear
+            // up to h²·slack·M₄), d = −∫G·d″ gives |d(s)| ≤ h²·s(1−s)(A(2−s) + B(1+s))/6 ≤
+            // h²·0.06416·(A + B) (max of s(1−s)(2−s) is 0.38490…), and ≤ h²·max(A, B)/8.
+            let (ea, eb) = (d2_cur.curvature_cross(q).abs(), d2.curvature_cross(q).abs());
+            let bend = (0.125 * ea.max(eb)).min(0.06416 * (ea + eb));
+            let line = h * h * bend + slack * slack * m4 * l;
+            let monotone = d1.dot(q).min(d1_cur.dot(q)) > slack * m3 * l;
+            let dev = if line <= tol_eff * l && monotone {
+                None
+            } else if line > 1.25 * tol_eff * l {
+                // Clearly too long: shorten by the quick bound.
+                Some(line / l)
+            } else {
+                // The tight bound of the sub-polygon (also for closed pieces).
+                weights.exceeds(&b.subsegment(cur, next), tol_eff)
+            };
+            // A piece this short deviates far below any admissible tol (|p″|h²/8 with
+            // h < 10⁻¹²), and a non-finite bound means an overflow (coordinates near the
+            // largest float): either way the segment is taken, so the loop always ends.
+            match dev {
+                Some(dev) if dev.is_finite() && h >= 1e-12 => {
+                    let shrink = crate::float::clamp(0.95 * Float::sqrt(tol_eff / dev), 0.1, 0.95);
+                    next = cur + h * shrink;
+                }
+                _ => {
+                    emit(p);
+                    if next >= 1.0 {
+                        return;
+                    }
+                    cur = next;
+                    (p_cur, d1_cur, d2_cur) = (p, d1, d2);
+                    f_cur = density.at(cur);
+                    break;
+                }
+            }
+        }
+    }
+}
+
+/// Wang's uniform segment count for `b` at `tol_eff` (module docs).
+pub(crate) fn uniform_count<V: Vector>(b: &Bez<V>, tol_eff: f64) -> f64 {
+    let pts = b.points();
+    let n = pts.len() - 1;
+    let max_d2 = pts
+        .windows(3)
+        .map(|w| (w[2] - w[1] * 2.0 + w[0]).length())
+        .fold(0.0, f64::max);
+    Float::ceil(Float::sqrt(
+        (n * n.saturating_sub(1)) as f64 * max_d2 / (8.0 * tol_eff),
+    ))
+    .max(1.0)
+}
+
+impl<P: GeoPoint> Curve<P> {
+    /// Flattens the curve to a polyline whose Hausdorff distance to the curve is at most
+    /// `tol` (in length units) — guaranteed, rounding included — with close to the fewest
+    /// segments: about `1.05 × ∫√(|κ|/(8·tol)) ds` for small `tol`, the asymptotic optimum
+    /// for vertices on the curve ([module docs](crate::geometry::flatten)).
+    ///
+    /// Calls `f` with each vertex in order: first exactly `p(0)`, last exactly `p(1)` (the
+    /// end control points), every vertex a point of the curve. Works for every degree,
+    /// cusps, loops and straight or degenerate curves (a zero-length curve gives `p(0)`,
+    /// `p(1)`).
+    ///
+    /// `tol` must be finite, `> 0` and above the rounding level of the coordinates
+    /// (about `10⁻¹³` of them for `f64` points, `10⁻⁶` for `f32`), else [`Error::Range`].
+    ///
+    /// ```
+    /// use ballcurve::{Curve, Family, glam::DVec2};
+    /// let pts = [(0., 0.), (10., 25.), (25., 30.), (40., -5.), (55., 10.), (70., 40.), (80., 0.)]
+    ///     .map(|(x, y)| DVec2::new(x, y));
+    /// let c = Curve::new(Family::Alpha(0.25), &pts)?;
+    /// let mut poly = Vec::new();
+    /// c.flatten(1e-2, |p| poly.push(p))?;
+    /// assert_eq!((poly[0], *poly.last().unwrap()), (pts[0], pts[6]));
+    /// assert!(poly.len() < 60);
+    /// assert!(c.flatten(0.0, |_| ()).is_err());
+    /// # Ok::<(), ballcurve::Error>(())
+    /// ```
+    pub fn flatten(&self, tol: f64, mut f: impl FnMut(P)) -> Result<(), Error> {
+        let b = Bez::<_>::from_points(self.bezier_points());
+        let m = margin::<P>(&b, tol)?;
+        // The ends are the widened end control points: exactly p(0), p(1) again after
+        // rounding back (f32 → f64 → f32 is the identity).
+        flatten_bez(&b, tol, m, |v| f(P::from_f64v(v)));
+        Ok(())
+    }
+
+    /// Flattens with uniform parameter steps: the vertices `p(i/N)`, `i = 0…N`, with Wang's
+    /// bound generalized to degree `n`: `N = ⌈√(n(n−1)·maxᵢ|Δ²Vᵢ| / (8·tol))⌉` over the Bézier
+    /// polygon `V` (SPEC §9). The Hausdorff distance is at most `tol` (guaranteed, rounding
+    /// included); cheaper per vertex than [`flatten`](Self::flatten) but with more segments
+    /// where the curvature is uneven. First vertex exactly `p(0)`, last exactly `p(1)`.
+    ///
+    /// Errors as [`flatten`](Self::flatten).
+    ///
+    /// ```
+    /// use ballcurve::{Curve, glam::DVec2};
+    /// // p = (2t, 2t²): |p″| = 4, so N = ⌈√(2·1·2/(8·0.01))⌉ = ⌈√50⌉ = 8.
+    /// let c = Curve::bezier(&[DVec2::ZERO, DVec2::new(1., 0.), DVec2::new(2., 2.)])?;
+    /// let mut n = 0;
+    /// c.flatten_uniform(0.01, |_| n += 1)?;
+    /// assert_eq!(n, 9);
+    /// # Ok::<(), ballcurve::Error>(())
+    /// ```
+    pub fn flatten_uniform(&self, tol: f64, mut f: impl FnMut(P)) -> Result<(), Error> {
+        let b = Bez::<_>::from_points(self.bezier_points());
+        let m = margin::<P>(&b, tol)?;
+        let count = uniform_count(&b, tol - m);
+        // Counts beyond 2⁵³ cannot be stepped; the margin check keeps them far below.
+        let count = count.min(9.0e15) as u64;
+        let pts = self.bezier_points();
+        f(pts[0]);
+        for i in 1..count {
+            f(P::from_f64v(b.eval(i as f64 / count as f64)));
+        }
+        f(pts[self.degree()]);
+        Ok(())
+    }
+}
