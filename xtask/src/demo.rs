@@ -187,6 +187,8 @@ mod tests {
         mk("demo/node_modules/x/index.js");
         mk("wasm/pkg/web/ballcurve.js");
         mk("wasm/pkg/web/ballcurve_bg.wasm");
+        mk("wasm/pkg/web/ballcurve_fit.js");
+        mk("wasm/pkg/web/ballcurve_fit_bg.wasm");
         mk("wasm/pkg/cjs/ballcurve.js");
         mk("figs/fig1.svg");
         mk("out/stale.txt");
@@ -196,6 +198,7 @@ mod tests {
         assert!(out.join("demo.js").is_file());
         assert!(out.join("pkg/web/ballcurve.js").is_file());
         assert!(out.join("pkg/web/ballcurve_bg.wasm").is_file());
+        assert!(out.join("pkg/web/ballcurve_fit_bg.wasm").is_file());
         assert!(out.join("figures/fig1.svg").is_file());
         for gone in [
             "test",
