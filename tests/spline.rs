@@ -625,3 +625,191 @@ proptest! {
         prop_assert!(d <= closest + 1e-10, "{} > {}", d, closest);
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Geometry by delegation: arc length, flattening, cubic export, SVG path data.
+
+/// `∫ |s′(u)| du` by composite 5-point Gauss–Legendre on 256 intervals per knot interval,
+/// through `Spline::deriv` only (independent of the arc-length code): ~1e-14 relative for
+/// these smooth sextic segments.
+fn reference_length(s: &Spline<DVec2>) -> f64 {
+    let x = [
+        0.0,
+        0.538_469_310_105_683,
+        -0.538_469_310_105_683,
+        0.906_179_845_938_664,
+        -0.906_179_845_938_664,
+    ];
+    let w = [
+        0.568_888_888_888_889,
+        0.478_628_670_499_366,
+        0.478_628_670_499_366,
+        0.236_926_885_056_189,
+        0.236_926_885_056_189,
+    ];
+    let knots = s.knots().to_vec();
+    let mut total = 0.0;
+    for k in 0..s.len() {
+        let (a, b) = (knots[k], knots[k + 1]);
+        let m = 256;
+        let h = (b - a) / m as f64;
+        for j in 0..m {
+            let c = a + (j as f64 + 0.5) * h;
+            for (xi, wi) in x.iter().zip(w) {
+                total += wi * h / 2.0 * s.deriv(c + xi * h / 2.0).length();
+            }
+        }
+    }
+    total
+}
+
+/// The distance from `q` to the polyline `line`.
+fn to_polyline(q: DVec2, line: &[DVec2]) -> f64 {
+    line.windows(2)
+        .map(|w| {
+            let d = w[1] - w[0];
+            let t = if d.length_squared() > 0.0 {
+                ((q - w[0]).dot(d) / d.length_squared()).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            (w[0] + d * t - q).length()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// A cubic Bézier piece at `t` (de Casteljau).
+fn cubic_at(c: &[DVec2; 4], t: f64) -> DVec2 {
+    let l = |a: DVec2, b: DVec2| a + (b - a) * t;
+    let (a, b, d) = (l(c[0], c[1]), l(c[1], c[2]), l(c[2], c[3]));
+    let (e, f) = (l(a, b), l(b, d));
+    l(e, f)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// Length within tol of an independent quadrature; the polyline and the cubic pieces are
+    /// within tol of the spline both ways (their points measured by `nearest`, dense spline
+    /// samples measured against them), start and end at the data's ends, give every join
+    /// once, and the SVG path is exactly the cubic pieces' numbers.
+    #[test]
+    fn length_flatten_cubics_and_svg(
+        data in data_case(),
+        n in 3usize..=8,
+        alpha in 0.0f64..=1.0,
+    ) {
+        let s = Spline::interpolate(Family::Alpha(alpha), n, &data, Continuity::C2, Ends::Natural)
+            .unwrap();
+        let k = s.len();
+        let scale = data.iter().map(|p| p.abs().max_element()).fold(1.0, f64::max);
+        let tol = 1e-9 * scale;
+        let len = s.arc_length(tol).unwrap();
+        let want = reference_length(&s);
+        prop_assert!((len - want).abs() <= tol + 1e-13 * want, "{} vs {}", len, want);
+
+        let samples: Vec<DVec2> = (0..=300 * k).map(|j| s.eval(j as f64 / 300.0)).collect();
+        let ftol = 1e-3 * scale;
+        let mut line = Vec::new();
+        s.flatten(ftol, |p| line.push(p)).unwrap();
+        prop_assert_eq!(line[0], s.eval(0.0));
+        prop_assert!((*line.last().unwrap() - data[data.len() - 1]).length() <= 1e-12 * scale);
+        prop_assert!(line.windows(2).all(|w| w[0] != w[1]), "a join given twice");
+        for &p in &line {
+            let (_, d) = s.nearest(p, 1e-12 * scale).unwrap();
+            prop_assert!(d <= 1e-9 * scale, "vertex {} off the spline by {}", p, d);
+        }
+        for &q in &samples {
+            let d = to_polyline(q, &line);
+            prop_assert!(d <= ftol * (1.0 + 1e-9), "sample {} is {} from the polyline", q, d);
+        }
+
+        let mut pieces = Vec::new();
+        s.to_cubics(ftol, |c| pieces.push(c)).unwrap();
+        prop_assert!(pieces.windows(2).all(|w| w[0][3] == w[1][0]), "pieces do not chain");
+        prop_assert_eq!(pieces[0][0], line[0]);
+        prop_assert_eq!(pieces[pieces.len() - 1][3], *line.last().unwrap());
+        let dense: Vec<DVec2> = pieces
+            .iter()
+            .flat_map(|c| (0..=400).map(move |j| cubic_at(c, j as f64 / 400.0)))
+            .collect();
+        for c in &pieces {
+            for j in 0..=16 {
+                let (_, d) = s.nearest(cubic_at(c, j as f64 / 16.0), 1e-12 * scale).unwrap();
+                prop_assert!(d <= ftol, "a cubic point is {} from the spline", d);
+            }
+        }
+        // Spline samples against the cubics' dense polyline: within tol plus the polyline's
+        // own chord error (the pieces are smooth; 400 chords per piece).
+        for &q in samples.iter().step_by(7) {
+            let d = to_polyline(q, &dense);
+            prop_assert!(d <= ftol * 1.01, "sample {} is {} from the cubics", q, d);
+        }
+
+        let svg = s.to_svg_path(ftol).unwrap();
+        let nums: Vec<f64> = svg
+            .split([' ', 'M', 'C'])
+            .filter(|t| !t.is_empty())
+            .map(|t| t.parse().unwrap())
+            .collect();
+        let mut want = vec![pieces[0][0].x, pieces[0][0].y];
+        for c in &pieces {
+            for p in &c[1..] {
+                want.extend([p.x, p.y]);
+            }
+        }
+        prop_assert_eq!(nums, want);
+        prop_assert_eq!(svg.matches('C').count(), pieces.len());
+    }
+}
+
+/// Where two segments do not meet bit for bit (a G⁰ join within the continuity check's
+/// rounding), the polyline gives both ends and the cubic export bridges them with a straight
+/// piece, so its pieces still chain.
+#[test]
+fn joins_that_differ_by_rounding_are_bridged() {
+    let p = |x: f64, y: f64| DVec2::new(x, y);
+    let gap = 1e-14;
+    let a = Curve::bezier(&[p(0.0, 0.0), p(0.5, 2.0), p(1.0, 0.0)]).unwrap();
+    let b = Curve::bezier(&[p(1.0 + gap, 0.0), p(1.5, -2.0), p(2.0, 0.0)]).unwrap();
+    let s = Spline::new(vec![a, b], Continuity::G0).unwrap();
+    let mut line = Vec::new();
+    s.flatten(1e-3, |q| line.push(q)).unwrap();
+    assert!(line.contains(&p(1.0, 0.0)) && line.contains(&p(1.0 + gap, 0.0)));
+    let mut pieces = Vec::new();
+    s.to_cubics(1e-3, |c| pieces.push(c)).unwrap();
+    assert!(pieces.windows(2).all(|w| w[0][3] == w[1][0]));
+    let bridge = pieces.iter().find(|c| c[0] == p(1.0, 0.0)).unwrap();
+    assert_eq!(bridge[3], p(1.0 + gap, 0.0));
+    // A straight spline's length is its chord, and a joined one's the sum of its arcs.
+    let line2 = Spline::new(
+        vec![
+            Curve::bezier(&[p(0.0, 0.0), p(3.0, 4.0)]).unwrap(),
+            Curve::bezier(&[p(3.0, 4.0), p(3.0, 10.0)]).unwrap(),
+        ],
+        Continuity::G0,
+    )
+    .unwrap();
+    assert!((line2.arc_length(1e-12).unwrap() - 11.0).abs() <= 1e-12);
+    assert_eq!(
+        line2.to_svg_path(1e-9).unwrap(),
+        "M0 0 C1 1.3333333333333333 2 2.6666666666666665 3 4 C3 6 3 8 3 10"
+    );
+}
+
+/// Bad tolerances: an `Error::Range` naming `tol`, and no output.
+#[test]
+fn geometry_exports_refuse_bad_tolerances() {
+    let data = [(0., 0.), (1., 1.), (2., 0.)].map(|(x, y)| DVec2::new(x, y));
+    let s =
+        Spline::interpolate(Family::Beta(0.5), 6, &data, Continuity::C2, Ends::Natural).unwrap();
+    for tol in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let range = |e: Error| matches!(e, Error::Range { name: "tol", .. });
+        assert!(range(s.arc_length(tol).unwrap_err()));
+        let mut calls = 0;
+        assert!(range(s.flatten(tol, |_| calls += 1).unwrap_err()));
+        assert!(range(s.to_cubics(tol, |_| calls += 1).unwrap_err()));
+        assert!(range(s.to_svg_path(tol).unwrap_err()));
+        assert_eq!(calls, 0);
+    }
+}

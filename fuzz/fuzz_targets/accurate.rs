@@ -36,10 +36,16 @@ fn run<P: Point<Scalar = f64>>(inp: &mut Input) {
     for (name, r) in &results {
         match r {
             Ok(a) => {
-                assert!(family.validate(n).is_ok(), "{name} accepted {family:?} n={n}");
+                assert!(
+                    family.validate(n).is_ok(),
+                    "{name} accepted {family:?} n={n}"
+                );
                 if ok {
                     assert!(coords(a.value).all(f64::is_finite), "{name}: {a:?}");
-                    assert!(coords(a.bound).all(|b| b.is_finite() && b >= 0.0), "{name}: {a:?}");
+                    assert!(
+                        coords(a.bound).all(|b| b.is_finite() && b >= 0.0),
+                        "{name}: {a:?}"
+                    );
                 }
             }
             Err(e) => check_error(e),
@@ -50,7 +56,10 @@ fn run<P: Point<Scalar = f64>>(inp: &mut Input) {
             for k in 0..P::DIM {
                 let d = (a.value.coord(k) - b.value.coord(k)).abs();
                 let s = (a.bound.coord(k) + b.bound.coord(k)) * (1.0 + 1e-15);
-                assert!(d <= s, "native {a:?} and bezier-dd {b:?} farther apart than their bounds");
+                assert!(
+                    d <= s,
+                    "native {a:?} and bezier-dd {b:?} farther apart than their bounds"
+                );
             }
         }
     }
@@ -61,14 +70,24 @@ fn run<P: Point<Scalar = f64>>(inp: &mut Input) {
         let r = c.eval_accurate_certified(t);
         if let (true, Ok(a)) = (ok && t_in_range(t), &results[0].1) {
             assert!(coords(r.value).all(f64::is_finite), "curve: {r:?}");
-            assert!(coords(r.bound).all(|b| b.is_finite() && b >= 0.0), "curve: {r:?}");
+            assert!(
+                coords(r.bound).all(|b| b.is_finite() && b >= 0.0),
+                "curve: {r:?}"
+            );
             for k in 0..P::DIM {
                 let d = (a.value.coord(k) - r.value.coord(k)).abs();
                 let s = (a.bound.coord(k) + r.bound.coord(k)) * (1.0 + 1e-15);
-                assert!(d <= s, "free eval {a:?} and curve {r:?} farther apart than their bounds");
+                assert!(
+                    d <= s,
+                    "free eval {a:?} and curve {r:?} farther apart than their bounds"
+                );
             }
         }
-        let _ = (c.eval_accurate(t), c.deriv_accurate(t), c.eval_with_error_bound(t));
+        let _ = (
+            c.eval_accurate(t),
+            c.deriv_accurate(t),
+            c.eval_with_error_bound(t),
+        );
     }
 }
 

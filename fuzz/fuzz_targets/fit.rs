@@ -12,12 +12,19 @@ fuzz_target!(|data: &[u8]| {
     let n = inp.degree().min(30);
     let family = inp.family(n.min(24));
     let pts: Vec<DVec2> = inp.points(n + 1);
-    let energy = if inp.byte() % 2 == 0 { Energy::Bending } else { Energy::Jerk };
+    let energy = if inp.byte() % 2 == 0 {
+        Energy::Bending
+    } else {
+        Energy::Jerk
+    };
     if let Ok(c) = Curve::new(family, &pts) {
         let (b, j) = (fit::bending_energy(&c), fit::jerk_energy(&c));
         if points_in_range(&pts) && family_in_range::<f64>(family, n) {
             // |V| ≤ 1e106 in range, so the energies stay below 1e250
-            assert!(b.is_finite() && j.is_finite() && b >= -1e-9 * b.abs().max(1.0), "{b} {j}");
+            assert!(
+                b.is_finite() && j.is_finite() && b >= -1e-9 * b.abs().max(1.0),
+                "{b} {j}"
+            );
         }
         match c.with_min_energy() {
             Ok(m) => assert_eq!(m.points(), c.points()),
@@ -25,12 +32,20 @@ fuzz_target!(|data: &[u8]| {
         }
     }
     match fit::min_energy_parameter(family, &pts, energy) {
-        Ok(p) => assert!(family.with_parameter(p).validate(n).is_ok(), "{p} inadmissible"),
+        Ok(p) => assert!(
+            family.with_parameter(p).validate(n).is_ok(),
+            "{p} inadmissible"
+        ),
         Err(e) => check_error(&e),
     }
-    let samples: Vec<(f64, DVec2)> = (0..inp.byte() % 12).map(|_| (inp.t(), inp.point())).collect();
+    let samples: Vec<(f64, DVec2)> = (0..inp.byte() % 12)
+        .map(|_| (inp.t(), inp.point()))
+        .collect();
     match fit::best_parameter(family, &pts, &samples) {
-        Ok(p) => assert!(family.with_parameter(p).validate(n).is_ok(), "{p} inadmissible"),
+        Ok(p) => assert!(
+            family.with_parameter(p).validate(n).is_ok(),
+            "{p} inadmissible"
+        ),
         Err(e) => check_error(&e),
     }
     // fitting on a short point sequence

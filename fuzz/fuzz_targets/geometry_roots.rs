@@ -104,7 +104,9 @@ fn planar<P: ballcurve::geometry::Planar + Point>(inp: &mut Input) {
                 Ok(tu) => {
                     assert!(tl.is_finite() && tl > 0.0);
                     if ok && ok2 {
-                        assert!(tu.iter().all(|(t, u)| (0.0..=1.0).contains(t) && (0.0..=1.0).contains(u)));
+                        assert!(tu
+                            .iter()
+                            .all(|(t, u)| (0.0..=1.0).contains(t) && (0.0..=1.0).contains(u)));
                     }
                 }
                 Err(e) => check_error(&e),
@@ -114,7 +116,9 @@ fn planar<P: ballcurve::geometry::Planar + Point>(inp: &mut Input) {
             Ok(s) => {
                 assert!(tl.is_finite() && tl > 0.0);
                 if ok {
-                    assert!(s.iter().all(|(t, u)| t <= u && (0.0..=1.0).contains(t) && (0.0..=1.0).contains(u)));
+                    assert!(s.iter().all(|(t, u)| t <= u
+                        && (0.0..=1.0).contains(t)
+                        && (0.0..=1.0).contains(u)));
                 }
             }
             Err(e) => check_error(&e),

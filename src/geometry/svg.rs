@@ -33,23 +33,32 @@ impl<P: Planar> Curve<P> {
     /// # Ok::<(), ballcurve::Error>(())
     /// ```
     pub fn to_svg_path(&self, tol: f64) -> Result<String, Error> {
-        let mut s = String::from("M");
-        let p0 = self.bezier_points()[0].to_f64v();
-        number::<P>(&mut s, p0.x);
-        s.push(' ');
-        number::<P>(&mut s, p0.y);
-        self.to_cubics(tol, |seg| {
-            s.push_str(" C");
-            for (i, p) in seg[1..].iter().enumerate() {
-                let v = p.to_f64v();
-                if i > 0 {
-                    s.push(' ');
-                }
-                number::<P>(&mut s, v.x);
-                s.push(' ');
-                number::<P>(&mut s, v.y);
-            }
-        })?;
-        Ok(s)
+        path_data(self.bezier_points()[0], |f| self.to_cubics(tol, f))
     }
+}
+
+/// `M x y C …` from the start point `p0` and the cubic pieces `cubics` emits (each starting
+/// where the previous one ends): curves and splines alike.
+pub(crate) fn path_data<P: Planar>(
+    p0: P,
+    cubics: impl FnOnce(&mut dyn FnMut([P; 4])) -> Result<(), Error>,
+) -> Result<String, Error> {
+    let mut s = String::from("M");
+    let p0 = p0.to_f64v();
+    number::<P>(&mut s, p0.x);
+    s.push(' ');
+    number::<P>(&mut s, p0.y);
+    cubics(&mut |seg| {
+        s.push_str(" C");
+        for (i, p) in seg[1..].iter().enumerate() {
+            let v = p.to_f64v();
+            if i > 0 {
+                s.push(' ');
+            }
+            number::<P>(&mut s, v.x);
+            s.push(' ');
+            number::<P>(&mut s, v.y);
+        }
+    })?;
+    Ok(s)
 }

@@ -14,7 +14,7 @@
 //   4. pkg/node.js and pkg/node-fit.js (Node ESM entries: the web builds initialised
 //      synchronously from the bytes), pkg/cjs/package.json, pkg/package.json, pkg/README.md
 //   5. prints the .wasm sizes, raw and gzipped; fails over each module's ceiling (main: 78 KiB
-//      gzipped, 184 KiB raw; fit: 106 KiB gzipped, 246 KiB raw)
+//      gzipped, 184 KiB raw; fit: 110 KiB gzipped, 256 KiB raw)
 //
 // Usage: node scripts/build.mjs   (or `npm run build` in wasm/);
 //        BALLCURVE_WASM_OPT_LEVEL=s npm run build   for a smaller, slower .wasm;
@@ -252,7 +252,7 @@ for (const s of sizes) {
 const target = { raw: 128 * 1024, gzip: 48 * 1024 };
 const budgets = {
   ballcurve: { raw: 184 * 1024, gzip: 78 * 1024 },
-  ballcurve_fit: { raw: 246 * 1024, gzip: 106 * 1024 },
+  ballcurve_fit: { raw: 256 * 1024, gzip: 110 * 1024 },
 };
 for (const s of sizes) {
   if (s.module === 'ballcurve' && (s.raw > target.raw || s.gzip > target.gzip)) {

@@ -9,7 +9,9 @@ use wasm_bindgen::prelude::*;
 use crate::args::{check_t, numbers};
 use crate::curves::Curve;
 use crate::error::Error;
+use crate::export::{cubics_flat, polyline, svg_path, svg_scale};
 use crate::flat::{read3, Shape};
+use crate::geometry::tol_arg;
 use crate::object::object;
 use crate::seq::{choice, flat_seq, index_arg, points_seq, Sequence};
 
@@ -261,6 +263,46 @@ impl Spline {
             ("distance", d.into()),
             ("point", self.flat(self.inner.eval(u)).into()),
         ])
+    }
+
+    /// The arc length of the whole spline within `tol` (absolute, length units; default
+    /// `1e-9`): the segments' lengths, each within `tol / segmentCount`. Throws `RangeError`
+    /// if `tol` is not a finite number `> 0`, `TypeError` if it is not a number.
+    pub fn length(
+        &self,
+        #[wasm_bindgen(unchecked_optional_param_type = "number")] tol: JsValue,
+    ) -> Result<f64, Error> {
+        Ok(self.inner.arc_length(tol_arg(tol)?)?)
+    }
+
+    /// A polyline from `s(u₀)` to `s(u_k)` within Hausdorff distance `tol` of the spline, its
+    /// points flat (`dim` numbers each; a join given once where the segments meet exactly).
+    /// Throws `RangeError` if `tol` is not a finite number `> 0` or would need more than 2²⁴
+    /// numbers.
+    pub fn flatten(&self, tol: f64) -> Result<Float64Array, Error> {
+        polyline(self.dim, |f| self.inner.flatten(tol, f))
+    }
+
+    /// Cubic Bézier pieces within Hausdorff distance `tol` of the spline: flat, 4 control
+    /// points per piece (`4 · dim` numbers; each piece starts where the previous ends).
+    /// Throws `RangeError` for a bad `tol`.
+    #[wasm_bindgen(js_name = toCubics)]
+    pub fn to_cubics(&self, tol: f64) -> Result<Float64Array, Error> {
+        let c = cubics_flat(self.dim, |f| self.inner.to_cubics(tol, f))?;
+        Ok(Float64Array::from(&c[..]))
+    }
+
+    /// The SVG path data of `toCubics(tol)`: `"M x0 y0 C x1 y1 x2 y2 x3 y3 …"`, coordinates
+    /// rounded to `digits` decimals (an integer 0..=15; default: the shortest text that reads
+    /// back as the exact number). 2D only: throws `TypeError` for a 3D spline, `RangeError`
+    /// for bad `tol`/`digits`.
+    #[wasm_bindgen(js_name = toSVGPath)]
+    pub fn to_svg_path(&self, tol: f64, digits: Option<f64>) -> Result<js_sys::JsString, Error> {
+        if self.dim != 2 {
+            return Err(Error::NotPlanar("this"));
+        }
+        let scale = svg_scale(digits)?;
+        svg_path(cubics_flat(2, |f| self.inner.to_cubics(tol, f))?, scale)
     }
 }
 

@@ -604,6 +604,20 @@ const properties = [
         for (const c of s.toCurves()) c.free();
         const near = call('Spline.nearest', () => s.nearest(data.slice?.(0, d) ?? data, tol));
         if (near) assert.ok(near.value.distance >= 0);
+        // Exports at a tolerance no finer than 1e-6 of the data's size (a finer one is valid
+        // but only makes more output).
+        const size = Math.max(1, ...Array.from(s.boundingBox(), Math.abs));
+        const exportTol = typeof tol === 'number' && tol > 0 ? Math.max(tol, 1e-6 * size) : tol;
+        const len = call('Spline.length', () => s.length(exportTol));
+        if (len) assert.ok(Number.isFinite(len.value) && len.value >= 0, `Spline.length = ${len.value}`);
+        for (const [name, fn, per] of [['flatten', () => s.flatten(exportTol), d],
+          ['toCubics', () => s.toCubics(exportTol), 4 * d], ['toSVGPath', () => s.toSVGPath(exportTol, 3), 0]]) {
+          const r = call(`Spline.${name}`, fn);
+          if (!okTol(exportTol) || exportTol === undefined) assert.ok(!r, `Spline.${name} accepted tol = ${describe(exportTol)}`);
+          if (!r) continue;
+          if (per) assert.ok(r.value instanceof Float64Array && r.value.length % per === 0 && r.value.length >= per, name);
+          else assert.ok(d === 2 && /^M \S+ \S+( C( \S+)+)?$/.test(r.value), 'Spline.toSVGPath');
+        }
         const before = Array.from(s.parameters);
         if (!call('Spline.setParameter', () => s.setParameter(i, setTo))) {
           assert.deepEqual(Array.from(s.parameters), before, 'failed setParameter changed the spline');

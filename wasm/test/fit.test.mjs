@@ -309,6 +309,75 @@ test('Spline: segments, evalMany, setParameter keeps the joins, box and nearest'
   s.free();
 });
 
+/** The distance from (x, y) to the flat 2D polyline `v`. */
+function toPolyline(v, x, y) {
+  let best = Infinity;
+  for (let i = 0; i + 3 < v.length; i += 2) {
+    const [ax, ay, dx, dy] = [v[i], v[i + 1], v[i + 2] - v[i], v[i + 3] - v[i + 1]];
+    const l2 = dx * dx + dy * dy;
+    const t = l2 > 0 ? Math.min(1, Math.max(0, ((x - ax) * dx + (y - ay) * dy) / l2)) : 0;
+    best = Math.min(best, Math.hypot(ax + t * dx - x, ay + t * dy - y));
+  }
+  return best;
+}
+
+test('Spline: length, flatten, toCubics and toSVGPath, measured here', () => {
+  const s = Spline.interpolate('beta', 6, DATA, 'C2', 'natural', 0.5);
+  const k = s.segmentCount;
+  // Length: composite Simpson on |s′| from deriv (an independent quadrature; 4000 intervals
+  // per segment of these smooth sextics: error far below 1e-9).
+  let ref = 0;
+  const m = 4000;
+  for (let i = 0; i < k * m; i++) {
+    const [u0, u1] = [i / m, (i + 1) / m];
+    const f = (u) => Math.hypot(...s.deriv(u));
+    ref += ((u1 - u0) / 6) * (f(u0) + 4 * f((u0 + u1) / 2) + f(u1));
+  }
+  assert.ok(Math.abs(s.length(1e-10) - ref) <= 1e-9, `${s.length(1e-10)} vs ${ref}`);
+  assert.equal(s.length(), s.length(1e-9));
+  const dense = s.evalMany(grid(k, 400));
+  const tol = 1e-3;
+  const line = s.flatten(tol);
+  assert.deepEqual(Array.from(line.slice(0, 2)), Array.from(s.eval(0)));
+  assert.deepEqual(Array.from(line.slice(-2)), Array.from(s.eval(k)));
+  for (let i = 0; i < dense.length; i += 2) {
+    assert.ok(toPolyline(line, dense[i], dense[i + 1]) <= tol, `sample ${i / 2} off the polyline`);
+  }
+  const c = s.toCubics(tol);
+  assert.equal(c.length % 8, 0);
+  for (let i = 8; i < c.length; i += 8) assert.deepEqual([c[i], c[i + 1]], [c[i - 2], c[i - 1]], 'pieces chain');
+  // Every sampled cubic point within tol of the spline (nearest), and the SVG path is exactly
+  // these numbers.
+  for (let i = 0; i < c.length; i += 8) {
+    for (const t of [0.25, 0.5, 0.75]) {
+      const b = [0, 1].map((d) => (1 - t) ** 3 * c[i + d] + 3 * (1 - t) ** 2 * t * c[i + 2 + d]
+        + 3 * (1 - t) * t * t * c[i + 4 + d] + t ** 3 * c[i + 6 + d]);
+      assert.ok(s.nearest(b, 1e-12).distance <= tol);
+    }
+  }
+  const d = s.toSVGPath(tol);
+  const nums = d.split(/[ MC]+/).filter(Boolean).map(Number);
+  const want = [c[0], c[1]];
+  for (let i = 0; i < c.length; i += 8) want.push(...c.slice(i + 2, i + 8));
+  assert.deepEqual(nums, want);
+  assert.match(d, /^M -?[\d.e-]+ -?[\d.e-]+ C /);
+  assert.match(s.toSVGPath(tol, 2), /^M 0 0 C /);
+  for (const bad of [0, -1, NaN, Infinity]) {
+    assert.throws(() => s.length(bad), (e) => e instanceof RangeError && /tol/.test(e.message));
+    assert.throws(() => s.flatten(bad), (e) => e instanceof RangeError && /tol/.test(e.message));
+    assert.throws(() => s.toCubics(bad), (e) => e instanceof RangeError && /tol/.test(e.message));
+    assert.throws(() => s.toSVGPath(bad), (e) => e instanceof RangeError && /tol/.test(e.message));
+  }
+  assert.throws(() => s.length('1'), TypeError);
+  assert.throws(() => s.toSVGPath(tol, 1.5), /digits/);
+  const s3 = Spline.interpolate('alpha', 6, [0, 0, 0, 1, 1, 1, 2, 0, 2], 'C2', 'natural', 0.5, 3);
+  assert.equal(s3.flatten(tol).length % 3, 0);
+  assert.equal(s3.toCubics(tol).length % 12, 0);
+  assert.throws(() => s3.toSVGPath(tol), TypeError);
+  s3.free();
+  s.free();
+});
+
 test('Spline.interpolate: errors name the argument', () => {
   assert.throws(() => Spline.interpolate('alpha', 6, DATA, 'C3', 'natural', 0.5),
     /continuity = "C3" is not supported; allowed: "G0", "G1", "C1", "G2", "C2"/);

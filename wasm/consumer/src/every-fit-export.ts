@@ -50,6 +50,9 @@ export async function fitting(url: URL): Promise<number> {
   sum += near.u + near.distance + near.point[0] + curves.length + seg.degree + c.length + f.length;
   sum += s.eval(1)[0] + s.deriv(1)[1] + s.evalMany([0, 1]).length + s.segmentCount + s.knots.length;
   sum += s.parameters[0] + Number(s.closed) + s.degree + s.dim + s.boundingBox()[0];
+  sum += s.length() + s.length(1e-6) + s.flatten(0.01).length + s.toCubics(0.01).length;
+  const path: string = s.toSVGPath(0.01) + s.toSVGPath(0.01, 3);
+  sum += path.length;
   sum += splineFit.maxError + splineFit.spline.segmentCount + natural.segmentCount;
   for (const x of [a, m, curve, seg, ...curves]) x.free();
   for (const x of [s, natural, splineFit.spline]) x.free();
