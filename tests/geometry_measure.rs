@@ -496,21 +496,23 @@ fn samples(c: &impl Param, m: usize) -> Vec<(f64, DVec2)> {
         .collect()
 }
 
-/// The distance from `q` to a curve: around each of the twelve nearest dense samples (near a
-/// self-intersection the nearest may lie on the other branch), a golden-section search
-/// between that sample's neighbours, then Newton on `(p(t) − q)·p′(t) = 0`; the smallest
-/// distance seen.
+/// The distance from `q` to a curve: around every dense sample that could lie next to the
+/// nearest point — its distance minus the length of its longer neighbouring chord is not
+/// above the smallest sample distance (so a fast branch, whose samples are far apart, is
+/// searched even when many samples of a slow branch are nearer; near a self-intersection the
+/// nearest point may lie on either) — a golden-section search between that sample's
+/// neighbours, then Newton on `(p(t) − q)·p′(t) = 0`; the smallest distance seen.
 fn distance_to_curve(c: &impl Param, dense: &[(f64, DVec2)], q: DVec2) -> f64 {
-    let mut near: Vec<(f64, usize)> = dense
-        .iter()
-        .enumerate()
-        .map(|(i, &(_, p))| ((p - q).length(), i))
-        .collect();
-    let k = 12.min(near.len());
-    near.select_nth_unstable_by(k - 1, |a, b| a.0.total_cmp(&b.0));
-    near[..k]
-        .iter()
-        .map(|&(d, i)| d.min(local_distance(c, dense, q, i)))
+    let d: Vec<f64> = dense.iter().map(|&(_, p)| (p - q).length()).collect();
+    let best = d.iter().copied().fold(f64::INFINITY, f64::min);
+    let chord = |i: usize, j: usize| (dense[i].1 - dense[j].1).length();
+    let last = dense.len() - 1;
+    (0..dense.len())
+        .filter(|&i| {
+            let reach = chord(i, i.saturating_sub(1)).max(chord(i, (i + 1).min(last)));
+            d[i] - reach <= best
+        })
+        .map(|i| d[i].min(local_distance(c, dense, q, i)))
         .fold(f64::INFINITY, f64::min)
 }
 
