@@ -11,8 +11,8 @@ import init, {
   betaGeometry,
 } from './pkg/web/ballcurve.js';
 import { installFit } from './fit.js'; // fitting tools: energy button and plot, spline lab
+import { SVG_NS, el } from './svg.js';
 
-const SVG_NS = 'http://www.w3.org/2000/svg';
 /** Tolerance of the drawn SVG paths, in SVG user units (≈ px): sub-pixel. */
 const PATH_TOL = 0.1;
 /** Hover hit radius, SVG user units. */
@@ -221,15 +221,8 @@ function pieceCurves(family = state.family, param = state.param) {
 }
 
 // ------------------------------------------------------------------------------------------
-// SVG helpers (presentation attributes only, so an exported file stands alone)
-
-function el(tag, attrs = {}, parent = null, text = null) {
-  const e = document.createElementNS(SVG_NS, tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
-  if (text !== null) e.textContent = text;
-  if (parent) parent.appendChild(e);
-  return e;
-}
+// SVG helpers (presentation attributes only, so an exported file stands alone; `el` is in
+// svg.js, shared with fit.js)
 
 const fmt2 = (v) => v.toFixed(2);
 function pathD(pts) {

@@ -15,9 +15,10 @@ import initFit, {
   Curve, Spline, admissibleInterval, fitSpline, minEnergyParameter,
 } from './pkg/web/ballcurve_fit.js';
 
+import { el } from './svg.js';
+
 await initFit();
 
-const SVG_NS = 'http://www.w3.org/2000/svg';
 const SYMBOL = { alpha: 'α', beta: 'β' };
 const PLOT = { w: 320, h: 96, pad: 6 };
 const LAB = { w: 1000, h: 460 };
@@ -27,13 +28,6 @@ const $ = (id) => document.getElementById(id);
 const hasParam = (family) => family === 'alpha' || family === 'beta';
 const fmt = (v) => (Math.abs(v) < 5e-13 ? 0 : v).toFixed(3);
 
-function el(tag, attrs = {}, parent = null, text = null) {
-  const e = document.createElementNS(SVG_NS, tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
-  if (text !== null) e.textContent = text;
-  if (parent) parent.appendChild(e);
-  return e;
-}
 
 function html(tag, attrs = {}, parent = null, text = null) {
   const e = document.createElement(tag);
