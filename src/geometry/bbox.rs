@@ -1,10 +1,30 @@
-//! Bounding box and extrema: the tight axis-aligned box of the curve over `t ∈ [0, 1]`, from the
-//! end points and the roots of the hodograph's coordinates (the shared root finder, `geometry/roots.rs`).
+//! Bounding box and extrema: the tight axis-aligned box of the curve over `t ∈ [0, 1]`, and
+//! the roots of the hodograph's coordinates (the shared root finder, `geometry/roots.rs`).
+//!
+//! **The box** is computed per coordinate `f(t) = Σ cᵢBᵢⁿ(t)` of the Bézier polygon, read in
+//! place. The end values start its range; a coordinate whose interior control values lie
+//! within their range needs nothing more (convex hull). Otherwise:
+//! - degrees 2 and 3: `f` at the roots of `f′` in closed form;
+//! - higher degrees: a branch and bound over the Bernstein coefficients of `f` on halved
+//!   intervals (de Casteljau at ½, as the root finder's isolation). A piece whose coefficients
+//!   lie within the range found so far cannot extend it (convex hull) and is dropped. A piece
+//!   where the coefficient differences (those of `f′`, up to a factor) have certain signs with
+//!   exactly one change holds one simple extremum: refined by Halley's method on `f′`,
+//!   safeguarded by the bracket, until the quadratic model puts `f(x)` within `u·maxᵢ|cᵢ|` of
+//!   the extreme value — and only when it is a maximum that the piece's coefficients put
+//!   above the range, or a minimum below it. Other pieces are halved, the value at the split
+//!   point (a point of the curve) joining the range.
+//!
+//! Every value taken is the coordinate at a computed parameter, so the box is never wider
+//! than the exact one beyond the rounding of evaluation; a dropped piece is inside it up to
+//! the rounding of the halvings that made its coefficients (a few ulps of `maxᵢ|cᵢ|`).
 
 use super::bezier::Bez;
-use super::roots::{for_each_root_where, Bernstein};
+use super::roots::{for_each_root_where, gamma, halves, Bernstein, BUDGET, MIN_WIDTH, U};
 use super::{FixedVec, GeoPoint, Vector};
+use crate::basis::MAX_POINTS;
 use crate::curve::Curve;
+use crate::point::Point;
 
 /// Capacity of [`Curve::extrema`]: 3 coordinates × at most 23 roots of a hodograph coordinate
 /// (degree `n − 1 ≤ 23`).
@@ -66,40 +86,357 @@ fn coord_extrema_in<V: Vector, const M: usize, const N: usize>(
     }
 }
 
-/// The tight box `(min, max)` of `b` over `[0, 1]`. Per coordinate: the end points, and — only
-/// when the control polygon reaches beyond them (else the convex hull property already proves
-/// the end points extreme) — the coordinate at the roots of its derivative.
-pub(crate) fn bounding_box_bez<V: Vector, const N: usize>(b: &Bez<V, N>) -> (V, V) {
-    let (clo, chi) = b.control_box();
-    let (s, e) = (b.start(), b.end());
+/// The tight box `(min, max)` over `[0, 1]` of the Bézier curve with control points `v`
+/// (`1 ≤ len ≤ 25`), read in place (module docs).
+pub(crate) fn bounding_box_of<P: GeoPoint>(v: &[P]) -> (P::F64, P::F64) {
+    let n = v.len() - 1;
+    let (s, e) = (v[0].to_f64v(), v[n].to_f64v());
     let (mut lo, mut hi) = (s.min_v(e), s.max_v(e));
-    for k in 0..V::DIM {
-        let (mut l, mut h) = (lo.coord(k), hi.coord(k));
-        let (below, above) = (clo.coord(k) < l, chi.coord(k) > h);
-        if below || above {
-            let (x, n) = b.coord(k);
-            // Only the side that overhangs can move: maxima for the top, minima for the bottom.
-            coord_extrema(b, k, (above, below), |t| {
-                let v = crate::eval::horner_unchecked(&x[..=n], t);
-                l = l.min(v);
-                h = h.max(v);
-            });
-            lo.set_coord(k, l);
-            hi.set_coord(k, h);
+    // The box of the interior control points.
+    let (mut clo, mut chi) = (lo, hi);
+    for p in v.iter().take(n).skip(1) {
+        let p = p.to_f64v();
+        clo = clo.min_v(p);
+        chi = chi.max_v(p);
+    }
+    for k in 0..P::DIM {
+        let (l, h) = (lo.coord(k), hi.coord(k));
+        if clo.coord(k) >= l && chi.coord(k) <= h {
+            // Convex hull: the end points are extreme.
+            continue;
         }
+        let at = |i: usize| v[i].to_f64v().coord(k);
+        let compact = super::roots::COMPACT;
+        let (l, h) = match n {
+            2 => quadratic_range([at(0), at(1), at(2)], (l, h)),
+            3 => cubic_range([at(0), at(1), at(2), at(3)], (l, h)),
+            // One compiled copy per degree 4…7 (unrolled loops), one for the others.
+            4 if !compact => coord_range::<5>(&coords(v, k), n, (l, h)),
+            5 if !compact => coord_range::<6>(&coords(v, k), n, (l, h)),
+            6 if !compact => coord_range::<7>(&coords(v, k), n, (l, h)),
+            7 if !compact => coord_range::<8>(&coords(v, k), n, (l, h)),
+            _ => coord_range::<MAX_POINTS>(&coords(v, k), n, (l, h)),
+        };
+        lo.set_coord(k, l);
+        hi.set_coord(k, h);
     }
     (lo, hi)
+}
+
+/// Coordinate `k` of the points `v` (`len ≤ N`).
+#[inline(always)]
+fn coords<P: GeoPoint, const N: usize>(v: &[P], k: usize) -> [f64; N] {
+    let mut c = [0.0; N];
+    for (x, p) in c.iter_mut().zip(v) {
+        *x = p.to_f64v().coord(k);
+    }
+    c
+}
+
+/// `(l, h)` widened by the value of `Σ cᵢBᵢ²` at the root of its derivative
+/// `2((c₁ − c₀)(1 − t) + (c₂ − c₁)t)` (in `[0, 1]` when `c₁` overhangs).
+#[inline]
+fn quadratic_range(c: [f64; 3], (mut l, mut h): (f64, f64)) -> (f64, f64) {
+    let (d0, d1) = (c[1] - c[0], c[2] - c[1]);
+    let t = d0 / (d0 - d1);
+    if (0.0..=1.0).contains(&t) {
+        let s = 1.0 - t;
+        let v = s * (s * c[0] + 2.0 * t * c[1]) + t * t * c[2];
+        l = l.min(v);
+        h = h.max(v);
+    }
+    (l, h)
+}
+
+/// `(l, h)` widened by the values of the cubic `Σ cᵢBᵢ³` at the roots in `[0, 1]` of its
+/// derivative `3 Σ dᵢBᵢ²` (`dᵢ = cᵢ₊₁ − cᵢ`): `At² + Bt + C` with `A = d₀ − 2d₁ + d₂`,
+/// `B = 2(d₁ − d₀)`, `C = d₀`, by the cancellation-free quadratic formula. Where the
+/// discriminant is negative within `10⁻⁸` of its scale (two roots too close to separate, or
+/// none), the vertex `−B/2A` is taken instead: between two close roots the value differs from
+/// theirs by far less than its rounding, and any point of the curve is inside its box.
+#[inline]
+fn cubic_range(c: [f64; 4], (mut l, mut h): (f64, f64)) -> (f64, f64) {
+    let (d0, d1, d2) = (c[1] - c[0], c[2] - c[1], c[3] - c[2]);
+    let (a, b, cc) = (d0 - 2.0 * d1 + d2, 2.0 * (d1 - d0), d0);
+    let disc = b * b - 4.0 * a * cc;
+    let mut at = |t: f64| {
+        if (0.0..=1.0).contains(&t) {
+            let s = 1.0 - t;
+            let v = s * s * (s * c[0] + 3.0 * t * c[1]) + t * t * (3.0 * s * c[2] + t * c[3]);
+            l = l.min(v);
+            h = h.max(v);
+        }
+    };
+    if disc >= 0.0 {
+        let q = -0.5 * (b + b.signum() * crate::float::Float::sqrt(disc));
+        at(q / a);
+        at(cc / q);
+    } else if -disc <= 1e-8 * (b * b + (4.0 * a * cc).abs()) {
+        at(-0.5 * b / a);
+    }
+    (l, h)
+}
+
+/// `(l, h)` widened to the range over `[0, 1]` of `f = Σ cᵢBᵢⁿ` (`4 ≤ n < N`): the branch and
+/// bound of the module docs. `N` is either `n + 1` (a copy per degree: the loops unroll) or
+/// [`MAX_POINTS`] (any degree).
+#[inline(never)]
+fn coord_range<const N: usize>(c: &[f64; N], n: usize, lh: (f64, f64)) -> (f64, f64) {
+    let mut r = Range::new(c, n, lh);
+    r.visit(c, 0.0, 0.0, 1.0);
+    (r.l, r.h)
+}
+
+/// The branch and bound of [`coord_range`]: the range `[l, h]` found so far, and `f`
+/// prepared for Halley's method on `f′` — value and three derivatives in one Volk–Schumaker
+/// pass ([`crate::eval`]) over `aᵢ = C(n, i)·cᵢ`, `bᵢ = n·C(n − 1, i)·Δcᵢ`,
+/// `dᵢ = n(n − 1)·C(n − 2, i)·Δ²cᵢ`, `gᵢ = n(n − 1)(n − 2)·C(n − 3, i)·Δ³cᵢ`.
+struct Range<const N: usize> {
+    n: usize,
+    a: [f64; N],
+    b: [f64; N],
+    d: [f64; N],
+    g: [f64; N],
+    l: f64,
+    h: f64,
+    /// `u·maxᵢ|cᵢ|`: a refinement stops once `f(x)` is this close to the extreme value.
+    target: f64,
+    visits: usize,
+}
+
+impl<const N: usize> Range<N> {
+    /// The degree: `N − 1` for the capacities of one degree, `n` for [`MAX_POINTS`].
+    #[inline(always)]
+    fn degree(&self) -> usize {
+        if N == MAX_POINTS {
+            self.n
+        } else {
+            N - 1
+        }
+    }
+
+    fn new(c: &[f64; N], n: usize, (l, h): (f64, f64)) -> Self {
+        let (bn, b1, b2, b3) = (
+            binomial(n),
+            binomial(n - 1),
+            binomial(n - 2),
+            binomial(n - 3),
+        );
+        let (n1, n2, n3) = (
+            n as f64,
+            (n * (n - 1)) as f64,
+            (n * (n - 1) * (n - 2)) as f64,
+        );
+        let (mut a, mut b, mut d, mut g) = ([0.0; N], [0.0; N], [0.0; N], [0.0; N]);
+        let (mut d1, mut d2) = ([0.0; N], [0.0; N]);
+        for i in 0..=n {
+            a[i] = bn[i] * c[i];
+            if i < n {
+                d1[i] = c[i + 1] - c[i];
+                b[i] = n1 * b1[i] * d1[i];
+            }
+        }
+        for i in 0..n - 1 {
+            d2[i] = d1[i + 1] - d1[i];
+            d[i] = n2 * b2[i] * d2[i];
+        }
+        for i in 0..n - 2 {
+            g[i] = n3 * b3[i] * (d2[i + 1] - d2[i]);
+        }
+        let scale = c[..=n].iter().fold(0.0, |m: f64, x| m.max(x.abs()));
+        Range {
+            n,
+            a,
+            b,
+            d,
+            g,
+            l,
+            h,
+            target: U * scale,
+            visits: 0,
+        }
+    }
+
+    /// `(f, f′, f″, f‴)` at `t` (powers of `t/(1 − t)` for `t ≤ ½`, of `(1 − t)/t` above).
+    #[inline]
+    fn jet(&self, t: f64) -> (f64, f64, f64, f64) {
+        let n = self.degree();
+        let s = 1.0 - t;
+        let (a, b, d, g) = (
+            &self.a[..=n],
+            &self.b[..n],
+            &self.d[..n - 1],
+            &self.g[..n - 2],
+        );
+        if t <= 0.5 {
+            let u = t / s;
+            let (mut p, mut p1, mut p2, mut p3) = (a[n], b[n - 1], d[n - 2], g[n - 3]);
+            // sⁿ⁻² and sⁿ⁻³ by the loop.
+            let (mut sk, mut sk3) = (1.0, 1.0);
+            for i in (0..n - 2).rev() {
+                p = p * u + a[i + 2];
+                p1 = p1 * u + b[i + 1];
+                p2 = p2 * u + d[i];
+                if i + 3 < n {
+                    p3 = p3 * u + g[i];
+                }
+                sk3 = sk;
+                sk *= s;
+            }
+            p = (p * u + a[1]) * u + a[0];
+            p1 = p1 * u + b[0];
+            let sk1 = sk * s;
+            (p * (sk1 * s), p1 * sk1, p2 * sk, p3 * sk3)
+        } else {
+            let w = s / t;
+            let (mut p, mut p1, mut p2, mut p3) = (a[0], b[0], d[0], g[0]);
+            let (mut tk, mut tk3) = (1.0, 1.0);
+            for i in 1..n - 1 {
+                p = p * w + a[i];
+                p1 = p1 * w + b[i];
+                p2 = p2 * w + d[i];
+                if i + 2 < n {
+                    p3 = p3 * w + g[i];
+                }
+                tk3 = tk;
+                tk *= t;
+            }
+            p = (p * w + a[n - 1]) * w + a[n];
+            p1 = p1 * w + b[n - 1];
+            let tk1 = tk * t;
+            (p * (tk1 * t), p1 * tk1, p2 * tk, p3 * tk3)
+        }
+    }
+
+    #[inline(always)]
+    fn include(&mut self, f: f64) {
+        self.l = self.l.min(f);
+        self.h = self.h.max(f);
+    }
+
+    /// `q` is `f` on `[lo, hi]`: its Bernstein coefficients there, each within `e` of the
+    /// exact ones (the rounding of the halvings that made them). Its end values are in the
+    /// range already (`f(0)`, `f(1)` or split points).
+    fn visit(&mut self, q: &[f64; N], e: f64, lo: f64, hi: f64) {
+        self.visits += 1;
+        let n = self.degree();
+        let (mut qmin, mut qmax) = (q[0], q[0]);
+        for &x in &q[1..=n] {
+            qmin = qmin.min(x);
+            qmax = qmax.max(x);
+        }
+        // f lies within [qmin, qmax] on the piece (convex hull): inside the range found so
+        // far, it cannot extend it.
+        let (up, down) = (qmax > self.h, qmin < self.l);
+        if !(up || down) {
+            return;
+        }
+        // The sign test of `Bernstein::classify` on f′'s coefficients on the piece (up to the
+        // factor n/(hi − lo)): the differences dᵢ = qᵢ₊₁ − qᵢ, each within 2e of the exact
+        // ones and rounded once, so of certain sign beyond 2e(1 + 2u).
+        let tol = 2.0 * e * (1.0 + 2.0 * U);
+        let mut prev = q[1] - q[0];
+        let (mut certain, mut flat) = (prev.abs() > tol, prev.abs() <= tol);
+        let (mut changes, mut j) = (0u32, 0usize);
+        for i in 1..n {
+            let d = q[i + 1] - q[i];
+            certain &= d.abs() > tol;
+            flat &= d.abs() <= tol;
+            if (d < 0.0) != (prev < 0.0) {
+                if changes == 0 {
+                    j = i - 1;
+                }
+                changes += 1;
+            }
+            prev = d;
+        }
+        if certain && changes <= 1 {
+            // No change: f monotone, its ends extreme (not reached: the convex hull test has
+            // returned). One change: one simple extremum, a maximum when f rises first.
+            let max = q[1] > q[0];
+            if changes == 1 && ((max && up) || (!max && down)) {
+                // From where f′'s control polygon crosses zero.
+                let (d0, d1) = (q[j + 1] - q[j], q[j + 2] - q[j + 1]);
+                let s = (j as f64 + d0 / (d0 - d1)) / (n - 1) as f64;
+                self.refine(lo, hi, lo + (hi - lo) * s, max);
+            }
+        } else if flat || hi - lo <= MIN_WIDTH || self.visits >= BUDGET {
+            // f′ within its rounding of 0 on the piece (or the guards of the root finder): f
+            // is within rounding of its value anywhere on it.
+            let (f, ..) = self.jet(0.5 * (lo + hi));
+            self.include(f);
+        } else {
+            let (left, right) = halves(q, n);
+            let e = e + gamma(n) * (qmax.max(-qmin) + e);
+            // The value at the split point: a point of the curve (de Casteljau).
+            self.include(right[0]);
+            let mid = 0.5 * (lo + hi);
+            self.visit(&left, e, lo, mid);
+            self.visit(&right, e, mid, hi);
+        }
+    }
+
+    /// The extremum of `f` in `(lo, hi)` (a maximum when `max`: `f′ > 0` at `lo`, `< 0` at
+    /// `hi`) by Halley's method on `f′` from `x`, safeguarded by bisection on the bracket (a
+    /// step outside it, or one not at most half the previous step, is replaced by bisection);
+    /// the value at every iterate joins the range. Stops when the quadratic model puts `f(x)`
+    /// within `target` of the extreme value — `f′²/(2|f″|) ≤ target`, with `f″` of the
+    /// extremum's sign and `|f′/f″| ≤ 10⁻⁷` (where the model holds) — or when the bracket is
+    /// a few ulps wide.
+    fn refine(&mut self, lo: f64, hi: f64, mut x: f64, max: bool) {
+        let (mut a, mut b) = (lo, hi);
+        if !(x > a && x < b) {
+            x = 0.5 * (a + b);
+        }
+        let mut prev = f64::INFINITY;
+        for _ in 0..128 {
+            let (f, f1, f2, f3) = self.jet(x);
+            self.include(f);
+            let curving = if max { f2 < 0.0 } else { f2 > 0.0 };
+            let converged =
+                curving && f1.abs() <= 1e-7 * f2.abs() && 0.5 * f1 * f1 <= self.target * f2.abs();
+            if f1 == 0.0 || converged {
+                return;
+            }
+            if (f1 > 0.0) == max {
+                a = x;
+            } else {
+                b = x;
+            }
+            if b - a <= 4.0 * f64::EPSILON * x.abs().max(f64::MIN_POSITIVE) {
+                return;
+            }
+            let nx = x - 2.0 * f1 * f2 / (2.0 * f2 * f2 - f1 * f3);
+            let step = (x - nx).abs();
+            if curving && nx > a && nx < b && step <= 0.5 * prev {
+                prev = step;
+                x = nx;
+            } else {
+                prev = b - a;
+                x = 0.5 * (a + b);
+            }
+        }
+    }
+}
+
+/// `C(n, i)`, `i = 0..=n`, exact.
+#[inline(always)]
+fn binomial(n: usize) -> &'static [f64] {
+    &crate::math::BINOMIAL_F64[n][..=n]
 }
 
 impl<P: GeoPoint> Curve<P> {
     /// The tight axis-aligned bounding box `[min, max]` of the curve over `t ∈ [0, 1]`.
     ///
-    /// Per coordinate the minimum and maximum of the end points and of the coordinate at the
-    /// parameters where its derivative vanishes ([`extrema`](Self::extrema)); a coordinate whose
+    /// Per coordinate the minimum and maximum of the end points and of the coordinate where
+    /// its derivative vanishes ([`extrema`](Self::extrema)); a coordinate whose
     /// control-polygon range lies within its end points' range (convex hull property of the
-    /// Bézier polygon `V = P·M`, paper eq. 6) needs no root finding. Each face is the curve's
-    /// coordinate at a computed parameter, so the box is tight up to the rounding of the root
-    /// (a few ulps) and of evaluation. `f32` curves are computed in `f64` and rounded to nearest.
+    /// Bézier polygon `V = P·M`, paper eq. 6) needs no root finding, and parts of the curve
+    /// whose subdivided polygon lies within the range found so far are skipped
+    /// ([module docs](crate::geometry::bbox)). Each face is the curve's coordinate at a
+    /// computed parameter, refined until it is within `u·max|Vᵢ|` of the extreme value, so the
+    /// box is tight up to the rounding of evaluation (a few ulps). `f32` curves are computed
+    /// in `f64` and rounded to nearest.
     ///
     /// ```
     /// use ballcurve::{Curve, glam::DVec2};
@@ -111,13 +448,7 @@ impl<P: GeoPoint> Curve<P> {
     /// # Ok::<(), ballcurve::Error>(())
     /// ```
     pub fn bounding_box(&self) -> [P; 2] {
-        let v = self.bezier_points();
-        // Small polygons for low degrees.
-        let (lo, hi) = if v.len() <= 8 {
-            bounding_box_bez(&Bez::<P::F64, 8>::from_points(v))
-        } else {
-            bounding_box_bez(&Bez::<P::F64>::from_points(v))
-        };
+        let (lo, hi) = bounding_box_of(self.bezier_points());
         [P::from_f64v(lo), P::from_f64v(hi)]
     }
 

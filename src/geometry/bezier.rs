@@ -180,16 +180,6 @@ impl<V: Vector, const N: usize> Bez<V, N> {
             .map(|p| p.max_abs())
             .fold(0.0, |a, b| if b > a { b } else { a })
     }
-
-    /// Coordinate `k` of every control point: the scalar Bernstein coefficients of `bₖ(t)`.
-    #[inline]
-    pub(crate) fn coord(&self, k: usize) -> ([f64; N], usize) {
-        let mut c = [0.0; N];
-        for (dst, p) in c.iter_mut().zip(self.points()) {
-            *dst = p.coord(k);
-        }
-        (c, self.n)
-    }
 }
 
 /// A Bézier polygon prepared for repeated evaluation of `b`, `b′` and `b″` at one parameter:
