@@ -115,8 +115,11 @@ fn quadratic_root(c0: f64, c1: f64, c2: f64) -> f64 {
 
 /// De Casteljau at ½ of the coefficients `c[..=k]`: those of the halves `[0, ½]` and `[½, 1]`,
 /// each reparametrised to `[0, 1]` (each level's values are midpoints: one rounding of at most
-/// `u·max|c|` per level, `γ(k)·max|c|` in all). [`Bernstein::split_half`], and the bounding
-/// box's branch and bound on a coordinate (`bbox.rs`).
+/// `u·max|c|` per level, `γ(k)·max|c|` in all) — the halving of [`Bernstein::split_half`] on a
+/// bare array, for the bounding box's branch and bound on a coordinate (`bbox.rs`).
+/// `split_half` keeps its own copy of these lines: written as a call to this function, it was
+/// no longer inlined into the isolation (`Collector::visit`) and the root finder's users
+/// (inflections, line crossings) were slower.
 #[inline(always)]
 pub(crate) fn halves<const N: usize>(c: &[f64; N], k: usize) -> ([f64; N], [f64; N]) {
     let mut w = *c;
@@ -340,7 +343,18 @@ impl<const N: usize> Bernstein<N> {
     #[inline]
     pub(crate) fn split_half(&self) -> (Self, Self) {
         let k = self.k;
-        let (left, right) = halves(&self.c, k);
+        let mut w = self.c;
+        let mut left = [0.0; N];
+        let mut right = [0.0; N];
+        left[0] = w[0];
+        right[k] = w[k];
+        for level in 1..=k {
+            for i in 0..=k - level {
+                w[i] = 0.5 * (w[i] + w[i + 1]);
+            }
+            left[level] = w[0];
+            right[k - level] = w[k - level];
+        }
         let err = self.err + gamma(k) * (self.max_abs() + self.err);
         (
             Bernstein { k, c: left, err },
