@@ -252,16 +252,33 @@ proptest! {
         let f = family(k, n, u);
         let p = int_points(n, seed);
         let lead = leading_coefficient(f, &p).unwrap();
-        let mut d = Q::zero();
-        for j in 0..=n {
-            let sign = if (n - j) % 2 == 0 { Q::one() } else { -Q::one() };
-            d += sign * binom(n, j) * exact(f, &p, &q(j as i64, 1));
-        }
-        let fact = (1..=n).fold(Q::one(), |a, j| a * q(j as i64, 1));
-        let want = (d / fact).to_f64().unwrap();
+        // The exact tⁿ coefficient of Σ pᵢ bᵢ (its n-th difference over n!).
+        let exact_lead = |p: &[f64]| {
+            let mut d = Q::zero();
+            for j in 0..=n {
+                let sign = if (n - j) % 2 == 0 { Q::one() } else { -Q::one() };
+                d += sign * binom(n, j) * exact(f, p, &q(j as i64, 1));
+            }
+            let fact = (1..=n).fold(Q::one(), |a, j| a * q(j as i64, 1));
+            d / fact
+        };
+        let want = exact_lead(&p).to_f64().unwrap();
+        // Absolute floor for a lead that is exactly 0 (the curve is of lower degree): the
+        // rounding of Σ pᵢ·Lᵢ, Lᵢ the basis functions' own exact leads, is at most
+        // (n + 2)ε·Σ|pᵢ||Lᵢ| (times 4 for the entries' own rounding).
+        let floor: f64 = (0..=n)
+            .map(|i| {
+                let mut e = vec![0.0; n + 1];
+                e[i] = 1.0;
+                p[i].abs() * exact_lead(&e).to_f64().unwrap().abs()
+            })
+            .sum::<f64>()
+            * 4.0
+            * (n + 2) as f64
+            * f64::EPSILON;
         prop_assert!(
-            approx::relative_eq!(lead, want, epsilon = 1e-12, max_relative = 1e-12),
-            "{lead} vs {want}"
+            approx::relative_eq!(lead, want, epsilon = floor, max_relative = 1e-12),
+            "{lead} vs {want} (floor {floor:e})"
         );
     }
 }
