@@ -131,16 +131,9 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
     let r_abs = r.h.abs() + r.l.abs() + r.b;
     let fr = Factor::new(r.h);
     let fb = Factor::new(b.h);
-    let idx = |k: usize| if low { n - k } else { k };
     let row = &crate::math::BINOMIAL_F64[n][..=n];
-    let mut acc = coef(idx(0), 1.0);
-    let mut pw = Dd {
-        h: 1.0,
-        l: 0.0,
-        b: 0.0,
-    };
-    for (k, &c) in row.iter().enumerate().skip(1) {
-        let w = coef(idx(k), c); // C(n, k) = C(n, n − k)
+    // One compensated Horner step `acc·r + w` and `bᵏ⁺¹ = bᵏ·b`, both in double-double.
+    let step = |acc: Comp<P, B>, pw: Dd, w: Comp<P, B>| {
         let (p, pi) = fr.two_prod(acc.v);
         let (v, sg) = two_sum(p, w.v);
         let c1 = acc.e * r.h;
@@ -157,12 +150,11 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
         } else {
             P::ORIGIN
         };
-        acc = Comp { v, e, b: bnd };
         // bᵏ in double-double
         let (ph, ppi) = fb.two_prod(pw.h);
         let (t1, t2) = (pw.h * b.l, pw.l * b.h);
         let pl = t2 + (ppi + t1);
-        pw = Dd {
+        let pw = Dd {
             h: ph,
             l: pl,
             b: if B {
@@ -174,6 +166,38 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
                 0.0
             },
         };
+        (Comp { v, e, b: bnd }, pw)
+    };
+    let mut pw = Dd {
+        h: 1.0,
+        l: 0.0,
+        b: 0.0,
+    };
+    // Wₖ = V_{n−k} (t ≤ ½) or Vₖ, with C(n, k) = C(n, n − k). Natively two loops, so that
+    // neither tests the direction nor checks an index per step, over `1..n + 1` rather than
+    // `1..=n` (with the inclusive range's extra exit test the sextic's loop stayed rolled, and
+    // scalar in FMA builds; with the half-open range LLVM unrolls it and computes the two
+    // coordinates of a `DVec2` in one SIMD register; BENCHMARKS.md, *Accurate evaluation*).
+    // The same operations in the same order as one loop over an index map: the bits do not
+    // depend on the loop's shape.
+    let mut acc;
+    if cfg!(target_arch = "wasm32") {
+        // one loop (a smaller .wasm, the npm package's budget), the same bits
+        let idx = |k: usize| if low { n - k } else { k };
+        acc = coef(idx(0), 1.0);
+        for (k, &c) in row.iter().enumerate().skip(1) {
+            (acc, pw) = step(acc, pw, coef(idx(k), c));
+        }
+    } else if low {
+        acc = coef(n, 1.0);
+        for k in 1..n + 1 {
+            (acc, pw) = step(acc, pw, coef(n - k, row[k]));
+        }
+    } else {
+        acc = coef(0, 1.0);
+        for k in 1..n + 1 {
+            (acc, pw) = step(acc, pw, coef(k, row[k]));
+        }
     }
     // acc · bⁿ
     let (x, pi) = Factor::new(pw.h).two_prod(acc.v);
@@ -201,6 +225,7 @@ pub(crate) fn eval<P: Point<Scalar = f64>, const B: bool>(
     err: P,
     t: f64,
 ) -> Comp<P, B> {
+    let lo = &lo[..hi.len()];
     horner(
         hi.len() - 1,
         |i, c| Comp {
