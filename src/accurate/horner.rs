@@ -132,42 +132,47 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
     let fr = Factor::new(r.h);
     let fb = Factor::new(b.h);
     let row = &crate::math::BINOMIAL_F64[n][..=n];
-    // One compensated Horner step `acc·r + w` and `bᵏ⁺¹ = bᵏ·b`, both in double-double.
-    let step = |acc: Comp<P, B>, pw: Dd, w: Comp<P, B>| {
-        let (p, pi) = fr.two_prod(acc.v);
-        let (v, sg) = two_sum(p, w.v);
-        let c1 = acc.e * r.h;
-        let c2 = acc.v * r.l;
-        let e = c1 + ((pi + sg) + (c2 + w.e));
-        let bnd = if B {
-            let t = abs(pi) + abs(sg) + abs(c1) + abs(c2) + abs(w.e);
-            t * gamma(4.0)
-                + abs(acc.v) * r.b
-                + abs(acc.e) * (r.l.abs() + r.b)
-                + acc.b * r_abs
-                + w.b
-                + eta::<P>()
-        } else {
-            P::ORIGIN
-        };
-        // bᵏ in double-double
-        let (ph, ppi) = fb.two_prod(pw.h);
-        let (t1, t2) = (pw.h * b.l, pw.l * b.h);
-        let pl = t2 + (ppi + t1);
-        let pw = Dd {
-            h: ph,
-            l: pl,
-            b: if B {
-                (ppi.abs() + t1.abs() + t2.abs()) * gamma(3.0)
-                    + pw.l.abs() * b.l.abs()
-                    + pw.b * (b.h.abs() + b.l.abs())
-                    + super::comp::ETA
+    // One compensated Horner step `acc·r + w` and `bᵏ⁺¹ = bᵏ·b`, both in double-double. A
+    // macro, not a closure: with the running bound a closure is large enough that LLVM calls
+    // it from the unrolled loop instead of inlining it (measured slower).
+    macro_rules! step {
+        ($acc:expr, $pw:expr, $w:expr) => {{
+            let (acc, pw, w): (Comp<P, B>, Dd, Comp<P, B>) = ($acc, $pw, $w);
+            let (p, pi) = fr.two_prod(acc.v);
+            let (v, sg) = two_sum(p, w.v);
+            let c1 = acc.e * r.h;
+            let c2 = acc.v * r.l;
+            let e = c1 + ((pi + sg) + (c2 + w.e));
+            let bnd = if B {
+                let t = abs(pi) + abs(sg) + abs(c1) + abs(c2) + abs(w.e);
+                t * gamma(4.0)
+                    + abs(acc.v) * r.b
+                    + abs(acc.e) * (r.l.abs() + r.b)
+                    + acc.b * r_abs
+                    + w.b
+                    + eta::<P>()
             } else {
-                0.0
-            },
-        };
-        (Comp { v, e, b: bnd }, pw)
-    };
+                P::ORIGIN
+            };
+            // bᵏ in double-double
+            let (ph, ppi) = fb.two_prod(pw.h);
+            let (t1, t2) = (pw.h * b.l, pw.l * b.h);
+            let pl = t2 + (ppi + t1);
+            let pw = Dd {
+                h: ph,
+                l: pl,
+                b: if B {
+                    (ppi.abs() + t1.abs() + t2.abs()) * gamma(3.0)
+                        + pw.l.abs() * b.l.abs()
+                        + pw.b * (b.h.abs() + b.l.abs())
+                        + super::comp::ETA
+                } else {
+                    0.0
+                },
+            };
+            (Comp { v, e, b: bnd }, pw)
+        }};
+    }
     let mut pw = Dd {
         h: 1.0,
         l: 0.0,
@@ -186,17 +191,19 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
         let idx = |k: usize| if low { n - k } else { k };
         acc = coef(idx(0), 1.0);
         for (k, &c) in row.iter().enumerate().skip(1) {
-            (acc, pw) = step(acc, pw, coef(idx(k), c));
+            (acc, pw) = step!(acc, pw, coef(idx(k), c));
         }
     } else if low {
         acc = coef(n, 1.0);
+        #[allow(clippy::needless_range_loop)] // the index form measured to vectorize
         for k in 1..n + 1 {
-            (acc, pw) = step(acc, pw, coef(n - k, row[k]));
+            (acc, pw) = step!(acc, pw, coef(n - k, row[k]));
         }
     } else {
         acc = coef(0, 1.0);
+        #[allow(clippy::needless_range_loop)]
         for k in 1..n + 1 {
-            (acc, pw) = step(acc, pw, coef(k, row[k]));
+            (acc, pw) = step!(acc, pw, coef(k, row[k]));
         }
     }
     // acc · bⁿ
