@@ -232,6 +232,8 @@ pub(crate) fn eval<P: Point<Scalar = f64>, const B: bool>(
     err: P,
     t: f64,
 ) -> Comp<P, B> {
+    // (natively: the lengths agree, so the unrolled steps index without checks)
+    #[cfg(not(target_arch = "wasm32"))]
     let lo = &lo[..hi.len()];
     horner(
         hi.len() - 1,
