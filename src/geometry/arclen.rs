@@ -12,20 +12,15 @@
 //!    the budget, its midpoint is within the budget.
 //! 2. **Gauss–Legendre with an analytic bound.** Write `p′` on the piece as a polynomial in
 //!    `x ∈ [−1, 1]` (Taylor coefficients `dⱼ` at the piece's centre) and `q = p′·p′ = Σ qₖ xᵏ`
-//!    (degree `2n − 2`). Two bounds prove `q` zero-free on the Bernstein ellipse `E_ρ`:
-//!    on the disk `|z| ≤ R`, `R = (ρ + ρ⁻¹)/2`, which contains `E_ρ`,
-//!    `|q(z) − q₀| ≤ D(R) = Σₖ≥₁ |qₖ| Rᵏ`; and with `q = Σ cᵣ Tᵣ` in Chebyshev form, on `E_ρ`
-//!    itself `|q(z) − c₀| ≤ Σᵣ≥₁ |cᵣ|(ρʳ + ρ⁻ʳ)/2` (`|Tᵣ| ≤ (ρʳ + ρ⁻ʳ)/2` there), far tighter
-//!    where the monomial coefficients cancel on `[−1, 1]`. If either bound `D` is below its
-//!    centre (`q₀` or `c₀`) then `q` has no zero in `E_ρ`, `√q = |p′|` continues analytically
-//!    (principal branch, `Re q > 0`) and `|√q| ≤ M = √(centre + D)` (the smaller of the two),
-//!    so the `m`-point rule's error is at most
+//!    (degree `2n − 2`). On the disk `|z| ≤ R`, `R = (ρ + ρ⁻¹)/2`, which contains the
+//!    Bernstein ellipse `E_ρ`, `|q(z) − q₀| ≤ D(R) = Σₖ≥₁ |qₖ| Rᵏ`. If `D(R) < q₀` then `q` has
+//!    no zero there, `√q = |p′|` continues analytically (principal branch, `Re q > 0`) and
+//!    `|√q| ≤ M = √(q₀ + D(R))`, so the `m`-point rule's error is at most
 //!    `(h/2)·64M/(15(1 − ρ⁻²)ρ²ᵐ)` (Trefethen, *Approximation Theory and Approximation
 //!    Practice*, Thm 19.3; the tables are in `quadrature.rs`). The largest `ρ` of a fixed
-//!    ladder with `D ≤ 0.9·centre` by either bound is taken, then the smallest rule (4 … 32
-//!    points) whose bound meets the budget. The rounding of the `dⱼ` (computed from the de
-//!    Casteljau triangle at the centre) and of the Chebyshev conversion is bounded and added
-//!    to `D`; the rule's value is clamped into the bracket of 1.
+//!    ladder with `D(R) ≤ 0.9·q₀` is taken, then the smallest rule (4 … 32 points) whose
+//!    bound meets the budget. The rounding of the `dⱼ` (computed from the de Casteljau triangle at the centre)
+//!    is bounded and added to `D`; the rule's value is clamped into the bracket of 1.
 //!
 //! A piece passing neither test is halved. Near a cusp (`p′ = 0`, where `|p′|` is not
 //! analytic) the bracket test ends the subdivision: the bracket of a piece of width `h` at
@@ -185,41 +180,6 @@ fn taylor_at_centre<V: Vector>(ctx: &Ctx, g: &Bez<V>, d: &mut [V; MAX_POINTS]) -
     4.0 * (k + 2) as f64 * f64::EPSILON * scale
 }
 
-/// The Chebyshev coefficients `c` of `q = Σ qⱼ xʲ` (`xʲ = 2⁻ʲ Σₗ C(j, l) T_|j−2l|`), and
-/// in `err` a bound on their rounding errors: of the products and sums here and of the
-/// `qⱼ = Σᵢ₊ₗ₌ⱼ dᵢ·dₗ` (vectors of norms `dn`) they come from, `γ·Σ|terms|` with the terms'
-/// magnitudes from `Σᵢ₊ₗ₌ⱼ |dᵢ||dₗ| ≥ |qⱼ|`.
-fn chebyshev(q: &[f64], dn: &[f64], c: &mut [f64], err: &mut [f64]) {
-    let m = q.len() - 1;
-    let k = dn.len() - 1;
-    let mut qa = [0.0f64; 2 * MAX_POINTS];
-    for i in 0..=k {
-        for l in 0..=k {
-            qa[i + l] += dn[i] * dn[l];
-        }
-    }
-    // row[l] = C(j, l)/2ʲ (exact: at most 47 significant bits for j ≤ 46).
-    let mut row = [0.0f64; 2 * MAX_POINTS];
-    row[0] = 1.0;
-    for j in 0..=m {
-        for (l, b) in row.iter().enumerate().take(j + 1) {
-            let r = j.abs_diff(2 * l);
-            c[r] += b * q[j];
-            err[r] += b * qa[j];
-        }
-        for l in (1..=j + 1).rev() {
-            row[l] = 0.5 * (row[l] + row[l - 1]);
-        }
-        row[0] *= 0.5;
-    }
-    // Each cᵣ sums at most 2(m + 1) products of qⱼ, which carry ≤ (k + 4)ε relative to
-    // Σ|dᵢ||dₗ| (a 2D/3D dot product and the sum over i + l = j).
-    let gamma = (2 * m + k + 12) as f64 * f64::EPSILON * 1.01;
-    for e in err[..=m].iter_mut() {
-        *e *= gamma;
-    }
-}
-
 /// The accepted method and length of a piece (hodograph `g`, width `h`, `budget`), or `None`
 /// when it must be halved; `d` receives the Taylor coefficients of a Gauss piece.
 fn assess<V: Vector>(
@@ -266,9 +226,9 @@ fn assess<V: Vector>(
     if q0_low == 0.0 {
         return None;
     }
-    // The effect of the rounding of the dⱼ on q anywhere in the disk |z| ≤ R: with
-    // S = Σ|dⱼ|Rʲ and e = Σ δ C(k, j) Rʲ, |q(z) − q̂(z)| ≤ 2Se + 2|d₀|δ + 2e².
-    let rounding = |r: f64| {
+    // D_eff(R): D(R) = Σₘ≥₁ |qₘ| Rᵐ plus the effect of the rounding of the dⱼ: with
+    // S = Σ|dⱼ|Rʲ and e = Σ δ C(k, j) Rʲ, |q(z) − q(0)| grows by at most 2Se + 2|d₀|δ + 2e².
+    let d_eff = |r: f64| {
         let (mut s, mut e, mut rj) = (0.0, 0.0, 1.0);
         for (dj, cj) in dn.iter().zip(&ctx.binom).take(k + 1) {
             s += dj * rj;
@@ -276,63 +236,29 @@ fn assess<V: Vector>(
             rj *= r;
         }
         let e = e * delta;
-        2.0 * s * e + 2.0 * d0 * delta + 2.0 * e * e
-    };
-    // Test 1 (disk): |q(z) − q(0)| ≤ Σₘ≥₁ |qₘ| Rᵐ (+ rounding) on |z| ≤ R ⊇ E_ρ.
-    let disk = |r: f64| {
         let mut dr = 0.0;
         for qm in q[1..=2 * k].iter().rev() {
             dr = (dr + qm.abs()) * r;
         }
-        (dr + rounding(r)) * (1.0 + 1e-12)
-    };
-    // Test 2 (Chebyshev): q = Σ cᵣ Tᵣ(x) with |Tᵣ| ≤ (ρʳ + ρ⁻ʳ)/2 on E_ρ, so
-    // |q(z) − c₀| ≤ Σᵣ≥₁ |cᵣ|(ρʳ + ρ⁻ʳ)/2 (+ rounding, + the conversion's error bound).
-    // Much tighter than the disk where q's monomial coefficients cancel on [−1, 1]
-    // (`1 + x²`: no ρ passes the disk test, ρ = 2.2 this one; its zeros ±i bound ρ by 2.41).
-    let mut cheb = [0.0f64; 2 * MAX_POINTS];
-    let mut cheb_err = [0.0f64; 2 * MAX_POINTS];
-    chebyshev(&q[..=2 * k], &dn[..=k], &mut cheb, &mut cheb_err);
-    let c0_low = cheb[0] - cheb_err[0];
-    let ellipse = |rho: f64| {
-        let (mut sum, mut up, mut down) = (0.0, 1.0, 1.0);
-        for (c, e) in cheb[1..=2 * k].iter().zip(&cheb_err[1..=2 * k]) {
-            up *= rho;
-            down /= rho;
-            sum += (c.abs() + e) * (0.5 * (up + down));
-        }
-        (sum + 2.0 * cheb_err[0] + rounding(0.5 * (rho + 1.0 / rho))) * (1.0 + 1e-12)
+        (dr + 2.0 * s * e + 2.0 * d0 * delta + 2.0 * e * e) * (1.0 + 1e-12)
     };
     let radius = |rho: f64| 0.5 * (rho + 1.0 / rho);
-    // For ρ: the smallest bound M² on |q| over E_ρ of the tests that prove q zero-free there
-    // (|q − centre| ≤ D ≤ θ·centre), or None.
-    let bound = |rho: f64| -> Option<f64> {
-        let a = disk(radius(rho));
-        let by_disk = (a <= THETA * q0_low).then_some((d0 + delta) * (d0 + delta) + a);
-        let b = ellipse(rho);
-        let by_ellipse = (c0_low > 0.0 && b <= THETA * c0_low).then_some(cheb[0] + b);
-        match (by_disk, by_ellipse) {
-            (Some(x), Some(y)) => Some(x.min(y)),
-            (x, y) => x.or(y),
-        }
-    };
-    // Largest admissible ρ of the ladder (both tests' D increase with ρ): binary search.
-    let mut m2 = bound(RHOS[0])?;
+    // Largest admissible ρ of the ladder (D_eff increases with R): binary search.
+    let limit = THETA * q0_low;
+    if d_eff(radius(RHOS[0])) > limit {
+        return None;
+    }
     let (mut ok, mut bad) = (0usize, RHOS.len());
     while bad - ok > 1 {
         let mid = (ok + bad) / 2;
-        if let Some(b) = bound(RHOS[mid]) {
+        if d_eff(radius(RHOS[mid])) <= limit {
             ok = mid;
-            m2 = b;
         } else {
             bad = mid;
         }
     }
     let rho = RHOS[ok];
-    if ok > 0 {
-        m2 = bound(rho).unwrap_or(m2);
-    }
-    let big_m = sigma * Float::sqrt(m2);
+    let big_m = sigma * Float::sqrt((d0 + delta) * (d0 + delta) + d_eff(radius(rho)));
     let rho2 = rho * rho;
     let mut rho2m = 1.0;
     let mut m_done = 0;
@@ -388,10 +314,9 @@ fn walk<V: Vector>(
 impl<V: Vector> Piece<'_, V> {
     /// The length from the piece's start to local parameter `u ∈ [0, 1]`, within the
     /// piece's budget: the same rule on the sub-interval (whose analytic region, relative to
-    /// its size, is at least as large as the piece's: the ellipse with parameter `ρ` about
-    /// `[−1, 2u − 1]` lies inside `E_ρ`, since the Green's function of the plane minus a
-    /// sub-interval is at least that of the plane minus `[−1, 1]`), or the bracket of the
-    /// sub-piece (no wider than the piece's, since brackets only narrow under subdivision).
+    /// its size, is at least as large as the piece's: an ellipse `E_ρ′` about `[−1, 2u − 1]`
+    /// with `ρ′ ≥ ρ` fits in the same disk), or the bracket of the sub-piece (no wider than
+    /// the piece's, since brackets only narrow under subdivision).
     fn partial(&self, u: f64) -> f64 {
         let h = self.t1 - self.t0;
         if u <= 0.0 {
@@ -587,50 +512,5 @@ impl<P: GeoPoint> Curve<P> {
             },
         );
         Ok(found)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::chebyshev;
-    use crate::basis::MAX_POINTS;
-
-    /// `1 + x² = 3/2·T₀ + 1/2·T₂` and `x³ = (3T₁ + T₃)/4`, exactly; and on random
-    /// polynomials the Chebyshev sum `Σ cᵣ cos(r·θ)` at `x = cos θ` equals `Σ qⱼ xʲ` within the
-    /// conversion's own error bound (plus the evaluations' rounding).
-    #[test]
-    fn chebyshev_coefficients() {
-        let mut c = [0.0; 2 * MAX_POINTS];
-        let mut e = [0.0; 2 * MAX_POINTS];
-        chebyshev(&[1.0, 0.0, 1.0, 0.0], &[1.0, 1.0], &mut c, &mut e);
-        assert_eq!(&c[..4], &[1.5, 0.0, 0.5, 0.0]);
-        let mut c = [0.0; 2 * MAX_POINTS];
-        chebyshev(&[0.0, 0.0, 0.0, 1.0], &[1.0, 1.0], &mut c, &mut e);
-        assert_eq!(&c[..4], &[0.0, 0.75, 0.0, 0.25]);
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut rnd = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
-        for m in [2usize, 5, 10, 22, 46] {
-            let q: [f64; 47] = core::array::from_fn(|_| rnd());
-            let dn = [1.0; 24];
-            let (mut c, mut e) = ([0.0; 2 * MAX_POINTS], [0.0; 2 * MAX_POINTS]);
-            chebyshev(&q[..=m], &dn[..=m / 2], &mut c, &mut e);
-            for i in 0..=20 {
-                let theta = core::f64::consts::PI * i as f64 / 20.0;
-                let x = theta.cos();
-                let mono = q[..=m].iter().rev().fold(0.0, |acc, qj| acc * x + qj);
-                let cheb: f64 = (0..=m).map(|r| c[r] * (r as f64 * theta).cos()).sum();
-                let slack: f64 = e[..=m].iter().sum::<f64>()
-                    + 1e-13 * q[..=m].iter().map(|v| v.abs()).sum::<f64>();
-                assert!(
-                    (mono - cheb).abs() <= slack,
-                    "m = {m}, x = {x}: {mono} vs {cheb}"
-                );
-            }
-        }
     }
 }
