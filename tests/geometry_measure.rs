@@ -314,6 +314,151 @@ proptest! {
     }
 }
 
+/// `Σ Vᵢ Bᵢ(t)` by de Casteljau (test-side, independent of the library's evaluators).
+fn casteljau<V: Copy + core::ops::Add<Output = V> + core::ops::Mul<f64, Output = V>>(
+    v: &[V],
+    t: f64,
+) -> V {
+    let mut w = v.to_vec();
+    for level in 1..w.len() {
+        for i in 0..w.len() - level {
+            w[i] = w[i] * (1.0 - t) + w[i + 1] * t;
+        }
+    }
+    w[0]
+}
+
+/// `∫ₐᵇ speed` by adaptive 10-point Gauss–Legendre bisection until two levels agree to
+/// `tol` per piece (a reference, not the library's scheme).
+fn reference_length(speed: &dyn Fn(f64) -> f64, a: f64, b: f64, tol: f64, depth: u32) -> f64 {
+    const X: [f64; 5] = [
+        0.1488743389816312,
+        0.4333953941292472,
+        0.6794095682990244,
+        0.8650633666889845,
+        0.9739065285171717,
+    ];
+    const W: [f64; 5] = [
+        0.2955242247147529,
+        0.2692667193099963,
+        0.219086362515982,
+        0.1494513491505806,
+        0.0666713443086881,
+    ];
+    let gl = |a: f64, b: f64| {
+        let (m, h) = ((a + b) / 2.0, (b - a) / 2.0);
+        h * X
+            .iter()
+            .zip(W)
+            .map(|(x, w)| w * (speed(m - h * x) + speed(m + h * x)))
+            .sum::<f64>()
+    };
+    let m = (a + b) / 2.0;
+    let (whole, left, right) = (gl(a, b), gl(a, m), gl(m, b));
+    if (whole - left - right).abs() <= tol || depth > 44 {
+        left + right
+    } else {
+        reference_length(speed, a, m, tol, depth + 1)
+            + reference_length(speed, m, b, tol, depth + 1)
+    }
+}
+
+/// The hodograph `n (Vᵢ₊₁ − Vᵢ)` of a Bézier polygon.
+fn hodograph_of<V: Copy + core::ops::Sub<Output = V> + core::ops::Mul<f64, Output = V>>(
+    v: &[V],
+) -> Vec<V> {
+    let n = (v.len() - 1) as f64;
+    v.windows(2).map(|w| (w[1] - w[0]) * n).collect()
+}
+
+/// The length of `c` against the reference, for tolerances where the quadrature bound binds.
+fn check_length_against_reference(
+    b: &[DVec3],
+    len: impl Fn(f64) -> f64,
+) -> Result<(), TestCaseError> {
+    let g = hodograph_of(b);
+    let poly = polygon_length(b, |v| v.length());
+    let speed = |t: f64| casteljau(&g, t).length();
+    let reference = reference_length(&speed, 0.0, 1.0, 1e-15 * poly.max(1e-300), 0);
+    for rel in [1e-2, 1e-5, 1e-8, 1e-11] {
+        let tol = rel * poly.max(f64::MIN_POSITIVE);
+        let got = len(tol);
+        prop_assert!(
+            (got - reference).abs() <= tol + 1e-12 * poly,
+            "tol {tol:e}: {got} vs reference {reference} (error {:e})",
+            (got - reference).abs()
+        );
+    }
+    Ok(())
+}
+
+/// Near-cusp planar curves: a cubic with a cusp at `t = ½` (control polygon
+/// (0,0) (1,1) (0,1) (1,0)) moved off it by `eps` in a random direction, scaled.
+fn near_cusp(eps: f64, dir: f64, scale: f64) -> Curve<DVec2> {
+    let off = DVec2::new(dir.cos(), dir.sin()) * eps;
+    let pts = [
+        DVec2::ZERO,
+        DVec2::new(1.0, 1.0) + off,
+        DVec2::new(0.0, 1.0) - off,
+        DVec2::new(1.0, 0.0),
+    ];
+    Curve::bezier(&pts.map(|p| p * scale)).unwrap()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// |arc_length(tol) − L| ≤ tol against an independent adaptive reference, at tolerances
+    /// from 10⁻² to 10⁻¹¹ of the control-polygon length (the quadrature bounds bind at the
+    /// loose ones), planar and spatial, every family and degree.
+    #[test]
+    fn length_within_tol_of_a_reference(c in planar(24), d in spatial(12)) {
+        let b: Vec<DVec3> = c.bezier_points().iter().map(|p| p.extend(0.0)).collect();
+        check_length_against_reference(&b, |tol| c.arc_length(tol).unwrap())?;
+        check_length_against_reference(d.bezier_points(), |tol| d.arc_length(tol).unwrap())?;
+    }
+
+    /// The same near cusps, where the speed's complex zeros come within `eps` of the
+    /// parameter interval.
+    #[test]
+    fn near_cusp_lengths(k in 2i32..14, dir in 0.0..6.3f64, scale in 0.01..100.0f64) {
+        let c = near_cusp(10f64.powi(-k), dir, scale);
+        let b: Vec<DVec3> = c.bezier_points().iter().map(|p| p.extend(0.0)).collect();
+        check_length_against_reference(&b, |tol| c.arc_length(tol).unwrap())?;
+    }
+}
+
+/// A cubic that is a degree-elevated quadratic (Δ³ of the polygon vanishes: the leading
+/// coefficient of the speed polynomial is zero, so its zeros cannot be certified and the
+/// Taylor-disk test takes over) has the quadratic's closed-form length.
+#[test]
+fn elevated_and_exact_cusp_lengths() {
+    // Quadratic (0,0) (3,6) (6,0): p′ = (6, 12 − 24t), L = ∫ 6√(1 + (2 − 4t)²) dt
+    // = 3·(2√5 + asinh 2)... by u = 2 − 4t: (6/4)∫₋₂² √(1 + u²) du = 3(√5·2 + asinh 2)/2.
+    let exact = 1.5 * (2.0 * 5f64.sqrt() + 2f64.asinh());
+    let q = Curve::bezier(&[DVec2::ZERO, DVec2::new(3.0, 6.0), DVec2::new(6.0, 0.0)]).unwrap();
+    let e = Curve::bezier(&[
+        DVec2::ZERO,
+        DVec2::new(2.0, 4.0),
+        DVec2::new(4.0, 4.0),
+        DVec2::new(6.0, 0.0),
+    ])
+    .unwrap();
+    for tol in [1e-3, 1e-9, 1e-13] {
+        for c in [&q, &e] {
+            let l = c.arc_length(tol).unwrap();
+            assert!(
+                (l - exact).abs() <= tol + 1e-14 * exact,
+                "{tol:e}: {l} vs {exact}"
+            );
+        }
+    }
+    // The exact cusp: p′(½) = 0; L = 2∫₀^½ |p′|, against the reference.
+    let c = near_cusp(0.0, 0.0, 1.0);
+    let b: Vec<DVec3> = c.bezier_points().iter().map(|p| p.extend(0.0)).collect();
+    check_length_against_reference(&b, |tol| c.arc_length(tol).unwrap()).unwrap();
+}
+
 // ------------------------------------------------------------------ area
 
 #[test]

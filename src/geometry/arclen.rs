@@ -1,32 +1,43 @@
 //! Arc length `L = ∫ |p′(t)| dt`, its partial ranges and its inverse, with an absolute error
 //! bound that is proved, not estimated.
 //!
-//! **Scheme.** The parameter range is subdivided (de Casteljau halving of the hodograph's
+//! **Scheme.** The parameter range is subdivided (de Casteljau cuts of the hodograph's
 //! Bézier polygon); a piece `[t₀, t₁]` of width `h` gets the budget `tol·h/(b − a)`, so the
-//! budgets sum to `tol`. A piece is accepted by the first of two rigorous tests it passes:
+//! budgets sum to `tol`. A piece is accepted by the first rigorous test it passes:
 //!
-//! 1. **Bracket.** With `Gⱼ` the hodograph's control points on the piece (degree `n − 1`),
+//! 1. **Bracket.** With `Gⱼ` the hodograph's control points on the piece (degree `k = n − 1`),
 //!    the piece's Bézier polygon has edges `h·Gⱼ/n`, so its chord `h|ΣGⱼ|/n` and its polygon
 //!    length `h·Σ|Gⱼ|/n` bracket the piece's length (straight line ≤ curve ≤ polygon, by
 //!    the convex-hull property under subdivision). When the bracket is no wider than twice
 //!    the budget, its midpoint is within the budget.
-//! 2. **Gauss–Legendre with an analytic bound.** Write `p′` on the piece as a polynomial in
-//!    `x ∈ [−1, 1]` (Taylor coefficients `dⱼ` at the piece's centre) and `q = p′·p′ = Σ qₖ xᵏ`
-//!    (degree `2n − 2`). On the disk `|z| ≤ R`, `R = (ρ + ρ⁻¹)/2`, which contains the
-//!    Bernstein ellipse `E_ρ`, `|q(z) − q₀| ≤ D(R) = Σₖ≥₁ |qₖ| Rᵏ`. If `D(R) < q₀` then `q` has
-//!    no zero there, `√q = |p′|` continues analytically (principal branch, `Re q > 0`) and
-//!    `|√q| ≤ M = √(q₀ + D(R))`, so the `m`-point rule's error is at most
-//!    `(h/2)·64M/(15(1 − ρ⁻²)ρ²ᵐ)` (Trefethen, *Approximation Theory and Approximation
-//!    Practice*, Thm 19.3; the tables are in `quadrature.rs`). The largest `ρ` of a fixed
-//!    ladder with `D(R) ≤ 0.9·q₀` is taken, then the smallest rule (4 … 32 points) whose
-//!    bound meets the budget. The rounding of the `dⱼ` (computed from the de Casteljau triangle at the centre)
-//!    is bounded and added to `D`; the rule's value is clamped into the bracket of 1.
+//! 2. **Gauss–Legendre on the analyticity ellipse of the speed.** In the piece's variable
+//!    `x ∈ [−1, 1]` the integrand is `√q`, `q = p′·p′` (degree `2k`). Once per call the
+//!    complex zeros of `q` are enclosed in certified discs (`zeros.rs`:
+//!    Aberth–Ehrlich approximations, Braess–Hadeler radii from the true polynomial; in 2D the
+//!    zeros of `w = p′ₓ + i·p′_y` and their conjugates). The largest Bernstein ellipse
+//!    `E_ρ` of the piece that meets no disc is computed exactly from the discs' focal
+//!    distances; in it `q ≠ 0`, so `√q = |p′|` continues analytically, and
+//!    `|√q| ≤ M = max|Gⱼ|·((ρ + ρ⁻¹)/2)ᵏ` (Minkowski's inequality on the Bernstein form).
+//!    The `m`-point rule's error is then at most `(h/2)·64M/(15(1 − ρ⁻²)ρ²ᵐ)` (Trefethen,
+//!    *Approximation Theory and Approximation Practice*, Thm 19.3; the tables are in
+//!    `quadrature.rs`), and the smallest rule (4 … 32 points) meeting the budget is used;
+//!    its value is clamped into the bracket of 1. A piece that fails is cut at the real part
+//!    of the zero that limits its ellipse when that lies in its middle 60 %, which puts the
+//!    zero at an end of both parts (where it narrows their ellipses least), else halved.
+//! 3. **Fallback: the Taylor-disk test**, for polygons whose zeros cannot be certified (a
+//!    leading coefficient below its rounding bound, e.g. a degree-elevated polygon, or
+//!    overflow). With Taylor coefficients `dⱼ` of `p′` at the piece's centre and
+//!    `q = Σ qₖ xᵏ`, on the disk `|z| ≤ R = (ρ + ρ⁻¹)/2` containing `E_ρ`,
+//!    `|q(z) − q₀| ≤ D(R) = Σₖ≥₁ |qₖ| Rᵏ`; if `D(R) < q₀` then `q` has no zero there and
+//!    `|√q| ≤ M = √(q₀ + D(R))`. The largest `ρ` of a fixed ladder with `D(R) ≤ 0.9·q₀` is
+//!    taken, then the rule as in 2; the rounding of the `dⱼ` (from the de Casteljau triangle
+//!    at the centre) is bounded and added to `D`.
 //!
-//! A piece passing neither test is halved. Near a cusp (`p′ = 0`, where `|p′|` is not
-//! analytic) the bracket test ends the subdivision: the bracket of a piece of width `h` at
-//! a cusp shrinks like `h²`. Pieces narrower than `2⁻⁴⁸` (not reached by curves whose
-//! bracket tests succeed earlier, i.e. by every curve short of `tol` far below the rounding
-//! level) are accepted by their bracket midpoint.
+//! Near a cusp (`p′ = 0`, where `|p′|` is not analytic) the bracket test ends the
+//! subdivision: the bracket of a piece of width `h` at a cusp shrinks like `h²`. After 48
+//! levels of subdivision (not reached by curves whose bracket tests succeed earlier, i.e.
+//! by every curve short of `tol` far below the rounding level) a piece is accepted by its
+//! bracket midpoint.
 //!
 //! **What is guaranteed.** In exact arithmetic the result is within `tol` of the true
 //! length. In floating point the evaluation of the quadrature sums (Horner on the Taylor
@@ -36,6 +47,7 @@
 
 use super::bezier::Bez;
 use super::quadrature::{self, RULES, SIZES};
+use super::zeros::{self, Cx, Discs, MAX_ZEROS};
 use super::{check_tol, GeoPoint, Vector};
 use crate::basis::MAX_POINTS;
 use crate::error::Error;
@@ -43,7 +55,7 @@ use crate::float::Float;
 use crate::math::binomial;
 use crate::Curve;
 
-/// Deepest subdivision: pieces of parameter width `2⁻⁴⁸`.
+/// Deepest subdivision: 48 levels of cuts.
 const MAX_DEPTH: u32 = 48;
 /// The analytic test asks `D(R) ≤ THETA·q₀` (strictly inside the no-zero condition `D < q₀`).
 const THETA: f64 = 0.9;
@@ -51,6 +63,12 @@ const THETA: f64 = 0.9;
 const RHOS: [f64; 16] = [
     1.1, 1.25, 1.5, 1.8, 2.2, 2.7, 3.3, 4.0, 5.0, 6.5, 8.0, 10.0, 13.0, 16.0, 22.0, 32.0,
 ];
+/// Cuts at a zero's real part only at local parameters in `[SPLIT_MIN, 1 − SPLIT_MIN]`
+/// (elsewhere at the midpoint).
+const SPLIT_MIN: f64 = 0.2;
+/// The ellipse test's largest `ρ` (beyond it the 4-point rule's bound is far below any
+/// budget the rounding level allows).
+const RHO_MAX: f64 = 1e4;
 
 /// How a piece's length was obtained.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -64,10 +82,10 @@ enum Method {
 /// An accepted piece `[t0, t1]` of the curve: `g` is `p′` on it as a Bézier polygon in the
 /// local parameter `s ∈ [0, 1]` (`t = t0 + s·(t1 − t0)`), `d` its Taylor coefficients in
 /// `x = 2s − 1` (for Gauss pieces), `length` its length within the piece's budget.
-struct Piece<'a, V> {
+struct Piece<'a, V, const N: usize> {
     t0: f64,
     t1: f64,
-    g: &'a Bez<V>,
+    g: &'a Bez<V, N>,
     d: &'a [V],
     method: Method,
     length: f64,
@@ -92,16 +110,26 @@ impl Ctx {
 /// The chord/polygon bracket `[lo, hi]` of the part of a curve whose hodograph on it is `g`
 /// (degree `k`), over a parameter width `h`.
 #[inline]
-fn bracket<V: Vector>(g: &Bez<V>, h: f64) -> (f64, f64) {
+fn bracket<V: Vector, const N: usize>(g: &Bez<V, N>, h: f64) -> (f64, f64) {
+    let (lo, hi, _) = bracket_max(g, h);
+    (lo, hi)
+}
+
+/// [`bracket`] and the largest `|Gⱼ|`.
+#[inline]
+fn bracket_max<V: Vector, const N: usize>(g: &Bez<V, N>, h: f64) -> (f64, f64, f64) {
     let mut sum = V::ORIGIN;
     let mut poly = 0.0;
+    let mut max = 0.0f64;
     for p in g.points() {
         sum = sum + *p;
-        poly += p.length();
+        let l = p.length();
+        poly += l;
+        max = max.max(l);
     }
     let scale = h / (g.degree() + 1) as f64;
     let lo = scale * sum.length();
-    (lo, (scale * poly).max(lo))
+    (lo, (scale * poly).max(lo), max)
 }
 
 /// `Σ dⱼ yʲ` (Horner).
@@ -152,7 +180,7 @@ fn gauss<V: Vector>(d: &[V], h: f64, rule: &[(f64, f64)], u: f64) -> f64 {
 ///
 /// `dⱼ = C(k, j)·Δʲ b⁽ᵏ⁻ʲ⁾₀ / 2ʲ` with `b⁽ʳ⁾` the de Casteljau points of level `r` at `½`
 /// (`g⁽ʲ⁾(½) = k!/(k−j)!·Δʲb⁽ᵏ⁻ʲ⁾₀`, and `d/dx = ½ d/ds`).
-fn taylor_at_centre<V: Vector>(ctx: &Ctx, g: &Bez<V>, d: &mut [V; MAX_POINTS]) -> f64 {
+fn taylor_at_centre<V: Vector, const N: usize>(ctx: &Ctx, g: &Bez<V, N>, d: &mut [V; N]) -> f64 {
     let k = ctx.k;
     let mut level = *d;
     level[..=k].copy_from_slice(g.points());
@@ -180,30 +208,255 @@ fn taylor_at_centre<V: Vector>(ctx: &Ctx, g: &Bez<V>, d: &mut [V; MAX_POINTS]) -
     4.0 * (k + 2) as f64 * f64::EPSILON * scale
 }
 
-/// The accepted method and length of a piece (hodograph `g`, width `h`, `budget`), or `None`
-/// when it must be halved; `d` receives the Taylor coefficients of a Gauss piece.
-fn assess<V: Vector>(
+/// `Σⱼ cⱼ C(k, j) sʲ (1 − s)ᵏ⁻ʲ` at a complex `s` (Volk–Schumaker: Horner in `s/(1 − s)` or
+/// `(1 − s)/s`, whichever has modulus ≤ 1), and a bound of its rounding error.
+fn bernstein_cx(ctx: &Ctx, c: impl Fn(usize) -> Cx, s: Cx) -> (Cx, f64) {
+    let k = ctx.k;
+    let t = Cx::new(1.0 - s.re, -s.im);
+    let forward = s.norm_sq() <= t.norm_sq();
+    let (r, base) = if forward {
+        (s.div(t), t)
+    } else {
+        (t.div(s), s)
+    };
+    let (ra, ba) = (r.abs(), base.abs());
+    let (mut acc, mut mag) = (Cx::ZERO, 0.0);
+    for i in 0..=k {
+        let j = if forward { k - i } else { i };
+        let cj = c(j).scale(ctx.binom[j]);
+        acc = acc.mul(r).add(cj);
+        mag = mag * ra + cj.abs();
+    }
+    let (mut pw, mut pa) = (Cx::new(1.0, 0.0), 1.0);
+    for _ in 0..k {
+        pw = pw.mul(base);
+        pa *= ba;
+    }
+    // Each complex product and quotient rounds by ≤ 2√2 ε relative, each sum by ε; the
+    // computed |r|, |base| by 2ε: 16(k + 2)ε covers the 2k + 2 operations in each term.
+    (acc.mul(pw), 16.0 * (k + 2) as f64 * f64::EPSILON * mag * pa)
+}
+
+/// Discs in the local parameter `s ∈ [0, 1]` of the hodograph `g` holding every complex zero
+/// of `q = g·g` (where `|g| = √q` stops being analytic; [`zeros`]), or `None` when they
+/// cannot be certified (a leading coefficient below its rounding bound, i.e. a polygon of
+/// lower true degree, coincident approximations, overflow): the caller then uses the
+/// Taylor-disk test instead.
+///
+/// In 2D `q = w·w̄` with `w = g_x + i·g_y` (degree `k`) and `w̄` its conjugate polynomial,
+/// whose zeros are the conjugates of `w`'s; the ellipse test is symmetric under
+/// conjugation, so the discs of `w` serve both. In 3D the zeros are those of `q` itself
+/// (degree `2k`). The root finder runs in `x = 2s − 1` on the Taylor coefficients; the
+/// certification evaluates the true polynomial from the control points.
+fn speed_discs<V: Vector, const N: usize>(ctx: &Ctx, g: &Bez<V, N>) -> Option<Discs> {
+    let k = ctx.k;
+    if k == 0 {
+        return Some(Discs::NONE);
+    }
+    let pts = g.points();
+    // Leading coefficient of each coordinate in s: Δᵏ G₀ = Σ (−1)ᵏ⁻ʲ C(k, j) Gⱼ, with its
+    // rounding bound; in x it is divided by 2ᵏ (exactly).
+    let (mut lc, mut lce) = ([0.0f64; 3], [0.0f64; 3]);
+    for c in 0..V::DIM.min(3) {
+        let (mut sum, mut mag) = (0.0, 0.0);
+        for (j, p) in pts.iter().enumerate() {
+            let v = ctx.binom[j] * p.coord(c);
+            sum += if (k - j) % 2 == 0 { v } else { -v };
+            mag += v.abs();
+        }
+        lc[c] = sum;
+        lce[c] = 2.0 * (k + 2) as f64 * f64::EPSILON * mag;
+    }
+    let two_k = (1u64 << k) as f64;
+    let mut d = [V::ORIGIN; N];
+    taylor_at_centre(ctx, g, &mut d);
+    let mut a = [Cx::ZERO; MAX_ZEROS + 1];
+    let mut z = [Cx::ZERO; MAX_ZEROS];
+    if V::DIM == 2 {
+        for (aj, dj) in a.iter_mut().zip(&d).take(k) {
+            *aj = Cx::new(dj.coord(0), dj.coord(1));
+        }
+        a[k] = Cx::new(lc[0], lc[1]).scale(1.0 / two_k);
+        let low = (Cx::new(lc[0], lc[1]).abs() - Cx::new(lce[0], lce[1]).abs()) / two_k;
+        if low.is_nan() || low <= 0.0 || !zeros::approximate(&a[..=k], &mut z) {
+            return None;
+        }
+        let discs = zeros::certify(&z[..k], low * (1.0 - 4.0 * f64::EPSILON), |x| {
+            let s = Cx::new(0.5 * (1.0 + x.re), 0.5 * x.im);
+            bernstein_cx(ctx, |j| Cx::new(pts[j].coord(0), pts[j].coord(1)), s)
+        })?;
+        let mut discs = discs;
+        discs.map(0.5, 0.5);
+        Some(discs)
+    } else {
+        for i in 0..=k {
+            for j in 0..=k {
+                a[i + j].re += d[i].dot(d[j]);
+            }
+        }
+        let (mut lead, mut low) = (0.0, 0.0);
+        for c in 0..3 {
+            lead += lc[c] * lc[c];
+            let l = (lc[c].abs() - lce[c]).max(0.0);
+            low += l * l;
+        }
+        a[2 * k] = Cx::new(lead / (two_k * two_k), 0.0);
+        let low = low / (two_k * two_k) * (1.0 - 8.0 * f64::EPSILON);
+        if low.is_nan() || low <= 0.0 || !zeros::approximate(&a[..=2 * k], &mut z) {
+            return None;
+        }
+        let discs = zeros::certify(&z[..2 * k], low, |x| {
+            let s = Cx::new(0.5 * (1.0 + x.re), 0.5 * x.im);
+            let (mut q, mut err, mut sq) = (Cx::ZERO, 0.0, 0.0);
+            for c in 0..3 {
+                let (gc, e) = bernstein_cx(ctx, |j| Cx::new(pts[j].coord(c), 0.0), s);
+                q = q.add(gc.mul(gc));
+                let m = gc.abs();
+                err += 2.0 * m * e + e * e;
+                sq += m * m;
+            }
+            (q, err + 8.0 * f64::EPSILON * sq)
+        })?;
+        let mut discs = discs;
+        discs.map(0.5, 0.5);
+        Some(discs)
+    }
+}
+
+/// The largest `ρ` such that the open Bernstein ellipse `E_ρ` of the piece `[t0, t1]` (foci
+/// `t0`, `t1`, semi-axes summing to `ρ·(t1 − t0)/2`) meets none of the discs (`1` when one
+/// touches the segment), and the real part of the disc that limits it. A point `z` lies on the ellipse of semi-major axis
+/// `σ(z)·(t1 − t0)/2`, `σ(z) = (|z − t0| + |z − t1|)/(t1 − t0)`, and `σ` is
+/// `2/(t1 − t0)`-Lipschitz, so a disc of radius `r` keeps `σ ≥ σ(c) − 2r/(t1 − t0)`; then
+/// `ρ = σ + √(σ² − 1)`.
+fn analytic_rho(discs: &Discs, t0: f64, t1: f64) -> (f64, f64) {
+    let h = t1 - t0;
+    let (mut sigma, mut at) = (f64::INFINITY, 0.5 * (t0 + t1));
+    for (c, r) in discs.iter() {
+        let a = Cx::new(c.re - t0, c.im).abs();
+        let b = Cx::new(c.re - t1, c.im).abs();
+        // The moduli and differences round by a few ε of the magnitudes involved.
+        let slack = 8.0 * f64::EPSILON * (a + b + t0.abs() + t1.abs());
+        let s = (a + b - 2.0 * r - slack) / h;
+        if s < sigma {
+            (sigma, at) = (s, c.re);
+        }
+    }
+    let rho = if sigma > 1.0 {
+        (sigma + Float::sqrt(sigma * sigma - 1.0)).min(RHO_MAX)
+    } else {
+        1.0
+    };
+    (rho, at)
+}
+
+/// `x^e` by squaring.
+#[inline]
+fn powi(mut x: f64, mut e: usize) -> f64 {
+    let mut r = 1.0;
+    while e > 0 {
+        if e & 1 == 1 {
+            r *= x;
+        }
+        x *= x;
+        e >>= 1;
+    }
+    r
+}
+
+/// The Gauss rule for a piece whose integrand is analytic in `E_ρ` for every `ρ < rho_max`
+/// (the ellipse test), hodograph control points of modulus ≤ `gmax`, width `h`, `budget`:
+/// the smallest rule of [`SIZES`] meeting the budget over `ρ ∈ {ρ_max} ∪ RHOS` (`< ρ_max`),
+/// or `None`. On `E_ρ`, `|s| + |1 − s| ≤ a = (ρ + ρ⁻¹)/2` (`s = (1 + x)/2`), so each
+/// coordinate `|gᶜ(s)| ≤ Σⱼ |Gⱼᶜ| C(k, j)|s|ʲ|1 − s|ᵏ⁻ʲ` and, by Minkowski's inequality over
+/// the coordinates, `|√q| ≤ gmax·aᵏ = M`.
+fn rule_for(k: usize, rho_max: f64, gmax: f64, h: f64, budget: f64) -> Option<usize> {
+    let need = |rho: f64| {
+        let a = 0.5 * (rho + 1.0 / rho);
+        let big_m = gmax * powi(a, k);
+        let rho2 = rho * rho;
+        // The rule m meets the budget iff ρ²ᵐ ≥ x (error_bound = 64M/(15(1 − ρ⁻²)ρ²ᵐ)).
+        let x = 0.5 * h * quadrature::error_bound(big_m, rho2, 1.0) / budget;
+        let ok = |idx: usize| powi(rho2, SIZES[idx]) >= x;
+        if !ok(SIZES.len() - 1) {
+            return None;
+        }
+        // Binary search for the smallest rule that meets it (`ok` is monotone).
+        let (mut lo, mut hi) = (0usize, SIZES.len() - 1);
+        while lo < hi {
+            let mid = (lo + hi) / 2;
+            if ok(mid) {
+                hi = mid;
+            } else {
+                lo = mid + 1;
+            }
+        }
+        Some(lo)
+    };
+    // Slightly inside the open ellipse of the nearest disc.
+    let rho = rho_max * (1.0 - 1e-9);
+    if rho <= 1.0 {
+        return None;
+    }
+    let mut best = need(rho);
+    // For k < 2m the bound decreases with ρ (aᵏ/ρ²ᵐ), so ρ_max is best; for higher degrees a
+    // smaller ellipse can win.
+    if k > 2 * SIZES[0] {
+        for &r in RHOS.iter().filter(|&&r| r < rho) {
+            if let Some(idx) = need(r) {
+                if best.is_none_or(|b| idx < b) {
+                    best = Some(idx);
+                }
+            }
+        }
+    }
+    best
+}
+
+/// The accepted method and length of a piece `[t0, t1]` (hodograph `g`, width `h`, `budget`),
+/// or `Err(u)` when it must be cut at the local parameter `u`; `d` receives the Taylor coefficients of a Gauss piece.
+/// With certified `discs` of the speed's zeros the Gauss rule comes from the ellipse test
+/// ([`analytic_rho`], [`rule_for`]), otherwise from the Taylor-disk test.
+fn assess<V: Vector, const N: usize>(
     ctx: &Ctx,
-    g: &Bez<V>,
-    h: f64,
+    g: &Bez<V, N>,
+    (t0, t1): (f64, f64),
     budget: f64,
-    d: &mut [V; MAX_POINTS],
-) -> Option<(Method, f64)> {
-    let (lo, hi) = bracket(g, h);
+    discs: Option<&Discs>,
+    d: &mut [V; N],
+) -> Result<(Method, f64), f64> {
+    let h = t1 - t0;
+    let (lo, hi, gmax) = bracket_max(g, h);
     // A non-finite bracket is an overflow (coordinates near the largest float): no
     // subdivision can help, the result is ∞ or NaN.
     if hi - lo <= 2.0 * budget || !(hi - lo).is_finite() {
-        return Some((Method::Bracket, 0.5 * (lo + hi)));
+        return Ok((Method::Bracket, 0.5 * (lo + hi)));
     }
     let k = ctx.k;
+    if let Some(discs) = discs {
+        let (rho, at) = analytic_rho(discs, t0, t1);
+        let Some(idx) = rule_for(k, rho, gmax, h, budget) else {
+            // Cut at the limiting zero's real part when it is well inside: the zero then
+            // sits at an end of both halves, where it narrows their ellipses least.
+            let u = (at - t0) / h;
+            return Err(if (SPLIT_MIN..=1.0 - SPLIT_MIN).contains(&u) {
+                u
+            } else {
+                0.5
+            });
+        };
+        taylor_at_centre(ctx, g, d);
+        let len = gauss(&d[..=k], h, RULES[idx], 1.0);
+        return Ok((Method::Gauss(idx), crate::float::clamp(len, lo, hi)));
+    }
     let delta = taylor_at_centre(ctx, g, d);
     // The test is scale-free: run it on dⱼ/σ (σ = the largest coordinate), so that the
     // squares cannot overflow, and scale M back.
     let sigma = d[..=k].iter().map(|x| x.max_abs()).fold(0.0, f64::max);
     if !(sigma > 0.0 && sigma.is_finite()) {
-        return None;
+        return Err(0.5);
     }
-    let mut ds = [V::ORIGIN; MAX_POINTS];
+    let mut ds = [V::ORIGIN; N];
     for (x, dj) in ds.iter_mut().zip(d.iter()).take(k + 1) {
         *x = *dj * (1.0 / sigma);
     }
@@ -224,7 +477,7 @@ fn assess<V: Vector>(
     let q0_low = (d0 - delta).max(0.0);
     let q0_low = q0_low * q0_low;
     if q0_low == 0.0 {
-        return None;
+        return Err(0.5);
     }
     // D_eff(R): D(R) = Σₘ≥₁ |qₘ| Rᵐ plus the effect of the rounding of the dⱼ: with
     // S = Σ|dⱼ|Rʲ and e = Σ δ C(k, j) Rʲ, |q(z) − q(0)| grows by at most 2Se + 2|d₀|δ + 2e².
@@ -246,7 +499,7 @@ fn assess<V: Vector>(
     // Largest admissible ρ of the ladder (D_eff increases with R): binary search.
     let limit = THETA * q0_low;
     if d_eff(radius(RHOS[0])) > limit {
-        return None;
+        return Err(0.5);
     }
     let (mut ok, mut bad) = (0usize, RHOS.len());
     while bad - ok > 1 {
@@ -269,32 +522,33 @@ fn assess<V: Vector>(
         }
         if 0.5 * h * quadrature::error_bound(big_m, rho2, rho2m) <= budget {
             let len = gauss(&d[..=k], h, RULES[idx], 1.0);
-            return Some((Method::Gauss(idx), crate::float::clamp(len, lo, hi)));
+            return Ok((Method::Gauss(idx), crate::float::clamp(len, lo, hi)));
         }
     }
-    None
+    Err(0.5)
 }
 
 /// Visits the accepted pieces of `[t0, t1]` in order (hodograph `g` on that range, budget
 /// `density·h` per piece of width `h`); stops when `f` returns `false` (and returns `false`).
-fn walk<V: Vector>(
+fn walk<V: Vector, const N: usize>(
     ctx: &Ctx,
-    g: &Bez<V>,
+    g: &Bez<V, N>,
     (t0, t1): (f64, f64),
     density: f64,
+    discs: Option<&Discs>,
     depth: u32,
-    f: &mut impl FnMut(&Piece<V>) -> bool,
+    f: &mut impl FnMut(&Piece<V, N>) -> bool,
 ) -> bool {
     let h = t1 - t0;
-    let mut d = [V::ORIGIN; MAX_POINTS];
+    let mut d = [V::ORIGIN; N];
     let accepted = if depth >= MAX_DEPTH {
         let (lo, hi) = bracket(g, h);
-        Some((Method::Bracket, 0.5 * (lo + hi)))
+        Ok((Method::Bracket, 0.5 * (lo + hi)))
     } else {
-        assess(ctx, g, h, density * h, &mut d)
+        assess(ctx, g, (t0, t1), density * h, discs, &mut d)
     };
     match accepted {
-        Some((method, length)) => f(&Piece {
+        Ok((method, length)) => f(&Piece {
             t0,
             t1,
             g,
@@ -302,16 +556,16 @@ fn walk<V: Vector>(
             method,
             length,
         }),
-        None => {
-            let (l, r) = g.split(0.5);
-            let tm = 0.5 * (t0 + t1);
-            walk(ctx, &l, (t0, tm), density, depth + 1, f)
-                && walk(ctx, &r, (tm, t1), density, depth + 1, f)
+        Err(u) => {
+            let (l, r) = g.split(u);
+            let tm = t0 + u * h;
+            walk(ctx, &l, (t0, tm), density, discs, depth + 1, f)
+                && walk(ctx, &r, (tm, t1), density, discs, depth + 1, f)
         }
     }
 }
 
-impl<V: Vector> Piece<'_, V> {
+impl<V: Vector, const N: usize> Piece<'_, V, N> {
     /// The length from the piece's start to local parameter `u ∈ [0, 1]`, within the
     /// piece's budget: the same rule on the sub-interval (whose analytic region, relative to
     /// its size, is at least as large as the piece's: an ellipse `E_ρ′` about `[−1, 2u − 1]`
@@ -370,7 +624,7 @@ impl<V: Vector> Piece<'_, V> {
 /// The rounding level of the length of a piece with hodograph `g` over a parameter width
 /// `h`: `32(n + 1)·ε` times its control-polygon length. A smaller `tol` is raised to it (the
 /// rounding of the sums is of that order anyway, and the subdivision stays finite).
-fn rounding_level<V: Vector>(g: &Bez<V>, h: f64) -> f64 {
+fn rounding_level<V: Vector, const N: usize>(g: &Bez<V, N>, h: f64) -> f64 {
     let (_, poly) = bracket(g, h);
     32.0 * (g.degree() + 2) as f64 * f64::EPSILON * poly
 }
@@ -441,20 +695,12 @@ impl<P: GeoPoint> Curve<P> {
             return Ok(0.0);
         }
         let g = hodograph(self).subsegment(a, b);
-        let tol = tol.max(rounding_level(&g, b - a));
-        let mut total = 0.0;
-        walk(
-            &Ctx::new(g.degree()),
-            &g,
-            (a, b),
-            tol / (b - a),
-            0,
-            &mut |piece| {
-                total += piece.length;
-                true
-            },
-        );
-        Ok(total)
+        Ok(match g.degree() {
+            _ if super::roots::COMPACT => length_in(&g, (a, b), tol),
+            0..=3 => length_in(&g.resized::<4>(), (a, b), tol),
+            4..=7 => length_in(&g.resized::<8>(), (a, b), tol),
+            _ => length_in(&g, (a, b), tol),
+        })
     }
 
     /// The parameter `t` at which the length from `p(0)` is `s`: `|L(0, t) − s| ≤ tol`
@@ -491,26 +737,67 @@ impl<P: GeoPoint> Curve<P> {
             return Ok(0.0);
         }
         let g = hodograph(self);
-        let tol = tol.max(rounding_level(&g, 1.0));
-        let mut acc = 0.0;
-        let mut found = 1.0;
-        walk(
-            &Ctx::new(g.degree()),
-            &g,
-            (0.0, 1.0),
-            0.5 * tol,
-            0,
-            &mut |piece| {
-                if acc + piece.length >= s {
-                    let u = piece.solve(s - acc, 0.5 * tol);
-                    found = piece.t0 + (piece.t1 - piece.t0) * u;
-                    false
-                } else {
-                    acc += piece.length;
-                    true
-                }
-            },
-        );
-        Ok(found)
+        Ok(match g.degree() {
+            _ if super::roots::COMPACT => inverse_in(&g, s, tol),
+            0..=3 => inverse_in(&g.resized::<4>(), s, tol),
+            4..=7 => inverse_in(&g.resized::<8>(), s, tol),
+            _ => inverse_in(&g, s, tol),
+        })
     }
+}
+
+// The walks with arrays of capacity `N` (> the hodograph's degree): small arrays for low
+// degrees, where copying the 25-point arrays would cost more than the arithmetic; one
+// capacity under the `compact` feature.
+
+/// `arc_length_range` on `[a, b]`, `g` the hodograph's polygon on that range.
+fn length_in<V: Vector, const N: usize>(g: &Bez<V, N>, (a, b): (f64, f64), tol: f64) -> f64 {
+    let tol = tol.max(rounding_level(g, b - a));
+    let ctx = Ctx::new(g.degree());
+    let mut discs = speed_discs(&ctx, g);
+    if let Some(z) = discs.as_mut() {
+        z.map(a, b - a);
+    }
+    let mut total = 0.0;
+    walk(
+        &ctx,
+        g,
+        (a, b),
+        tol / (b - a),
+        discs.as_ref(),
+        0,
+        &mut |piece| {
+            total += piece.length;
+            true
+        },
+    );
+    total
+}
+
+/// `inverse_arc_length` for `s > 0`, `g` the hodograph's polygon.
+fn inverse_in<V: Vector, const N: usize>(g: &Bez<V, N>, s: f64, tol: f64) -> f64 {
+    let tol = tol.max(rounding_level(g, 1.0));
+    let ctx = Ctx::new(g.degree());
+    let discs = speed_discs(&ctx, g);
+    let mut acc = 0.0;
+    let mut found = 1.0;
+    walk(
+        &ctx,
+        g,
+        (0.0, 1.0),
+        0.5 * tol,
+        discs.as_ref(),
+        0,
+        &mut |piece| {
+            if acc + piece.length >= s {
+                let u = piece.solve(s - acc, 0.5 * tol);
+                found = piece.t0 + (piece.t1 - piece.t0) * u;
+                false
+            } else {
+                acc += piece.length;
+                true
+            }
+        },
+    );
+    found
 }

@@ -26,6 +26,7 @@ pub(crate) mod bezier;
 mod fixed;
 pub(crate) mod quadrature;
 pub(crate) mod roots;
+pub(crate) mod zeros;
 
 // One module per operation (public for their documentation: what each tolerance bounds).
 pub mod arclen;

@@ -1,0 +1,390 @@
+//! Complex zeros of a polynomial with certified inclusion discs: the analyticity region of
+//! the arc-length integrand `|p′| = √(p′·p′)` (`arclen.rs`), shared machinery below the
+//! operations.
+//!
+//! **Approximations.** The zeros of `P(x) = Σⱼ aⱼ xʲ` (complex `aⱼ`, degree `D`, `a_D ≠ 0`)
+//! come from the closed form for `D ≤ 2` and from the Aberth–Ehrlich iteration (Gauss–Seidel
+//! updates `zᵢ ← zᵢ − Nᵢ / (1 − Nᵢ Σⱼ≠ᵢ 1/(zᵢ − zⱼ))`, `Nᵢ = P(zᵢ)/P′(zᵢ)`) otherwise. They
+//! need not be accurate: the discs are what is relied on.
+//!
+//! **Certification (Braess–Hadeler).** For distinct approximations `z₁ … z_D` of the zeros
+//! of a polynomial `P` of degree `D` with leading coefficient `c`, Lagrange interpolation at
+//! the `zᵢ` gives the identity `P(x) = c·Πⱼ(x − zⱼ)·(1 + Σᵢ Wᵢ/(x − zᵢ))` with the Weierstrass
+//! corrections `Wᵢ = P(zᵢ) / (c·Πⱼ≠ᵢ(zᵢ − zⱼ))`. At a zero `ζ` of `P` outside every disc
+//! `|x − zᵢ| ≤ D·|Wᵢ|` the sum would have modulus `< D·(1/D) = 1`, so the bracket could not
+//! vanish: **every zero of `P` lies in the union of the discs** (Braess & Hadeler, Numer.
+//! Math. 21, 1973). The caller evaluates the true `P` at the `zᵢ` with a rounding bound and
+//! gives a lower bound of `|c|`; the radii use those bounds, so the discs hold the zeros of
+//! the polynomial the caller means, not of its rounded coefficients.
+
+use crate::basis::MAX_POINTS;
+use crate::float::Float;
+
+/// The largest degree handled: `2·(MAX_POINTS − 2)`, the squared speed of a degree-24 curve
+/// in 3D.
+pub(crate) const MAX_ZEROS: usize = 2 * (MAX_POINTS - 2);
+
+/// A complex number.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Cx {
+    pub(crate) re: f64,
+    pub(crate) im: f64,
+}
+
+impl Cx {
+    pub(crate) const ZERO: Cx = Cx { re: 0.0, im: 0.0 };
+
+    #[inline(always)]
+    pub(crate) fn new(re: f64, im: f64) -> Cx {
+        Cx { re, im }
+    }
+    #[inline(always)]
+    pub(crate) fn add(self, o: Cx) -> Cx {
+        Cx::new(self.re + o.re, self.im + o.im)
+    }
+    #[inline(always)]
+    pub(crate) fn sub(self, o: Cx) -> Cx {
+        Cx::new(self.re - o.re, self.im - o.im)
+    }
+    #[inline(always)]
+    pub(crate) fn mul(self, o: Cx) -> Cx {
+        Cx::new(
+            self.re * o.re - self.im * o.im,
+            self.re * o.im + self.im * o.re,
+        )
+    }
+    #[inline(always)]
+    pub(crate) fn scale(self, s: f64) -> Cx {
+        Cx::new(self.re * s, self.im * s)
+    }
+    #[inline(always)]
+    pub(crate) fn norm_sq(self) -> f64 {
+        self.re * self.re + self.im * self.im
+    }
+    #[inline(always)]
+    pub(crate) fn abs(self) -> f64 {
+        Float::sqrt(self.norm_sq())
+    }
+    /// `self / o` (`o ≠ 0`; scaled by `o`'s larger part, so that moderate quotients of
+    /// large or small numbers do not overflow).
+    #[inline]
+    pub(crate) fn div(self, o: Cx) -> Cx {
+        if o.re.abs() >= o.im.abs() {
+            let r = o.im / o.re;
+            let den = o.re + o.im * r;
+            Cx::new((self.re + self.im * r) / den, (self.im - self.re * r) / den)
+        } else {
+            let r = o.re / o.im;
+            let den = o.re * r + o.im;
+            Cx::new((self.re * r + self.im) / den, (self.im * r - self.re) / den)
+        }
+    }
+    /// `1/self` by one real division (no scaling: for the root finder's moderate values).
+    #[inline(always)]
+    fn recip(self) -> Cx {
+        let r = 1.0 / self.norm_sq();
+        Cx::new(self.re * r, -self.im * r)
+    }
+    /// The principal square root.
+    fn sqrt(self) -> Cx {
+        let m = self.abs();
+        if m == 0.0 {
+            return Cx::ZERO;
+        }
+        let re = Float::sqrt(0.5 * (m + self.re.abs()));
+        let other = self.im / (2.0 * re);
+        if self.re >= 0.0 {
+            Cx::new(re, other)
+        } else if self.im >= 0.0 {
+            Cx::new(other, re)
+        } else {
+            Cx::new(-other, -re)
+        }
+    }
+}
+
+/// Inclusion discs `|x − cᵢ| ≤ rᵢ` whose union holds every zero of a polynomial.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Discs {
+    c: [Cx; MAX_ZEROS],
+    r: [f64; MAX_ZEROS],
+    len: usize,
+}
+
+impl Discs {
+    /// No disc: a polynomial without zeros (a non-zero constant).
+    pub(crate) const NONE: Discs = Discs {
+        c: [Cx::ZERO; MAX_ZEROS],
+        r: [0.0; MAX_ZEROS],
+        len: 0,
+    };
+
+    /// The discs' centres and radii.
+    #[inline]
+    pub(crate) fn iter(&self) -> impl Iterator<Item = (Cx, f64)> + '_ {
+        self.c[..self.len]
+            .iter()
+            .copied()
+            .zip(self.r[..self.len].iter().copied())
+    }
+
+    /// Maps the discs by `x ↦ a + b·x` (`b > 0`).
+    pub(crate) fn map(&mut self, a: f64, b: f64) {
+        for (c, r) in self.c[..self.len].iter_mut().zip(&mut self.r[..self.len]) {
+            // `a + b·re` rounds by at most ε relative to |a| + |b·re|.
+            *r = b * *r * (1.0 + 4.0 * f64::EPSILON)
+                + 2.0 * f64::EPSILON * (a.abs() + (b * c.re).abs());
+            *c = Cx::new(a + b * c.re, b * c.im);
+        }
+    }
+}
+
+/// `(P(x), P′(x))` for `P = Σ aⱼ xʲ` (Horner).
+#[inline]
+fn horner2(a: &[Cx], x: Cx) -> (Cx, Cx) {
+    let d = a.len() - 1;
+    let (mut p, mut dp) = (a[d], Cx::ZERO);
+    for aj in a[..d].iter().rev() {
+        dp = dp.mul(x).add(p);
+        p = p.mul(x).add(*aj);
+    }
+    (p, dp)
+}
+
+/// `2^(log₂(v)/d)` to within a factor of about 1.1 (`v > 0` finite): the exponent and a linear
+/// reading of the mantissa, enough for a starting radius.
+fn root_guess(v: f64, d: usize) -> f64 {
+    let bits = v.to_bits();
+    let e = ((bits >> 52) & 0x7ff) as f64 - 1023.0;
+    let m = f64::from_bits((bits & ((1u64 << 52) - 1)) | (1023u64 << 52)); // in [1, 2)
+    let l = (e + (m - 1.0)) / d as f64; // ≈ log₂(v)/d
+    let (i, f) = (l.floor_(), l - l.floor_());
+    let base = f64::from_bits(((i as i64 + 1023).clamp(1, 2046) as u64) << 52);
+    base * (1.0 + f)
+}
+
+trait Floor {
+    fn floor_(self) -> f64;
+}
+impl Floor for f64 {
+    #[inline]
+    fn floor_(self) -> f64 {
+        let t = self as i64 as f64;
+        if t > self {
+            t - 1.0
+        } else {
+            t
+        }
+    }
+}
+
+/// Approximations of the `D` zeros of `P = Σ aⱼ xʲ` (`a.len() = D + 1 ≥ 2`, `a_D ≠ 0`) into
+/// `z[..D]`; `false` when the iteration produced non-finite values.
+pub(crate) fn approximate(a: &[Cx], z: &mut [Cx; MAX_ZEROS]) -> bool {
+    let d = a.len() - 1;
+    let lead = a[d];
+    match d {
+        1 => z[0] = a[0].div(lead).scale(-1.0),
+        2 => {
+            // x² + b x + c with b, c normalised; the root of larger modulus without
+            // cancellation, the other from the product c.
+            let (b, c) = (a[1].div(lead), a[0].div(lead));
+            let s = b.mul(b).sub(c.scale(4.0)).sqrt();
+            let sign = if b.re * s.re + b.im * s.im >= 0.0 {
+                1.0
+            } else {
+                -1.0
+            };
+            let q = b.add(s.scale(sign)).scale(-0.5);
+            if q == Cx::ZERO {
+                z[0] = Cx::ZERO;
+                z[1] = Cx::ZERO;
+            } else {
+                z[0] = q;
+                z[1] = c.div(q);
+            }
+        }
+        _ => {
+            // Starting points on a circle of the roots' geometric-mean modulus, rotated off
+            // the axes (the classical choice).
+            let a0 = a[0].abs();
+            let r0 = if a0 > 0.0 {
+                root_guess(a0 / lead.abs(), d)
+            } else {
+                1.0
+            };
+            let r0 = if r0.is_finite() && r0 > 0.0 { r0 } else { 1.0 };
+            // The rotation by 2π/d from its Taylor series (d ≥ 3: the angle is ≤ 2.1).
+            let th = 2.0 * core::f64::consts::PI / d as f64;
+            let (mut c, mut s, mut term) = (0.0, 0.0, 1.0);
+            for k in 0..24 {
+                if k % 2 == 0 {
+                    c += if k % 4 == 0 { term } else { -term };
+                } else {
+                    s += if k % 4 == 1 { term } else { -term };
+                }
+                term *= th / (k + 1) as f64;
+            }
+            let rot = Cx::new(c, s);
+            let mut w = Cx::new(r0 * 0.6, r0 * 0.8);
+            for zi in z[..d].iter_mut() {
+                *zi = w;
+                w = w.mul(rot);
+            }
+            let mut done = [false; MAX_ZEROS];
+            for _ in 0..80 {
+                let mut all = true;
+                for i in 0..d {
+                    if done[i] {
+                        continue;
+                    }
+                    let (p, dp) = horner2(a, z[i]);
+                    if p == Cx::ZERO {
+                        done[i] = true;
+                        continue;
+                    }
+                    // N = p/p′ and Σ 1/(zᵢ − zⱼ), each reciprocal with one real division
+                    // (the approximations' accuracy does not matter, only the discs').
+                    let newton = p.mul(dp.recip());
+                    let mut sum = Cx::ZERO;
+                    for (j, zj) in z[..d].iter().enumerate() {
+                        if j != i {
+                            sum = sum.add(z[i].sub(*zj).recip());
+                        }
+                    }
+                    let step = newton.mul(Cx::new(1.0, 0.0).sub(newton.mul(sum)).recip());
+                    if !(step.re.is_finite() && step.im.is_finite()) {
+                        return false;
+                    }
+                    z[i] = z[i].sub(step);
+                    if step.norm_sq() <= 1e-28 * z[i].norm_sq() {
+                        done[i] = true;
+                    } else {
+                        all = false;
+                    }
+                }
+                if all {
+                    break;
+                }
+            }
+        }
+    }
+    z[..d].iter().all(|x| x.re.is_finite() && x.im.is_finite())
+}
+
+/// The Braess–Hadeler discs of the approximations `z[..d]` (module docs): `eval(zᵢ)` returns
+/// `P(zᵢ)` computed and a bound of its rounding error, `lead_low` is a lower bound of the
+/// true leading coefficient's modulus. `None` when two approximations coincide or a bound
+/// is not finite.
+pub(crate) fn certify(
+    z: &[Cx],
+    lead_low: f64,
+    mut eval: impl FnMut(Cx) -> (Cx, f64),
+) -> Option<Discs> {
+    let d = z.len();
+    if lead_low.is_nan() || lead_low <= 0.0 || d > MAX_ZEROS {
+        return None;
+    }
+    let mut out = Discs::NONE;
+    for (i, &zi) in z.iter().enumerate() {
+        let (p, err) = eval(zi);
+        let mut prod = 1.0f64;
+        for (j, &zj) in z.iter().enumerate() {
+            if j != i {
+                prod *= zi.sub(zj).abs();
+            }
+        }
+        // Rounding of the product, the moduli and the quotient: below 4dε relative each.
+        let r =
+            d as f64 * (p.abs() + err) / (lead_low * prod) * (1.0 + 16.0 * d as f64 * f64::EPSILON);
+        if !(r.is_finite() && prod > 0.0) {
+            return None;
+        }
+        out.c[i] = zi;
+        out.r[i] = r;
+    }
+    out.len = d;
+    Some(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn poly_from_roots(roots: &[Cx], lead: Cx) -> ([Cx; MAX_ZEROS + 1], usize) {
+        let mut a = [Cx::ZERO; MAX_ZEROS + 1];
+        a[0] = lead;
+        let mut d = 0;
+        for &r in roots {
+            // multiply by (x − r)
+            d += 1;
+            for j in (1..=d).rev() {
+                a[j] = a[j - 1].sub(a[j].mul(r));
+            }
+            a[0] = Cx::ZERO.sub(a[0].mul(r));
+        }
+        (a, d)
+    }
+
+    /// Every true root lies in some disc, and the discs are small for separated roots.
+    #[test]
+    fn discs_contain_the_roots() {
+        let cases: [&[Cx]; 5] = [
+            &[Cx::new(0.5, 0.3), Cx::new(-2.0, 1.0)],
+            &[Cx::new(0.5, 0.3), Cx::new(0.5, -0.3), Cx::new(3.0, 0.0)],
+            &[
+                Cx::new(1.0, 1.0),
+                Cx::new(-1.0, 1.0),
+                Cx::new(0.25, -0.5),
+                Cx::new(0.0, 2.0),
+                Cx::new(7.0, -3.0),
+            ],
+            // a double root and a near-double pair
+            &[
+                Cx::new(0.2, 0.1),
+                Cx::new(0.2, 0.1),
+                Cx::new(0.6, 0.0),
+                Cx::new(0.6, 1e-7),
+            ],
+            &[
+                Cx::new(1e-3, 0.0),
+                Cx::new(-50.0, 20.0),
+                Cx::new(0.1, 0.9),
+                Cx::new(0.3, -0.2),
+                Cx::new(-0.7, 0.4),
+                Cx::new(2.0, 2.0),
+            ],
+        ];
+        for roots in cases {
+            let lead = Cx::new(2.0, -1.0);
+            let (a, d) = poly_from_roots(roots, lead);
+            let a = &a[..=d];
+            let mut z = [Cx::ZERO; MAX_ZEROS];
+            assert!(approximate(a, &mut z));
+            let bound = |x: Cx| {
+                // error bound of Horner: 2dε Σ|aⱼ||x|ʲ, generously
+                let mut m = 0.0;
+                for aj in a.iter().rev() {
+                    m = m * x.abs() + aj.abs();
+                }
+                (horner2(a, x).0, 8.0 * d as f64 * f64::EPSILON * m)
+            };
+            let Some(discs) = certify(&z[..d], lead.abs() * (1.0 - 1e-15), bound) else {
+                // coincident approximations of the double root are allowed to fail
+                assert!(roots[0] == roots[1]);
+                continue;
+            };
+            for r in roots {
+                assert!(
+                    discs.iter().any(|(c, rad)| c.sub(*r).abs() <= rad),
+                    "{r:?} not in {discs:?}"
+                );
+            }
+            if roots.len() == 2 {
+                for (_, rad) in discs.iter() {
+                    assert!(rad < 1e-12);
+                }
+            }
+        }
+    }
+}
