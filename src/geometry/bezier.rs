@@ -183,29 +183,27 @@ impl<V: Vector, const N: usize> Bez<V, N> {
 }
 
 /// A Bézier polygon prepared for repeated evaluation of `b`, `b′` and `b″` at one parameter:
-/// the polygons of the hodographs and the binomials `C(n, i)` as `f64`, so that one pass of
-/// Volk–Schumaker (one division `t/(1−t)` or `(1−t)/t`, shared by the three) gives all three.
-pub(crate) struct Jet<V> {
-    b: [Bez<V>; 3],
-    binom: [[f64; MAX_POINTS]; 3],
+/// the polygons of the hodographs with their binomials `C(n, i)` multiplied in (the same
+/// products Volk–Schumaker forms at every step, so the results are unchanged), so that one
+/// pass (one division `t/(1−t)` or `(1−t)/t`, shared by the three) gives all three.
+pub(crate) struct Jet<V, const N: usize = MAX_POINTS> {
+    /// `C(d, i)·Vᵢ` of `b`, `b′`, `b″` (`d` each one's degree).
+    b: [Bez<V, N>; 3],
 }
 
-impl<V: Vector> Jet<V> {
+impl<V: Vector, const N: usize> Jet<V, N> {
     /// Prepares `b` (degree `n ≥ 0`; derivatives of order above `n` are zero).
-    pub(crate) fn new(b: &Bez<V>) -> Self {
+    pub(crate) fn new(b: &Bez<V, N>) -> Self {
         let h1 = b.hodograph();
         let h2 = h1.hodograph();
-        let mut binom = [[0.0; MAX_POINTS]; 3];
-        for (k, poly) in [b, &h1, &h2].iter().enumerate() {
-            let d = poly.degree();
-            for (i, c) in binom[k].iter_mut().enumerate().take(d + 1) {
-                *c = crate::math::binomial(d, i) as f64;
+        let mut out = [*b, h1, h2];
+        for poly in out.iter_mut() {
+            let d = poly.n;
+            for (i, p) in poly.v.iter_mut().enumerate().take(d + 1) {
+                *p = *p * crate::math::binomial(d, i) as f64;
             }
         }
-        Jet {
-            b: [*b, h1, h2],
-            binom,
-        }
+        Jet { b: out }
     }
 
     /// `[b(t), b′(t), b″(t)]`, for `t ∈ [0, 1]`.
@@ -219,16 +217,15 @@ impl<V: Vector> Jet<V> {
         for (k, o) in out.iter_mut().enumerate() {
             let pts = self.b[k].points();
             let d = pts.len() - 1;
-            let c = &self.binom[k];
             let mut acc = V::ORIGIN;
             let mut wd = 1.0;
             if low {
-                for i in (0..=d).rev() {
-                    acc = acc * u + pts[i] * c[i];
+                for p in pts.iter().rev() {
+                    acc = acc * u + *p;
                 }
             } else {
-                for i in 0..=d {
-                    acc = acc * u + pts[i] * c[i];
+                for p in pts {
+                    acc = acc * u + *p;
                 }
             }
             for _ in 0..d {

@@ -5,7 +5,7 @@
 //! `Δs` deviates by `≈ κΔs²/8`, so the fewest on-curve vertices for a tolerance `tol` are
 //! spaced evenly in `F(t) = ∫₀ᵗ √|p′×p″| / √|p′| dt` (`= ∫ √|κ| ds`), `√(8·tol)` apart: the
 //! asymptotic optimum `F(1)/√(8·tol)` segments (SPEC §9). `F` is estimated cheaply (a 2-point
-//! Gauss rule on `max(16, 4n)` intervals, piecewise linear); each segment is planned
+//! Gauss rule on `max(8, 4n)` intervals, piecewise linear); each segment is planned
 //! `√(8·σ·tol)` further in `F` (`σ = 0.85` leaves room for the estimate's error and the
 //! curvature's variation) and **verified**: a segment that fails is shortened (by the
 //! square root of the ratio, the bounds being quadratic in the length) and verified again.
@@ -89,7 +89,11 @@ impl Weights {
     /// unit chord `ĉ` and `v = wᵢ − w₀`: `|dᵢ| = |ĉ × v|`, and the projection leaves the
     /// segment where `ĉ·v < 0` or `ĉ·v > |c|`.
     #[inline]
-    pub(crate) fn exceeds<V: Vector>(&self, w: &Bez<V>, tol: f64) -> Option<f64> {
+    pub(crate) fn exceeds<V: Vector, const N: usize>(
+        &self,
+        w: &Bez<V, N>,
+        tol: f64,
+    ) -> Option<f64> {
         let pts = w.points();
         let n = pts.len() - 1;
         if n <= 1 {
@@ -134,7 +138,7 @@ impl Weights {
     }
 }
 
-/// The piecewise linear estimate of `F(t) = ∫₀ᵗ √|p′×p″|/√|p′|` on `K = max(16, 4n)` equal
+/// The piecewise linear estimate of `F(t) = ∫₀ᵗ √|p′×p″|/√|p′|` on `K = max(8, 4n)` equal
 /// intervals (at most 50).
 struct Density {
     k: usize,
@@ -146,8 +150,8 @@ struct Density {
 }
 
 impl Density {
-    fn new<V: Vector>(jet: &Jet<V>, n: usize) -> Self {
-        let k = (4 * n).clamp(16, 2 * MAX_POINTS);
+    fn new<V: Vector, const N: usize>(jet: &Jet<V, N>, n: usize) -> Self {
+        let k = (4 * n).clamp(8, 2 * MAX_POINTS);
         let f = |t: f64| {
             let [_, d1, d2] = jet.at(t);
             let speed = d1.length();
@@ -216,7 +220,7 @@ impl Density {
 
 /// The largest norm of the `k`-th differences of a polygon times `n!/(n−k)!`: a bound of
 /// `|b⁽ᵏ⁾|` on `[0, 1]` (the convex hull of the `k`-th hodograph).
-fn derivative_bound<V: Vector>(b: &Bez<V>, k: usize) -> f64 {
+fn derivative_bound<V: Vector, const N: usize>(b: &Bez<V, N>, k: usize) -> f64 {
     let n = b.degree();
     if k > n {
         return 0.0;
@@ -240,7 +244,12 @@ fn derivative_bound<V: Vector>(b: &Bez<V>, k: usize) -> f64 {
 /// arc's projection onto the chord is monotone, so the distance to the line is the distance
 /// to the segment. A segment failing this quick test gets the tight sub-polygon bound
 /// ([`Weights::exceeds`]) before it is shortened.
-pub(crate) fn flatten_bez<V: Vector>(b: &Bez<V>, tol: f64, margin: f64, mut emit: impl FnMut(V)) {
+pub(crate) fn flatten_bez<V: Vector, const N: usize>(
+    b: &Bez<V, N>,
+    tol: f64,
+    margin: f64,
+    mut emit: impl FnMut(V),
+) {
     emit(b.start());
     if b.degree() <= 1 {
         emit(b.end());
@@ -353,7 +362,14 @@ impl<P: GeoPoint> Curve<P> {
         let m = margin::<P>(&b, tol)?;
         // The ends are the widened end control points: exactly p(0), p(1) again after
         // rounding back (f32 → f64 → f32 is the identity).
-        flatten_bez(&b, tol, m, |v| f(P::from_f64v(v)));
+        let emit = |v| f(P::from_f64v(v));
+        // Small arrays for low degrees (the copies of 25-point polygons would dominate).
+        match b.degree() {
+            _ if super::roots::COMPACT => flatten_bez(&b, tol, m, emit),
+            0..=3 => flatten_bez(&b.resized::<4>(), tol, m, emit),
+            4..=7 => flatten_bez(&b.resized::<8>(), tol, m, emit),
+            _ => flatten_bez(&b, tol, m, emit),
+        }
         Ok(())
     }
 
