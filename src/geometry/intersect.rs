@@ -148,7 +148,7 @@ fn fat_line_separates<const N: usize>(pa: &Bez<DVec2, N>, pb: &Bez<DVec2, N>, ma
 }
 
 /// The search over pairs of pieces of `a` and `b` (equal for self-intersections).
-struct Search<'a, const N: usize> {
+struct Search<'a, 'o, const N: usize> {
     a: &'a Bez<DVec2, N>,
     b: &'a Bez<DVec2, N>,
     ha: Bez<DVec2, N>,
@@ -161,12 +161,18 @@ struct Search<'a, const N: usize> {
     leaves: usize,
     visits: usize,
     overlap: bool,
-    /// The solutions `(t, u)` (their gaps are recomputed when needed: no second array).
-    out: FixedVec<(f64, f64), INTERSECTION_CAPACITY>,
+    /// The solutions `(t, u)` (their gaps are recomputed when needed: no second array), in
+    /// the caller's list (a 9 KiB array: built once, not moved).
+    out: &'o mut FixedVec<(f64, f64), INTERSECTION_CAPACITY>,
 }
 
-impl<'a, const N: usize> Search<'a, N> {
-    fn new(a: &'a Bez<DVec2, N>, b: &'a Bez<DVec2, N>, tol: f64) -> Self {
+impl<'a, 'o, const N: usize> Search<'a, 'o, N> {
+    fn new(
+        a: &'a Bez<DVec2, N>,
+        b: &'a Bez<DVec2, N>,
+        tol: f64,
+        out: &'o mut FixedVec<(f64, f64), INTERSECTION_CAPACITY>,
+    ) -> Self {
         let scale = a.max_abs().max(b.max_abs());
         let diag = |c: &Bez<DVec2, N>| {
             let (lo, hi) = c.control_box();
@@ -187,7 +193,7 @@ impl<'a, const N: usize> Search<'a, N> {
             leaves: 0,
             visits: 0,
             overlap: false,
-            out: FixedVec::new(),
+            out,
         }
     }
 
@@ -370,9 +376,8 @@ impl<'a, const N: usize> Search<'a, N> {
     }
 
     /// The solutions, sorted by `t`, then `u`.
-    fn sorted(mut self) -> FixedVec<(f64, f64), INTERSECTION_CAPACITY> {
+    fn sort(self) {
         self.out.sort_by(by_t_then_u);
-        self.out
     }
 }
 
@@ -381,12 +386,14 @@ pub(crate) fn intersect_bez(
     a: &Bez<DVec2>,
     b: &Bez<DVec2>,
     tol: f64,
-) -> FixedVec<(f64, f64), INTERSECTION_CAPACITY> {
+    out: &mut FixedVec<(f64, f64), INTERSECTION_CAPACITY>,
+) {
     // Small polygons for low degrees.
-    if !COMPACT && a.degree().max(b.degree()) <= 7 {
-        intersect_in::<8>(&a.resized(), &b.resized(), tol)
-    } else {
-        intersect_in(a, b, tol)
+    match a.degree().max(b.degree()) {
+        _ if COMPACT => intersect_in(a, b, tol, out),
+        0..=3 => intersect_in::<4>(&a.resized(), &b.resized(), tol, out),
+        4..=7 => intersect_in::<8>(&a.resized(), &b.resized(), tol, out),
+        _ => intersect_in(a, b, tol, out),
     }
 }
 
@@ -394,15 +401,16 @@ fn intersect_in<const N: usize>(
     a: &Bez<DVec2, N>,
     b: &Bez<DVec2, N>,
     tol: f64,
-) -> FixedVec<(f64, f64), INTERSECTION_CAPACITY> {
+    out: &mut FixedVec<(f64, f64), INTERSECTION_CAPACITY>,
+) {
     let (ca, cb) = (monotone_cuts(a), monotone_cuts(b));
-    let mut s = Search::new(a, b, tol);
+    let mut s = Search::new(a, b, tol, out);
     for wa in ca.windows(2) {
         for wb in cb.windows(2) {
             s.pieces((wa[0], wa[1]), (wb[0], wb[1]));
         }
     }
-    s.sorted()
+    s.sort();
 }
 
 /// Every self-intersection of `a` ([`Curve::self_intersections`]).
@@ -422,7 +430,8 @@ fn self_intersections_in<const N: usize>(
     tol: f64,
 ) -> FixedVec<(f64, f64), SELF_INTERSECTION_CAPACITY> {
     let cuts = monotone_cuts(a);
-    let mut s = Search::new(a, a, tol);
+    let mut all = FixedVec::new();
+    let mut s = Search::new(a, a, tol, &mut all);
     let k = cuts.len().saturating_sub(1);
     for i in 0..k {
         for j in i + 1..k {
@@ -438,8 +447,9 @@ fn self_intersections_in<const N: usize>(
         (u - t) <= SAME_WINDOW
             && (1..=8).all(|k| (a.eval(t + (u - t) * k as f64 / 8.0) - p).length() <= 2.0 * tol2)
     };
+    s.sort();
     let mut out = FixedVec::new();
-    for (t, u) in s.sorted().iter() {
+    for (t, u) in all.iter() {
         let (t, u) = (t.min(*u), t.max(*u));
         if !trivial(&(t, u, 0.0)) {
             out.push((t, u));
@@ -556,7 +566,9 @@ impl<P: Planar> Curve<P> {
         let tol = check_tol("tol", tol)?;
         let a = Bez::from_points(self.bezier_points());
         let b = Bez::from_points(other.bezier_points());
-        Ok(intersect_bez(&a, &b, tol))
+        let mut out = FixedVec::new();
+        intersect_bez(&a, &b, tol, &mut out);
+        Ok(out)
     }
 
     /// Every self-intersection: the pairs `t < u` with `p(t) = p(u)`, sorted.
