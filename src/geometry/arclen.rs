@@ -47,7 +47,7 @@
 
 use super::bezier::Bez;
 use super::quadrature::{self, RULES, SIZES};
-use super::zeros::{self, Cx, Discs, MAX_ZEROS};
+use super::zeros::{self, Cx, Discs};
 use super::{check_tol, GeoPoint, Vector};
 use crate::basis::MAX_POINTS;
 use crate::error::Error;
@@ -248,7 +248,10 @@ fn bernstein_cx(ctx: &Ctx, c: impl Fn(usize) -> Cx, s: Cx) -> (Cx, f64) {
 /// conjugation, so the discs of `w` serve both. In 3D the zeros are those of `q` itself
 /// (degree `2k`). The root finder runs in `x = 2s − 1` on the Taylor coefficients; the
 /// certification evaluates the true polynomial from the control points.
-fn speed_discs<V: Vector, const N: usize>(ctx: &Ctx, g: &Bez<V, N>) -> Option<Discs> {
+fn speed_discs<V: Vector, const N: usize, const Z: usize>(
+    ctx: &Ctx,
+    g: &Bez<V, N>,
+) -> Option<Discs<Z>> {
     let k = ctx.k;
     if k == 0 {
         return Some(Discs::NONE);
@@ -270,8 +273,9 @@ fn speed_discs<V: Vector, const N: usize>(ctx: &Ctx, g: &Bez<V, N>) -> Option<Di
     let two_k = (1u64 << k) as f64;
     let mut d = [V::ORIGIN; N];
     taylor_at_centre(ctx, g, &mut d);
-    let mut a = [Cx::ZERO; MAX_ZEROS + 1];
-    let mut z = [Cx::ZERO; MAX_ZEROS];
+    // Z ≥ 2N: room for the 2k + 1 coefficients of q in 3D.
+    let mut a = [Cx::ZERO; Z];
+    let mut z = [Cx::ZERO; Z];
     if V::DIM == 2 {
         for (aj, dj) in a.iter_mut().zip(&d).take(k) {
             *aj = Cx::new(dj.coord(0), dj.coord(1));
@@ -329,7 +333,7 @@ fn speed_discs<V: Vector, const N: usize>(ctx: &Ctx, g: &Bez<V, N>) -> Option<Di
 /// `σ(z)·(t1 − t0)/2`, `σ(z) = (|z − t0| + |z − t1|)/(t1 − t0)`, and `σ` is
 /// `2/(t1 − t0)`-Lipschitz, so a disc of radius `r` keeps `σ ≥ σ(c) − 2r/(t1 − t0)`; then
 /// `ρ = σ + √(σ² − 1)`.
-fn analytic_rho(discs: &Discs, t0: f64, t1: f64) -> (f64, f64) {
+fn analytic_rho<const Z: usize>(discs: &Discs<Z>, t0: f64, t1: f64) -> (f64, f64) {
     let h = t1 - t0;
     let (mut sigma, mut at) = (f64::INFINITY, 0.5 * (t0 + t1));
     for (c, r) in discs.iter() {
@@ -417,12 +421,12 @@ fn rule_for(k: usize, rho_max: f64, gmax: f64, h: f64, budget: f64) -> Option<us
 /// or `Err(u)` when it must be cut at the local parameter `u`; `d` receives the Taylor coefficients of a Gauss piece.
 /// With certified `discs` of the speed's zeros the Gauss rule comes from the ellipse test
 /// ([`analytic_rho`], [`rule_for`]), otherwise from the Taylor-disk test.
-fn assess<V: Vector, const N: usize>(
+fn assess<V: Vector, const N: usize, const Z: usize>(
     ctx: &Ctx,
     g: &Bez<V, N>,
     (t0, t1): (f64, f64),
     budget: f64,
-    discs: Option<&Discs>,
+    discs: Option<&Discs<Z>>,
     d: &mut [V; N],
 ) -> Result<(Method, f64), f64> {
     let h = t1 - t0;
@@ -530,12 +534,12 @@ fn assess<V: Vector, const N: usize>(
 
 /// Visits the accepted pieces of `[t0, t1]` in order (hodograph `g` on that range, budget
 /// `density·h` per piece of width `h`); stops when `f` returns `false` (and returns `false`).
-fn walk<V: Vector, const N: usize>(
+fn walk<V: Vector, const N: usize, const Z: usize>(
     ctx: &Ctx,
     g: &Bez<V, N>,
     (t0, t1): (f64, f64),
     density: f64,
-    discs: Option<&Discs>,
+    discs: Option<&Discs<Z>>,
     depth: u32,
     f: &mut impl FnMut(&Piece<V, N>) -> bool,
 ) -> bool {
@@ -696,10 +700,12 @@ impl<P: GeoPoint> Curve<P> {
         }
         let g = hodograph(self).subsegment(a, b);
         Ok(match g.degree() {
-            _ if super::roots::COMPACT => length_in(&g, (a, b), tol),
-            0..=3 => length_in(&g.resized::<4>(), (a, b), tol),
-            4..=7 => length_in(&g.resized::<8>(), (a, b), tol),
-            _ => length_in(&g, (a, b), tol),
+            _ if super::roots::COMPACT => {
+                length_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(&g, (a, b), tol)
+            }
+            0..=3 => length_in::<_, 4, 8>(&g.resized(), (a, b), tol),
+            4..=7 => length_in::<_, 8, 16>(&g.resized(), (a, b), tol),
+            _ => length_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(&g, (a, b), tol),
         })
     }
 
@@ -738,10 +744,12 @@ impl<P: GeoPoint> Curve<P> {
         }
         let g = hodograph(self);
         Ok(match g.degree() {
-            _ if super::roots::COMPACT => inverse_in(&g, s, tol),
-            0..=3 => inverse_in(&g.resized::<4>(), s, tol),
-            4..=7 => inverse_in(&g.resized::<8>(), s, tol),
-            _ => inverse_in(&g, s, tol),
+            _ if super::roots::COMPACT => {
+                inverse_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(&g, s, tol)
+            }
+            0..=3 => inverse_in::<_, 4, 8>(&g.resized(), s, tol),
+            4..=7 => inverse_in::<_, 8, 16>(&g.resized(), s, tol),
+            _ => inverse_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(&g, s, tol),
         })
     }
 }
@@ -751,10 +759,14 @@ impl<P: GeoPoint> Curve<P> {
 // capacity under the `compact` feature.
 
 /// `arc_length_range` on `[a, b]`, `g` the hodograph's polygon on that range.
-fn length_in<V: Vector, const N: usize>(g: &Bez<V, N>, (a, b): (f64, f64), tol: f64) -> f64 {
+fn length_in<V: Vector, const N: usize, const Z: usize>(
+    g: &Bez<V, N>,
+    (a, b): (f64, f64),
+    tol: f64,
+) -> f64 {
     let tol = tol.max(rounding_level(g, b - a));
     let ctx = Ctx::new(g.degree());
-    let mut discs = speed_discs(&ctx, g);
+    let mut discs = speed_discs::<V, N, Z>(&ctx, g);
     if let Some(z) = discs.as_mut() {
         z.map(a, b - a);
     }
@@ -775,10 +787,10 @@ fn length_in<V: Vector, const N: usize>(g: &Bez<V, N>, (a, b): (f64, f64), tol: 
 }
 
 /// `inverse_arc_length` for `s > 0`, `g` the hodograph's polygon.
-fn inverse_in<V: Vector, const N: usize>(g: &Bez<V, N>, s: f64, tol: f64) -> f64 {
+fn inverse_in<V: Vector, const N: usize, const Z: usize>(g: &Bez<V, N>, s: f64, tol: f64) -> f64 {
     let tol = tol.max(rounding_level(g, 1.0));
     let ctx = Ctx::new(g.degree());
-    let discs = speed_discs(&ctx, g);
+    let discs = speed_discs::<V, N, Z>(&ctx, g);
     let mut acc = 0.0;
     let mut found = 1.0;
     walk(

@@ -105,17 +105,17 @@ impl Cx {
 
 /// Inclusion discs `|x − cᵢ| ≤ rᵢ` whose union holds every zero of a polynomial.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Discs {
-    c: [Cx; MAX_ZEROS],
-    r: [f64; MAX_ZEROS],
+pub(crate) struct Discs<const Z: usize = MAX_ZEROS> {
+    c: [Cx; Z],
+    r: [f64; Z],
     len: usize,
 }
 
-impl Discs {
+impl<const Z: usize> Discs<Z> {
     /// No disc: a polynomial without zeros (a non-zero constant).
-    pub(crate) const NONE: Discs = Discs {
-        c: [Cx::ZERO; MAX_ZEROS],
-        r: [0.0; MAX_ZEROS],
+    pub(crate) const NONE: Discs<Z> = Discs {
+        c: [Cx::ZERO; Z],
+        r: [0.0; Z],
         len: 0,
     };
 
@@ -178,9 +178,9 @@ impl Floor for f64 {
     }
 }
 
-/// Approximations of the `D` zeros of `P = Σ aⱼ xʲ` (`a.len() = D + 1 ≥ 2`, `a_D ≠ 0`) into
-/// `z[..D]`; `false` when the iteration produced non-finite values.
-pub(crate) fn approximate(a: &[Cx], z: &mut [Cx; MAX_ZEROS]) -> bool {
+/// Approximations of the `D` zeros of `P = Σ aⱼ xʲ` (`a.len() = D + 1 ≥ 2`, `a_D ≠ 0`,
+/// `D ≤ MAX_ZEROS`, `z.len() ≥ D`) into `z[..D]`; `false` when the iteration produced non-finite values.
+pub(crate) fn approximate(a: &[Cx], z: &mut [Cx]) -> bool {
     let d = a.len() - 1;
     let lead = a[d];
     match d {
@@ -276,13 +276,13 @@ pub(crate) fn approximate(a: &[Cx], z: &mut [Cx; MAX_ZEROS]) -> bool {
 /// `P(zᵢ)` computed and a bound of its rounding error, `lead_low` is a lower bound of the
 /// true leading coefficient's modulus. `None` when two approximations coincide or a bound
 /// is not finite.
-pub(crate) fn certify(
+pub(crate) fn certify<const Z: usize>(
     z: &[Cx],
     lead_low: f64,
     mut eval: impl FnMut(Cx) -> (Cx, f64),
-) -> Option<Discs> {
+) -> Option<Discs<Z>> {
     let d = z.len();
-    if lead_low.is_nan() || lead_low <= 0.0 || d > MAX_ZEROS {
+    if lead_low.is_nan() || lead_low <= 0.0 || d > Z {
         return None;
     }
     let mut out = Discs::NONE;
@@ -369,7 +369,8 @@ mod tests {
                 }
                 (horner2(a, x).0, 8.0 * d as f64 * f64::EPSILON * m)
             };
-            let Some(discs) = certify(&z[..d], lead.abs() * (1.0 - 1e-15), bound) else {
+            let Some(discs) = certify::<MAX_ZEROS>(&z[..d], lead.abs() * (1.0 - 1e-15), bound)
+            else {
                 // coincident approximations of the double root are allowed to fail
                 assert!(roots[0] == roots[1]);
                 continue;
