@@ -105,7 +105,7 @@ pub(crate) fn horner_unchecked<P: Point>(bezier: &[P], t: P::Scalar) -> P {
     let one = P::Scalar::ONE;
     let s = one - t;
     // C(n, i), exact (a table row: no divisions in the loop).
-    let c = &crate::math::BINOMIAL_F64[n][..=n];
+    let c = crate::math::binomial_row(n);
     if t <= P::Scalar::HALF {
         // sⁿ Σ C(n,i) Vᵢ (t/s)ⁱ, Horner from i = n down.
         let u = t / s;

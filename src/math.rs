@@ -18,46 +18,53 @@ pub const fn binomial(n: usize, k: usize) -> u64 {
 }
 
 /// Rows `0..=24` of Pascal's triangle in `f64` (`BINOMIAL_F64[n][k] = C(n, k)`, 0 for
-/// `k > n`): exact. A table, so that hot loops (Bernstein evaluation, the compensated Horner
-/// steps of [`crate::accurate`]) index instead of dividing on their dependency chains. Only
-/// the curves' degrees (`≤ 24`): the rows of the root finder's products (degree up to 48)
-/// are built per polynomial by [`binomial_row`] (a table up to row 48 was 7 KiB more of the
-/// `.wasm`).
-pub(crate) static BINOMIAL_F64: [[f64; 25]; 25] = binomial_table();
+/// `k > n`): exact. A table, so that hot loops (Bernstein evaluation, products, Newton, the
+/// compensated Horner steps of [`crate::accurate`]) index instead of dividing on their
+/// dependency chains. Rows `25..=48` (the root finder's products): [`binomial_row`].
+pub(crate) static BINOMIAL_F64: [[f64; 25]; 25] = pascal::<25, 25>(0);
 
-const fn binomial_table() -> [[f64; 25]; 25] {
-    let mut t = [[0.0; 25]; 25];
-    let mut n = 0;
-    while n < 25 {
+/// Rows `first..first + R` of Pascal's triangle in `f64`, `C` columns (0 beyond a row's end).
+const fn pascal<const R: usize, const C: usize>(first: usize) -> [[f64; C]; R] {
+    let mut t = [[0.0; C]; R];
+    let mut r = 0;
+    while r < R {
+        let n = first + r;
         let mut k = 0;
-        while k <= n {
-            t[n][k] = binomial(n, k) as f64;
+        while k <= n && k < C {
+            t[r][k] = binomial(n, k) as f64;
             k += 1;
         }
-        n += 1;
+        r += 1;
     }
     t
 }
 
-/// `C(n, i)` for `i = 0..=n` in the first `n + 1` entries (0 after them), exact for
-/// `n ≤ 48` (`C(48, 24) < 2⁵³`, and so is every product `C(n, i)·(n − i)` of the
-/// recurrence): row `n` of [`BINOMIAL_F64`], or for `n > 24` the recurrence
-/// `C(n, i + 1) = C(n, i)·(n − i)/(i + 1)` over the first half and the mirror image.
-pub(crate) fn binomial_row<const N: usize>(n: usize) -> [f64; N] {
-    let mut r = [0.0; N];
-    if let Some(row) = BINOMIAL_F64.get(n) {
-        for (x, &c) in r.iter_mut().zip(row.iter()).take(n + 1) {
-            *x = c;
-        }
-    } else if n < N {
-        let mut c = 1.0;
-        for i in 0..=n / 2 {
-            r[i] = c;
-            r[n - i] = c;
-            c = c * (n - i) as f64 / (i + 1) as f64;
-        }
+/// `C(n, i)`, `i = 0..=n`, exact in `f64` for `n ≤ 48` (`C(48, 24) < 2⁵³`): a row of
+/// [`BINOMIAL_F64`], or for `n > 24` of [`high_rows`].
+#[inline(always)]
+pub(crate) fn binomial_row(n: usize) -> &'static [f64] {
+    match BINOMIAL_F64.get(n) {
+        Some(row) => &row[..=n],
+        None => &high_rows()[n - 25][..=n],
     }
-    r
+}
+
+/// Rows `25..=48` of Pascal's triangle (49 columns). With `std`, built on first use: not
+/// stored in the binary (7 KiB of the npm package's `.wasm`); without it, a constant table.
+#[cfg(feature = "std")]
+#[cold]
+fn high_rows() -> &'static [[f64; 49]; 24] {
+    static ROWS: std::sync::OnceLock<[[f64; 49]; 24]> = std::sync::OnceLock::new();
+    ROWS.get_or_init(|| pascal::<24, 49>(25))
+}
+
+/// Rows `25..=48` of Pascal's triangle (49 columns). With `std`, built on first use: not
+/// stored in the binary (7 KiB of the npm package's `.wasm`); without it, a constant table.
+#[cfg(not(feature = "std"))]
+#[cold]
+fn high_rows() -> &'static [[f64; 49]; 24] {
+    static ROWS: [[f64; 49]; 24] = pascal::<24, 49>(25);
+    &ROWS
 }
 
 /// Greatest common divisor.
@@ -86,7 +93,8 @@ mod tests {
             }
         }
         for n in 0..=48 {
-            let row = binomial_row::<49>(n);
+            let row = binomial_row(n);
+            assert_eq!(row.len(), n + 1);
             for (k, &c) in row.iter().enumerate() {
                 assert_eq!(c, binomial(n, k) as f64, "C({n}, {k})");
             }

@@ -70,11 +70,10 @@ fn scaled<P: Point<Scalar = f64>, const B: bool>(c: f64, hi: P, lo: P, err: P) -
 }
 
 /// `c(t) = bⁿ Σₖ Wₖ rᵏ` compensated (module docs); `coef(i, C(n, i))` is the compensated
-/// `C(n, i)·Vᵢ` of Bézier index `i` (degree `n ≥ 0`, `row[i] = C(n, i)`).
+/// `C(n, i)·Vᵢ` of Bézier index `i` (degree `n ≥ 0`).
 #[inline(always)]
 pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
     n: usize,
-    row: &[f64],
     coef: impl Fn(usize, f64) -> Comp<P, B>,
     t: f64,
 ) -> Comp<P, B> {
@@ -132,7 +131,7 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
     let r_abs = r.h.abs() + r.l.abs() + r.b;
     let fr = Factor::new(r.h);
     let fb = Factor::new(b.h);
-    let row = &row[..=n];
+    let row = crate::math::binomial_row(n);
     // One compensated Horner step `acc·r + w` and `bᵏ⁺¹ = bᵏ·b`, both in double-double. A
     // macro, not a closure: with the running bound a closure is large enough that LLVM calls
     // it from the unrolled loop instead of inlining it (measured slower).
@@ -233,25 +232,11 @@ pub(crate) fn eval<P: Point<Scalar = f64>, const B: bool>(
     err: P,
     t: f64,
 ) -> Comp<P, B> {
-    eval_with(&crate::math::BINOMIAL_F64[hi.len() - 1], hi, lo, err, t)
-}
-
-/// [`eval`] with the binomials `row[i] = C(n, i)` given (any degree `n = hi.len() − 1` that
-/// `row` covers: the root finder's polynomials go up to degree 48).
-#[inline(always)]
-pub(crate) fn eval_with<P: Point<Scalar = f64>, const B: bool>(
-    row: &[f64],
-    hi: &[P],
-    lo: &[P],
-    err: P,
-    t: f64,
-) -> Comp<P, B> {
     // (natively: the lengths agree, so the unrolled steps index without checks)
     #[cfg(not(target_arch = "wasm32"))]
     let lo = &lo[..hi.len()];
     horner(
         hi.len() - 1,
-        row,
         |i, c| Comp {
             v: hi[i] * c,
             e: lo[i],
@@ -274,7 +259,7 @@ pub(crate) fn deriv<P: Point<Scalar = f64>, const B: bool>(
 ) -> Comp<P, B> {
     let n = hi.len() - 1;
     let nf = n as f64;
-    let row = &crate::math::BINOMIAL_F64[n][..=n];
+    let row = crate::math::binomial_row(n);
     // Vᵢ − hiᵢ = (loᵢ − πᵢ)/C(n, i) within err + u(|loᵢ − πᵢ|/C + |unscaled|)
     let unscaled = |i: usize| {
         let c = row[i];
@@ -290,7 +275,6 @@ pub(crate) fn deriv<P: Point<Scalar = f64>, const B: bool>(
     };
     horner(
         n - 1,
-        &crate::math::BINOMIAL_F64[n - 1],
         |i, c| {
             let ((l0, b0), (l1, b1)) = (unscaled(i), unscaled(i + 1));
             let (dh, de) = two_sum(hi[i + 1], P::ORIGIN - hi[i]);

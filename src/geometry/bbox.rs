@@ -422,7 +422,7 @@ impl<const N: usize> Range<N> {
 /// `C(n, i)`, `i = 0..=n`, exact.
 #[inline(always)]
 fn binomial(n: usize) -> &'static [f64] {
-    &crate::math::BINOMIAL_F64[n][..=n]
+    crate::math::binomial_row(n)
 }
 
 impl<P: GeoPoint> Curve<P> {

@@ -91,10 +91,10 @@ pub(crate) enum Class {
     Unknown,
 }
 
-/// `C(k, i)`, `i = 0..=k` (0 after them), exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`;
+/// `C(k, i)`, `i = 0..=k`, exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`;
 /// [`crate::math::binomial_row`]).
 #[inline(always)]
-fn binomials<const N: usize>(k: usize) -> [f64; N] {
+fn binomials(k: usize) -> &'static [f64] {
     crate::math::binomial_row(k)
 }
 
@@ -157,7 +157,7 @@ struct Scaled<const N: usize> {
 impl<const N: usize> Scaled<N> {
     fn new(p: &Bernstein<N>) -> Self {
         let k = p.k;
-        let (bk, bd) = (binomials::<N>(k), binomials::<N>(k.saturating_sub(1)));
+        let (bk, bd) = (binomials(k), binomials(k.saturating_sub(1)));
         let (mut a, mut b) = ([0.0; N], [0.0; N]);
         for i in 0..=k {
             a[i] = bk[i] * p.c[i];
@@ -308,7 +308,7 @@ impl<const N: usize> Bernstein<N> {
     pub(crate) fn mul<const M: usize>(&self, o: &Bernstein<M>) -> Self {
         let (k, l) = (self.k, o.k);
         let m = (k + l).min(N - 1);
-        let (bk, bl, bm) = (binomials::<N>(k), binomials::<M>(l), binomials::<N>(m));
+        let (bk, bl, bm) = (binomials(k), binomials(l), binomials(m));
         let mut c = [0.0; N];
         for i in 0..=k {
             let a = self.c[i] * bk[i];
@@ -520,7 +520,7 @@ impl<const N: usize> Bernstein<N> {
     /// "Compensated root refinement").
     pub(crate) fn polish_compensated(&self, mut x: f64, (lo, hi): (f64, f64)) -> f64 {
         let k = self.k;
-        let bk = binomials::<N>(k);
+        let bk = binomials(k);
         let (mut h, mut l) = ([0.0; N], [0.0; N]);
         for i in 0..=k {
             h[i] = self.c[i];
@@ -528,8 +528,7 @@ impl<const N: usize> Bernstein<N> {
             l[i] = crate::accurate::eft::two_prod(bk[i], self.c[i]).1;
         }
         let value = |t: f64| {
-            let r =
-                crate::accurate::horner::eval_with::<f64, false>(&bk, &h[..=k], &l[..=k], 0.0, t);
+            let r = crate::accurate::horner::eval::<f64, false>(&h[..=k], &l[..=k], 0.0, t);
             r.v + r.e
         };
         let prepared = Scaled::new(self);
