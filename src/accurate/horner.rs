@@ -131,7 +131,7 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
     let r_abs = r.h.abs() + r.l.abs() + r.b;
     let fr = Factor::new(r.h);
     let fb = Factor::new(b.h);
-    let row = &crate::math::BINOMIAL_F64[n][..=n];
+    let row = crate::math::binomial_row(n);
     // One compensated Horner step `acc·r + w` and `bᵏ⁺¹ = bᵏ·b`, both in double-double. A
     // macro, not a closure: with the running bound a closure is large enough that LLVM calls
     // it from the unrolled loop instead of inlining it (measured slower).
@@ -259,7 +259,7 @@ pub(crate) fn deriv<P: Point<Scalar = f64>, const B: bool>(
 ) -> Comp<P, B> {
     let n = hi.len() - 1;
     let nf = n as f64;
-    let row = &crate::math::BINOMIAL_F64[n][..=n];
+    let row = crate::math::binomial_row(n);
     // Vᵢ − hiᵢ = (loᵢ − πᵢ)/C(n, i) within err + u(|loᵢ − πᵢ|/C + |unscaled|)
     let unscaled = |i: usize| {
         let c = row[i];

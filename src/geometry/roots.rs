@@ -91,11 +91,11 @@ pub(crate) enum Class {
     Unknown,
 }
 
-/// `C(k, i)`, `i = 0..=k`, exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`; a row of
-/// [`crate::math::BINOMIAL_F64`]).
+/// `C(k, i)`, `i = 0..=k`, exact in `f64` for `k ≤ 48` (`C(48, 24) < 2⁵³`;
+/// [`crate::math::binomial_row`]).
 #[inline(always)]
 fn binomials(k: usize) -> &'static [f64] {
-    &crate::math::BINOMIAL_F64[k][..=k]
+    crate::math::binomial_row(k)
 }
 
 /// The root in `[0, 1]` of `c₀(1 − t)² + 2c₁t(1 − t) + c₂t²` when `c₀`, `c₂` have opposite
