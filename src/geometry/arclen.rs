@@ -238,8 +238,8 @@ fn bernstein_cx(ctx: &Ctx, c: impl Fn(usize) -> Cx, s: Cx) -> (Cx, f64) {
 }
 
 /// Discs in the local parameter `s ∈ [0, 1]` of the hodograph `g` holding every complex zero
-/// of `q = g·g` (where `|g| = √q` stops being analytic; [`zeros`]), or `None` when they
-/// cannot be certified (a leading coefficient below its rounding bound, i.e. a polygon of
+/// of `q = g·g` (where `|g| = √q` stops being analytic; [`zeros`]) into `out` (empty on
+/// entry), or `false` when they cannot be certified (a leading coefficient below its rounding bound, i.e. a polygon of
 /// lower true degree, coincident approximations, overflow): the caller then uses the
 /// Taylor-disk test instead.
 ///
@@ -251,10 +251,11 @@ fn bernstein_cx(ctx: &Ctx, c: impl Fn(usize) -> Cx, s: Cx) -> (Cx, f64) {
 fn speed_discs<V: Vector, const N: usize, const Z: usize>(
     ctx: &Ctx,
     g: &Bez<V, N>,
-) -> Option<Discs<Z>> {
+    out: &mut Discs<Z>,
+) -> bool {
     let k = ctx.k;
     if k == 0 {
-        return Some(Discs::NONE);
+        return true;
     }
     let pts = g.points();
     // Leading coefficient of each coordinate in s: Δᵏ G₀ = Σ (−1)ᵏ⁻ʲ C(k, j) Gⱼ, with its
@@ -283,15 +284,15 @@ fn speed_discs<V: Vector, const N: usize, const Z: usize>(
         a[k] = Cx::new(lc[0], lc[1]).scale(1.0 / two_k);
         let low = (Cx::new(lc[0], lc[1]).abs() - Cx::new(lce[0], lce[1]).abs()) / two_k;
         if low.is_nan() || low <= 0.0 || !zeros::approximate(&a[..=k], &mut z) {
-            return None;
+            return false;
         }
-        let discs = zeros::certify(&z[..k], low * (1.0 - 4.0 * f64::EPSILON), |x| {
+        let eval = |x: Cx| {
             let s = Cx::new(0.5 * (1.0 + x.re), 0.5 * x.im);
             bernstein_cx(ctx, |j| Cx::new(pts[j].coord(0), pts[j].coord(1)), s)
-        })?;
-        let mut discs = discs;
-        discs.map(0.5, 0.5);
-        Some(discs)
+        };
+        if !zeros::certify(&z[..k], low * (1.0 - 4.0 * f64::EPSILON), eval, out) {
+            return false;
+        }
     } else {
         for i in 0..=k {
             for j in 0..=k {
@@ -307,9 +308,9 @@ fn speed_discs<V: Vector, const N: usize, const Z: usize>(
         a[2 * k] = Cx::new(lead / (two_k * two_k), 0.0);
         let low = low / (two_k * two_k) * (1.0 - 8.0 * f64::EPSILON);
         if low.is_nan() || low <= 0.0 || !zeros::approximate(&a[..=2 * k], &mut z) {
-            return None;
+            return false;
         }
-        let discs = zeros::certify(&z[..2 * k], low, |x| {
+        let eval = |x: Cx| {
             let s = Cx::new(0.5 * (1.0 + x.re), 0.5 * x.im);
             let (mut q, mut err, mut sq) = (Cx::ZERO, 0.0, 0.0);
             for c in 0..3 {
@@ -320,11 +321,13 @@ fn speed_discs<V: Vector, const N: usize, const Z: usize>(
                 sq += m * m;
             }
             (q, err + 8.0 * f64::EPSILON * sq)
-        })?;
-        let mut discs = discs;
-        discs.map(0.5, 0.5);
-        Some(discs)
+        };
+        if !zeros::certify(&z[..2 * k], low, eval, out) {
+            return false;
+        }
     }
+    out.map(0.5, 0.5);
+    true
 }
 
 /// The largest `ρ` such that the open Bernstein ellipse `E_ρ` of the piece `[t0, t1]` (foci
@@ -766,17 +769,16 @@ fn length_in<V: Vector, const N: usize, const Z: usize>(
 ) -> f64 {
     let tol = tol.max(rounding_level(g, b - a));
     let ctx = Ctx::new(g.degree());
-    let mut discs = speed_discs::<V, N, Z>(&ctx, g);
-    if let Some(z) = discs.as_mut() {
-        z.map(a, b - a);
-    }
+    let mut discs = Discs::<Z>::NONE;
+    let certified = speed_discs(&ctx, g, &mut discs);
+    discs.map(a, b - a);
     let mut total = 0.0;
     walk(
         &ctx,
         g,
         (a, b),
         tol / (b - a),
-        discs.as_ref(),
+        certified.then_some(&discs),
         0,
         &mut |piece| {
             total += piece.length;
@@ -790,7 +792,8 @@ fn length_in<V: Vector, const N: usize, const Z: usize>(
 fn inverse_in<V: Vector, const N: usize, const Z: usize>(g: &Bez<V, N>, s: f64, tol: f64) -> f64 {
     let tol = tol.max(rounding_level(g, 1.0));
     let ctx = Ctx::new(g.degree());
-    let discs = speed_discs::<V, N, Z>(&ctx, g);
+    let mut discs = Discs::<Z>::NONE;
+    let certified = speed_discs(&ctx, g, &mut discs);
     let mut acc = 0.0;
     let mut found = 1.0;
     walk(
@@ -798,7 +801,7 @@ fn inverse_in<V: Vector, const N: usize, const Z: usize>(g: &Bez<V, N>, s: f64, 
         g,
         (0.0, 1.0),
         0.5 * tol,
-        discs.as_ref(),
+        certified.then_some(&discs),
         0,
         &mut |piece| {
             if acc + piece.length >= s {

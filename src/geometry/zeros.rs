@@ -272,20 +272,20 @@ pub(crate) fn approximate(a: &[Cx], z: &mut [Cx]) -> bool {
     z[..d].iter().all(|x| x.re.is_finite() && x.im.is_finite())
 }
 
-/// The Braess–Hadeler discs of the approximations `z[..d]` (module docs): `eval(zᵢ)` returns
-/// `P(zᵢ)` computed and a bound of its rounding error, `lead_low` is a lower bound of the
-/// true leading coefficient's modulus. `None` when two approximations coincide or a bound
-/// is not finite.
+/// The Braess–Hadeler discs of the approximations `z[..d]` (module docs) into `out`:
+/// `eval(zᵢ)` returns `P(zᵢ)` computed and a bound of its rounding error, `lead_low` is a
+/// lower bound of the true leading coefficient's modulus. `false` (and `out` unusable) when
+/// two approximations coincide or a bound is not finite.
 pub(crate) fn certify<const Z: usize>(
     z: &[Cx],
     lead_low: f64,
     mut eval: impl FnMut(Cx) -> (Cx, f64),
-) -> Option<Discs<Z>> {
+    out: &mut Discs<Z>,
+) -> bool {
     let d = z.len();
     if lead_low.is_nan() || lead_low <= 0.0 || d > Z {
-        return None;
+        return false;
     }
-    let mut out = Discs::NONE;
     for (i, &zi) in z.iter().enumerate() {
         let (p, err) = eval(zi);
         let mut prod = 1.0f64;
@@ -298,13 +298,13 @@ pub(crate) fn certify<const Z: usize>(
         let r =
             d as f64 * (p.abs() + err) / (lead_low * prod) * (1.0 + 16.0 * d as f64 * f64::EPSILON);
         if !(r.is_finite() && prod > 0.0) {
-            return None;
+            return false;
         }
         out.c[i] = zi;
         out.r[i] = r;
     }
     out.len = d;
-    Some(out)
+    true
 }
 
 #[cfg(test)]
@@ -369,12 +369,12 @@ mod tests {
                 }
                 (horner2(a, x).0, 8.0 * d as f64 * f64::EPSILON * m)
             };
-            let Some(discs) = certify::<MAX_ZEROS>(&z[..d], lead.abs() * (1.0 - 1e-15), bound)
-            else {
+            let mut discs = Discs::<MAX_ZEROS>::NONE;
+            if !certify(&z[..d], lead.abs() * (1.0 - 1e-15), bound, &mut discs) {
                 // coincident approximations of the double root are allowed to fail
                 assert!(roots[0] == roots[1]);
                 continue;
-            };
+            }
             for r in roots {
                 assert!(
                     discs.iter().any(|(c, rad)| c.sub(*r).abs() <= rad),
