@@ -69,6 +69,22 @@ pub fn split<P: Point<Scalar = f64>>(a: P) -> (P, P) {
     (hi, a - hi)
 }
 
+/// `a = hi + lo` by truncation: `hi` is `a` with the 27 low bits of its significand cleared
+/// (26 significant bits, the sign of `a`, `|hi| ≤ |a|`), `lo = a − hi` exactly (at most 27
+/// significant bits, `|lo| < 2^(e−25)` for `a ∈ [2^e, 2^(e+1))`). Two operations against
+/// Veltkamp's four, and a bit mask instead of three dependent roundings; its `lo` has one bit
+/// more than Veltkamp's, so it pairs with a Veltkamp-split factor ([`Factor::two_prod`]):
+/// 26 × 26, 26 × 26, 27 × 26 and 27 × 26 bits, every product of halves still exact.
+#[inline(always)]
+fn split_trunc<P: Point<Scalar = f64>>(a: P) -> (P, P) {
+    const MASK: u64 = !((1 << 27) - 1);
+    let mut hi = a;
+    for k in 0..P::DIM {
+        hi.set_coord(k, f64::from_bits(a.coord(k).to_bits() & MASK));
+    }
+    (hi, a - hi)
+}
+
 /// `w · a = p + e` exactly, `p = fl(w·a)` (TwoProd).
 ///
 /// ```
@@ -129,7 +145,7 @@ impl Factor {
     #[inline(always)]
     #[cfg_attr(all(feature = "std", target_feature = "fma"), allow(dead_code))]
     pub(crate) fn dekker_residual<P: Point<Scalar = f64>>(&self, a: P, p: P) -> P {
-        let (ah, al) = split(a);
+        let (ah, al) = split_trunc(a);
         ((ah * self.hi - p) + ah * self.lo + al * self.hi) + al * self.lo
     }
 

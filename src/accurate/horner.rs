@@ -108,7 +108,10 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
         )
     };
     let rh = a.h / b.h;
-    let (q, qe) = Factor::new(rh).two_prod(b.h);
+    // b_h is the pre-split factor, r_h the operand: its split waits on the division (shorter
+    // than a Veltkamp split of r_h, [`Factor::two_prod`]); the same exact pair either way.
+    let fb = Factor::new(b.h);
+    let (q, qe) = fb.two_prod(rh);
     let rho = (a.h - q) - qe; // a_h − r_h b_h, exact
     let rbl = rh * b.l;
     let num = (rho + a.l) - rbl;
@@ -130,7 +133,6 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
     };
     let r_abs = r.h.abs() + r.l.abs() + r.b;
     let fr = Factor::new(r.h);
-    let fb = Factor::new(b.h);
     let row = &crate::math::BINOMIAL_F64[n][..=n];
     // One compensated Horner step `acc·r + w` and `bᵏ⁺¹ = bᵏ·b`, both in double-double. A
     // macro, not a closure: with the running bound a closure is large enough that LLVM calls
