@@ -108,11 +108,19 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
         )
     };
     let rh = a.h / b.h;
-    // b_h is the pre-split factor, r_h the operand: its split waits on the division (shorter
-    // than a Veltkamp split of r_h, [`Factor::two_prod`]); the same exact pair either way.
     let fb = Factor::new(b.h);
-    let (q, qe) = fb.two_prod(rh);
-    let rho = (a.h - q) - qe; // a_h − r_h b_h, exact
+    // ρ = a_h − r_h b_h, exact (the remainder of the rounded quotient is a double, and
+    // `a_h − fl(r_h b_h)` is exact by Sterbenz): one fused multiply-add, or Dekker's product
+    // with b_h as the pre-split factor and r_h as the operand (its split waits on the
+    // division, shorter than a Veltkamp split of r_h, [`Factor::two_prod`]). The same double
+    // either way (module docs of [`super::eft`]).
+    #[cfg(all(feature = "std", target_feature = "fma"))]
+    let rho = (-rh).mul_add(b.h, a.h);
+    #[cfg(not(all(feature = "std", target_feature = "fma")))]
+    let rho = {
+        let (q, qe) = fb.two_prod(rh);
+        (a.h - q) - qe
+    };
     let rbl = rh * b.l;
     let num = (rho + a.l) - rbl;
     let rl = num / b.h;
