@@ -127,17 +127,22 @@ impl Factor {
     #[inline(always)]
     pub fn two_prod<P: Point<Scalar = f64>>(&self, a: P) -> (P, P) {
         let p = a * self.value;
+        (p, self.residual(a, p))
+    }
+
+    /// `w·a − p` for `p = fl(w·a)`, exactly: the `e` of [`Factor::two_prod`].
+    #[inline(always)]
+    pub(crate) fn residual<P: Point<Scalar = f64>>(&self, a: P, p: P) -> P {
         #[cfg(all(feature = "std", target_feature = "fma"))]
-        let e = {
+        {
             let mut e = p;
             for k in 0..P::DIM {
                 e.set_coord(k, self.value.mul_add(a.coord(k), -p.coord(k)));
             }
             e
-        };
+        }
         #[cfg(not(all(feature = "std", target_feature = "fma")))]
-        let e = self.dekker_residual(a, p);
-        (p, e)
+        self.dekker_residual(a, p)
     }
 
     /// `w·a − p` by Dekker's product of the halves (exact for `p = fl(w·a)`; needs the

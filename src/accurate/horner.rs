@@ -43,8 +43,9 @@
 //! times the factors), starting from the cached bound on `|V − hi − lo|`.
 
 use super::comp::{eta, gamma, Comp, U};
-use super::eft::{abs, two_sum, Factor};
+use super::eft::{abs, two_sum, Factor, USE_FMA};
 use crate::point::Point;
+use glam::DVec2;
 
 /// A scalar in double-double with a bound: `|exact − (h + l)| ≤ b`.
 #[derive(Clone, Copy, Debug)]
@@ -67,6 +68,63 @@ fn scaled<P: Point<Scalar = f64>, const B: bool>(c: f64, hi: P, lo: P, err: P) -
         P::ORIGIN
     };
     Comp { v, e, b }
+}
+
+/// `bᵏ = bᵏ⁻¹·b` in double-double, given `h = fl(hₖ₋₁ b_h)` (the high part of `bᵏ⁻¹` is
+/// `hₖ₋₁`), `q = fl(π + hₖ₋₁ b_l)` with `π = hₖ₋₁ b_h − h` (TwoProd) and `m = |π| + |hₖ₋₁ b_l|`
+/// (with `B`): `l = lₖ₋₁ b_h + q`, and the running bound.
+#[inline(always)]
+fn times_b<const B: bool>(pw: Dd, b: Dd, h: f64, q: f64, m: f64) -> Dd {
+    let t2 = pw.l * b.h;
+    Dd {
+        h,
+        l: t2 + q,
+        b: if B {
+            (m + t2.abs()) * gamma(3.0)
+                + pw.l.abs() * b.l.abs()
+                + pw.b * (b.h.abs() + b.l.abs())
+                + super::comp::ETA
+        } else {
+            0.0
+        },
+    }
+}
+
+/// `bⁿ` in double-double (`fb` the factor `b_h`) by [`times_b`] `n` times, the residuals `q`
+/// of two consecutive `k` at a time in the two lanes of a `DVec2`: they depend on the high
+/// parts only (a chain of products computed first), so a build without FMA computes the
+/// TwoProds `hₖ₋₁·b_h` (Dekker's product, 11 operations) in SIMD pairs instead of one scalar
+/// after the other, then the chain of the low parts. The same operations on the same
+/// operands as the product in the Horner loop (what FMA builds run), so the same bits.
+#[inline(always)]
+fn power<const B: bool>(b: Dd, fb: Factor, n: usize) -> Dd {
+    // n ≤ 48 (the rows of `BINOMIAL_F64`): the indices up to n + 1 stay in the array
+    let mut h = [0.0; 50];
+    h[0] = 1.0;
+    for k in 1..n + 2 {
+        h[k] = h[k - 1] * b.h;
+    }
+    let mut pw = Dd {
+        h: 1.0,
+        l: 0.0,
+        b: 0.0,
+    };
+    let mut k = 1;
+    while k < n + 1 {
+        // lanes: k and k + 1 (for k = n the second is computed and not used)
+        let prev = DVec2::new(h[k - 1], h[k]);
+        let cur = DVec2::new(h[k], h[k + 1]);
+        let pi = fb.residual(prev, cur);
+        let t1 = prev * b.l;
+        let q = pi + t1;
+        let m = if B { abs(pi) + abs(t1) } else { DVec2::ZERO };
+        pw = times_b::<B>(pw, b, h[k], q.x, m.x);
+        if k < n {
+            pw = times_b::<B>(pw, b, h[k + 1], q.y, m.y);
+        }
+        k += 2;
+    }
+    pw
 }
 
 /// `c(t) = bⁿ Σₖ Wₖ rᵏ` compensated (module docs); `coef(i, C(n, i))` is the compensated
@@ -142,9 +200,11 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
     let r_abs = r.h.abs() + r.l.abs() + r.b;
     let fr = Factor::new(r.h);
     let row = &crate::math::BINOMIAL_F64[n][..=n];
-    // One compensated Horner step `acc·r + w` and `bᵏ⁺¹ = bᵏ·b`, both in double-double. A
-    // macro, not a closure: with the running bound a closure is large enough that LLVM calls
-    // it from the unrolled loop instead of inlining it (measured slower).
+    // `bⁿ` in the loop (FMA builds and wasm32), or after it in SIMD pairs ([`power`]).
+    let in_loop = USE_FMA || cfg!(target_arch = "wasm32");
+    // One compensated Horner step `acc·r + w` and (`in_loop`) `bᵏ⁺¹ = bᵏ·b`, both in
+    // double-double. A macro, not a closure: with the running bound a closure is large enough
+    // that LLVM calls it from the unrolled loop instead of inlining it (measured slower).
     macro_rules! step {
         ($acc:expr, $pw:expr, $w:expr) => {{
             let (acc, pw, w): (Comp<P, B>, Dd, Comp<P, B>) = ($acc, $pw, $w);
@@ -164,21 +224,13 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
             } else {
                 P::ORIGIN
             };
-            // bᵏ in double-double
-            let (ph, ppi) = fb.two_prod(pw.h);
-            let (t1, t2) = (pw.h * b.l, pw.l * b.h);
-            let pl = t2 + (ppi + t1);
-            let pw = Dd {
-                h: ph,
-                l: pl,
-                b: if B {
-                    (ppi.abs() + t1.abs() + t2.abs()) * gamma(3.0)
-                        + pw.l.abs() * b.l.abs()
-                        + pw.b * (b.h.abs() + b.l.abs())
-                        + super::comp::ETA
-                } else {
-                    0.0
-                },
+            let pw = if in_loop {
+                let (ph, ppi) = fb.two_prod(pw.h);
+                let t1 = pw.h * b.l;
+                let m = if B { ppi.abs() + t1.abs() } else { 0.0 };
+                times_b::<B>(pw, b, ph, ppi + t1, m)
+            } else {
+                pw
             };
             (Comp { v, e, b: bnd }, pw)
         }};
@@ -215,6 +267,9 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
         for k in 1..n + 1 {
             (acc, pw) = step!(acc, pw, coef(k, row[k]));
         }
+    }
+    if !in_loop {
+        pw = power::<B>(b, fb, n);
     }
     // acc · bⁿ
     let (x, pi) = Factor::new(pw.h).two_prod(acc.v);
