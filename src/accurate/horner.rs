@@ -226,9 +226,20 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
             };
             let pw = if in_loop {
                 let (ph, ppi) = fb.two_prod(pw.h);
-                let t1 = pw.h * b.l;
-                let m = if B { ppi.abs() + t1.abs() } else { 0.0 };
-                times_b::<B>(pw, b, ph, ppi + t1, m)
+                let (t1, t2) = (pw.h * b.l, pw.l * b.h);
+                let pl = t2 + (ppi + t1);
+                Dd {
+                    h: ph,
+                    l: pl,
+                    b: if B {
+                        (ppi.abs() + t1.abs() + t2.abs()) * gamma(3.0)
+                            + pw.l.abs() * b.l.abs()
+                            + pw.b * (b.h.abs() + b.l.abs())
+                            + super::comp::ETA
+                    } else {
+                        0.0
+                    },
+                }
             } else {
                 pw
             };
