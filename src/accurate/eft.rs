@@ -180,6 +180,68 @@ mod tests {
     use super::*;
     use glam::DVec2;
 
+    /// `w·a = p + e` exactly for Dekker's product with the truncated operand split, on
+    /// significands at the edges of the halves (all ones, a carry into the exponent of
+    /// Veltkamp's high half, the truncation boundary at bit 27), both signs: checked in `i128`.
+    #[test]
+    fn dekker_residual_is_exact_at_the_split_edges() {
+        // x = m · 2^(e − 52) with m the 53-bit integer significand
+        let parts = |x: f64| {
+            let b = x.to_bits();
+            let m = ((b & ((1 << 52) - 1)) | (1 << 52)) as i128;
+            let e = ((b >> 52) & 0x7ff) as i32 - 1023;
+            (if x < 0.0 { -m } else { m }, e)
+        };
+        let one = 1u64 << 52;
+        let mut ms: [u64; 12] = [
+            0,
+            1,
+            (1 << 52) - 1,
+            (1 << 27) - 1,
+            1 << 26,
+            (1 << 26) - 1,
+            (1 << 27) | 1,
+            ((1 << 52) - 1) & !((1 << 27) - 1),
+            ((1 << 52) - 1) ^ (1 << 26),
+            0x5555_5555_5555_5 & ((1 << 52) - 1),
+            0xa_aaaa_aaaa_aaaa,
+            0x8_0000_07ff_ffff,
+        ];
+        for m in ms.iter_mut() {
+            *m |= one; // 2^52 ≤ m < 2^53
+        }
+        for &mw in &ms {
+            for &ma in &ms {
+                for (sw, sa) in [(1.0, 1.0), (-1.0, 1.0), (1.0, -1.0), (-1.0, -1.0)] {
+                    for (ew, ea) in [(0, 0), (-3, 7), (20, -40)] {
+                        let w = sw * f64::from_bits(mw & (one - 1) | (1023 << 52)) * 2f64.powi(ew);
+                        let a = sa * f64::from_bits(ma & (one - 1) | (1023 << 52)) * 2f64.powi(ea);
+                        let p = w * a;
+                        let e = Factor::split(w).dekker_residual(a, p);
+                        let ((m1, e1), (m2, e2)) = (parts(w), parts(a));
+                        let exact = m1 * m2; // · 2^(e1 + e2 − 104)
+                        let base = e1 + e2 - 104;
+                        let scaled = |x: f64| {
+                            if x == 0.0 {
+                                return 0;
+                            }
+                            let (m, ex) = parts(x);
+                            // x is a multiple of 2^base (a residual of a few bits, too)
+                            let sh = ex - 52 - base;
+                            if sh >= 0 {
+                                m << sh
+                            } else {
+                                assert_eq!(m % (1 << -sh), 0, "{x:e}");
+                                m >> -sh
+                            }
+                        };
+                        assert_eq!(scaled(p) + scaled(e), exact, "{w:e} · {a:e}");
+                    }
+                }
+            }
+        }
+    }
+
     #[test]
     fn dekker_is_the_fma_result() {
         // The pair (p, e) is unique: Dekker's residual is the exact one (checked in i128).
