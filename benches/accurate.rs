@@ -5,7 +5,7 @@
 //!
 //! `cargo bench --bench accurate -- --warm-up-time 1 --measurement-time 2`
 //! (FMA row: `RUSTFLAGS='-C target-cpu=native' cargo bench --bench accurate -- …`; the
-//! error-free products then use one fused multiply-add instead of Dekker's 17 operations).
+//! error-free products then use one fused multiply-add instead of Dekker's 15 operations).
 
 use std::hint::black_box;
 

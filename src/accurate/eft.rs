@@ -10,8 +10,9 @@
 //!
 //! [`Factor::two_prod`] uses one fused multiply-add (`e = fma(w, a, −p)`) where the build
 //! targets FMA (`target_feature = "fma"`, e.g. `RUSTFLAGS='-C target-cpu=native'` on a recent
-//! x86-64) and has `std` (where `f64::mul_add` lives); otherwise Dekker's product with
-//! Veltkamp's split (17 operations, no FMA). Without the target feature `mul_add` would be a
+//! x86-64) and has `std` (where `f64::mul_add` lives); otherwise Dekker's product of halves:
+//! the factor `w` split by Veltkamp, the operand `a` by truncation (15 operations, 11 with `w`
+//! pre-split, [`Factor`]; no FMA). Without the target feature `mul_add` would be a
 //! library call, several times slower than Dekker's product, so it is never used then.
 //! Both give the same bits: `p = fl(w·a)` is the rounded product, and `e = w·a − p` is then
 //! a unique number, exactly representable (barring underflow), which both methods compute
@@ -100,6 +101,16 @@ pub fn two_prod<P: Point<Scalar = f64>>(w: f64, a: P) -> (P, P) {
 
 /// A scalar factor `w` prepared for repeated [`Factor::two_prod`]s: its Veltkamp halves are
 /// computed once (unused in FMA builds).
+///
+/// Without FMA, `w·a − p` is Dekker's `((a_h w_h − p) + a_h w_l + a_l w_h) + a_l w_l` with
+/// `w`'s Veltkamp halves (26 and 26 bits, `|w_l| ≤ 2^(e_w − 26)`) and `a`'s truncated halves
+/// (26 and 27 bits, `|a_l| < 2^(e_a − 25)`, `a ∈ [2^e_a, 2^(e_a+1))`): the four products
+/// have at most 53 bits, so they are exact, and so is every partial sum (no overflow or
+/// underflow): `a_h w_h − p` (both multiples of `2^(e_a+e_w−52)`, difference below
+/// `2^(e_a+e_w−22)`), `+ a_h w_l = a_h w − p` (multiples of `2^(e_a+e_w−77)`, magnitude at most
+/// `|a_l w| + |a w − p| < 2^(e_a+e_w−24)`), `+ a_l w_h = a w − p − a_l w_l` (magnitude below
+/// `2^(e_a+e_w−51)`), `+ a_l w_l = a w − p`. The unit test
+/// `dekker_residual_is_exact_at_the_split_edges` checks it in `i128` at the halves' edges.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Factor {
     /// `w`.
@@ -203,9 +214,9 @@ mod tests {
             (1 << 27) | 1,
             ((1 << 52) - 1) & !((1 << 27) - 1),
             ((1 << 52) - 1) ^ (1 << 26),
-            0x5555_5555_5555_5 & ((1 << 52) - 1),
-            0xa_aaaa_aaaa_aaaa,
-            0x8_0000_07ff_ffff,
+            0x0005_5555_5555_5555,
+            0x000a_aaaa_aaaa_aaaa,
+            0x0008_0000_07ff_ffff,
         ];
         for m in ms.iter_mut() {
             *m |= one; // 2^52 ≤ m < 2^53
