@@ -10,8 +10,9 @@
 //!
 //! [`Factor::two_prod`] uses one fused multiply-add (`e = fma(w, a, −p)`) where the build
 //! targets FMA (`target_feature = "fma"`, e.g. `RUSTFLAGS='-C target-cpu=native'` on a recent
-//! x86-64) and has `std` (where `f64::mul_add` lives); otherwise Dekker's product with
-//! Veltkamp's split (17 operations, no FMA). Without the target feature `mul_add` would be a
+//! x86-64) and has `std` (where `f64::mul_add` lives); otherwise Dekker's product of halves:
+//! the factor `w` split by Veltkamp, the operand `a` by truncation (15 operations, 11 with `w`
+//! pre-split, [`Factor`]; no FMA). Without the target feature `mul_add` would be a
 //! library call, several times slower than Dekker's product, so it is never used then.
 //! Both give the same bits: `p = fl(w·a)` is the rounded product, and `e = w·a − p` is then
 //! a unique number, exactly representable (barring underflow), which both methods compute
@@ -69,6 +70,22 @@ pub fn split<P: Point<Scalar = f64>>(a: P) -> (P, P) {
     (hi, a - hi)
 }
 
+/// `a = hi + lo` by truncation: `hi` is `a` with the 27 low bits of its significand cleared
+/// (26 significant bits, the sign of `a`, `|hi| ≤ |a|`), `lo = a − hi` exactly (at most 27
+/// significant bits, `|lo| < 2^(e−25)` for `a ∈ [2^e, 2^(e+1))`). Two operations against
+/// Veltkamp's four, and a bit mask instead of three dependent roundings; its `lo` has one bit
+/// more than Veltkamp's, so it pairs with a Veltkamp-split factor ([`Factor::two_prod`]):
+/// 26 × 26, 26 × 26, 27 × 26 and 27 × 26 bits, every product of halves still exact.
+#[inline(always)]
+fn split_trunc<P: Point<Scalar = f64>>(a: P) -> (P, P) {
+    const MASK: u64 = !((1 << 27) - 1);
+    let mut hi = a;
+    for k in 0..P::DIM {
+        hi.set_coord(k, f64::from_bits(a.coord(k).to_bits() & MASK));
+    }
+    (hi, a - hi)
+}
+
 /// `w · a = p + e` exactly, `p = fl(w·a)` (TwoProd).
 ///
 /// ```
@@ -84,6 +101,16 @@ pub fn two_prod<P: Point<Scalar = f64>>(w: f64, a: P) -> (P, P) {
 
 /// A scalar factor `w` prepared for repeated [`Factor::two_prod`]s: its Veltkamp halves are
 /// computed once (unused in FMA builds).
+///
+/// Without FMA, `w·a − p` is Dekker's `((a_h w_h − p) + a_h w_l + a_l w_h) + a_l w_l` with
+/// `w`'s Veltkamp halves (26 and 26 bits, `|w_l| ≤ 2^(e_w − 26)`) and `a`'s truncated halves
+/// (26 and 27 bits, `|a_l| < 2^(e_a − 25)`, `a ∈ [2^e_a, 2^(e_a+1))`): the four products
+/// have at most 53 bits, so they are exact, and so is every partial sum (no overflow or
+/// underflow): `a_h w_h − p` (both multiples of `2^(e_a+e_w−52)`, difference below
+/// `2^(e_a+e_w−22)`), `+ a_h w_l = a_h w − p` (multiples of `2^(e_a+e_w−77)`, magnitude at most
+/// `|a_l w| + |a w − p| < 2^(e_a+e_w−24)`), `+ a_l w_h = a w − p − a_l w_l` (magnitude below
+/// `2^(e_a+e_w−51)`), `+ a_l w_l = a w − p`. The unit test
+/// `dekker_residual_is_exact_at_the_split_edges` checks it in `i128` at the halves' edges.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Factor {
     /// `w`.
@@ -111,17 +138,22 @@ impl Factor {
     #[inline(always)]
     pub fn two_prod<P: Point<Scalar = f64>>(&self, a: P) -> (P, P) {
         let p = a * self.value;
+        (p, self.residual(a, p))
+    }
+
+    /// `w·a − p` for `p = fl(w·a)`, exactly: the `e` of [`Factor::two_prod`].
+    #[inline(always)]
+    pub(crate) fn residual<P: Point<Scalar = f64>>(&self, a: P, p: P) -> P {
         #[cfg(all(feature = "std", target_feature = "fma"))]
-        let e = {
+        {
             let mut e = p;
             for k in 0..P::DIM {
                 e.set_coord(k, self.value.mul_add(a.coord(k), -p.coord(k)));
             }
             e
-        };
+        }
         #[cfg(not(all(feature = "std", target_feature = "fma")))]
-        let e = self.dekker_residual(a, p);
-        (p, e)
+        self.dekker_residual(a, p)
     }
 
     /// `w·a − p` by Dekker's product of the halves (exact for `p = fl(w·a)`; needs the
@@ -129,7 +161,7 @@ impl Factor {
     #[inline(always)]
     #[cfg_attr(all(feature = "std", target_feature = "fma"), allow(dead_code))]
     pub(crate) fn dekker_residual<P: Point<Scalar = f64>>(&self, a: P, p: P) -> P {
-        let (ah, al) = split(a);
+        let (ah, al) = split_trunc(a);
         ((ah * self.hi - p) + ah * self.lo + al * self.hi) + al * self.lo
     }
 
@@ -158,6 +190,68 @@ pub(crate) fn abs<P: Point<Scalar = f64>>(a: P) -> P {
 mod tests {
     use super::*;
     use glam::DVec2;
+
+    /// `w·a = p + e` exactly for Dekker's product with the truncated operand split, on
+    /// significands at the edges of the halves (all ones, a carry into the exponent of
+    /// Veltkamp's high half, the truncation boundary at bit 27), both signs: checked in `i128`.
+    #[test]
+    fn dekker_residual_is_exact_at_the_split_edges() {
+        // x = m · 2^(e − 52) with m the 53-bit integer significand
+        let parts = |x: f64| {
+            let b = x.to_bits();
+            let m = ((b & ((1 << 52) - 1)) | (1 << 52)) as i128;
+            let e = ((b >> 52) & 0x7ff) as i32 - 1023;
+            (if x < 0.0 { -m } else { m }, e)
+        };
+        let one = 1u64 << 52;
+        let mut ms: [u64; 12] = [
+            0,
+            1,
+            (1 << 52) - 1,
+            (1 << 27) - 1,
+            1 << 26,
+            (1 << 26) - 1,
+            (1 << 27) | 1,
+            ((1 << 52) - 1) & !((1 << 27) - 1),
+            ((1 << 52) - 1) ^ (1 << 26),
+            0x0005_5555_5555_5555,
+            0x000a_aaaa_aaaa_aaaa,
+            0x0008_0000_07ff_ffff,
+        ];
+        for m in ms.iter_mut() {
+            *m |= one; // 2^52 ≤ m < 2^53
+        }
+        for &mw in &ms {
+            for &ma in &ms {
+                for (sw, sa) in [(1.0, 1.0), (-1.0, 1.0), (1.0, -1.0), (-1.0, -1.0)] {
+                    for (ew, ea) in [(0, 0), (-3, 7), (20, -40)] {
+                        let w = sw * f64::from_bits(mw & (one - 1) | (1023 << 52)) * 2f64.powi(ew);
+                        let a = sa * f64::from_bits(ma & (one - 1) | (1023 << 52)) * 2f64.powi(ea);
+                        let p = w * a;
+                        let e = Factor::split(w).dekker_residual(a, p);
+                        let ((m1, e1), (m2, e2)) = (parts(w), parts(a));
+                        let exact = m1 * m2; // · 2^(e1 + e2 − 104)
+                        let base = e1 + e2 - 104;
+                        let scaled = |x: f64| {
+                            if x == 0.0 {
+                                return 0;
+                            }
+                            let (m, ex) = parts(x);
+                            // x is a multiple of 2^base (a residual of a few bits, too)
+                            let sh = ex - 52 - base;
+                            if sh >= 0 {
+                                m << sh
+                            } else {
+                                assert_eq!(m % (1 << -sh), 0, "{x:e}");
+                                m >> -sh
+                            }
+                        };
+                        assert_eq!(scaled(p) + scaled(e), exact, "{w:e} · {a:e}");
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn dekker_is_the_fma_result() {
