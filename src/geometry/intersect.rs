@@ -147,6 +147,18 @@ fn fat_line_separates<const N: usize>(pa: &Bez<DVec2, N>, pb: &Bez<DVec2, N>, ma
     blo > hi + margin || bhi < lo - margin
 }
 
+/// The end points of a piece.
+type Ends = (DVec2, DVec2);
+
+/// `b(t)` at each cut `t` (once per curve, not once per pair of pieces).
+fn points_at<const N: usize>(b: &Bez<DVec2, N>, cuts: &[f64]) -> FixedVec<DVec2, 50> {
+    let mut out = FixedVec::new();
+    for &t in cuts {
+        out.push(b.eval(t));
+    }
+    out
+}
+
 /// The search over pairs of pieces of `a` and `b` (equal for self-intersections).
 struct Search<'a, 'o, const N: usize> {
     a: &'a Bez<DVec2, N>,
@@ -354,11 +366,10 @@ impl<'a, 'o, const N: usize> Search<'a, 'o, N> {
         }
     }
 
-    /// One pair of pieces: subdivision, or its overlap's end points.
-    fn pieces(&mut self, ta: (f64, f64), tb: (f64, f64)) {
+    /// One pair of pieces: subdivision, or its overlap's end points; `(a0, a1)`, `(b0, b1)`
+    /// are the pieces' end points.
+    fn pieces(&mut self, ta: (f64, f64), tb: (f64, f64), (a0, a1): Ends, (b0, b1): Ends) {
         // A monotone piece's box is spanned by its end points: a cheap first test.
-        let (a0, a1) = (self.a.eval(ta.0), self.a.eval(ta.1));
-        let (b0, b1) = (self.b.eval(tb.0), self.b.eval(tb.1));
         let m = self.margin;
         let (alo, ahi, blo, bhi) = (a0.min(a1), a0.max(a1), b0.min(b1), b0.max(b1));
         if alo.x > bhi.x + m || blo.x > ahi.x + m || alo.y > bhi.y + m || blo.y > ahi.y + m {
@@ -404,10 +415,12 @@ fn intersect_in<const N: usize>(
     out: &mut FixedVec<(f64, f64), INTERSECTION_CAPACITY>,
 ) {
     let (ca, cb) = (monotone_cuts(a), monotone_cuts(b));
+    let (pa, pb) = (points_at(a, &ca), points_at(b, &cb));
     let mut s = Search::new(a, b, tol, out);
-    for wa in ca.windows(2) {
-        for wb in cb.windows(2) {
-            s.pieces((wa[0], wa[1]), (wb[0], wb[1]));
+    for (i, wa) in ca.windows(2).enumerate() {
+        for (j, wb) in cb.windows(2).enumerate() {
+            let ends = ((pa[i], pa[i + 1]), (pb[j], pb[j + 1]));
+            s.pieces((wa[0], wa[1]), (wb[0], wb[1]), ends.0, ends.1);
         }
     }
     s.sort();
@@ -430,12 +443,19 @@ fn self_intersections_in<const N: usize>(
     tol: f64,
 ) -> FixedVec<(f64, f64), SELF_INTERSECTION_CAPACITY> {
     let cuts = monotone_cuts(a);
+    let at = points_at(a, &cuts);
     let mut all = FixedVec::new();
     let mut s = Search::new(a, a, tol, &mut all);
     let k = cuts.len().saturating_sub(1);
     for i in 0..k {
         for j in i + 1..k {
-            s.pieces((cuts[i], cuts[i + 1]), (cuts[j], cuts[j + 1]));
+            let ends = ((at[i], at[i + 1]), (at[j], at[j + 1]));
+            s.pieces(
+                (cuts[i], cuts[i + 1]),
+                (cuts[j], cuts[j + 1]),
+                ends.0,
+                ends.1,
+            );
         }
     }
     // Drop the trivial solutions t ≈ u (the joints of adjacent pieces, cusps, loops within
