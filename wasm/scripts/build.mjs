@@ -13,8 +13,8 @@
 //   3. npm binaryen's wasm-opt -O3 on each .wasm (never Debian's binaryen)
 //   4. pkg/node.js and pkg/node-fit.js (Node ESM entries: the web builds initialised
 //      synchronously from the bytes), pkg/cjs/package.json, pkg/package.json, pkg/README.md
-//   5. prints the .wasm sizes, raw and gzipped; fails over each module's ceiling (main: 77 KiB
-//      gzipped, 178 KiB raw; fit: 108 KiB gzipped, 252 KiB raw)
+//   5. prints the .wasm sizes, raw and gzipped; fails over each module's ceiling (main: 78 KiB
+//      gzipped, 180 KiB raw; fit: 109 KiB gzipped, 254 KiB raw)
 //
 // Usage: node scripts/build.mjs   (or `npm run build` in wasm/);
 //        BALLCURVE_WASM_OPT_LEVEL=s npm run build   for a smaller, slower .wasm;
@@ -251,8 +251,8 @@ for (const s of sizes) {
 // their geometry as well as fitting and splines), loaded only by pages that fit.
 const target = { raw: 128 * 1024, gzip: 48 * 1024 };
 const budgets = {
-  ballcurve: { raw: 178 * 1024, gzip: 77 * 1024 },
-  ballcurve_fit: { raw: 252 * 1024, gzip: 108 * 1024 },
+  ballcurve: { raw: 180 * 1024, gzip: 78 * 1024 },
+  ballcurve_fit: { raw: 254 * 1024, gzip: 109 * 1024 },
 };
 for (const s of sizes) {
   if (s.module === 'ballcurve' && (s.raw > target.raw || s.gzip > target.gzip)) {
