@@ -22,6 +22,10 @@ use kurbo::{ParamCurve, ParamCurveArclen, ParamCurveNearest, Shape};
 #[path = "../benches/support/workload.rs"]
 mod workload;
 
+#[path = "../benches/support/reference_length.rs"]
+mod reference_length;
+use reference_length::reference_length;
+
 /// Median, min of `reps` timings (ns per call) of `f` run over `calls` calls.
 fn time(reps: usize, calls: usize, mut f: impl FnMut() -> f64) -> (f64, f64) {
     let mut v: Vec<f64> = (0..reps)
@@ -34,43 +38,6 @@ fn time(reps: usize, calls: usize, mut f: impl FnMut() -> f64) -> (f64, f64) {
         .collect();
     v.sort_by(f64::total_cmp);
     (v[v.len() / 2], v[0])
-}
-
-/// Arc length of a polynomial curve from its derivative, by adaptive 10-point
-/// Gauss–Legendre bisection to `tol` per piece (reference only; not ballcurve's code).
-fn ref_length(d: &dyn Fn(f64) -> DVec2, a: f64, b: f64, tol: f64, depth: u32) -> f64 {
-    const X: [f64; 5] = [
-        0.1488743389816312,
-        0.4333953941292472,
-        0.6794095682990244,
-        0.8650633666889845,
-        0.9739065285171717,
-    ];
-    const W: [f64; 5] = [
-        0.2955242247147529,
-        0.2692667193099963,
-        0.219086362515982,
-        0.1494513491505806,
-        0.0666713443086881,
-    ];
-    let gl = |a: f64, b: f64| {
-        let (m, h) = ((a + b) / 2.0, (b - a) / 2.0);
-        h * X
-            .iter()
-            .zip(W)
-            .map(|(x, w)| w * (d(m - h * x).length() + d(m + h * x).length()))
-            .sum::<f64>()
-    };
-    let m = (a + b) / 2.0;
-    let (whole, left, right) = (gl(a, b), gl(a, m), gl(m, b));
-    // The same absolute `tol` per piece (halving it would chase rounding noise), with a
-    // floor of 8 ulps of the piece's length: the total error stays ≤ pieces × tol.
-    let floor = 8.0 * f64::EPSILON * (left + right).abs();
-    if (whole - left - right).abs() <= tol.max(floor) || depth > 40 {
-        left + right
-    } else {
-        ref_length(d, a, m, tol, depth + 1) + ref_length(d, m, b, tol, depth + 1)
-    }
 }
 
 /// Distance from `q` to the curve: the best of 20 000 samples polished by Newton steps on
@@ -173,7 +140,7 @@ fn main() {
         let (mut ea, mut eb) = (0.0f64, 0.0f64);
         for i in 0..ERR {
             let c = ours[i];
-            let r = ref_length(&|t| c.deriv(t), 0.0, 1.0, 1e-15, 0);
+            let r = reference_length(&|t| c.deriv(t).length(), 0.0, 1.0, 1e-15, 0);
             ea = ea.max((c.arc_length(tol).unwrap_or(f64::NAN) - r).abs());
             eb = eb.max((kur[i].arclen(tol) - r).abs());
         }

@@ -23,6 +23,10 @@ use num_bigint::BigInt;
 use num_traits::{One, Signed, Zero};
 use proptest::prelude::*;
 
+#[path = "../benches/support/reference_length.rs"]
+mod reference_length;
+use reference_length::reference_length;
+
 // ------------------------------------------------------------------ curve generation
 
 prop_compose! {
@@ -326,41 +330,6 @@ fn casteljau<V: Copy + core::ops::Add<Output = V> + core::ops::Mul<f64, Output =
         }
     }
     w[0]
-}
-
-/// `∫ₐᵇ speed` by adaptive 10-point Gauss–Legendre bisection until two levels agree to
-/// `tol` per piece (a reference, not the library's scheme).
-fn reference_length(speed: &dyn Fn(f64) -> f64, a: f64, b: f64, tol: f64, depth: u32) -> f64 {
-    const X: [f64; 5] = [
-        0.1488743389816312,
-        0.4333953941292472,
-        0.6794095682990244,
-        0.8650633666889845,
-        0.9739065285171717,
-    ];
-    const W: [f64; 5] = [
-        0.2955242247147529,
-        0.2692667193099963,
-        0.219086362515982,
-        0.1494513491505806,
-        0.0666713443086881,
-    ];
-    let gl = |a: f64, b: f64| {
-        let (m, h) = ((a + b) / 2.0, (b - a) / 2.0);
-        h * X
-            .iter()
-            .zip(W)
-            .map(|(x, w)| w * (speed(m - h * x) + speed(m + h * x)))
-            .sum::<f64>()
-    };
-    let m = (a + b) / 2.0;
-    let (whole, left, right) = (gl(a, b), gl(a, m), gl(m, b));
-    if (whole - left - right).abs() <= tol || depth > 44 {
-        left + right
-    } else {
-        reference_length(speed, a, m, tol, depth + 1)
-            + reference_length(speed, m, b, tol, depth + 1)
-    }
 }
 
 /// The hodograph `n (Vᵢ₊₁ − Vᵢ)` of a Bézier polygon.

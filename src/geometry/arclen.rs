@@ -47,6 +47,7 @@
 
 use super::bezier::Bez;
 use super::quadrature::{self, RULES, SIZES};
+use super::roots::powi;
 use super::zeros::{self, Cx, Discs};
 use super::{check_tol, GeoPoint, Vector};
 use crate::basis::MAX_POINTS;
@@ -355,20 +356,6 @@ fn analytic_rho<const Z: usize>(discs: &Discs<Z>, t0: f64, t1: f64) -> (f64, f64
         1.0
     };
     (rho, at)
-}
-
-/// `x^e` by squaring.
-#[inline]
-fn powi(mut x: f64, mut e: usize) -> f64 {
-    let mut r = 1.0;
-    while e > 0 {
-        if e & 1 == 1 {
-            r *= x;
-        }
-        x *= x;
-        e >>= 1;
-    }
-    r
 }
 
 /// The Gauss rule for a piece whose integrand is analytic in `E_ρ` for every `ρ < rho_max`

@@ -203,7 +203,7 @@ impl<const N: usize> Scaled<N> {
 
 /// `xⁿ` by repeated squaring.
 #[inline]
-fn powi(mut x: f64, mut n: usize) -> f64 {
+pub(crate) fn powi(mut x: f64, mut n: usize) -> f64 {
     let mut r = 1.0;
     while n > 0 {
         if n & 1 == 1 {
