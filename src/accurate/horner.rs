@@ -7,7 +7,7 @@
 //! `r = t/s`, `b = s = 1 − t` for `t ≤ ½` (`Wₖ = V_{n−k}`), and `r = s/t`, `b = t` otherwise
 //! (`Wₖ = Vₖ`). Here every quantity is compensated ([`Comp`]: value, correction, bound):
 //! `1 − t = s + ŝ` exactly (TwoSum); `r = r_h + r_l` in double-double (`r_h = fl(a/b)`, the
-//! exact residual `a − r_h b` by TwoProd); `bⁿ` in double-double (TwoProd per factor); every
+//! exact residual `a − r_h b` by TwoProd); `bⁿ` in double-double (binary powering, [`power`]); every
 //! Horner step `acc·r + C(n, k)·(hiₖ + loₖ)` with TwoProd / TwoSum, the rounding errors
 //! `π, σ` and the low-order terms `e·r_h + v·r_l + (C·hi)_err + C·lo` summed into the
 //! correction; the final `acc · bⁿ` by TwoProd. One compensated step costs 2 TwoProds
@@ -43,9 +43,8 @@
 //! times the factors), starting from the cached bound on `|V − hi − lo|`.
 
 use super::comp::{eta, gamma, Comp, U};
-use super::eft::{abs, two_sum, Factor, USE_FMA};
+use super::eft::{abs, two_sum, Factor};
 use crate::point::Point;
-use glam::DVec2;
 
 /// A scalar in double-double with a bound: `|exact − (h + l)| ≤ b`.
 #[derive(Clone, Copy, Debug)]
@@ -70,19 +69,22 @@ fn scaled<P: Point<Scalar = f64>, const B: bool>(c: f64, hi: P, lo: P, err: P) -
     Comp { v, e, b }
 }
 
-/// `bᵏ = bᵏ⁻¹·b` in double-double, given `h = fl(hₖ₋₁ b_h)` (the high part of `bᵏ⁻¹` is
-/// `hₖ₋₁`), `q = fl(π + hₖ₋₁ b_l)` with `π = hₖ₋₁ b_h − h` (TwoProd) and `m = |π| + |hₖ₋₁ b_l|`
-/// (with `B`): `l = lₖ₋₁ b_h + q`, and the running bound.
+/// `x·y` in double-double: `(h, π) = TwoProd(x_h, y_h)`, `l = fl(x_l y_h + fl(π + x_h y_l))`,
+/// the product `x_l y_l` dropped; with `B` the running bound `(|π| + |x_h y_l| + |x_l y_h|)·γ₃`
+/// (the three roundings of `l`) `+ |x_l||y_l| + x_b(|y_h| + |y_l|) + y_b(|x_h| + |x_l|) +
+/// x_b y_b` (the dropped product and the inputs' bounds) `+ η`.
 #[inline(always)]
-fn times_b<const B: bool>(pw: Dd, b: Dd, h: f64, q: f64, m: f64) -> Dd {
-    let t2 = pw.l * b.h;
+fn dd_mul<const B: bool>(x: Dd, y: Dd) -> Dd {
+    let (h, pi) = Factor::new(y.h).two_prod(x.h);
+    let (t1, t2) = (x.h * y.l, x.l * y.h);
     Dd {
         h,
-        l: t2 + q,
+        l: t2 + (pi + t1),
         b: if B {
-            (m + t2.abs()) * gamma(3.0)
-                + pw.l.abs() * b.l.abs()
-                + pw.b * (b.h.abs() + b.l.abs())
+            (pi.abs() + t1.abs() + t2.abs()) * gamma(3.0)
+                + x.l.abs() * y.l.abs()
+                + x.b * (y.h.abs() + y.l.abs())
+                + y.b * (x.h.abs() + x.l.abs() + x.b)
                 + super::comp::ETA
         } else {
             0.0
@@ -90,42 +92,32 @@ fn times_b<const B: bool>(pw: Dd, b: Dd, h: f64, q: f64, m: f64) -> Dd {
     }
 }
 
-/// `bⁿ` in double-double (`fb` the factor `b_h`) by [`times_b`] `n` times, the residuals `q`
-/// of two consecutive `k` at a time in the two lanes of a `DVec2`: they depend on the high
-/// parts only (a chain of products computed first), so a build without FMA computes the
-/// TwoProds `hₖ₋₁·b_h` (Dekker's product, 11 operations) in SIMD pairs instead of one scalar
-/// after the other, then the chain of the low parts. The same operations on the same
-/// operands as the product in the Horner loop (what FMA builds run), so the same bits.
+/// `bⁿ` in double-double by binary powering ([`dd_mul`]): `⌊log₂ n⌋` squarings and
+/// `popcount(n) − 1` products (3 for the sextic, against 6 for a chain of `n` factors). Its
+/// relative error is at most `(n − 1)δ`, `δ` the relative error of one [`dd_mul`] (by induction,
+/// `E(2k) ≤ 2E(k) + δ`, `E(j + k) ≤ E(j) + E(k) + δ`, `E(1) = 0`, up to `O(δ²)`): the bound of
+/// the chain `bᵏ⁺¹ = bᵏ·b`. The same operations on every target, so the same bits.
 #[inline(always)]
-fn power<const B: bool>(b: Dd, fb: Factor, n: usize) -> Dd {
-    // n ≤ 48 (the polynomial degrees `binomial_row` serves): the indices up to n + 1 stay in
-    // the array
-    let mut h = [0.0; 50];
-    h[0] = 1.0;
-    for k in 1..n + 2 {
-        h[k] = h[k - 1] * b.h;
+fn power<const B: bool>(b: Dd, n: usize) -> Dd {
+    let mut acc: Option<Dd> = None;
+    let (mut base, mut m) = (b, n);
+    while m > 0 {
+        if m & 1 == 1 {
+            acc = Some(match acc {
+                None => base,
+                Some(a) => dd_mul::<B>(a, base),
+            });
+        }
+        m >>= 1;
+        if m > 0 {
+            base = dd_mul::<B>(base, base);
+        }
     }
-    let mut pw = Dd {
+    acc.unwrap_or(Dd {
         h: 1.0,
         l: 0.0,
         b: 0.0,
-    };
-    let mut k = 1;
-    while k < n + 1 {
-        // lanes: k and k + 1 (for k = n the second is computed and not used)
-        let prev = DVec2::new(h[k - 1], h[k]);
-        let cur = DVec2::new(h[k], h[k + 1]);
-        let pi = fb.residual(prev, cur);
-        let t1 = prev * b.l;
-        let q = pi + t1;
-        let m = if B { abs(pi) + abs(t1) } else { DVec2::ZERO };
-        pw = times_b::<B>(pw, b, h[k], q.x, m.x);
-        if k < n {
-            pw = times_b::<B>(pw, b, h[k + 1], q.y, m.y);
-        }
-        k += 2;
-    }
-    pw
+    })
 }
 
 /// `c(t) = bⁿ Σₖ Wₖ rᵏ` compensated (module docs); `coef(i, C(n, i))` is the compensated
@@ -167,7 +159,6 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
         )
     };
     let rh = a.h / b.h;
-    let fb = Factor::new(b.h);
     // ρ = a_h − r_h b_h, exact (the remainder of the rounded quotient is a double, and
     // `a_h − fl(r_h b_h)` is exact by Sterbenz): one fused multiply-add, or Dekker's product
     // with b_h as the pre-split factor and r_h as the operand (its split waits on the
@@ -177,7 +168,7 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
     let rho = (-rh).mul_add(b.h, a.h);
     #[cfg(not(all(feature = "std", target_feature = "fma")))]
     let rho = {
-        let (q, qe) = fb.two_prod(rh);
+        let (q, qe) = Factor::new(b.h).two_prod(rh);
         (a.h - q) - qe
     };
     let rbl = rh * b.l;
@@ -201,14 +192,12 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
     let r_abs = r.h.abs() + r.l.abs() + r.b;
     let fr = Factor::new(r.h);
     let row = crate::math::binomial_row(n);
-    // `bⁿ` in the loop (FMA builds and wasm32), or after it in SIMD pairs ([`power`]).
-    let in_loop = USE_FMA || cfg!(target_arch = "wasm32");
-    // One compensated Horner step `acc·r + w` and (`in_loop`) `bᵏ⁺¹ = bᵏ·b`, both in
-    // double-double. A macro, not a closure: with the running bound a closure is large enough
-    // that LLVM calls it from the unrolled loop instead of inlining it (measured slower).
+    // One compensated Horner step `acc·r + w` in double-double. A macro, not a closure: with
+    // the running bound a closure is large enough that LLVM calls it from the unrolled loop
+    // instead of inlining it (measured slower).
     macro_rules! step {
-        ($acc:expr, $pw:expr, $w:expr) => {{
-            let (acc, pw, w): (Comp<P, B>, Dd, Comp<P, B>) = ($acc, $pw, $w);
+        ($acc:expr, $w:expr) => {{
+            let (acc, w): (Comp<P, B>, Comp<P, B>) = ($acc, $w);
             let (p, pi) = fr.two_prod(acc.v);
             let (v, sg) = two_sum(p, w.v);
             let c1 = acc.e * r.h;
@@ -225,33 +214,9 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
             } else {
                 P::ORIGIN
             };
-            let pw = if in_loop {
-                let (ph, ppi) = fb.two_prod(pw.h);
-                let (t1, t2) = (pw.h * b.l, pw.l * b.h);
-                let pl = t2 + (ppi + t1);
-                Dd {
-                    h: ph,
-                    l: pl,
-                    b: if B {
-                        (ppi.abs() + t1.abs() + t2.abs()) * gamma(3.0)
-                            + pw.l.abs() * b.l.abs()
-                            + pw.b * (b.h.abs() + b.l.abs())
-                            + super::comp::ETA
-                    } else {
-                        0.0
-                    },
-                }
-            } else {
-                pw
-            };
-            (Comp { v, e, b: bnd }, pw)
+            Comp { v, e, b: bnd }
         }};
     }
-    let mut pw = Dd {
-        h: 1.0,
-        l: 0.0,
-        b: 0.0,
-    };
     // Wₖ = V_{n−k} (t ≤ ½) or Vₖ, with C(n, k) = C(n, n − k). Natively two loops, so that
     // neither tests the direction nor checks an index per step, over `1..n + 1` rather than
     // `1..=n` (with the inclusive range's extra exit test the sextic's loop stayed rolled, and
@@ -265,24 +230,22 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
         let idx = |k: usize| if low { n - k } else { k };
         acc = coef(idx(0), 1.0);
         for (k, &c) in row.iter().enumerate().skip(1) {
-            (acc, pw) = step!(acc, pw, coef(idx(k), c));
+            acc = step!(acc, coef(idx(k), c));
         }
     } else if low {
         acc = coef(n, 1.0);
         #[allow(clippy::needless_range_loop)] // the index form measured to vectorize
         for k in 1..n + 1 {
-            (acc, pw) = step!(acc, pw, coef(n - k, row[k]));
+            acc = step!(acc, coef(n - k, row[k]));
         }
     } else {
         acc = coef(0, 1.0);
         #[allow(clippy::needless_range_loop)]
         for k in 1..n + 1 {
-            (acc, pw) = step!(acc, pw, coef(k, row[k]));
+            acc = step!(acc, coef(k, row[k]));
         }
     }
-    if !in_loop {
-        pw = power::<B>(b, fb, n);
-    }
+    let pw = power::<B>(b, n);
     // acc · bⁿ
     let (x, pi) = Factor::new(pw.h).two_prod(acc.v);
     let (c1, c2) = (acc.v * pw.l, acc.e * pw.h);
