@@ -23,15 +23,17 @@
 //!    `quadrature.rs`), and the smallest rule (4 … 32 points) meeting the budget is used;
 //!    its value is clamped into the bracket of 1. A piece that fails is cut at the real part
 //!    of the zero that limits its ellipse when that lies in its middle 60 %, which puts the
-//!    zero at an end of both parts (where it narrows their ellipses least), else halved.
+//!    zero at an end of both parts (where it narrows their ellipses least); a zero near an end
+//!    (or beyond it) sets a geometric grading instead: the cut leaves next to it the widest
+//!    part whose ellipse would still pass with the 24-point rule (`graded_cut`).
 //! 3. **Fallback: the Taylor-disk test**, for polygons whose zeros cannot be certified (a
 //!    leading coefficient below its rounding bound, e.g. a degree-elevated polygon, or
 //!    overflow). With Taylor coefficients `dⱼ` of `p′` at the piece's centre and
 //!    `q = Σ qₖ xᵏ`, on the disk `|z| ≤ R = (ρ + ρ⁻¹)/2` containing `E_ρ`,
 //!    `|q(z) − q₀| ≤ D(R) = Σₖ≥₁ |qₖ| Rᵏ`; if `D(R) < q₀` then `q` has no zero there and
 //!    `|√q| ≤ M = √(q₀ + D(R))`. The largest `ρ` of a fixed ladder with `D(R) ≤ 0.9·q₀` is
-//!    taken, then the rule as in 2; the rounding of the `dⱼ` (from the de Casteljau triangle
-//!    at the centre) is bounded and added to `D`.
+//!    taken, then the rule as in 2; the rounding of the `dⱼ` (from the exact Bernstein-to-Taylor
+//!    matrix of the degree) is bounded and added to `D`.
 //!
 //! Near a cusp (`p′ = 0`, where `|p′|` is not analytic) the bracket test ends the
 //! subdivision: the bracket of a piece of width `h` at a cusp shrinks like `h²`. After 48
@@ -67,6 +69,8 @@ const RHOS: [f64; 16] = [
 /// Cuts at a zero's real part only at local parameters in `[SPLIT_MIN, 1 − SPLIT_MIN]`
 /// (elsewhere at the midpoint).
 const SPLIT_MIN: f64 = 0.2;
+/// The rule (index into [`SIZES`]) that [`graded_cut`] sizes the piece next to a zero for.
+const GRADED_RULE: usize = 7;
 /// The ellipse test's largest `ρ` (beyond it the 4-point rule's bound is far below any
 /// budget the rounding level allows).
 const RHO_MAX: f64 = 1e4;
@@ -92,19 +96,48 @@ struct Piece<'a, V, const N: usize> {
     length: f64,
 }
 
-/// Per-degree constants of a walk: the degree `k` of the hodograph and `C(k, j)` as `f64`.
-struct Ctx {
+/// Per-degree constants of a walk: the degree `k < N` of the hodograph, `C(k, j)` as `f64`,
+/// and the matrix `T` that maps a Bézier polygon of degree `k` on `s ∈ [0, 1]` to its Taylor
+/// coefficients at `s = ½` in `x = 2s − 1`: `dⱼ = Σᵢ Tⱼᵢ Gᵢ`.
+///
+/// `Bᵢ(s) = C(k, i) sⁱ(1 − s)ᵏ⁻ⁱ = C(k, i)·2⁻ᵏ·Pᵢ(x)` with `Pᵢ = (1 + x)ⁱ(1 − x)ᵏ⁻ⁱ`, so
+/// `Tⱼᵢ = C(k, i)·[xʲ]Pᵢ / 2ᵏ`: integers below `2²ᵏ` over a power of two, exact in `f64`.
+/// `P₀ = (1 − x)ᵏ` and `Pᵢ₊₁ = Pᵢ·(1 + x)/(1 − x)` (multiply, then divide exactly by
+/// running sums), `O(k²)` exact operations once per call.
+struct Ctx<const N: usize> {
     k: usize,
-    binom: [f64; MAX_POINTS],
+    binom: [f64; N],
+    t: [[f64; N]; N],
 }
 
-impl Ctx {
+impl<const N: usize> Ctx<N> {
     fn new(k: usize) -> Self {
-        let mut binom = [0.0; MAX_POINTS];
+        let mut binom = [0.0; N];
         for (j, b) in binom.iter_mut().enumerate().take(k + 1) {
             *b = binomial(k, j) as f64;
         }
-        Ctx { k, binom }
+        let mut t = [[0.0; N]; N];
+        // p = the coefficients of Pᵢ, starting from (1 − x)ᵏ.
+        let mut p = [0.0; N];
+        for (j, pj) in p.iter_mut().enumerate().take(k + 1) {
+            *pj = if j % 2 == 0 { binom[j] } else { -binom[j] };
+        }
+        let inv = 1.0 / (1u64 << k) as f64;
+        for i in 0..=k {
+            for j in 0..=k {
+                t[j][i] = binom[i] * p[j] * inv;
+            }
+            if i < k {
+                // ·(1 + x), then ÷(1 − x): q₀ = r₀, qⱼ = rⱼ + qⱼ₋₁ (degree k again).
+                for j in (1..=k).rev() {
+                    p[j] += p[j - 1];
+                }
+                for j in 1..=k {
+                    p[j] += p[j - 1];
+                }
+            }
+        }
+        Ctx { k, binom, t }
     }
 }
 
@@ -179,39 +212,31 @@ fn gauss<V: Vector>(d: &[V], h: f64, rule: &[(f64, f64)], u: f64) -> f64 {
 /// (`g = Σ dⱼ xʲ`), into `d[..=k]`, and a bound `δ` such that the rounding error of `dⱼ` is
 /// at most `δ·C(k, j)`.
 ///
-/// `dⱼ = C(k, j)·Δʲ b⁽ᵏ⁻ʲ⁾₀ / 2ʲ` with `b⁽ʳ⁾` the de Casteljau points of level `r` at `½`
-/// (`g⁽ʲ⁾(½) = k!/(k−j)!·Δʲb⁽ᵏ⁻ʲ⁾₀`, and `d/dx = ½ d/ds`).
-fn taylor_at_centre<V: Vector, const N: usize>(ctx: &Ctx, g: &Bez<V, N>, d: &mut [V; N]) -> f64 {
+/// `dⱼ = Σᵢ Tⱼᵢ Gᵢ` with the exact matrix of [`Ctx`]: a sum of `k + 1` products, whose
+/// rounding error is at most `γₖ₊₁ Σᵢ |Tⱼᵢ||Gᵢ|` per coordinate, and `Σᵢ |Tⱼᵢ| = C(k, j)`
+/// (`Σᵢ C(k, i) Σₗ C(i, l) C(k − i, j − l) = 2ᵏ C(k, j)`, Vandermonde).
+fn taylor_at_centre<V: Vector, const N: usize>(ctx: &Ctx<N>, g: &Bez<V, N>, d: &mut [V; N]) -> f64 {
     let k = ctx.k;
-    let mut level = *d;
-    level[..=k].copy_from_slice(g.points());
-    let mut diff = level;
+    let pts = g.points();
     let mut scale = 0.0f64;
-    for p in g.points() {
+    for p in pts {
         scale = scale.max(p.max_abs());
     }
-    for j in (0..=k).rev() {
-        // `level` holds the j + 1 points of level k − j.
-        diff[..=j].copy_from_slice(&level[..=j]);
-        for l in 1..=j {
-            for i in 0..=j - l {
-                diff[i] = diff[i + 1] - diff[i];
-            }
+    for (dj, row) in d.iter_mut().zip(&ctx.t).take(k + 1) {
+        let mut acc = V::ORIGIN;
+        for (p, tji) in pts.iter().zip(row) {
+            acc = acc + *p * *tji;
         }
-        d[j] = diff[0] * (ctx.binom[j] / (1u64 << j) as f64);
-        for i in 0..j {
-            level[i] = (level[i] + level[i + 1]) * 0.5;
-        }
+        *dj = acc;
     }
-    // The level-r points carry errors ≤ rε·scale, each of the j difference levels doubles
-    // the magnitude and adds ε: |error of Δʲ| ≤ (k + 2)ε·2ʲ·scale, then × C(k, j)/2ʲ; the
-    // factor 4 covers the Euclidean norm of a 2D or 3D vector (≤ √3 × the ∞-norm) twice over.
+    // γₖ₊₁ ≤ (k + 2)ε/2 per coordinate; the factor 4(k + 2)ε also covers the Euclidean norm
+    // of a 2D or 3D vector (≤ √3 × the ∞-norm) with a wide margin.
     4.0 * (k + 2) as f64 * f64::EPSILON * scale
 }
 
 /// `Σⱼ cⱼ C(k, j) sʲ (1 − s)ᵏ⁻ʲ` at a complex `s` (Volk–Schumaker: Horner in `s/(1 − s)` or
 /// `(1 − s)/s`, whichever has modulus ≤ 1), and a bound of its rounding error.
-fn bernstein_cx(ctx: &Ctx, c: impl Fn(usize) -> Cx, s: Cx) -> (Cx, f64) {
+fn bernstein_cx<const N: usize>(ctx: &Ctx<N>, c: impl Fn(usize) -> Cx, s: Cx) -> (Cx, f64) {
     let k = ctx.k;
     let t = Cx::new(1.0 - s.re, -s.im);
     let forward = s.norm_sq() <= t.norm_sq();
@@ -250,7 +275,7 @@ fn bernstein_cx(ctx: &Ctx, c: impl Fn(usize) -> Cx, s: Cx) -> (Cx, f64) {
 /// (degree `2k`). The root finder runs in `x = 2s − 1` on the Taylor coefficients; the
 /// certification evaluates the true polynomial from the control points.
 fn speed_discs<V: Vector, const N: usize, const Z: usize>(
-    ctx: &Ctx,
+    ctx: &Ctx<N>,
     g: &Bez<V, N>,
     out: &mut Discs<Z>,
 ) -> bool {
@@ -337,9 +362,9 @@ fn speed_discs<V: Vector, const N: usize, const Z: usize>(
 /// `σ(z)·(t1 − t0)/2`, `σ(z) = (|z − t0| + |z − t1|)/(t1 − t0)`, and `σ` is
 /// `2/(t1 − t0)`-Lipschitz, so a disc of radius `r` keeps `σ ≥ σ(c) − 2r/(t1 − t0)`; then
 /// `ρ = σ + √(σ² − 1)`.
-fn analytic_rho<const Z: usize>(discs: &Discs<Z>, t0: f64, t1: f64) -> (f64, f64) {
+fn analytic_rho<const Z: usize>(discs: &Discs<Z>, t0: f64, t1: f64) -> (f64, (Cx, f64)) {
     let h = t1 - t0;
-    let (mut sigma, mut at) = (f64::INFINITY, 0.5 * (t0 + t1));
+    let (mut sigma, mut at) = (f64::INFINITY, (Cx::new(0.5 * (t0 + t1), 0.0), 0.0));
     for (c, r) in discs.iter() {
         let a = Cx::new(c.re - t0, c.im).abs();
         let b = Cx::new(c.re - t1, c.im).abs();
@@ -347,7 +372,7 @@ fn analytic_rho<const Z: usize>(discs: &Discs<Z>, t0: f64, t1: f64) -> (f64, f64
         let slack = 8.0 * f64::EPSILON * (a + b + t0.abs() + t1.abs());
         let s = (a + b - 2.0 * r - slack) / h;
         if s < sigma {
-            (sigma, at) = (s, c.re);
+            (sigma, at) = (s, (c, r));
         }
     }
     let rho = if sigma > 1.0 {
@@ -369,23 +394,18 @@ fn rule_for(k: usize, rho_max: f64, gmax: f64, h: f64, budget: f64) -> Option<us
         let a = 0.5 * (rho + 1.0 / rho);
         let big_m = gmax * powi(a, k);
         let rho2 = rho * rho;
-        // The rule m meets the budget iff ρ²ᵐ ≥ x (error_bound = 64M/(15(1 − ρ⁻²)ρ²ᵐ)).
+        // The rule m meets the budget iff ρ²ᵐ ≥ x (error_bound = 64M/(15(1 − ρ⁻²)ρ²ᵐ)):
+        // the smallest, scanning the powers ρ²ᵐ upwards (each from the previous one).
         let x = 0.5 * h * quadrature::error_bound(big_m, rho2, 1.0) / budget;
-        let ok = |idx: usize| powi(rho2, SIZES[idx]) >= x;
-        if !ok(SIZES.len() - 1) {
-            return None;
-        }
-        // Binary search for the smallest rule that meets it (`ok` is monotone).
-        let (mut lo, mut hi) = (0usize, SIZES.len() - 1);
-        while lo < hi {
-            let mid = (lo + hi) / 2;
-            if ok(mid) {
-                hi = mid;
-            } else {
-                lo = mid + 1;
+        let (mut pw, mut m) = (1.0, 0);
+        for (idx, &size) in SIZES.iter().enumerate() {
+            pw *= powi(rho2, size - m);
+            m = size;
+            if pw >= x {
+                return Some(idx);
             }
         }
-        Some(lo)
+        None
     };
     // Slightly inside the open ellipse of the nearest disc.
     let rho = rho_max * (1.0 - 1e-9);
@@ -407,12 +427,52 @@ fn rule_for(k: usize, rho_max: f64, gmax: f64, h: f64, budget: f64) -> Option<us
     best
 }
 
+/// Where to cut a piece `[t0, t1]` whose limiting zero (disc `(c, r)`) lies near an end or
+/// beyond it: at the width `w` from that end whose ellipse just reaches the zero with the
+/// smallest `ρ` of [`RHOS`] at which the `GRADED_RULE`-point rule meets the budget (`σ = (ρ +
+/// ρ⁻¹)/2`; with `A = |c − end| + 2r` and `X` the zero's offset into the piece,
+/// `A + |c − end − w| = σw` gives `w = 2(σA − X)/(σ² − 1)`): a geometric grading towards the
+/// zero, in place of halving. Only the place of the cut; each part is assessed as any
+/// other. The local parameter, in `[1/16, 15/16]`.
+fn graded_cut(k: usize, (c, r): (Cx, f64), (t0, t1): (f64, f64), gmax: f64, budget: f64) -> f64 {
+    let h = t1 - t0;
+    let m = SIZES[GRADED_RULE];
+    // The rule's requirement depends on the width only through `budget/h`.
+    let meets = |rho: f64| {
+        let a = 0.5 * (rho + 1.0 / rho);
+        let x = 0.5 * h * quadrature::error_bound(gmax * powi(a, k), rho * rho, 1.0) / budget;
+        powi(rho * rho, m) >= x
+    };
+    let rho = RHOS
+        .iter()
+        .copied()
+        .find(|&r| meets(r))
+        .unwrap_or(RHOS[RHOS.len() - 1]);
+    let sigma = 0.5 * (rho + 1.0 / rho);
+    let left = c.re - t0 < t1 - c.re;
+    let (end, x) = if left {
+        (t0, c.re - t0)
+    } else {
+        (t1, t1 - c.re)
+    };
+    let big_a = Cx::new(c.re - end, c.im).abs() + 2.0 * r;
+    let w = 2.0 * (sigma * big_a - x) / (sigma * sigma - 1.0);
+    let u = crate::float::clamp(w / h, 1.0 / 16.0, 0.5);
+    if !u.is_finite() {
+        0.5
+    } else if left {
+        u
+    } else {
+        1.0 - u
+    }
+}
+
 /// The accepted method and length of a piece `[t0, t1]` (hodograph `g`, width `h`, `budget`),
 /// or `Err(u)` when it must be cut at the local parameter `u`; `d` receives the Taylor coefficients of a Gauss piece.
 /// With certified `discs` of the speed's zeros the Gauss rule comes from the ellipse test
 /// ([`analytic_rho`], [`rule_for`]), otherwise from the Taylor-disk test.
 fn assess<V: Vector, const N: usize, const Z: usize>(
-    ctx: &Ctx,
+    ctx: &Ctx<N>,
     g: &Bez<V, N>,
     (t0, t1): (f64, f64),
     budget: f64,
@@ -428,15 +488,15 @@ fn assess<V: Vector, const N: usize, const Z: usize>(
     }
     let k = ctx.k;
     if let Some(discs) = discs {
-        let (rho, at) = analytic_rho(discs, t0, t1);
+        let (rho, (at, r)) = analytic_rho(discs, t0, t1);
         let Some(idx) = rule_for(k, rho, gmax, h, budget) else {
             // Cut at the limiting zero's real part when it is well inside: the zero then
             // sits at an end of both halves, where it narrows their ellipses least.
-            let u = (at - t0) / h;
+            let u = (at.re - t0) / h;
             return Err(if (SPLIT_MIN..=1.0 - SPLIT_MIN).contains(&u) {
                 u
             } else {
-                0.5
+                graded_cut(k, (at, r), (t0, t1), gmax, budget)
             });
         };
         taylor_at_centre(ctx, g, d);
@@ -525,7 +585,7 @@ fn assess<V: Vector, const N: usize, const Z: usize>(
 /// Visits the accepted pieces of `[t0, t1]` in order (hodograph `g` on that range, budget
 /// `density·h` per piece of width `h`); stops when `f` returns `false` (and returns `false`).
 fn walk<V: Vector, const N: usize, const Z: usize>(
-    ctx: &Ctx,
+    ctx: &Ctx<N>,
     g: &Bez<V, N>,
     (t0, t1): (f64, f64),
     density: f64,
@@ -755,7 +815,7 @@ fn length_in<V: Vector, const N: usize, const Z: usize>(
     tol: f64,
 ) -> f64 {
     let tol = tol.max(rounding_level(g, b - a));
-    let ctx = Ctx::new(g.degree());
+    let ctx = Ctx::<N>::new(g.degree());
     let mut discs = Discs::<Z>::NONE;
     let certified = speed_discs(&ctx, g, &mut discs);
     discs.map(a, b - a);
@@ -778,7 +838,7 @@ fn length_in<V: Vector, const N: usize, const Z: usize>(
 /// `inverse_arc_length` for `s > 0`, `g` the hodograph's polygon.
 fn inverse_in<V: Vector, const N: usize, const Z: usize>(g: &Bez<V, N>, s: f64, tol: f64) -> f64 {
     let tol = tol.max(rounding_level(g, 1.0));
-    let ctx = Ctx::new(g.degree());
+    let ctx = Ctx::<N>::new(g.degree());
     let mut discs = Discs::<Z>::NONE;
     let certified = speed_discs(&ctx, g, &mut discs);
     let mut acc = 0.0;
