@@ -299,7 +299,7 @@ fn speed_discs<V: Vector, const N: usize, const Z: usize>(
     }
     let two_k = (1u64 << k) as f64;
     let mut d = [V::ORIGIN; N];
-    taylor_at_centre(ctx, g, &mut d);
+    let delta = taylor_at_centre(ctx, g, &mut d);
     // Z ≥ 2N: room for the 2k + 1 coefficients of q in 3D.
     let mut a = [Cx::ZERO; Z];
     let mut z = [Cx::ZERO; Z];
@@ -312,9 +312,24 @@ fn speed_discs<V: Vector, const N: usize, const Z: usize>(
         if low.is_nan() || low <= 0.0 || !zeros::approximate(&a[..=k], &mut z) {
             return false;
         }
+        // w(x) on the Taylor form (Horner), with the bound of its coefficients' errors
+        // (`δ·C(k, j)` from [`taylor_at_centre`], the lead's from its sum) times `|x|ʲ`, and
+        // of the complex Horner's rounding (`≤ γ₄ₖ√2 Σ|aⱼ||x|ʲ`, within `8(k + 2)ε` of it).
+        let lead_err = Cx::new(lce[0], lce[1]).abs() / two_k;
+        let mut mods = [0.0f64; Z];
+        for (m, aj) in mods.iter_mut().zip(&a).take(k + 1) {
+            *m = aj.abs();
+        }
         let eval = |x: Cx| {
-            let s = Cx::new(0.5 * (1.0 + x.re), 0.5 * x.im);
-            bernstein_cx(ctx, |j| Cx::new(pts[j].coord(0), pts[j].coord(1)), s)
+            let xa = x.abs();
+            let (mut acc, mut mag, mut err) = (a[k], mods[k], lead_err);
+            for j in (0..k).rev() {
+                acc = acc.mul(x).add(a[j]);
+                mag = mag * xa + mods[j];
+                err = err * xa + delta * ctx.binom[j];
+            }
+            let round = 8.0 * (k + 2) as f64 * f64::EPSILON;
+            (acc, (err + round * mag) * (1.0 + round))
         };
         if !zeros::certify(&z[..k], low * (1.0 - 4.0 * f64::EPSILON), eval, out) {
             return false;

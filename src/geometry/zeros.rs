@@ -4,8 +4,10 @@
 //!
 //! **Approximations.** The zeros of `P(x) = Σⱼ aⱼ xʲ` (complex `aⱼ`, degree `D`, `a_D ≠ 0`)
 //! come from the closed form for `D ≤ 2` and from the Aberth–Ehrlich iteration (Gauss–Seidel
-//! updates `zᵢ ← zᵢ − Nᵢ / (1 − Nᵢ Σⱼ≠ᵢ 1/(zᵢ − zⱼ))`, `Nᵢ = P(zᵢ)/P′(zᵢ)`) otherwise. They
-//! need not be accurate: the discs are what is relied on.
+//! updates `zᵢ ← zᵢ − Nᵢ / (1 − Nᵢ Σⱼ≠ᵢ 1/(zᵢ − zⱼ))`, `Nᵢ = P(zᵢ)/P′(zᵢ)`) otherwise, a zero
+//! left alone once its step is below `10⁻⁸` of its modulus (the iteration converges cubically,
+//! so that step already took it far closer). They need not be accurate: the discs are what is
+//! relied on.
 //!
 //! **Certification (Braess–Hadeler).** For distinct approximations `z₁ … z_D` of the zeros
 //! of a polynomial `P` of degree `D` with leading coefficient `c`, Lagrange interpolation at
@@ -257,7 +259,7 @@ pub(crate) fn approximate(a: &[Cx], z: &mut [Cx]) -> bool {
                         return false;
                     }
                     z[i] = z[i].sub(step);
-                    if step.norm_sq() <= 1e-28 * z[i].norm_sq() {
+                    if step.norm_sq() <= 1e-16 * z[i].norm_sq() {
                         done[i] = true;
                     } else {
                         all = false;
