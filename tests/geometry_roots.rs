@@ -612,3 +612,50 @@ fn f32_curves() {
         2
     );
 }
+
+/// More crossings than the small list of `intersect` holds (16): the large list takes over
+/// and finds them all. The curve is `(t, T₁₈(2t − 1))` (Chebyshev, 18 simple zeros at
+/// `rⱼ = (1 + cos((2j + 1)π/36))/2`), its Bézier polygon built as the product
+/// `2³⁵ Πⱼ (t − rⱼ)` in Bernstein form; the other curve is the segment `y = 0`.
+#[test]
+fn many_crossings_fill_the_large_list() {
+    let m = 18;
+    let r: Vec<f64> = (0..m)
+        .map(|j| 0.5 * (1.0 + ((2 * j + 1) as f64 * std::f64::consts::PI / (2 * m) as f64).cos()))
+        .collect();
+    // (f·(t − r))ₖ = (a + 1 − k)/(a + 1)·fₖ·(−r) + k/(a + 1)·fₖ₋₁·(1 − r), f of degree a
+    let mut f = vec![2f64.powi(2 * m as i32 - 1)];
+    for &rj in &r {
+        let a = f.len() - 1;
+        let mut g = vec![0.0; a + 2];
+        for (k, gk) in g.iter_mut().enumerate() {
+            let lo = if k <= a {
+                (a + 1 - k) as f64 / (a + 1) as f64 * f[k] * -rj
+            } else {
+                0.0
+            };
+            let hi = if k >= 1 {
+                k as f64 / (a + 1) as f64 * f[k - 1] * (1.0 - rj)
+            } else {
+                0.0
+            };
+            *gk = lo + hi;
+        }
+        f = g;
+    }
+    let pts: Vec<DVec2> = f
+        .iter()
+        .enumerate()
+        .map(|(i, &y)| v(i as f64 / m as f64, y))
+        .collect();
+    let c = Curve::bezier(&pts).unwrap();
+    let seg = Curve::bezier(&[v(-0.5, 0.0), v(1.5, 0.0)]).unwrap();
+    let tu = c.intersect(&seg, 1e-10).unwrap();
+    let mut want = r.clone();
+    want.sort_by(f64::total_cmp);
+    assert_eq!(tu.len(), m, "{tu:?}");
+    for (&(t, u), &rj) in tu.iter().zip(&want) {
+        assert!((t - rj).abs() <= 1e-9, "t {t} against {rj}");
+        assert!((seg.eval(u) - c.eval(t)).length() <= 2e-10);
+    }
+}

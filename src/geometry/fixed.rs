@@ -133,3 +133,59 @@ impl<'a, T, const N: usize> IntoIterator for &'a FixedVec<T, N> {
         self.iter()
     }
 }
+
+/// A bounded list kept in a small [`FixedVec`] when it fits (capacity `S`) and in a large one
+/// (capacity `L`, the problem's bound) otherwise; derefs to `[T]` like either.
+///
+/// Why two: making a `FixedVec` writes its whole array (safe Rust initializes every slot),
+/// and the bound of a curve–curve intersection is `n·m ≤ 576` pairs, 9 KiB, while a cubic
+/// pair has at most 9. Writing 9 KiB cost about 7 % of a cubic–cubic `intersect`; the small
+/// list is tried first and the large one only when the small one overflows.
+///
+/// ```
+/// use ballcurve::{Curve, glam::DVec2};
+/// let c = Curve::bezier(&[DVec2::new(0., 0.), DVec2::new(1., 2.), DVec2::new(2., 0.)])?;
+/// let l = Curve::bezier(&[DVec2::new(0., 0.5), DVec2::new(2., 0.5)])?;
+/// let tu = c.intersect(&l, 1e-12)?; // a `Tiered`: used as a slice
+/// assert_eq!(tu.len(), 2);
+/// assert!(tu.iter().all(|&(t, _)| (0.0..=1.0).contains(&t)));
+/// # Ok::<(), ballcurve::Error>(())
+/// ```
+#[derive(Clone, Copy)]
+pub enum Tiered<T, const S: usize, const L: usize> {
+    /// At most `S` values.
+    Small(FixedVec<T, S>),
+    /// At most `L` values.
+    Large(FixedVec<T, L>),
+}
+
+impl<T, const S: usize, const L: usize> Deref for Tiered<T, S, L> {
+    type Target = [T];
+    #[inline]
+    fn deref(&self) -> &[T] {
+        match self {
+            Tiered::Small(v) => v,
+            Tiered::Large(v) => v,
+        }
+    }
+}
+
+impl<T: core::fmt::Debug, const S: usize, const L: usize> core::fmt::Debug for Tiered<T, S, L> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_list().entries(self.iter()).finish()
+    }
+}
+
+impl<T: PartialEq, const S: usize, const L: usize> PartialEq for Tiered<T, S, L> {
+    fn eq(&self, other: &Self) -> bool {
+        **self == **other
+    }
+}
+
+impl<'a, T, const S: usize, const L: usize> IntoIterator for &'a Tiered<T, S, L> {
+    type Item = &'a T;
+    type IntoIter = core::slice::Iter<'a, T>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.iter()
+    }
+}

@@ -7,7 +7,7 @@ use super::bbox::coord_extrema;
 use super::bezier::Bez;
 use super::nearest::nearest_bez;
 use super::roots::{for_each_root, Bernstein, COMPACT, MAX_COEFFS, U};
-use super::{check_point, check_tol, FixedVec, Planar};
+use super::{check_point, check_tol, FixedVec, Planar, Tiered};
 use crate::curve::Curve;
 use crate::error::Error;
 use crate::float::Float;
@@ -19,6 +19,9 @@ pub const LINE_CAPACITY: usize = 24;
 /// Capacity of [`Curve::intersect`]: two curves of degrees `n, m ≤ 24` meet at most `n·m ≤ 576`
 /// times (Bézout) unless they overlap.
 pub const INTERSECTION_CAPACITY: usize = 576;
+
+/// Capacity of the small list [`Curve::intersect`] tries first ([`Tiered`]).
+pub const INTERSECTION_SMALL_CAPACITY: usize = 16;
 
 /// Capacity of [`Curve::self_intersections`]: a degree-`n` curve has at most
 /// `(n − 1)(n − 2)/2 ≤ 253` double points.
@@ -160,7 +163,7 @@ fn points_at<const N: usize>(b: &Bez<DVec2, N>, cuts: &[f64]) -> FixedVec<DVec2,
 }
 
 /// The search over pairs of pieces of `a` and `b` (equal for self-intersections).
-struct Search<'a, 'o, const N: usize> {
+struct Search<'a, 'o, const N: usize, const C: usize> {
     a: &'a Bez<DVec2, N>,
     b: &'a Bez<DVec2, N>,
     ha: Bez<DVec2, N>,
@@ -173,17 +176,19 @@ struct Search<'a, 'o, const N: usize> {
     leaves: usize,
     visits: usize,
     overlap: bool,
+    /// Set when a solution did not fit in `out`.
+    full: bool,
     /// The solutions `(t, u)` (their gaps are recomputed when needed: no second array), in
     /// the caller's list (a 9 KiB array: built once, not moved).
-    out: &'o mut FixedVec<(f64, f64), INTERSECTION_CAPACITY>,
+    out: &'o mut FixedVec<(f64, f64), C>,
 }
 
-impl<'a, 'o, const N: usize> Search<'a, 'o, N> {
+impl<'a, 'o, const N: usize, const C: usize> Search<'a, 'o, N, C> {
     fn new(
         a: &'a Bez<DVec2, N>,
         b: &'a Bez<DVec2, N>,
         tol: f64,
-        out: &'o mut FixedVec<(f64, f64), INTERSECTION_CAPACITY>,
+        out: &'o mut FixedVec<(f64, f64), C>,
     ) -> Self {
         let scale = a.max_abs().max(b.max_abs());
         let diag = |c: &Bez<DVec2, N>| {
@@ -205,6 +210,7 @@ impl<'a, 'o, const N: usize> Search<'a, 'o, N> {
             leaves: 0,
             visits: 0,
             overlap: false,
+            full: false,
             out,
         }
     }
@@ -285,7 +291,9 @@ impl<'a, 'o, const N: usize> Search<'a, 'o, N> {
                 }
             }
             None => {
-                self.out.push((x.0, x.1));
+                if !self.out.push((x.0, x.1)) {
+                    self.full = true;
+                }
             }
         }
     }
@@ -392,28 +400,29 @@ impl<'a, 'o, const N: usize> Search<'a, 'o, N> {
     }
 }
 
-/// Every intersection of `a` and `b` ([`Curve::intersect`]).
-pub(crate) fn intersect_bez(
+/// Every intersection of `a` and `b` ([`Curve::intersect`]) into `out`; `false` when they did
+/// not all fit (then `out` is incomplete).
+pub(crate) fn intersect_bez<const C: usize>(
     a: &Bez<DVec2>,
     b: &Bez<DVec2>,
     tol: f64,
-    out: &mut FixedVec<(f64, f64), INTERSECTION_CAPACITY>,
-) {
+    out: &mut FixedVec<(f64, f64), C>,
+) -> bool {
     // Small polygons for low degrees.
     match a.degree().max(b.degree()) {
         _ if COMPACT => intersect_in(a, b, tol, out),
-        0..=3 => intersect_in::<4>(&a.resized(), &b.resized(), tol, out),
-        4..=7 => intersect_in::<8>(&a.resized(), &b.resized(), tol, out),
+        0..=3 => intersect_in::<4, C>(&a.resized(), &b.resized(), tol, out),
+        4..=7 => intersect_in::<8, C>(&a.resized(), &b.resized(), tol, out),
         _ => intersect_in(a, b, tol, out),
     }
 }
 
-fn intersect_in<const N: usize>(
+fn intersect_in<const N: usize, const C: usize>(
     a: &Bez<DVec2, N>,
     b: &Bez<DVec2, N>,
     tol: f64,
-    out: &mut FixedVec<(f64, f64), INTERSECTION_CAPACITY>,
-) {
+    out: &mut FixedVec<(f64, f64), C>,
+) -> bool {
     let (ca, cb) = (monotone_cuts(a), monotone_cuts(b));
     let (pa, pb) = (points_at(a, &ca), points_at(b, &cb));
     let mut s = Search::new(a, b, tol, out);
@@ -423,7 +432,9 @@ fn intersect_in<const N: usize>(
             s.pieces((wa[0], wa[1]), (wb[0], wb[1]), ends.0, ends.1);
         }
     }
+    let complete = !s.full;
     s.sort();
+    complete
 }
 
 /// Every self-intersection of `a` ([`Curve::self_intersections`]).
@@ -444,7 +455,7 @@ fn self_intersections_in<const N: usize>(
 ) -> FixedVec<(f64, f64), SELF_INTERSECTION_CAPACITY> {
     let cuts = monotone_cuts(a);
     let at = points_at(a, &cuts);
-    let mut all = FixedVec::new();
+    let mut all: FixedVec<(f64, f64), INTERSECTION_CAPACITY> = FixedVec::new();
     let mut s = Search::new(a, a, tol, &mut all);
     let k = cuts.len().saturating_sub(1);
     for i in 0..k {
@@ -582,13 +593,21 @@ impl<P: Planar> Curve<P> {
         &self,
         other: &Curve<Q>,
         tol: f64,
-    ) -> Result<FixedVec<(f64, f64), INTERSECTION_CAPACITY>, Error> {
+    ) -> Result<Tiered<(f64, f64), INTERSECTION_SMALL_CAPACITY, INTERSECTION_CAPACITY>, Error> {
         let tol = check_tol("tol", tol)?;
         let a = Bez::from_points(self.bezier_points());
         let b = Bez::from_points(other.bezier_points());
+        // The small list first (natively; the compact build keeps one search), the whole
+        // bound when it overflows.
+        if !COMPACT {
+            let mut small = FixedVec::new();
+            if intersect_bez(&a, &b, tol, &mut small) {
+                return Ok(Tiered::Small(small));
+            }
+        }
         let mut out = FixedVec::new();
         intersect_bez(&a, &b, tol, &mut out);
-        Ok(out)
+        Ok(Tiered::Large(out))
     }
 
     /// Every self-intersection: the pairs `t < u` with `p(t) = p(u)`, sorted.

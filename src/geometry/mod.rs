@@ -42,9 +42,11 @@ pub mod nearest;
 pub mod svg;
 
 pub use bbox::EXTREMA_CAPACITY;
-pub use fixed::FixedVec;
+pub use fixed::{FixedVec, Tiered};
 pub use inflection::INFLECTION_CAPACITY;
-pub use intersect::{INTERSECTION_CAPACITY, LINE_CAPACITY, SELF_INTERSECTION_CAPACITY};
+pub use intersect::{
+    INTERSECTION_CAPACITY, INTERSECTION_SMALL_CAPACITY, LINE_CAPACITY, SELF_INTERSECTION_CAPACITY,
+};
 
 use glam::{DVec2, DVec3, Vec2, Vec3};
 
