@@ -7,7 +7,9 @@
 // arrays in Rust, through the boundary, was most of the time of these calls.
 let __bcScratchView = null;
 function __bcScratch() {
-    if (__bcScratchView === null || __bcScratchView.buffer !== wasm.memory.buffer) {
+    // A grown memory detaches the old buffer, and a view of a detached buffer has length 0:
+    // cheaper to test than comparing `wasm.memory.buffer` (a getter) on every call.
+    if (__bcScratchView === null || __bcScratchView.length === 0) {
         __bcScratchView = new Float64Array(wasm.memory.buffer, wasm.__scratchAddress(), 32);
     }
     return __bcScratchView;
@@ -16,17 +18,26 @@ function __bcScratch() {
 function __bcLength(v) {
     return Array.isArray(v) || v instanceof Float64Array ? v.length : -1;
 }
+/**
+ * A new Float64Array of `s[from]`, …, `s[from + count - 1]`: for these few numbers a filled
+ * `new Float64Array(count)` costs about half of `s.slice(from, from + count)`.
+ */
+function __bcCopy(s, from, count) {
+    const r = new Float64Array(count);
+    for (let k = 0; k < count; k++) r[k] = s[from + k];
+    return r;
+}
 const __bcGeometry = {
     bbox() {
         const dim = this.__bbox();
         const s = __bcScratch();
-        return { min: s.slice(0, dim), max: s.slice(3, 3 + dim) };
+        return { min: __bcCopy(s, 0, dim), max: __bcCopy(s, 3, dim) };
     },
     project(q, tol) {
         const n = __bcLength(q);
         const dim = n < 0 ? this.__project(n, NaN, NaN, NaN, tol) : this.__project(n, q[0], q[1], q[2], tol);
         const s = __bcScratch();
-        return { t: s[0], distance: s[1], point: s.slice(2, 2 + dim) };
+        return { t: s[0], distance: s[1], point: __bcCopy(s, 2, dim) };
     },
     intersectLine(a, b) {
         const na = __bcLength(a);
@@ -35,7 +46,7 @@ const __bcGeometry = {
             na, na < 0 ? NaN : a[0], na < 0 ? NaN : a[1],
             nb, nb < 0 ? NaN : b[0], nb < 0 ? NaN : b[1],
         );
-        return __bcScratch().slice(0, count);
+        return __bcCopy(__bcScratch(), 0, count);
     },
 };
 for (const C of [AlphaCurve, BetaCurve, Curve]) {
