@@ -13,8 +13,8 @@
 //   3. npm binaryen's wasm-opt -O3 on each .wasm (never Debian's binaryen)
 //   4. pkg/node.js and pkg/node-fit.js (Node ESM entries: the web builds initialised
 //      synchronously from the bytes), pkg/cjs/package.json, pkg/package.json, pkg/README.md
-//   5. prints the .wasm sizes, raw and gzipped; fails over each module's ceiling (main: 78 KiB
-//      gzipped, 180 KiB raw; fit: 109 KiB gzipped, 254 KiB raw)
+//   5. prints the .wasm sizes, raw and gzipped; fails over each module's ceiling (main: 83 KiB
+//      gzipped, 195 KiB raw; fit: 114 KiB gzipped, 269 KiB raw)
 //
 // Usage: node scripts/build.mjs   (or `npm run build` in wasm/);
 //        BALLCURVE_WASM_OPT_LEVEL=s npm run build   for a smaller, slower .wasm;
@@ -247,12 +247,14 @@ for (const s of sizes) {
 // only report their size. Issue 13's target for the main module with the geometry toolkit is
 // 48 KiB gzipped and 128 KiB raw; it is not met (wasm/README.md, "Size": what the bytes are
 // and what was cut). Each ceiling is today's size plus a small margin, so that any growth is
-// a decision, not an accident. The fit module is a superset of the main one (the curves and
+// a decision, not an accident: the last raise (main from 180 / 78 KiB, fit from 254 /
+// 109 KiB) paid for the 2D arc length and nearest point on the planar curve, 15.3 KB raw and
+// 4.7–5.0 KB gzipped, 1.5–1.7× and 1.2–1.3× faster (wasm/README.md, "Size"). The fit module is a superset of the main one (the curves and
 // their geometry as well as fitting and splines), loaded only by pages that fit.
 const target = { raw: 128 * 1024, gzip: 48 * 1024 };
 const budgets = {
-  ballcurve: { raw: 180 * 1024, gzip: 78 * 1024 },
-  ballcurve_fit: { raw: 254 * 1024, gzip: 109 * 1024 },
+  ballcurve: { raw: 195 * 1024, gzip: 83 * 1024 },
+  ballcurve_fit: { raw: 269 * 1024, gzip: 114 * 1024 },
 };
 for (const s of sizes) {
   if (s.module === 'ballcurve' && (s.raw > target.raw || s.gzip > target.gzip)) {

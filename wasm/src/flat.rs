@@ -5,7 +5,9 @@
 //! `x`, `y` of a 2D curve stored this way are bit for bit those of a `Curve<DVec2>`, and the
 //! sextic classes' `Curve` with `Family::Alpha(α)` / `Family::Beta(β)` at degree 6 runs the
 //! same code as the core's `AlphaCurve` / `BetaCurve` (the agreement test compares them bit
-//! for bit). One non-generic type keeps the `.wasm` small: every operation exists once.
+//! for bit). One non-generic type keeps the `.wasm` small: almost every operation exists
+//! once (the arc length and the nearest point also for `Curve<DVec2>`, for 2D curves:
+//! `geometry.rs`).
 //!
 //! Batch evaluation (`evalMany`, `derivMany` and their `Into` twins) runs the core's
 //! vectorised [`Sampler`], one `Sampler<DVec2>` instance for both dimensions (`Batch`),
@@ -137,8 +139,8 @@ pub(crate) struct Shape {
     /// The batch evaluators, prepared at the first `evalMany` / `derivMany`.
     eval: OnceCell<Batch>,
     deriv: OnceCell<Batch>,
-    /// The planar curve of a 2D shape's Bézier polygon, made at the first 2D-only geometry
-    /// call (`geometry.rs`).
+    /// The planar curve of a 2D shape's Bézier polygon, made at the first 2D-only geometry,
+    /// arc-length or nearest-point call (`geometry.rs`).
     pub(crate) planar: OnceCell<Curve<DVec2>>,
 }
 

@@ -2,12 +2,14 @@
 //! extrema, arc length, area, curvature, inflections, nearest point, line and curve
 //! intersections (the export operations are in `export.rs`).
 //!
-//! Operations that exist in any dimension (box, extrema, length, nearest point, flattening,
-//! cubic export, unsigned curvature) run on the shape's `Curve<DVec3>` (a 2D curve has
-//! `z = 0`, which changes none of them); the planar ones (area, signed curvature, inflections,
-//! intersections) on a `Curve<DVec2>` of the same Bézier polygon's `(x, y)`,
-//! built at the first such call and kept in the shape. A 3D curve there is refused with a
-//! `TypeError` naming it (`this` or `other`).
+//! Operations that exist in any dimension (box, extrema, flattening, cubic export, unsigned
+//! curvature) run on the shape's `Curve<DVec3>` (a 2D curve has `z = 0`, which changes none
+//! of them); the planar ones (area, signed curvature, inflections, intersections) on a
+//! `Curve<DVec2>` of the same Bézier polygon's `(x, y)`, built at the first such call and kept
+//! in the shape. A 3D curve there is refused with a `TypeError` naming it (`this` or
+//! `other`). The arc length (`length`, `lengthRange`, `tAtLength`) and the nearest point
+//! (`project`) of a 2D curve run on that planar curve too, where they are markedly faster
+//! (`Shape::plane`); a 3D curve's on its `Curve<DVec3>`.
 //!
 //! `bbox`, `project` and `intersectLine` are small calls whose cost was mostly making their
 //! result objects and arrays through the boundary: their raw versions here write plain
@@ -160,6 +162,19 @@ impl Shape {
         Ok(self.planar.get_or_init(|| c))
     }
 
+    /// The planar curve of a 2D shape (`None` in 3D), for the arc length and the nearest
+    /// point: on the `z = 0` curve in 3D the arc length finds the zeros of `q = p′·p′`
+    /// (degree `2k`) where in 2D it needs those of `w = p′ₓ + i·p′_y` (degree `k`), and the
+    /// squared distance of the nearest point has one more coordinate. wasm/README.md, "Size":
+    /// what the second copy of these two costs and gains.
+    fn plane(&self) -> Option<&Curve<DVec2>> {
+        if self.dim() == 2 {
+            self.planar("this").ok()
+        } else {
+            None
+        }
+    }
+
     /// The Bézier polygon's coordinates, flat (`dim` per point).
     fn bezier_flat(&self) -> Vec<f64> {
         let mut v = Vec::with_capacity(3 * self.curve().bezier_points().len());
@@ -192,16 +207,21 @@ impl Shape {
     #[inline(never)]
     pub(crate) fn length(&self, range: Option<(f64, f64)>, tol: JsValue) -> Result<f64, Error> {
         let tol = tol_arg(tol)?;
-        Ok(match range {
-            None => self.curve().arc_length(tol)?,
-            Some((t0, t1)) => self.curve().arc_length_range(t0, t1, tol)?,
+        let (t0, t1) = range.unwrap_or((0.0, 1.0));
+        Ok(match self.plane() {
+            Some(c) => c.arc_length_range(t0, t1, tol)?,
+            None => self.curve().arc_length_range(t0, t1, tol)?,
         })
     }
 
     /// The `t` whose arc length from 0 is `s`, within `tol` in length.
     #[inline(never)]
     pub(crate) fn t_at_length(&self, s: f64, tol: JsValue) -> Result<f64, Error> {
-        Ok(self.curve().inverse_arc_length(s, tol_arg(tol)?)?)
+        let tol = tol_arg(tol)?;
+        Ok(match self.plane() {
+            Some(c) => c.inverse_arc_length(s, tol)?,
+            None => self.curve().inverse_arc_length(s, tol)?,
+        })
     }
 
     /// The signed area between the curve and its chord (2D).
@@ -233,8 +253,17 @@ impl Shape {
     #[inline(never)]
     pub(crate) fn project_raw(&self, q: [f64; 4], tol: JsValue) -> Result<usize, Error> {
         let q = point_arg("q", self.dim(), q)?;
-        let (t, distance) = self.curve().nearest(q, tol_arg(tol)?)?;
-        let p = self.curve().eval(t);
+        let tol = tol_arg(tol)?;
+        let (t, distance, p) = match self.plane() {
+            Some(c) => {
+                let (t, d) = c.nearest(q.truncate(), tol)?;
+                (t, d, c.eval(t).extend(0.0))
+            }
+            None => {
+                let (t, d) = self.curve().nearest(q, tol)?;
+                (t, d, self.curve().eval(t))
+            }
+        };
         let mut out = [0.0; SCRATCH];
         out[..5].copy_from_slice(&[t, distance, p.x, p.y, p.z]);
         SCRATCH_BUF.with(|s| s.set(out));
