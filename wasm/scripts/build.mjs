@@ -248,8 +248,8 @@ for (const s of sizes) {
 // 48 KiB gzipped and 128 KiB raw; it is not met (wasm/README.md, "Size": what the bytes are
 // and what was cut). Each ceiling is today's size plus a small margin, so that any growth is
 // a decision, not an accident: the last raise (main from 180 / 78 KiB, fit from 254 /
-// 109 KiB) paid for the 2D arc length and nearest point on the planar curve, 15.3 KB raw and
-// 4.7–5.0 KB gzipped, 1.5–1.7× and 1.2–1.3× faster (wasm/README.md, "Size"). The fit module is a superset of the main one (the curves and
+// 109 KiB) paid for the 2D arc length and nearest point on the planar curve, 15 KB raw and
+// 4.5–4.8 KB gzipped, 1.5–1.7× and 1.2–1.3× faster (wasm/README.md, "Size"). The fit module is a superset of the main one (the curves and
 // their geometry as well as fitting and splines), loaded only by pages that fit.
 const target = { raw: 128 * 1024, gzip: 48 * 1024 };
 const budgets = {

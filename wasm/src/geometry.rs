@@ -95,13 +95,14 @@ pub fn scratch_address() -> usize {
     SCRATCH_BUF.with(|s| s.as_ptr() as usize)
 }
 
-/// The planar curve of a flat 2D Bézier polygon (`Family::Bernstein`: the polygon is its own
-/// control polygon, so the curve is the same polynomial bit for bit).
-fn planar_from_bezier(v: &[f64]) -> Result<Curve<DVec2>, Error> {
+/// The planar curve of a 2D Bézier polygon (`Family::Bernstein`: the polygon is its own
+/// control polygon, so the curve is the same polynomial bit for bit), at most
+/// `MAX_POINTS` points.
+fn planar_from_bezier(v: impl Iterator<Item = DVec2>) -> Result<Curve<DVec2>, Error> {
     let mut pts = [DVec2::ZERO; ballcurve::basis::MAX_POINTS];
     let mut n = 0;
-    for (p, c) in pts.iter_mut().zip(v.chunks_exact(2)) {
-        *p = DVec2::new(c[0], c[1]);
+    for (p, c) in pts.iter_mut().zip(v) {
+        *p = c;
         n += 1;
     }
     Ok(Curve::new(Family::Bernstein, &pts[..n])?)
@@ -140,7 +141,7 @@ fn planar_of(other: &JsValue) -> Result<Curve<DVec2>, Error> {
     }
     let v = v.to_vec();
     check_finite("other", &v)?;
-    planar_from_bezier(&v)
+    planar_from_bezier(v.chunks_exact(2).map(|c| DVec2::new(c[0], c[1])))
 }
 
 /// Pairs `(t, u)` flat: `[t0, u0, t1, u1, …]`.
@@ -158,7 +159,7 @@ impl Shape {
         if let Some(c) = self.planar.get() {
             return Ok(c);
         }
-        let c = planar_from_bezier(&self.bezier_flat())?;
+        let c = planar_from_bezier(self.curve().bezier_points().iter().map(|p| p.truncate()))?;
         Ok(self.planar.get_or_init(|| c))
     }
 
@@ -173,15 +174,6 @@ impl Shape {
         } else {
             None
         }
-    }
-
-    /// The Bézier polygon's coordinates, flat (`dim` per point).
-    fn bezier_flat(&self) -> Vec<f64> {
-        let mut v = Vec::with_capacity(3 * self.curve().bezier_points().len());
-        for p in self.curve().bezier_points() {
-            v.extend_from_slice(&p.to_array()[..self.dim()]);
-        }
-        v
     }
 
     /// The tight bounding box over `t ∈ [0, 1]` into the scratch buffer (`[min x, min y,
