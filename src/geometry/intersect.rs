@@ -400,9 +400,31 @@ impl<'a, 'o, const N: usize, const C: usize> Search<'a, 'o, N, C> {
     }
 }
 
+/// [`intersect_bez`] into the small list (not generic, so that it is compiled once, in this
+/// crate, with this crate's settings: the `.wasm` builds the core at `opt-level = "z"`).
+#[cfg(not(feature = "compact"))]
+fn intersect_small(
+    a: &Bez<DVec2>,
+    b: &Bez<DVec2>,
+    tol: f64,
+    out: &mut FixedVec<(f64, f64), INTERSECTION_SMALL_CAPACITY>,
+) -> bool {
+    intersect_bez(a, b, tol, out)
+}
+
+/// [`intersect_bez`] into the list of the bound (not generic: see [`intersect_small`]).
+fn intersect_large(
+    a: &Bez<DVec2>,
+    b: &Bez<DVec2>,
+    tol: f64,
+    out: &mut FixedVec<(f64, f64), INTERSECTION_CAPACITY>,
+) -> bool {
+    intersect_bez(a, b, tol, out)
+}
+
 /// Every intersection of `a` and `b` ([`Curve::intersect`]) into `out`; `false` when they did
 /// not all fit (then `out` is incomplete).
-pub(crate) fn intersect_bez<const C: usize>(
+fn intersect_bez<const C: usize>(
     a: &Bez<DVec2>,
     b: &Bez<DVec2>,
     tol: f64,
@@ -599,14 +621,15 @@ impl<P: Planar> Curve<P> {
         let b = Bez::from_points(other.bezier_points());
         // The small list first (natively; the compact build keeps one search), the whole
         // bound when it overflows.
-        if !COMPACT {
+        #[cfg(not(feature = "compact"))]
+        {
             let mut small = FixedVec::new();
-            if intersect_bez(&a, &b, tol, &mut small) {
+            if intersect_small(&a, &b, tol, &mut small) {
                 return Ok(Tiered::Small(small));
             }
         }
         let mut out = FixedVec::new();
-        intersect_bez(&a, &b, tol, &mut out);
+        intersect_large(&a, &b, tol, &mut out);
         Ok(Tiered::Large(out))
     }
 
