@@ -17,9 +17,17 @@
 //! Both give the same bits: `p = fl(w·a)` is the rounded product, and `e = w·a − p` is then
 //! a unique number, exactly representable (barring underflow), which both methods compute
 //! exactly. Rust never contracts `x * y + z` into an FMA on its own, so every other operation
-//! of the compensated algorithms rounds the same way on every target: the results of
-//! [`crate::accurate`] are bit-identical between x86-64 (with or without FMA), aarch64 and
-//! `wasm32`. (`tests/accurate.rs` checks `e = w·a − p` exactly in rational arithmetic; run
+//! of the compensated algorithms rounds the same way on every target without FMA: the results
+//! of [`crate::accurate`] are bit-identical between the default x86-64 build (SSE2), aarch64
+//! and `wasm32`. **FMA builds** differ in one place, on purpose: the compensated Horner
+//! (`horner.rs`) fuses the two products of its correction (`e·r_h + (v·r_l + q)` in two
+//! `fma`s, two roundings fewer and two operations fewer per step; BENCHMARKS.md, *Accurate
+//! evaluation*). The value chain is the same, so only the correction's last bits can differ:
+//! on 200 000 random evaluations (every family, degrees 1–24) `eval_accurate`,
+//! `deriv_accurate` and the values of `eval_with_error_bound` were bit-identical between the
+//! two builds and the certified bounds differed in their last bits; at ill-conditioned
+//! points, where the correction decides the result, an FMA build can differ from the others
+//! by an ulp. Every bound holds in both (fewer roundings than the analysis counts). (`tests/accurate.rs` checks `e = w·a − p` exactly in rational arithmetic; run
 //! under `-C target-cpu=native` it checks the FMA path, and a unit test compares the two.)
 
 use crate::point::Point;
@@ -171,6 +179,17 @@ impl Factor {
         let (hi, lo) = split(w);
         Factor { value: w, hi, lo }
     }
+}
+
+/// `a·w + c` coordinate-wise with one rounding (fused multiply-add; FMA builds only).
+#[cfg(all(feature = "std", target_feature = "fma"))]
+#[inline(always)]
+pub(crate) fn mul_add<P: Point<Scalar = f64>>(a: P, w: f64, c: P) -> P {
+    let mut r = c;
+    for k in 0..P::DIM {
+        r.set_coord(k, a.coord(k).mul_add(w, c.coord(k)));
+    }
+    r
 }
 
 /// Whether [`Factor::two_prod`] uses the fused multiply-add (module docs).

@@ -13,7 +13,9 @@
 //! correction; the final `acc · bⁿ` by TwoProd. One compensated step costs 2 TwoProds
 //! (`acc·r_h`, `C·hi`), 1 TwoSum and 6 operations per coordinate (plus 12 for the running
 //! bound), against 3 operations of the plain step; the step's value chain is the plain one
-//! (a product and a sum), the correction runs beside it.
+//! (a product and a sum), the correction runs beside it. In FMA builds the correction's two
+//! products are fused (`fma(e, r_h, fma(v, r_l, q))`: 4 operations, two roundings fewer; the
+//! bound below counts the unfused roundings and so covers both; [`super::eft`], module docs).
 //!
 //! **A priori bound** (`t ∈ [0, 1]`, no underflow): with `mag = (1 + 2|p|)(A₀ + A₁)` the
 //! magnitude of the native schemes ([`crate::accurate`], module docs; `A` for a classic basis),
@@ -43,6 +45,8 @@
 //! times the factors), starting from the cached bound on `|V − hi − lo|`.
 
 use super::comp::{eta, gamma, Comp, U};
+#[cfg(all(feature = "std", target_feature = "fma"))]
+use super::eft::mul_add;
 use super::eft::{abs, two_sum, Factor};
 use crate::point::Point;
 
@@ -202,6 +206,12 @@ pub(crate) fn horner<P: Point<Scalar = f64>, const B: bool>(
             let (v, sg) = two_sum(p, w.v);
             let c1 = acc.e * r.h;
             let c2 = acc.v * r.l;
+            // The correction `e·r_h + v·r_l + π + σ + w_e`: with FMA the two products fused
+            // (two roundings fewer, the same bound; the value chain is unchanged, the
+            // correction's last bits may differ from a build without FMA), else as written.
+            #[cfg(all(feature = "std", target_feature = "fma"))]
+            let e = mul_add(acc.e, r.h, mul_add(acc.v, r.l, (pi + sg) + w.e));
+            #[cfg(not(all(feature = "std", target_feature = "fma")))]
             let e = c1 + ((pi + sg) + (c2 + w.e));
             let bnd = if B {
                 let t = abs(pi) + abs(sg) + abs(c1) + abs(c2) + abs(w.e);
