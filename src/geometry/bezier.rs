@@ -210,37 +210,51 @@ impl<V: Vector, const N: usize> Jet<V, N> {
     #[inline]
     pub(crate) fn at(&self, t: f64) -> [V; 3] {
         let s = 1.0 - t;
-        let mut out = [V::ORIGIN; 3];
         let low = t <= 0.5;
-        let u = if low { t / s } else { s / t };
-        let w = if low { s } else { t };
-        for (k, o) in out.iter_mut().enumerate() {
-            let pts = self.b[k].points();
-            let d = pts.len() - 1;
-            let mut acc = V::ORIGIN;
-            let mut wd = 1.0;
-            if low {
-                for p in pts.iter().rev() {
-                    acc = acc * u + *p;
-                }
-            } else {
-                for p in pts {
-                    acc = acc * u + *p;
-                }
-            }
-            for _ in 0..d {
-                wd *= w;
-            }
-            *o = acc * wd;
+        let (w, other) = if low { (s, t) } else { (t, s) };
+        let u = other / w;
+        let n = self.b[0].degree();
+        if N >= 3 && n == N - 1 {
+            // Degree N − 1 exactly: slices of constant length, so the loops unroll.
+            return [
+                horner(&self.b[0].v[..N], u, w, low),
+                horner(&self.b[1].v[..N - 1], u, w, low),
+                horner(&self.b[2].v[..N - 2], u, w, low),
+            ];
         }
-        if self.b[0].degree() < 2 {
+        let mut out = [V::ORIGIN; 3];
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = horner(self.b[k].points(), u, w, low);
+        }
+        if n < 2 {
             out[2] = V::ORIGIN;
         }
-        if self.b[0].degree() < 1 {
+        if n < 1 {
             out[1] = V::ORIGIN;
         }
         out
     }
+}
+
+/// `Σ pᵢ·tⁱ(1−t)ᵈ⁻ⁱ` (`d = len − 1`; the `pᵢ` carry their binomials) by Horner's rule in
+/// `u = t/(1−t)` times `(1−t)ᵈ` (`low`, `t ≤ ½`) or in `u = (1−t)/t` times `tᵈ`.
+#[inline(always)]
+fn horner<V: Vector>(pts: &[V], u: f64, w: f64, low: bool) -> V {
+    let mut acc = V::ORIGIN;
+    if low {
+        for p in pts.iter().rev() {
+            acc = acc * u + *p;
+        }
+    } else {
+        for p in pts {
+            acc = acc * u + *p;
+        }
+    }
+    let mut wd = 1.0;
+    for _ in 1..pts.len() {
+        wd *= w;
+    }
+    acc * wd
 }
 
 #[cfg(test)]

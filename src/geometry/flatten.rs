@@ -147,28 +147,74 @@ struct Density {
     inv: [f64; 2 * MAX_POINTS],
     /// Interval of the last inverse lookup (targets only increase).
     cursor: usize,
+    /// `1/K`.
+    dt: f64,
 }
 
 impl Density {
-    fn new<V: Vector, const N: usize>(jet: &Jet<V, N>, n: usize) -> Self {
+    fn new<V: Vector, const N: usize>(b: &Bez<V, N>) -> Self {
+        let n = b.degree();
         let k = (4 * n).clamp(8, 2 * MAX_POINTS);
-        let f = |t: f64| {
-            let [_, d1, d2] = jet.at(t);
-            let speed = d1.length();
-            if speed > 0.0 {
-                Float::sqrt(d1.cross_norm(d2) / speed)
-            } else {
-                0.0
-            }
-        };
-        let mut cum = [0.0; 2 * MAX_POINTS + 1];
         let dt = 1.0 / k as f64;
-        // 2-point Gauss nodes (1 ± 1/√3)/2 of each interval.
-        let r = 0.5 / Float::sqrt(3.0);
-        let (x0, x1) = (0.5 - r, 0.5 + r);
+        // p′ scaled by 4⁻ᵐ ≈ 1/max|p′| (exact), so that the powers below stay in range; the
+        // integrand scales by 2⁻ᵐ, undone at the end.
+        let h = b.hodograph();
+        let m = (exponent(h.max_abs()) / 2).clamp(-500, 500);
+        let (down, up) = (pow2(-2 * m), pow2(m));
+        let d = h.degree();
+        // Taylor coefficients of the scaled p′ in v = 2t − 1: the polygon of [½, 1] (de
+        // Casteljau) and its forward differences, cₖ = C(d, k)·Δᵏr₀.
+        let mut w = [V::ORIGIN; N];
+        for (dst, src) in w.iter_mut().zip(h.points()) {
+            *dst = *src * down;
+        }
+        let mut r = [V::ORIGIN; N];
+        r[d] = w[d];
+        for level in 1..=d {
+            for i in 0..=d - level {
+                w[i] = (w[i] + w[i + 1]) * 0.5;
+            }
+            r[d - level] = w[d - level];
+        }
+        let mut coef = [V::ORIGIN; N];
+        for (j, (c, binom)) in coef
+            .iter_mut()
+            .zip(crate::math::binomial_row(d))
+            .enumerate()
+        {
+            *c = r[0] * *binom;
+            for i in 0..d - j {
+                r[i] = r[i + 1] - r[i];
+            }
+        }
+        // 2-point Gauss nodes (1 ± 1/√3)/2 of each interval; the integrand
+        // √(|p′×p″|/|p′|) = c²·(c⁶s)^(−¼) with c² = |p′×p″|², s = |p′|² (no division).
+        let r3 = 0.5 / Float::sqrt(3.0);
+        let (x0, x1) = (0.5 - r3, 0.5 + r3);
+        let mut c2s = [0.0; 4 * MAX_POINTS];
+        let mut xs = [0.0; 4 * MAX_POINTS];
+        let exact = N >= 2 && d + 2 == N;
+        for (i, (c2, x)) in c2s.iter_mut().zip(xs.iter_mut()).enumerate().take(2 * k) {
+            let node = if i % 2 == 0 { x0 } else { x1 };
+            let v = 2.0 * ((i / 2) as f64 + node) * dt - 1.0;
+            // Degree N − 2 exactly: a slice of constant length (the loop unrolls).
+            let (d1, d2) = if exact {
+                horner_with_derivative(&coef[..N.saturating_sub(1)], v)
+            } else {
+                horner_with_derivative(&coef[..=d], v)
+            };
+            *c2 = d1.cross_sq(d2 * 2.0);
+            *x = *c2 * *c2 * *c2 * d1.dot(d1);
+        }
+        // A separate pass of plain arithmetic (it vectorizes).
+        let mut f = [0.0; 4 * MAX_POINTS];
+        for ((f, c2), x) in f.iter_mut().zip(&c2s).zip(&xs).take(2 * k) {
+            let y = *c2 * inv_fourth_root(*x) * up;
+            *f = if *x > 1e-250 { y } else { 0.0 };
+        }
+        let mut cum = [0.0; 2 * MAX_POINTS + 1];
         for i in 0..k {
-            let a = i as f64 * dt;
-            cum[i + 1] = cum[i] + 0.5 * dt * (f(a + x0 * dt) + f(a + x1 * dt));
+            cum[i + 1] = cum[i] + 0.5 * dt * (f[2 * i] + f[2 * i + 1]);
         }
         if !cum[k].is_finite() {
             // Overflow (coordinates near the largest float): plan uniformly in t.
@@ -186,6 +232,7 @@ impl Density {
             cum,
             inv,
             cursor: 0,
+            dt,
         }
     }
 
@@ -214,8 +261,43 @@ impl Density {
         } else {
             1.0
         };
-        (i as f64 + frac) / self.k as f64
+        (i as f64 + frac) * self.dt
     }
+}
+
+/// `Σ cₖvᵏ` and its derivative in `v` (Horner).
+#[inline(always)]
+fn horner_with_derivative<V: Vector>(c: &[V], v: f64) -> (V, V) {
+    let mut a = V::ORIGIN;
+    let mut da = V::ORIGIN;
+    for ck in c.iter().rev() {
+        da = da * v + a;
+        a = a * v + *ck;
+    }
+    (a, da)
+}
+
+/// The binary exponent of a positive `x` (`⌊log₂ x⌋` for normal numbers).
+fn exponent(x: f64) -> i32 {
+    ((x.to_bits() >> 52) & 0x7ff) as i32 - 1023
+}
+
+/// `2ᵏ` for `−1022 ≤ k ≤ 1023`.
+fn pow2(k: i32) -> f64 {
+    f64::from_bits(((1023 + k) as u64) << 52)
+}
+
+/// `x^(−¼)` for a positive normal `x`, within a relative 2·10⁻⁵: the exponent quartered
+/// through the bits (within 3.3 %), then two Newton steps `y ← y·(5 − x·y⁴)/4`, whose
+/// relative error `e` becomes `−2.5e²` (a plan, not a bound, uses it).
+#[inline(always)]
+fn inv_fourth_root(x: f64) -> f64 {
+    let mut y = f64::from_bits(0x4feb_0000_0000_0000 - (x.to_bits() >> 2));
+    for _ in 0..2 {
+        let y2 = y * y;
+        y *= 1.25 - 0.25 * x * y2 * y2;
+    }
+    y
 }
 
 /// The largest norm of the `k`-th differences of a polygon times `n!/(n−k)!`: a bound of
@@ -259,7 +341,7 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
     let weights = Weights::new(b.degree());
     let jet = Jet::new(b);
     let (m3, m4) = (derivative_bound(b, 3), derivative_bound(b, 4));
-    let mut density = Density::new(&jet, b.degree());
+    let mut density = Density::new(b);
     let total = density.total();
     let step = Float::sqrt(8.0 * SIGMA * tol_eff);
     let (mut cur, mut f_cur) = (0.0f64, 0.0f64);
@@ -271,6 +353,7 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
         } else {
             density.inverse(target).max(cur + (1.0 - cur) * 1e-9)
         };
+        let mut shortened = false;
         loop {
             let [p, d1, d2] = jet.at(next);
             let p = if next >= 1.0 { b.end() } else { p };
@@ -287,11 +370,11 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
             let monotone = d1.dot(q).min(d1_cur.dot(q)) > slack * m3 * l;
             let dev = if line <= tol_eff * l && monotone {
                 None
-            } else if line > 1.25 * tol_eff * l {
-                // Clearly too long: shorten by the quick bound.
+            } else if monotone || line > 1.25 * tol_eff * l {
+                // Too long: shorten by the quick bound.
                 Some(line / l)
             } else {
-                // The tight bound of the sub-polygon (also for closed pieces).
+                // Not monotone (or closed): the tight bound of the sub-polygon.
                 weights.exceeds(&b.subsegment(cur, next), tol_eff)
             };
             // A piece this short deviates far below any admissible tol (|p″|h²/8 with
@@ -301,6 +384,7 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
                 Some(dev) if dev.is_finite() && h >= 1e-12 => {
                     let shrink = crate::float::clamp(0.95 * Float::sqrt(tol_eff / dev), 0.1, 0.95);
                     next = cur + h * shrink;
+                    shortened = true;
                 }
                 _ => {
                     emit(p);
@@ -309,7 +393,9 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
                     }
                     cur = next;
                     (p_cur, d1_cur, d2_cur) = (p, d1, d2);
-                    f_cur = density.at(cur);
+                    // The planned vertex is at F = target (up to the clamp above, which only
+                    // moves it where F is flat).
+                    f_cur = if shortened { density.at(cur) } else { target };
                     break;
                 }
             }
