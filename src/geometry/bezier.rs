@@ -207,7 +207,7 @@ impl<V: Vector, const N: usize> Jet<V, N> {
     }
 
     /// `[b(t), b′(t), b″(t)]`, for `t ∈ [0, 1]`.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn at(&self, t: f64) -> [V; 3] {
         let s = 1.0 - t;
         let low = t <= 0.5;
