@@ -161,7 +161,7 @@ impl<P: GeoPoint> Curve<P> {
     /// ```
     pub fn to_cubics(&self, tol: f64, mut f: impl FnMut([P; 4])) -> Result<(), Error> {
         let b = Bez::<_>::from_points(self.bezier_points());
-        let m = margin::<P>(&b, tol)?;
+        let m = margin::<P, 25>(&b, tol)?;
         cubics_bez(&b, tol - m, &mut |c: [P::F64; 4]| f(c.map(P::from_f64v)));
         Ok(())
     }

@@ -49,7 +49,10 @@ const SIGMA: f64 = 0.85;
 
 /// The rounding margin of the flattening and cubic export of `b`, and the refusal of a `tol`
 /// not above four times it.
-pub(crate) fn margin<P: GeoPoint>(b: &Bez<P::F64>, tol: f64) -> Result<f64, Error> {
+pub(crate) fn margin<P: GeoPoint, const N: usize>(
+    b: &Bez<P::F64, N>,
+    tol: f64,
+) -> Result<f64, Error> {
     let tol = check_tol("tol", tol)?;
     let n = b.degree() as f64;
     // Euclidean norm ≤ 2 × ∞-norm in 2D and 3D; an evaluation or a split errs by ≤ (n + 1)ε
@@ -403,6 +406,18 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
     }
 }
 
+/// [`Curve::flatten`] of the Bézier polygon `pts` (degree `< N`) in arrays of capacity `N`.
+fn flatten_in<P: GeoPoint, const N: usize>(
+    pts: &[P],
+    tol: f64,
+    emit: impl FnMut(P::F64),
+) -> Result<(), Error> {
+    let b = Bez::<_, N>::from_points(pts);
+    let m = margin::<P, N>(&b, tol)?;
+    flatten_bez(&b, tol, m, emit);
+    Ok(())
+}
+
 /// Wang's uniform segment count for `b` at `tol_eff` (module docs).
 pub(crate) fn uniform_count<V: Vector>(b: &Bez<V>, tol_eff: f64) -> f64 {
     let pts = b.points();
@@ -444,19 +459,20 @@ impl<P: GeoPoint> Curve<P> {
     /// # Ok::<(), ballcurve::Error>(())
     /// ```
     pub fn flatten(&self, tol: f64, mut f: impl FnMut(P)) -> Result<(), Error> {
-        let b = Bez::<_>::from_points(self.bezier_points());
-        let m = margin::<P>(&b, tol)?;
         // The ends are the widened end control points: exactly p(0), p(1) again after
         // rounding back (f32 → f64 → f32 is the identity).
         let emit = |v| f(P::from_f64v(v));
-        // Small arrays for low degrees (the copies of 25-point polygons would dominate).
-        match b.degree() {
-            _ if super::roots::COMPACT => flatten_bez(&b, tol, m, emit),
-            0..=3 => flatten_bez(&b.resized::<4>(), tol, m, emit),
-            4..=7 => flatten_bez(&b.resized::<8>(), tol, m, emit),
-            _ => flatten_bez(&b, tol, m, emit),
+        let pts = self.bezier_points();
+        // Small arrays for low degrees (the copies of 25-point polygons would dominate), the
+        // exact capacity for the sextics and degree 7 (the loops unroll).
+        match pts.len() - 1 {
+            _ if super::roots::COMPACT => flatten_in::<P, 25>(pts, tol, emit),
+            0..=3 => flatten_in::<P, 4>(pts, tol, emit),
+            4..=5 => flatten_in::<P, 8>(pts, tol, emit),
+            6 => flatten_in::<P, 7>(pts, tol, emit),
+            7 => flatten_in::<P, 8>(pts, tol, emit),
+            _ => flatten_in::<P, 25>(pts, tol, emit),
         }
-        Ok(())
     }
 
     /// Flattens with uniform parameter steps: the vertices `p(i/N)`, `i = 0…N`, with Wang's
@@ -478,7 +494,7 @@ impl<P: GeoPoint> Curve<P> {
     /// ```
     pub fn flatten_uniform(&self, tol: f64, mut f: impl FnMut(P)) -> Result<(), Error> {
         let b = Bez::<_>::from_points(self.bezier_points());
-        let m = margin::<P>(&b, tol)?;
+        let m = margin::<P, 25>(&b, tol)?;
         let count = uniform_count(&b, tol - m);
         // Counts beyond 2⁵³ cannot be stepped; the margin check keeps them far below.
         let count = count.min(9.0e15) as u64;
