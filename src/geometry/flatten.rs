@@ -147,11 +147,11 @@ struct Density {
     k: usize,
     cum: [f64; 2 * MAX_POINTS + 1],
     /// `1/(cum[i+1] − cum[i])` (0 for an empty interval).
-    inv: [f64; 2 * MAX_POINTS],
-    /// Interval of the last inverse lookup (targets only increase).
+    /// The inverse on interval `i`: `t = base[i] + slope[i]·F`.
+    base: [f64; 2 * MAX_POINTS],
+    slope: [f64; 2 * MAX_POINTS],
+    /// Interval of the last lookup (targets increase from there).
     cursor: usize,
-    /// `1/K`.
-    dt: f64,
 }
 
 impl Density {
@@ -225,17 +225,23 @@ impl Density {
                 *c = i as f64 / k as f64;
             }
         }
-        let mut inv = [0.0; 2 * MAX_POINTS];
+        let (mut base, mut slope) = ([0.0; 2 * MAX_POINTS], [0.0; 2 * MAX_POINTS]);
         for i in 0..k {
             let w = cum[i + 1] - cum[i];
-            inv[i] = if w > 0.0 { 1.0 / w } else { 0.0 };
+            // An empty interval maps to its end.
+            (base[i], slope[i]) = if w > 0.0 {
+                let s = dt / w;
+                (i as f64 * dt - cum[i] * s, s)
+            } else {
+                ((i + 1) as f64 * dt, 0.0)
+            };
         }
         Density {
             k,
             cum,
-            inv,
+            base,
+            slope,
             cursor: 0,
-            dt,
         }
     }
 
@@ -243,28 +249,21 @@ impl Density {
         self.cum[self.k]
     }
 
-    /// `F(t)`.
-    fn at(&self, t: f64) -> f64 {
+    /// `F(t)` (`0 ≤ t ≤ 1`); the lookups restart from its interval.
+    fn at(&mut self, t: f64) -> f64 {
         let x = t * self.k as f64;
-        let i = (x as usize).min(self.k - 1);
+        let i = ((x as i32).max(0) as usize).min(self.k - 1);
+        self.cursor = i;
         self.cum[i] + (x - i as f64) * (self.cum[i + 1] - self.cum[i])
     }
 
-    /// The `t` with `F(t) = target` (`0 ≤ target < total`).
+    /// The `t` with `F(t) = target` (`F` at the last lookup `≤ target < total`).
     fn inverse(&mut self, target: f64) -> f64 {
-        while self.cursor > 0 && self.cum[self.cursor] > target {
-            self.cursor -= 1;
-        }
         while self.cursor + 1 < self.k && self.cum[self.cursor + 1] <= target {
             self.cursor += 1;
         }
         let i = self.cursor;
-        let frac = if self.inv[i] > 0.0 {
-            crate::float::clamp((target - self.cum[i]) * self.inv[i], 0.0, 1.0)
-        } else {
-            1.0
-        };
-        (i as f64 + frac) * self.dt
+        self.base[i] + self.slope[i] * target
     }
 }
 
