@@ -768,6 +768,33 @@ fn flattened(c: &Curve<DVec2>, tol: f64) -> Vec<DVec2> {
 }
 
 proptest! {
+    #![proptest_config(ProptestConfig::with_cases(12))]
+
+    /// Every capacity class of the adaptive walk (degrees ≤ 3, 4–5, 6, 7, 8–24, every family)
+    /// and far scales: the polyline is within tol by dense sampling of the curve's own
+    /// evaluator, and the curve and its tol scaled by 2^±300 (exact in floating point) give
+    /// as many vertices, each within the scaled tol — the density plan (scaled powers, a
+    /// bit-level quarter root) and the bounds keep to the scale. (The count against the
+    /// optimum: `flatten_within_tol_and_near_optimal`.)
+    #[test]
+    fn flatten_every_degree_and_scale(c in planar(24), k in 0usize..3) {
+        let tol = [3e-1, 1e-2, 1e-3][k];
+        let poly = flattened(&c, tol);
+        let dev = polyline_deviation(&c, &poly);
+        prop_assert!(dev <= tol, "degree {}: deviation {dev} > {tol}", c.degree());
+        for e in [-300, 300] {
+            let s = 2f64.powi(e);
+            let pts: Vec<DVec2> = c.points().iter().map(|p| *p * s).collect();
+            let scaled = Curve::new(c.family(), &pts).unwrap();
+            let poly_s = flattened(&scaled, tol * s);
+            prop_assert_eq!(poly_s.len(), poly.len());
+            let back: Vec<DVec2> = poly_s.iter().map(|p| *p / s).collect();
+            prop_assert!(polyline_deviation(&c, &back) <= tol);
+        }
+    }
+}
+
+proptest! {
     #![proptest_config(ProptestConfig::with_cases(32))]
 
     /// The polyline is within tol (measured both ways), starts and ends exactly at the end
