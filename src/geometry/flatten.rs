@@ -5,12 +5,16 @@
 //! `Δs` deviates by `≈ κΔs²/8`, so the fewest on-curve vertices for a tolerance `tol` are
 //! spaced evenly in `F(t) = ∫₀ᵗ √|p′×p″| / √|p′| dt` (`= ∫ √|κ| ds`), `√(8·tol)` apart: the
 //! asymptotic optimum `F(1)/√(8·tol)` segments (SPEC §9). `F` is estimated cheaply (a 2-point
-//! Gauss rule on `max(8, 4n)` intervals, piecewise linear); each segment is planned
-//! `√(8·σ·tol)` further in `F` (`σ = 0.85` leaves room for the estimate's error and the
-//! curvature's variation) and **verified**: a segment that fails is shortened (by the
-//! square root of the ratio, the bounds being quadratic in the length) and verified again.
-//! Never is an unverified segment emitted. The verification first tries a quick bound from
-//! `p′`, `p″` at the segment's ends (see `flatten_bez`), then the tight bound below.
+//! Gauss rule on `max(8, 4n)` intervals, piecewise linear, from the Taylor coefficients of
+//! `p′` at `½` and a division-free quarter root — a plan, which no bound relies on); each
+//! segment is planned `√(8·σ·tol)` further in `F` (`σ = 0.85` leaves room for the estimate's
+//! error and the curvature's variation) and **verified**: a segment that fails is shortened
+//! (by the square root of the ratio, the bounds being quadratic in the length) and verified
+//! again. Never is an unverified segment emitted. The verification is a quick bound from
+//! `p′`, `p″` at the segment's ends (see `flatten_bez`); the tight bound below decides only
+//! where the quick one cannot (the arc's projection onto the chord not shown monotone, as
+//! near a cusp, or a closed piece) — elsewhere, on these curves, computing the sub-polygon
+//! costs more than the few segments it saves.
 //!
 //! **The per-segment bound.** The segment's Bézier polygon `W₀…Wₙ` (de Casteljau) has
 //! signed distances `dᵢ` to the chord line `W₀Wₙ`, `d₀ = dₙ = 0`, so the distance of the curve to that line is the Bernstein polynomial
@@ -142,7 +146,7 @@ impl Weights {
 }
 
 /// The piecewise linear estimate of `F(t) = ∫₀ᵗ √|p′×p″|/√|p′|` on `K = max(8, 4n)` equal
-/// intervals (at most 50).
+/// intervals (at most 50): only the plan of the walk, never a bound, rests on it.
 struct Density {
     k: usize,
     cum: [f64; 2 * MAX_POINTS + 1],
@@ -155,6 +159,7 @@ struct Density {
 }
 
 impl Density {
+    /// The estimate for `b` (degree `n ≥ 1`).
     fn new<V: Vector, const N: usize>(b: &Bez<V, N>) -> Self {
         let n = b.degree();
         let k = (4 * n).clamp(8, 2 * MAX_POINTS);
@@ -326,8 +331,10 @@ fn derivative_bound<V: Vector, const N: usize>(b: &Bez<V, N>, k: usize) -> f64 {
 /// `h⁴/8·M₄` (exact for a cubic, `M₄ = 0`); so `|d| ≤ h²·min(max(A, B)/8, 0.06416(A + B))
 /// + h⁴M₄/64` (Green's function of `d″`); where `p′·q̂ > 0` on the segment (its end values minus `h²/8·M₃`) the
 /// arc's projection onto the chord is monotone, so the distance to the line is the distance
-/// to the segment. A segment failing this quick test gets the tight sub-polygon bound
-/// ([`Weights::exceeds`]) before it is shortened.
+/// to the segment. A segment failing this quick test is shortened by the ratio of its bound,
+/// except where only the monotonicity failed with the line bound at most `1.25·tol` (near a
+/// cusp, or a closed piece): there the tight sub-polygon bound ([`Weights::exceeds`])
+/// decides (and gives the ratio).
 pub(crate) fn flatten_bez<V: Vector, const N: usize>(
     b: &Bez<V, N>,
     tol: f64,
@@ -504,5 +511,60 @@ impl<P: GeoPoint> Curve<P> {
         }
         f(pts[self.degree()]);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec2;
+
+    #[test]
+    fn quarter_root_is_within_its_stated_error() {
+        for e in -4000..4000 {
+            let x = 2f64.powf(e as f64 * 0.2497);
+            let r = inv_fourth_root(x) * x.powf(0.25);
+            assert!((r - 1.0).abs() <= 2e-5, "x = {x:e}: {r}");
+        }
+    }
+
+    /// `F(1)` from the Taylor coefficients against the same Gauss rule on the Bernstein form
+    /// (the jet), for each capacity class and far scales.
+    #[test]
+    fn density_matches_the_integrand_of_the_jet() {
+        fn direct<const N: usize>(b: &Bez<DVec2, N>) -> f64 {
+            let jet = Jet::new(b);
+            let k = (4 * b.degree()).clamp(8, 2 * MAX_POINTS);
+            let r = 0.5 / 3f64.sqrt();
+            let f = |t: f64| {
+                let [_, d1, d2] = jet.at(t);
+                (d1.cross_norm(d2) / d1.length()).sqrt()
+            };
+            (0..k)
+                .map(|i| {
+                    let a = i as f64 / k as f64;
+                    0.5 / k as f64 * (f(a + (0.5 - r) / k as f64) + f(a + (0.5 + r) / k as f64))
+                })
+                .sum()
+        }
+        fn check<const N: usize>(pts: &[DVec2]) {
+            for s in [1.0, 2f64.powi(-300), 2f64.powi(300)] {
+                let scaled: Vec<DVec2> = pts.iter().map(|p| *p * s).collect();
+                let b = Bez::<DVec2, N>::new(&scaled);
+                let (got, want) = (Density::new(&b).total(), direct(&b));
+                assert!((got - want).abs() <= 1e-4 * want, "{got} vs {want}");
+            }
+        }
+        let pts: Vec<DVec2> = (0..11)
+            .map(|i| {
+                let t = i as f64;
+                DVec2::new(10.0 * t + 3.0 * (1.3 * t).sin(), 20.0 * (0.7 * t).cos())
+            })
+            .collect();
+        check::<4>(&pts[..4]);
+        check::<8>(&pts[..6]);
+        check::<7>(&pts[..7]);
+        check::<8>(&pts[..8]);
+        check::<25>(&pts);
     }
 }
