@@ -307,18 +307,13 @@ fn inv_fourth_root(x: f64) -> f64 {
     y
 }
 
-/// The largest norm of the `k`-th differences of a polygon times `n!/(n−k)!`: a bound of
-/// `|b⁽ᵏ⁾|` on `[0, 1]` (the convex hull of the `k`-th hodograph).
-fn derivative_bound<V: Vector, const N: usize>(b: &Bez<V, N>, k: usize) -> f64 {
-    let n = b.degree();
-    if k > n {
-        return 0.0;
-    }
-    let mut d = *b;
-    for _ in 0..k {
-        d = d.hodograph();
-    }
-    d.points().iter().map(|p| p.length()).fold(0.0, f64::max)
+/// `(M₃, M₄)`: the largest norms of the 3rd and 4th hodographs' points (the differences times
+/// `n!/(n−k)!`), bounds of `|b‴|`, `|b⁗|` on `[0, 1]` (convex hull); 0 above the degree (the
+/// hodograph of a degree-0 polygon is the zero polygon).
+fn derivative_bounds<V: Vector, const N: usize>(b: &Bez<V, N>) -> (f64, f64) {
+    let largest = |d: &Bez<V, N>| d.points().iter().map(|p| p.length()).fold(0.0, f64::max);
+    let h3 = b.hodograph().hodograph().hodograph();
+    (largest(&h3), largest(&h3.hodograph()))
 }
 
 /// The adaptive flattening of `b` (module docs): calls `emit` with `b(0)`, then each
@@ -347,9 +342,8 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
         return;
     }
     let tol_eff = tol - margin;
-    let weights = Weights::new(b.degree());
     let jet = Jet::new(b);
-    let (m3, m4) = (derivative_bound(b, 3), derivative_bound(b, 4));
+    let (m3, m4) = derivative_bounds(b);
     let mut density = Density::new(b);
     let total = density.total();
     let step = Float::sqrt(8.0 * SIGMA * tol_eff);
@@ -384,7 +378,7 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
                 Some(line / l)
             } else {
                 // Not monotone (or closed): the tight bound of the sub-polygon.
-                weights.exceeds(&b.subsegment(cur, next), tol_eff)
+                Weights::new(b.degree()).exceeds(&b.subsegment(cur, next), tol_eff)
             };
             // A piece this short deviates far below any admissible tol (|p″|h²/8 with
             // h < 10⁻¹²), and a non-finite bound means an overflow (coordinates near the
