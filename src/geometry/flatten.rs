@@ -358,8 +358,8 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
         };
         let mut shortened = false;
         loop {
+            // At t = 1 the jet's Horner variable is 0: p = b(1) exactly (as p = b(0) at 0).
             let [p, d1, d2] = jet.at(next);
-            let p = if next >= 1.0 { b.end() } else { p };
             let q = p - p_cur;
             let l = q.length();
             let h = next - cur;
