@@ -323,13 +323,14 @@ fn derivative_bounds<V: Vector, const N: usize>(b: &Bez<V, N>) -> (f64, f64) {
 /// tested with the derivatives at its two ends and the global bounds `M₃ ≥ |p‴|`,
 /// `M₄ ≥ |p⁗|`: the distance `d(s)` of the arc to the chord line has `d(0) = d(1) = 0` and
 /// `d″ = h²·p″×q̂`, which is the linear interpolant of its end values `h²A`, `h²B` up to
-/// `h⁴/8·M₄` (exact for a cubic, `M₄ = 0`); so `|d| ≤ h²·min(max(A, B)/8, 0.06416(A + B))
-/// + h⁴M₄/64` (Green's function of `d″`); where `p′·q̂ > 0` on the segment (its end values minus `h²/8·M₃`) the
-/// arc's projection onto the chord is monotone, so the distance to the line is the distance
-/// to the segment. A segment failing this quick test is shortened by the ratio of its bound,
-/// except where only the monotonicity failed with the line bound at most `1.25·tol` (near a
-/// cusp, or a closed piece): there the tight sub-polygon bound ([`Weights::exceeds`])
-/// decides (and gives the ratio).
+/// `h⁴/8·M₄` (exact for a cubic, `M₄ = 0`); so
+/// `|d| ≤ h²·min(max(A, B)/8, 0.06416(A + B)) + h⁴M₄/64` (Green's function of `d″`); where
+/// `p′·q̂ > 0` on the segment (its end values minus `h²/8·M₃`) the arc's projection onto the
+/// chord is monotone, so the distance to the line is the distance to the segment. A segment
+/// failing this quick test is shortened by the ratio of its bound, except where only the
+/// monotonicity failed with the line bound at most `1.25·tol` (near a cusp, or a closed
+/// piece): there the tight sub-polygon bound ([`Weights::exceeds`]) decides (and gives the
+/// ratio).
 pub(crate) fn flatten_bez<V: Vector, const N: usize>(
     b: &Bez<V, N>,
     tol: f64,
