@@ -376,7 +376,10 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
                 None
             } else if monotone || line > 1.25 * tol_eff * l {
                 // Too long: shorten by the quick bound.
-                Some(line / l)
+                // The deviation at which the shrink by √(tol/dev) lands the two terms
+                // (∝ h², ∝ h⁴) on tol: (Q + √(Q² + 4·R·tol))/2 (= line/|q| for a cubic).
+                let (quad, quart) = (h * h * bend / l, slack * slack * m4);
+                Some(0.5 * (quad + Float::sqrt(quad * quad + 4.0 * quart * tol_eff)))
             } else {
                 // Not monotone (or closed): the tight bound of the sub-polygon.
                 Weights::new(b.degree()).exceeds(&b.subsegment(cur, next), tol_eff)
