@@ -9,8 +9,8 @@
 //! `p′` at `½` and a division-free quarter root — a plan, which no bound relies on); each
 //! segment is planned `√(8·σ·tol)` further in `F` (`σ = 0.85` leaves room for the estimate's
 //! error and the curvature's variation) and **verified**: a segment that fails is shortened
-//! (by the square root of the ratio, the bounds being quadratic in the length) and verified
-//! again. Never is an unverified segment emitted. The verification is a quick bound from
+//! (by the square root of the ratio, the bounds being quadratic in the length — for the quick
+//! bound's `h⁴` term, of the ratio that lands both terms on `tol`) and verified again. Never is an unverified segment emitted. The verification is a quick bound from
 //! `p′`, `p″` at the segment's ends (see `flatten_bez`); the tight bound below decides only
 //! where the quick one cannot (the arc's projection onto the chord not shown monotone, as
 //! near a cusp, or a closed piece) — elsewhere, on these curves, computing the sub-polygon
