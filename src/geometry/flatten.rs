@@ -5,12 +5,16 @@
 //! `Δs` deviates by `≈ κΔs²/8`, so the fewest on-curve vertices for a tolerance `tol` are
 //! spaced evenly in `F(t) = ∫₀ᵗ √|p′×p″| / √|p′| dt` (`= ∫ √|κ| ds`), `√(8·tol)` apart: the
 //! asymptotic optimum `F(1)/√(8·tol)` segments (SPEC §9). `F` is estimated cheaply (a 2-point
-//! Gauss rule on `max(8, 4n)` intervals, piecewise linear); each segment is planned
-//! `√(8·σ·tol)` further in `F` (`σ = 0.85` leaves room for the estimate's error and the
-//! curvature's variation) and **verified**: a segment that fails is shortened (by the
-//! square root of the ratio, the bounds being quadratic in the length) and verified again.
-//! Never is an unverified segment emitted. The verification first tries a quick bound from
-//! `p′`, `p″` at the segment's ends (see `flatten_bez`), then the tight bound below.
+//! Gauss rule on `max(8, 4n)` intervals, piecewise linear, from the Taylor coefficients of
+//! `p′` at `½` and a division-free quarter root — a plan, which no bound relies on); each
+//! segment is planned `√(8·σ·tol)` further in `F` (`σ = 0.85` leaves room for the estimate's
+//! error and the curvature's variation) and **verified**: a segment that fails is shortened
+//! (by the square root of the ratio, the bounds being quadratic in the length — for the quick
+//! bound's `h⁴` term, of the ratio that lands both terms on `tol`) and verified again. Never is an unverified segment emitted. The verification is a quick bound from
+//! `p′`, `p″` at the segment's ends (see `flatten_bez`); the tight bound below decides only
+//! where the quick one cannot (the arc's projection onto the chord not shown monotone, as
+//! near a cusp, or a closed piece) — elsewhere, on these curves, computing the sub-polygon
+//! costs more than the few segments it saves.
 //!
 //! **The per-segment bound.** The segment's Bézier polygon `W₀…Wₙ` (de Casteljau) has
 //! signed distances `dᵢ` to the chord line `W₀Wₙ`, `d₀ = dₙ = 0`, so the distance of the curve to that line is the Bernstein polynomial
@@ -49,7 +53,10 @@ const SIGMA: f64 = 0.85;
 
 /// The rounding margin of the flattening and cubic export of `b`, and the refusal of a `tol`
 /// not above four times it.
-pub(crate) fn margin<P: GeoPoint>(b: &Bez<P::F64>, tol: f64) -> Result<f64, Error> {
+pub(crate) fn margin<P: GeoPoint, const N: usize>(
+    b: &Bez<P::F64, N>,
+    tol: f64,
+) -> Result<f64, Error> {
     let tol = check_tol("tol", tol)?;
     let n = b.degree() as f64;
     // Euclidean norm ≤ 2 × ∞-norm in 2D and 3D; an evaluation or a split errs by ≤ (n + 1)ε
@@ -139,36 +146,83 @@ impl Weights {
 }
 
 /// The piecewise linear estimate of `F(t) = ∫₀ᵗ √|p′×p″|/√|p′|` on `K = max(8, 4n)` equal
-/// intervals (at most 50).
+/// intervals (at most 50): only the plan of the walk, never a bound, rests on it.
 struct Density {
     k: usize,
     cum: [f64; 2 * MAX_POINTS + 1],
     /// `1/(cum[i+1] − cum[i])` (0 for an empty interval).
-    inv: [f64; 2 * MAX_POINTS],
-    /// Interval of the last inverse lookup (targets only increase).
+    /// The inverse on interval `i`: `t = base[i] + slope[i]·F`.
+    base: [f64; 2 * MAX_POINTS],
+    slope: [f64; 2 * MAX_POINTS],
+    /// Interval of the last lookup (targets increase from there).
     cursor: usize,
 }
 
 impl Density {
-    fn new<V: Vector, const N: usize>(jet: &Jet<V, N>, n: usize) -> Self {
+    /// The estimate for `b` (degree `n ≥ 1`).
+    fn new<V: Vector, const N: usize>(b: &Bez<V, N>) -> Self {
+        let n = b.degree();
         let k = (4 * n).clamp(8, 2 * MAX_POINTS);
-        let f = |t: f64| {
-            let [_, d1, d2] = jet.at(t);
-            let speed = d1.length();
-            if speed > 0.0 {
-                Float::sqrt(d1.cross_norm(d2) / speed)
-            } else {
-                0.0
-            }
-        };
-        let mut cum = [0.0; 2 * MAX_POINTS + 1];
         let dt = 1.0 / k as f64;
-        // 2-point Gauss nodes (1 ± 1/√3)/2 of each interval.
-        let r = 0.5 / Float::sqrt(3.0);
-        let (x0, x1) = (0.5 - r, 0.5 + r);
+        // p′ scaled by 4⁻ᵐ ≈ 1/max|p′| (exact), so that the powers below stay in range; the
+        // integrand scales by 2⁻ᵐ, undone at the end.
+        let h = b.hodograph();
+        let m = (exponent(h.max_abs()) / 2).clamp(-500, 500);
+        let (down, up) = (pow2(-2 * m), pow2(m));
+        let d = h.degree();
+        // Taylor coefficients of the scaled p′ in v = 2t − 1: the polygon of [½, 1] (de
+        // Casteljau) and its forward differences, cₖ = C(d, k)·Δᵏr₀.
+        let mut w = [V::ORIGIN; N];
+        for (dst, src) in w.iter_mut().zip(h.points()) {
+            *dst = *src * down;
+        }
+        let mut r = [V::ORIGIN; N];
+        r[d] = w[d];
+        for level in 1..=d {
+            for i in 0..=d - level {
+                w[i] = (w[i] + w[i + 1]) * 0.5;
+            }
+            r[d - level] = w[d - level];
+        }
+        let mut coef = [V::ORIGIN; N];
+        for (j, (c, binom)) in coef
+            .iter_mut()
+            .zip(crate::math::binomial_row(d))
+            .enumerate()
+        {
+            *c = r[0] * *binom;
+            for i in 0..d - j {
+                r[i] = r[i + 1] - r[i];
+            }
+        }
+        // 2-point Gauss nodes (1 ± 1/√3)/2 of each interval; the integrand
+        // √(|p′×p″|/|p′|) = c²·(c⁶s)^(−¼) with c² = |p′×p″|², s = |p′|² (no division).
+        let r3 = 0.5 / Float::sqrt(3.0);
+        let (x0, x1) = (0.5 - r3, 0.5 + r3);
+        let mut c2s = [0.0; 4 * MAX_POINTS];
+        let mut xs = [0.0; 4 * MAX_POINTS];
+        let exact = N >= 2 && d + 2 == N;
+        for (i, (c2, x)) in c2s.iter_mut().zip(xs.iter_mut()).enumerate().take(2 * k) {
+            let node = if i % 2 == 0 { x0 } else { x1 };
+            let v = 2.0 * ((i / 2) as f64 + node) * dt - 1.0;
+            // Degree N − 2 exactly: a slice of constant length (the loop unrolls).
+            let (d1, d2) = if exact {
+                horner_with_derivative(&coef[..N.saturating_sub(1)], v)
+            } else {
+                horner_with_derivative(&coef[..=d], v)
+            };
+            *c2 = d1.cross_sq(d2 * 2.0);
+            *x = *c2 * *c2 * *c2 * d1.dot(d1);
+        }
+        // A separate pass of plain arithmetic (it vectorizes).
+        let mut f = [0.0; 4 * MAX_POINTS];
+        for ((f, c2), x) in f.iter_mut().zip(&c2s).zip(&xs).take(2 * k) {
+            let y = *c2 * inv_fourth_root(*x) * up;
+            *f = if *x > 1e-250 { y } else { 0.0 };
+        }
+        let mut cum = [0.0; 2 * MAX_POINTS + 1];
         for i in 0..k {
-            let a = i as f64 * dt;
-            cum[i + 1] = cum[i] + 0.5 * dt * (f(a + x0 * dt) + f(a + x1 * dt));
+            cum[i + 1] = cum[i] + 0.5 * dt * (f[2 * i] + f[2 * i + 1]);
         }
         if !cum[k].is_finite() {
             // Overflow (coordinates near the largest float): plan uniformly in t.
@@ -176,15 +230,22 @@ impl Density {
                 *c = i as f64 / k as f64;
             }
         }
-        let mut inv = [0.0; 2 * MAX_POINTS];
+        let (mut base, mut slope) = ([0.0; 2 * MAX_POINTS], [0.0; 2 * MAX_POINTS]);
         for i in 0..k {
             let w = cum[i + 1] - cum[i];
-            inv[i] = if w > 0.0 { 1.0 / w } else { 0.0 };
+            // An empty interval maps to its end.
+            (base[i], slope[i]) = if w > 0.0 {
+                let s = dt / w;
+                (i as f64 * dt - cum[i] * s, s)
+            } else {
+                ((i + 1) as f64 * dt, 0.0)
+            };
         }
         Density {
             k,
             cum,
-            inv,
+            base,
+            slope,
             cursor: 0,
         }
     }
@@ -193,43 +254,66 @@ impl Density {
         self.cum[self.k]
     }
 
-    /// `F(t)`.
-    fn at(&self, t: f64) -> f64 {
+    /// `F(t)` (`0 ≤ t ≤ 1`); the lookups restart from its interval.
+    fn at(&mut self, t: f64) -> f64 {
         let x = t * self.k as f64;
-        let i = (x as usize).min(self.k - 1);
+        let i = ((x as i32).max(0) as usize).min(self.k - 1);
+        self.cursor = i;
         self.cum[i] + (x - i as f64) * (self.cum[i + 1] - self.cum[i])
     }
 
-    /// The `t` with `F(t) = target` (`0 ≤ target < total`).
+    /// The `t` with `F(t) = target` (`F` at the last lookup `≤ target < total`).
     fn inverse(&mut self, target: f64) -> f64 {
-        while self.cursor > 0 && self.cum[self.cursor] > target {
-            self.cursor -= 1;
-        }
         while self.cursor + 1 < self.k && self.cum[self.cursor + 1] <= target {
             self.cursor += 1;
         }
         let i = self.cursor;
-        let frac = if self.inv[i] > 0.0 {
-            crate::float::clamp((target - self.cum[i]) * self.inv[i], 0.0, 1.0)
-        } else {
-            1.0
-        };
-        (i as f64 + frac) / self.k as f64
+        self.base[i] + self.slope[i] * target
     }
 }
 
-/// The largest norm of the `k`-th differences of a polygon times `n!/(n−k)!`: a bound of
-/// `|b⁽ᵏ⁾|` on `[0, 1]` (the convex hull of the `k`-th hodograph).
-fn derivative_bound<V: Vector, const N: usize>(b: &Bez<V, N>, k: usize) -> f64 {
-    let n = b.degree();
-    if k > n {
-        return 0.0;
+/// `Σ cₖvᵏ` and its derivative in `v` (Horner).
+#[inline(always)]
+fn horner_with_derivative<V: Vector>(c: &[V], v: f64) -> (V, V) {
+    let mut a = V::ORIGIN;
+    let mut da = V::ORIGIN;
+    for ck in c.iter().rev() {
+        da = da * v + a;
+        a = a * v + *ck;
     }
-    let mut d = *b;
-    for _ in 0..k {
-        d = d.hodograph();
+    (a, da)
+}
+
+/// The binary exponent of a positive `x` (`⌊log₂ x⌋` for normal numbers).
+fn exponent(x: f64) -> i32 {
+    ((x.to_bits() >> 52) & 0x7ff) as i32 - 1023
+}
+
+/// `2ᵏ` for `−1022 ≤ k ≤ 1023`.
+fn pow2(k: i32) -> f64 {
+    f64::from_bits(((1023 + k) as u64) << 52)
+}
+
+/// `x^(−¼)` for a positive normal `x`, within a relative 2·10⁻⁵: the exponent quartered
+/// through the bits (within 3.3 %), then two Newton steps `y ← y·(5 − x·y⁴)/4`, whose
+/// relative error `e` becomes `−2.5e²` (a plan, not a bound, uses it).
+#[inline(always)]
+fn inv_fourth_root(x: f64) -> f64 {
+    let mut y = f64::from_bits(0x4feb_0000_0000_0000 - (x.to_bits() >> 2));
+    for _ in 0..2 {
+        let y2 = y * y;
+        y *= 1.25 - 0.25 * x * y2 * y2;
     }
-    d.points().iter().map(|p| p.length()).fold(0.0, f64::max)
+    y
+}
+
+/// `(M₃, M₄)`: the largest norms of the 3rd and 4th hodographs' points (the differences times
+/// `n!/(n−k)!`), bounds of `|b‴|`, `|b⁗|` on `[0, 1]` (convex hull); 0 above the degree (the
+/// hodograph of a degree-0 polygon is the zero polygon).
+fn derivative_bounds<V: Vector, const N: usize>(b: &Bez<V, N>) -> (f64, f64) {
+    let largest = |d: &Bez<V, N>| d.points().iter().map(|p| p.length()).fold(0.0, f64::max);
+    let h3 = b.hodograph().hodograph().hodograph();
+    (largest(&h3), largest(&h3.hodograph()))
 }
 
 /// The adaptive flattening of `b` (module docs): calls `emit` with `b(0)`, then each
@@ -239,11 +323,14 @@ fn derivative_bound<V: Vector, const N: usize>(b: &Bez<V, N>, k: usize) -> f64 {
 /// tested with the derivatives at its two ends and the global bounds `M₃ ≥ |p‴|`,
 /// `M₄ ≥ |p⁗|`: the distance `d(s)` of the arc to the chord line has `d(0) = d(1) = 0` and
 /// `d″ = h²·p″×q̂`, which is the linear interpolant of its end values `h²A`, `h²B` up to
-/// `h⁴/8·M₄` (exact for a cubic, `M₄ = 0`); so `|d| ≤ h²·min(max(A, B)/8, 0.06416(A + B))
-/// + h⁴M₄/64` (Green's function of `d″`); where `p′·q̂ > 0` on the segment (its end values minus `h²/8·M₃`) the
-/// arc's projection onto the chord is monotone, so the distance to the line is the distance
-/// to the segment. A segment failing this quick test gets the tight sub-polygon bound
-/// ([`Weights::exceeds`]) before it is shortened.
+/// `h⁴/8·M₄` (exact for a cubic, `M₄ = 0`); so
+/// `|d| ≤ h²·min(max(A, B)/8, 0.06416(A + B)) + h⁴M₄/64` (Green's function of `d″`); where
+/// `p′·q̂ > 0` on the segment (its end values minus `h²/8·M₃`) the arc's projection onto the
+/// chord is monotone, so the distance to the line is the distance to the segment. A segment
+/// failing this quick test is shortened by the ratio of its bound, except where only the
+/// monotonicity failed with the line bound at most `1.25·tol` (near a cusp, or a closed
+/// piece): there the tight sub-polygon bound ([`Weights::exceeds`]) decides (and gives the
+/// ratio).
 pub(crate) fn flatten_bez<V: Vector, const N: usize>(
     b: &Bez<V, N>,
     tol: f64,
@@ -256,10 +343,9 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
         return;
     }
     let tol_eff = tol - margin;
-    let weights = Weights::new(b.degree());
     let jet = Jet::new(b);
-    let (m3, m4) = (derivative_bound(b, 3), derivative_bound(b, 4));
-    let mut density = Density::new(&jet, b.degree());
+    let (m3, m4) = derivative_bounds(b);
+    let mut density = Density::new(b);
     let total = density.total();
     let step = Float::sqrt(8.0 * SIGMA * tol_eff);
     let (mut cur, mut f_cur) = (0.0f64, 0.0f64);
@@ -271,9 +357,10 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
         } else {
             density.inverse(target).max(cur + (1.0 - cur) * 1e-9)
         };
+        let mut shortened = false;
         loop {
+            // At t = 1 the jet's Horner variable is 0: p = b(1) exactly (as p = b(0) at 0).
             let [p, d1, d2] = jet.at(next);
-            let p = if next >= 1.0 { b.end() } else { p };
             let q = p - p_cur;
             let l = q.length();
             let h = next - cur;
@@ -287,12 +374,15 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
             let monotone = d1.dot(q).min(d1_cur.dot(q)) > slack * m3 * l;
             let dev = if line <= tol_eff * l && monotone {
                 None
-            } else if line > 1.25 * tol_eff * l {
-                // Clearly too long: shorten by the quick bound.
-                Some(line / l)
+            } else if monotone || line > 1.25 * tol_eff * l {
+                // Too long: shorten by the quick bound.
+                // The deviation at which the shrink by √(tol/dev) lands the two terms
+                // (∝ h², ∝ h⁴) on tol: (Q + √(Q² + 4·R·tol))/2 (= line/|q| for a cubic).
+                let (quad, quart) = (h * h * bend / l, slack * slack * m4);
+                Some(0.5 * (quad + Float::sqrt(quad * quad + 4.0 * quart * tol_eff)))
             } else {
-                // The tight bound of the sub-polygon (also for closed pieces).
-                weights.exceeds(&b.subsegment(cur, next), tol_eff)
+                // Not monotone (or closed): the tight bound of the sub-polygon.
+                Weights::new(b.degree()).exceeds(&b.subsegment(cur, next), tol_eff)
             };
             // A piece this short deviates far below any admissible tol (|p″|h²/8 with
             // h < 10⁻¹²), and a non-finite bound means an overflow (coordinates near the
@@ -301,6 +391,7 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
                 Some(dev) if dev.is_finite() && h >= 1e-12 => {
                     let shrink = crate::float::clamp(0.95 * Float::sqrt(tol_eff / dev), 0.1, 0.95);
                     next = cur + h * shrink;
+                    shortened = true;
                 }
                 _ => {
                     emit(p);
@@ -309,12 +400,26 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
                     }
                     cur = next;
                     (p_cur, d1_cur, d2_cur) = (p, d1, d2);
-                    f_cur = density.at(cur);
+                    // The planned vertex is at F = target (up to the clamp above, which only
+                    // moves it where F is flat).
+                    f_cur = if shortened { density.at(cur) } else { target };
                     break;
                 }
             }
         }
     }
+}
+
+/// [`Curve::flatten`] of the Bézier polygon `pts` (degree `< N`) in arrays of capacity `N`.
+fn flatten_in<P: GeoPoint, const N: usize>(
+    pts: &[P],
+    tol: f64,
+    emit: impl FnMut(P::F64),
+) -> Result<(), Error> {
+    let b = Bez::<_, N>::from_points(pts);
+    let m = margin::<P, N>(&b, tol)?;
+    flatten_bez(&b, tol, m, emit);
+    Ok(())
 }
 
 /// Wang's uniform segment count for `b` at `tol_eff` (module docs).
@@ -358,19 +463,20 @@ impl<P: GeoPoint> Curve<P> {
     /// # Ok::<(), ballcurve::Error>(())
     /// ```
     pub fn flatten(&self, tol: f64, mut f: impl FnMut(P)) -> Result<(), Error> {
-        let b = Bez::<_>::from_points(self.bezier_points());
-        let m = margin::<P>(&b, tol)?;
         // The ends are the widened end control points: exactly p(0), p(1) again after
         // rounding back (f32 → f64 → f32 is the identity).
         let emit = |v| f(P::from_f64v(v));
-        // Small arrays for low degrees (the copies of 25-point polygons would dominate).
-        match b.degree() {
-            _ if super::roots::COMPACT => flatten_bez(&b, tol, m, emit),
-            0..=3 => flatten_bez(&b.resized::<4>(), tol, m, emit),
-            4..=7 => flatten_bez(&b.resized::<8>(), tol, m, emit),
-            _ => flatten_bez(&b, tol, m, emit),
+        let pts = self.bezier_points();
+        // Small arrays for low degrees (the copies of 25-point polygons would dominate), the
+        // exact capacity for the sextics and degree 7 (the loops unroll).
+        match pts.len() - 1 {
+            _ if super::roots::COMPACT => flatten_in::<P, 25>(pts, tol, emit),
+            0..=3 => flatten_in::<P, 4>(pts, tol, emit),
+            4..=5 => flatten_in::<P, 8>(pts, tol, emit),
+            6 => flatten_in::<P, 7>(pts, tol, emit),
+            7 => flatten_in::<P, 8>(pts, tol, emit),
+            _ => flatten_in::<P, 25>(pts, tol, emit),
         }
-        Ok(())
     }
 
     /// Flattens with uniform parameter steps: the vertices `p(i/N)`, `i = 0…N`, with Wang's
@@ -392,7 +498,7 @@ impl<P: GeoPoint> Curve<P> {
     /// ```
     pub fn flatten_uniform(&self, tol: f64, mut f: impl FnMut(P)) -> Result<(), Error> {
         let b = Bez::<_>::from_points(self.bezier_points());
-        let m = margin::<P>(&b, tol)?;
+        let m = margin::<P, 25>(&b, tol)?;
         let count = uniform_count(&b, tol - m);
         // Counts beyond 2⁵³ cannot be stepped; the margin check keeps them far below.
         let count = count.min(9.0e15) as u64;
@@ -403,5 +509,60 @@ impl<P: GeoPoint> Curve<P> {
         }
         f(pts[self.degree()]);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec2;
+
+    #[test]
+    fn quarter_root_is_within_its_stated_error() {
+        for e in -4000..4000 {
+            let x = 2f64.powf(e as f64 * 0.2497);
+            let r = inv_fourth_root(x) * x.powf(0.25);
+            assert!((r - 1.0).abs() <= 2e-5, "x = {x:e}: {r}");
+        }
+    }
+
+    /// `F(1)` from the Taylor coefficients against the same Gauss rule on the Bernstein form
+    /// (the jet), for each capacity class and far scales.
+    #[test]
+    fn density_matches_the_integrand_of_the_jet() {
+        fn direct<const N: usize>(b: &Bez<DVec2, N>) -> f64 {
+            let jet = Jet::new(b);
+            let k = (4 * b.degree()).clamp(8, 2 * MAX_POINTS);
+            let r = 0.5 / 3f64.sqrt();
+            let f = |t: f64| {
+                let [_, d1, d2] = jet.at(t);
+                (d1.cross_norm(d2) / d1.length()).sqrt()
+            };
+            (0..k)
+                .map(|i| {
+                    let a = i as f64 / k as f64;
+                    0.5 / k as f64 * (f(a + (0.5 - r) / k as f64) + f(a + (0.5 + r) / k as f64))
+                })
+                .sum()
+        }
+        fn check<const N: usize>(pts: &[DVec2]) {
+            for s in [1.0, 2f64.powi(-300), 2f64.powi(300)] {
+                let scaled: Vec<DVec2> = pts.iter().map(|p| *p * s).collect();
+                let b = Bez::<DVec2, N>::new(&scaled);
+                let (got, want) = (Density::new(&b).total(), direct(&b));
+                assert!((got - want).abs() <= 1e-4 * want, "{got} vs {want}");
+            }
+        }
+        let pts: Vec<DVec2> = (0..11)
+            .map(|i| {
+                let t = i as f64;
+                DVec2::new(10.0 * t + 3.0 * (1.3 * t).sin(), 20.0 * (0.7 * t).cos())
+            })
+            .collect();
+        check::<4>(&pts[..4]);
+        check::<8>(&pts[..6]);
+        check::<7>(&pts[..7]);
+        check::<8>(&pts[..8]);
+        check::<25>(&pts);
     }
 }
