@@ -13,8 +13,8 @@
 //   3. npm binaryen's wasm-opt -O3 on each .wasm (never Debian's binaryen)
 //   4. pkg/node.js and pkg/node-fit.js (Node ESM entries: the web builds initialised
 //      synchronously from the bytes), pkg/cjs/package.json, pkg/package.json, pkg/README.md
-//   5. prints the .wasm sizes, raw and gzipped; fails over each module's ceiling (main: 83 KiB
-//      gzipped, 195 KiB raw; fit: 114 KiB gzipped, 269 KiB raw)
+//   5. prints the .wasm sizes, raw and gzipped; fails over each module's ceiling (main: 86 KiB
+//      gzipped, 204 KiB raw; fit: 118 KiB gzipped, 286 KiB raw)
 //
 // Usage: node scripts/build.mjs   (or `npm run build` in wasm/);
 //        BALLCURVE_WASM_OPT_LEVEL=s npm run build   for a smaller, slower .wasm;
@@ -247,14 +247,15 @@ for (const s of sizes) {
 // only report their size. Issue 13's target for the main module with the geometry toolkit is
 // 48 KiB gzipped and 128 KiB raw; it is not met (wasm/README.md, "Size": what the bytes are
 // and what was cut). Each ceiling is today's size plus a small margin, so that any growth is
-// a decision, not an accident: the last raise (main from 180 / 78 KiB, fit from 254 /
-// 109 KiB) paid for the 2D arc length and nearest point on the planar curve, 15 KB raw and
-// 4.5–4.8 KB gzipped, 1.5–1.7× and 1.2–1.3× faster (wasm/README.md, "Size"). The fit module is a superset of the main one (the curves and
+// a decision, not an accident: the last raises (main from 180 / 78 KiB to 204 / 86 KiB, fit
+// from 254 / 109 KiB to 286 / 118 KiB) paid for the 2D arc length and nearest point on the
+// planar curve (15 KB raw, 4.5–4.8 KB gzipped; 1.5–1.7× and 1.2–1.3× faster) and for the
+// faster flattening (8.7 KB raw, 2.6 KB gzipped in the main module; wasm/README.md, "Size"). The fit module is a superset of the main one (the curves and
 // their geometry as well as fitting and splines), loaded only by pages that fit.
 const target = { raw: 128 * 1024, gzip: 48 * 1024 };
 const budgets = {
-  ballcurve: { raw: 195 * 1024, gzip: 83 * 1024 },
-  ballcurve_fit: { raw: 269 * 1024, gzip: 114 * 1024 },
+  ballcurve: { raw: 204 * 1024, gzip: 86 * 1024 },
+  ballcurve_fit: { raw: 286 * 1024, gzip: 118 * 1024 },
 };
 for (const s of sizes) {
   if (s.module === 'ballcurve' && (s.raw > target.raw || s.gzip > target.gzip)) {
