@@ -19,7 +19,8 @@
 //! [`BetaCurve`](crate::BetaCurve) reach them through `to_curve()`.
 //!
 //! Bounded results come in fixed-capacity [`FixedVec`]s (no allocation; capacity from the
-//! degree bound of the problem), unbounded output (flattening, cubic pieces) through callbacks.
+//! degree bound of the problem; curve–curve intersections in a [`Tiered`] pair of them, a
+//! small one tried first), unbounded output (flattening, cubic pieces) through callbacks.
 
 // The shared layer.
 pub(crate) mod bezier;
