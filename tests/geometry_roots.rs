@@ -659,3 +659,52 @@ fn many_crossings_fill_the_large_list() {
         assert!((seg.eval(u) - c.eval(t)).length() <= 2e-10);
     }
 }
+
+/// Two crossings close together on either side of a monotone cut of one curve (found by the
+/// proptest above): Newton from one pair of pieces may converge to the neighbouring pair's
+/// crossing, which must not end that pair's search. Checked against the crossings of the two
+/// halves of `r` split at its extremum, each found on its own.
+#[test]
+fn a_crossing_next_to_a_neighbours_is_not_lost() {
+    let c = Curve::new(
+        Family::SaidBall,
+        &[
+            v(3.9160989739325234, -70.3502186517139),
+            v(57.94887711256687, 18.1490364293225),
+            v(-45.129050226255764, 86.41355022522626),
+            v(-74.44415333992309, 89.88173263501132),
+        ],
+    )
+    .unwrap();
+    let r = Curve::new(
+        Family::Beta(-0.5095526329449949),
+        &[
+            v(-13.686220778638916, -71.71400862850946),
+            v(20.524036272490232, -46.993642880690686),
+            v(-17.065558955457803, 74.89397827738104),
+            v(99.76584764458228, 50.63272528160605),
+            v(-0.19922475337843545, -85.70782433605204),
+            v(-11.4840398505716, -4.548656429204901),
+        ],
+    )
+    .unwrap();
+    let tu = c.intersect(&r, 1e-9).unwrap();
+    let ue = r.extrema()[0];
+    let (rl, rr) = r.split(ue).unwrap();
+    let mut want: Vec<(f64, f64)> = Vec::new();
+    for &(t, w) in c.intersect(&rl, 1e-9).unwrap().iter() {
+        want.push((t, w * ue));
+    }
+    for &(t, w) in c.intersect(&rr, 1e-9).unwrap().iter() {
+        want.push((t, ue + w * (1.0 - ue)));
+    }
+    assert_eq!(want.len(), 2, "{want:?}");
+    assert_eq!(tu.len(), 2, "{tu:?} against {want:?}");
+    for (&(t, u), &(t2, u2)) in tu.iter().zip(&want) {
+        assert!(
+            (t - t2).abs() <= 1e-9 && (u - u2).abs() <= 1e-8,
+            "({t}, {u}) against ({t2}, {u2})"
+        );
+        assert!((c.eval(t) - r.eval(u)).length() <= 1e-9);
+    }
+}

@@ -32,6 +32,9 @@ pub const SELF_INTERSECTION_CAPACITY: usize = 256;
 const MAX_DEPTH: u32 = 160;
 /// Relative leaf size (of the larger curve's box diagonal).
 const LEAF_LEVEL: f64 = 1.0 / (1u64 << 20) as f64;
+/// How far (in parameter) outside a pair's box a Newton hit still counts as the pair's own:
+/// a crossing on the boundary of two boxes, found from either side.
+const BOX_SLACK: f64 = 1e-12;
 /// A pair of pieces with more leaves than this shares a piece of positive length (overlap).
 const LEAF_BUDGET: usize = 2048;
 /// A tolerance below `256·(n + m + 2)·u·max|coordinate|` is raised to it (the rounding of
@@ -325,7 +328,13 @@ impl<'a, 'o, const N: usize, const C: usize> Search<'a, 'o, N, C> {
         if at_most_one(pa, pb) {
             if let Some(x) = self.newton(mid(ta), mid(tb), ta, tb) {
                 self.push(x);
-                return;
+                // Newton may leave the pair's box (by up to a quarter of its width) and
+                // converge to a crossing of a neighbouring pair: only a hit inside the box is
+                // this pair's one crossing; otherwise the pair is still searched.
+                let inside = |v: f64, r: (f64, f64)| v >= r.0 - BOX_SLACK && v <= r.1 + BOX_SLACK;
+                if inside(x.0, ta) && inside(x.1, tb) {
+                    return;
+                }
             }
             if small {
                 return;
