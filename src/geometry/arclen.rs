@@ -20,12 +20,12 @@
 //!    `|√q| ≤ M = max|Gⱼ|·((ρ + ρ⁻¹)/2)ᵏ` (Minkowski's inequality on the Bernstein form).
 //!    The `m`-point rule's error is then at most `(h/2)·64M/(15(1 − ρ⁻²)ρ²ᵐ)` (Trefethen,
 //!    *Approximation Theory and Approximation Practice*, Thm 19.3; the tables are in
-//!    `quadrature.rs`), and the smallest rule (4 … 32 points) meeting the budget is used;
+//!    `quadrature.rs`), and the smallest rule (4 … 64 points) meeting the budget is used;
 //!    its value is clamped into the bracket of 1. A piece that fails is cut at the real part
 //!    of the zero that limits its ellipse when that lies in its middle 60 %, which puts the
 //!    zero at an end of both parts (where it narrows their ellipses least); a zero near an end
 //!    (or beyond it) sets a geometric grading instead: the cut leaves next to it the widest
-//!    part whose ellipse would still pass with the 24-point rule (`graded_cut`).
+//!    part whose ellipse would still pass with the 32-point rule (`graded_cut`).
 //! 3. **Fallback: the Taylor-disk test**, for polygons whose zeros cannot be certified (a
 //!    leading coefficient below its rounding bound, e.g. a degree-elevated polygon, or
 //!    overflow). With Taylor coefficients `dⱼ` of `p′` at the piece's centre and
@@ -111,35 +111,68 @@ struct Ctx<const N: usize> {
 }
 
 impl<const N: usize> Ctx<N> {
-    fn new(k: usize) -> Self {
+    const fn new(k: usize) -> Self {
         let mut binom = [0.0; N];
-        for (j, b) in binom.iter_mut().enumerate().take(k + 1) {
-            *b = binomial(k, j) as f64;
+        let mut j = 0;
+        while j <= k {
+            binom[j] = binomial(k, j) as f64;
+            j += 1;
         }
         let mut t = [[0.0; N]; N];
         // p = the coefficients of Pᵢ, starting from (1 − x)ᵏ.
         let mut p = [0.0; N];
-        for (j, pj) in p.iter_mut().enumerate().take(k + 1) {
-            *pj = if j % 2 == 0 { binom[j] } else { -binom[j] };
+        let mut j = 0;
+        while j <= k {
+            p[j] = if j % 2 == 0 { binom[j] } else { -binom[j] };
+            j += 1;
         }
         let inv = 1.0 / (1u64 << k) as f64;
-        for i in 0..=k {
-            for j in 0..=k {
+        let mut i = 0;
+        while i <= k {
+            let mut j = 0;
+            while j <= k {
                 t[j][i] = binom[i] * p[j] * inv;
+                j += 1;
             }
             if i < k {
                 // ·(1 + x), then ÷(1 − x): q₀ = r₀, qⱼ = rⱼ + qⱼ₋₁ (degree k again).
-                for j in (1..=k).rev() {
+                let mut j = k;
+                while j >= 1 {
                     p[j] += p[j - 1];
+                    j -= 1;
                 }
-                for j in 1..=k {
+                let mut j = 1;
+                while j <= k {
                     p[j] += p[j - 1];
+                    j += 1;
                 }
             }
+            i += 1;
         }
         Ctx { k, binom, t }
     }
+
+    /// The contexts of every degree `k < N`, built at compile time.
+    const fn table() -> [Ctx<N>; N] {
+        let mut out = [const {
+            Ctx {
+                k: 0,
+                binom: [0.0; N],
+                t: [[0.0; N]; N],
+            }
+        }; N];
+        let mut k = 0;
+        while k < N {
+            out[k] = Ctx::new(k);
+            k += 1;
+        }
+        out
+    }
 }
+
+/// The walks' contexts for the small capacities (hodograph degrees below 4 and 8).
+static CTX4: [Ctx<4>; 4] = Ctx::table();
+static CTX8: [Ctx<8>; 8] = Ctx::table();
 
 /// The chord/polygon bracket `[lo, hi]` of the part of a curve whose hodograph on it is `g`
 /// (degree `k`), over a parameter width `h`.
@@ -185,15 +218,16 @@ fn gauss<V: Vector>(d: &[V], h: f64, rule: &[(f64, f64)], u: f64) -> f64 {
     if u == 1.0 {
         for &(x, w) in rule {
             let x2 = x * x;
+            // Horner in x² on the pairs (d₂ᵢ, d₂ᵢ₊₁) from the top; an odd count starts the
+            // even part with the top coefficient.
             let (mut even, mut odd) = (V::ORIGIN, V::ORIGIN);
-            let mut j = d.len();
-            while j > 0 {
-                j -= 1;
-                if j % 2 == 0 {
-                    even = even * x2 + d[j];
-                } else {
-                    odd = odd * x2 + d[j];
-                }
+            let (pairs, top) = (d.len() / 2, d.len() % 2 == 1);
+            if top {
+                even = d[d.len() - 1];
+            }
+            for pair in d[..2 * pairs].chunks_exact(2).rev() {
+                odd = odd * x2 + pair[1];
+                even = even * x2 + pair[0];
             }
             // p′(±x) = even(x²) ± x·odd(x²).
             let odd = odd * x;
@@ -222,12 +256,26 @@ fn taylor_at_centre<V: Vector, const N: usize>(ctx: &Ctx<N>, g: &Bez<V, N>, d: &
     for p in pts {
         scale = scale.max(p.max_abs());
     }
-    for (dj, row) in d.iter_mut().zip(&ctx.t).take(k + 1) {
-        let mut acc = V::ORIGIN;
-        for (p, tji) in pts.iter().zip(row) {
-            acc = acc + *p * *tji;
+    if N <= 8 {
+        // Small capacities: the products over all `N` columns of a zero-padded copy (the
+        // matrix is zero beyond column `k`), loops of a compile-time length.
+        let mut pad = [V::ORIGIN; N];
+        pad[..=k].copy_from_slice(pts);
+        for (dj, row) in d.iter_mut().zip(&ctx.t).take(k + 1) {
+            let mut acc = V::ORIGIN;
+            for (p, tji) in pad.iter().zip(row) {
+                acc = acc + *p * *tji;
+            }
+            *dj = acc;
         }
-        *dj = acc;
+    } else {
+        for (dj, row) in d.iter_mut().zip(&ctx.t).take(k + 1) {
+            let mut acc = V::ORIGIN;
+            for (p, tji) in pts.iter().zip(row) {
+                acc = acc + *p * *tji;
+            }
+            *dj = acc;
+        }
     }
     // γₖ₊₁ ≤ (k + 2)ε/2 per coordinate; the factor 4(k + 2)ε also covers the Euclidean norm
     // of a 2D or 3D vector (≤ √3 × the ∞-norm) with a wide margin.
@@ -398,6 +446,32 @@ fn analytic_rho<const Z: usize>(discs: &Discs<Z>, t0: f64, t1: f64) -> (f64, (Cx
     (rho, at)
 }
 
+/// How many rules `m` of [`SIZES`] have `ρ²ᵐ < x` (`rho2 = ρ² > 1`): the ladder
+/// `ρ⁸, ρ¹², …, ρ¹²⁸` by products of `ρ⁴, ρ⁸, ρ¹⁶, ρ³²`, compared without branches (an
+/// overflow to `∞` only ends the count).
+#[inline]
+fn powers_below(rho2: f64, x: f64) -> usize {
+    let r4 = rho2 * rho2;
+    let r8 = r4 * r4;
+    let r16 = r8 * r8;
+    let r32 = r16 * r16;
+    let mut pw = r8; // ρ^(2·4)
+    let mut count = usize::from(pw < x);
+    let mut m = SIZES[0];
+    for &size in &SIZES[1..] {
+        // The steps 2, 4, 8 and 16 in m: factors ρ⁴, ρ⁸, ρ¹⁶, ρ³².
+        pw *= match size - m {
+            2 => r4,
+            4 => r8,
+            8 => r16,
+            _ => r32,
+        };
+        m = size;
+        count += usize::from(pw < x);
+    }
+    count
+}
+
 /// The Gauss rule for a piece whose integrand is analytic in `E_ρ` for every `ρ < rho_max`
 /// (the ellipse test), hodograph control points of modulus ≤ `gmax`, width `h`, `budget`:
 /// the smallest rule of [`SIZES`] meeting the budget over `ρ ∈ {ρ_max} ∪ RHOS` (`< ρ_max`),
@@ -406,21 +480,19 @@ fn analytic_rho<const Z: usize>(discs: &Discs<Z>, t0: f64, t1: f64) -> (f64, (Cx
 /// the coordinates, `|√q| ≤ gmax·aᵏ = M`.
 fn rule_for(k: usize, rho_max: f64, gmax: f64, h: f64, budget: f64) -> Option<usize> {
     let need = |rho: f64| {
-        let a = 0.5 * (rho + 1.0 / rho);
-        let big_m = gmax * powi(a, k);
+        // x = (h/2)·error_bound(M, ρ², 1)/budget with M = gmax·aᵏ, a = (ρ² + 1)/(2ρ) and
+        // 1 − ρ⁻² = (ρ² − 1)/ρ², over one division.
         let rho2 = rho * rho;
-        // The rule m meets the budget iff ρ²ᵐ ≥ x (error_bound = 64M/(15(1 − ρ⁻²)ρ²ᵐ)):
-        // the smallest, scanning the powers ρ²ᵐ upwards (each from the previous one).
-        let x = 0.5 * h * quadrature::error_bound(big_m, rho2, 1.0) / budget;
-        let (mut pw, mut m) = (1.0, 0);
-        for (idx, &size) in SIZES.iter().enumerate() {
-            pw *= powi(rho2, size - m);
-            m = size;
-            if pw >= x {
-                return Some(idx);
-            }
+        let a2 = (rho2 + 1.0) * 0.5;
+        let x =
+            32.0 * h * gmax * powi(a2, k) * rho2 / (15.0 * (rho2 - 1.0) * budget * powi(rho, k));
+        // The rule m meets the budget iff ρ²ᵐ ≥ x: the smallest is the number of sizes
+        // whose power falls short (the powers ascend with m), counted without branches.
+        if !x.is_finite() {
+            return None;
         }
-        None
+        let idx = powers_below(rho2, x);
+        (idx < SIZES.len()).then_some(idx)
     };
     // Slightly inside the open ellipse of the nearest disc.
     let rho = rho_max * (1.0 - 1e-9);
@@ -698,10 +770,20 @@ fn rounding_level<V: Vector, const N: usize>(g: &Bez<V, N>, h: f64) -> f64 {
     32.0 * (g.degree() + 2) as f64 * f64::EPSILON * poly
 }
 
-/// The hodograph polygon of `p` on `[0, 1]`.
+/// The hodograph polygon of `p` on `[0, 1]`, in an array of capacity `N` (> its degree).
 #[inline]
-fn hodograph<P: GeoPoint>(c: &Curve<P>) -> Bez<P::F64> {
-    Bez::<_>::from_points(c.bezier_points()).hodograph()
+fn hodograph<P: GeoPoint, const N: usize>(c: &Curve<P>) -> Bez<P::F64, N> {
+    let pts = c.bezier_points();
+    let n = pts.len() - 1;
+    let mut v = [<P::F64 as crate::point::Point>::ORIGIN; N];
+    if n == 0 {
+        return Bez::new(&v[..1]);
+    }
+    let k = n as f64;
+    for (dst, w) in v.iter_mut().zip(pts.windows(2)) {
+        *dst = (w[1].to_f64v() - w[0].to_f64v()) * k;
+    }
+    Bez::new(&v[..n])
 }
 
 fn check_t(name: &'static str, t: f64) -> Result<f64, Error> {
@@ -763,14 +845,21 @@ impl<P: GeoPoint> Curve<P> {
         if a == b {
             return Ok(0.0);
         }
-        let g = hodograph(self).subsegment(a, b);
-        Ok(match g.degree() {
-            _ if super::roots::COMPACT => {
-                length_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(&g, (a, b), tol)
-            }
-            0..=3 => length_in::<_, 4, 8>(&g.resized(), (a, b), tol),
-            4..=7 => length_in::<_, 8, 16>(&g.resized(), (a, b), tol),
-            _ => length_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(&g, (a, b), tol),
+        Ok(match self.degree() {
+            _ if super::roots::COMPACT => length_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(
+                &Ctx::new(self.degree().max(1) - 1),
+                &hodograph(self),
+                (a, b),
+                tol,
+            ),
+            n @ 0..=4 => length_in::<_, 4, 8>(&CTX4[n.max(1) - 1], &hodograph(self), (a, b), tol),
+            n @ 5..=8 => length_in::<_, 8, 16>(&CTX8[n - 1], &hodograph(self), (a, b), tol),
+            n => length_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(
+                &Ctx::new(n - 1),
+                &hodograph(self),
+                (a, b),
+                tol,
+            ),
         })
     }
 
@@ -807,14 +896,21 @@ impl<P: GeoPoint> Curve<P> {
         if s <= 0.0 {
             return Ok(0.0);
         }
-        let g = hodograph(self);
-        Ok(match g.degree() {
-            _ if super::roots::COMPACT => {
-                inverse_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(&g, s, tol)
-            }
-            0..=3 => inverse_in::<_, 4, 8>(&g.resized(), s, tol),
-            4..=7 => inverse_in::<_, 8, 16>(&g.resized(), s, tol),
-            _ => inverse_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(&g, s, tol),
+        Ok(match self.degree() {
+            _ if super::roots::COMPACT => inverse_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(
+                &Ctx::new(self.degree().max(1) - 1),
+                &hodograph(self),
+                s,
+                tol,
+            ),
+            n @ 0..=4 => inverse_in::<_, 4, 8>(&CTX4[n.max(1) - 1], &hodograph(self), s, tol),
+            n @ 5..=8 => inverse_in::<_, 8, 16>(&CTX8[n - 1], &hodograph(self), s, tol),
+            n => inverse_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(
+                &Ctx::new(n - 1),
+                &hodograph(self),
+                s,
+                tol,
+            ),
         })
     }
 }
@@ -823,20 +919,27 @@ impl<P: GeoPoint> Curve<P> {
 // degrees, where copying the 25-point arrays would cost more than the arithmetic; one
 // capacity under the `compact` feature.
 
-/// `arc_length_range` on `[a, b]`, `g` the hodograph's polygon on that range.
+/// `arc_length_range` on `[a, b]`, `g` the hodograph's polygon on `[0, 1]`.
 fn length_in<V: Vector, const N: usize, const Z: usize>(
+    ctx: &Ctx<N>,
     g: &Bez<V, N>,
     (a, b): (f64, f64),
     tol: f64,
 ) -> f64 {
+    let sub;
+    let g = if (a, b) == (0.0, 1.0) {
+        g
+    } else {
+        sub = g.subsegment(a, b);
+        &sub
+    };
     let tol = tol.max(rounding_level(g, b - a));
-    let ctx = Ctx::<N>::new(g.degree());
     let mut discs = Discs::<Z>::NONE;
-    let certified = speed_discs(&ctx, g, &mut discs);
+    let certified = speed_discs(ctx, g, &mut discs);
     discs.map(a, b - a);
     let mut total = 0.0;
     walk(
-        &ctx,
+        ctx,
         g,
         (a, b),
         tol / (b - a),
@@ -851,15 +954,19 @@ fn length_in<V: Vector, const N: usize, const Z: usize>(
 }
 
 /// `inverse_arc_length` for `s > 0`, `g` the hodograph's polygon.
-fn inverse_in<V: Vector, const N: usize, const Z: usize>(g: &Bez<V, N>, s: f64, tol: f64) -> f64 {
+fn inverse_in<V: Vector, const N: usize, const Z: usize>(
+    ctx: &Ctx<N>,
+    g: &Bez<V, N>,
+    s: f64,
+    tol: f64,
+) -> f64 {
     let tol = tol.max(rounding_level(g, 1.0));
-    let ctx = Ctx::<N>::new(g.degree());
     let mut discs = Discs::<Z>::NONE;
-    let certified = speed_discs(&ctx, g, &mut discs);
+    let certified = speed_discs(ctx, g, &mut discs);
     let mut acc = 0.0;
     let mut found = 1.0;
     walk(
-        &ctx,
+        ctx,
         g,
         (0.0, 1.0),
         0.5 * tol,
@@ -877,4 +984,40 @@ fn inverse_in<V: Vector, const N: usize, const Z: usize>(g: &Bez<V, N>, s: f64, 
         },
     );
     found
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The branch-free count equals the count of sizes whose power `ρ²ᵐ` (by `powf`, a
+    /// different route) falls short of `x`, over a grid of `ρ` and `x`, overflow included.
+    #[test]
+    fn powers_below_counts_the_failing_rules() {
+        for i in 1..200 {
+            let rho2 = 1.0 + 0.0137 * (i * i) as f64;
+            for j in 0..120 {
+                let x = 10f64.powf(0.25 * j as f64);
+                let want = SIZES
+                    .iter()
+                    .filter(|&&m| rho2.powf(m as f64) < x * (1.0 - 1e-12))
+                    .count();
+                let near = SIZES
+                    .iter()
+                    .filter(|&&m| rho2.powf(m as f64) < x * (1.0 + 1e-12))
+                    .count();
+                let got = powers_below(rho2, x);
+                assert!(
+                    want <= got && got <= near,
+                    "ρ² = {rho2}, x = {x}: {got} vs {want}"
+                );
+            }
+        }
+        // Powers overflowing to ∞ pass any finite x.
+        assert_eq!(powers_below(1e200, 1e300), 0);
+        assert_eq!(powers_below(2.0, 0.5), 0);
+        // A bound that is not finite selects no rule.
+        assert_eq!(rule_for(3, 2.0, f64::INFINITY, 1.0, 1e-9), None);
+        assert_eq!(rule_for(3, 2.0, 1.0, 1.0, 0.0), None);
+    }
 }

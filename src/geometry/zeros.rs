@@ -190,7 +190,10 @@ pub(crate) fn approximate(a: &[Cx], z: &mut [Cx]) -> bool {
         2 => {
             // x² + b x + c with b, c normalised; the root of larger modulus without
             // cancellation, the other from the product c.
-            let (b, c) = (a[1].div(lead), a[0].div(lead));
+            // One real division for 1/lead (a lead out of range gives non-finite
+            // approximations: `false`, and the caller's fallback).
+            let inv = lead.recip();
+            let (b, c) = (a[1].mul(inv), a[0].mul(inv));
             let s = b.mul(b).sub(c.scale(4.0)).sqrt();
             let sign = if b.re * s.re + b.im * s.im >= 0.0 {
                 1.0
@@ -203,7 +206,7 @@ pub(crate) fn approximate(a: &[Cx], z: &mut [Cx]) -> bool {
                 z[1] = Cx::ZERO;
             } else {
                 z[0] = q;
-                z[1] = c.div(q);
+                z[1] = c.mul(q.recip());
             }
         }
         _ => {

@@ -8,7 +8,7 @@ w_i = 2 / ((1 − x_i²) P_m′(x_i)²), for each rule size m in SIZES (all even
 import mpmath as mp
 
 mp.mp.dps = 40
-SIZES = [4, 6, 8, 12, 16, 20, 24, 32]
+SIZES = [4, 6, 8, 12, 16, 20, 24, 32, 40, 48, 64]
 
 
 def rule(m):
