@@ -794,6 +794,30 @@ proptest! {
     }
 }
 
+/// A tight quadratic turn (found by `flatten_within_tol_and_near_optimal`): the coarse
+/// density estimate smears its peak of curvature, 204 segments at 10⁻⁴ against an optimum of
+/// 164 (1.24 ×, and the same ratio at every smaller tol); the refined estimate keeps within
+/// 1.2 × the optimum + 2 at each tol.
+#[test]
+fn flatten_tight_quadratic_turn_near_optimal() {
+    let c = Curve::bezier(&[
+        DVec2::new(6.817523737003894, -35.52152951572598),
+        DVec2::new(92.78523695139877, 40.93881802503653),
+        DVec2::new(-68.21658438482672, -96.35649459652863),
+    ])
+    .unwrap();
+    for tol in [1e-4, 1e-5, 1e-6] {
+        let poly = flattened(&c, tol);
+        let opt = optimum(&c, tol);
+        assert!(polyline_deviation(&c, &poly) <= tol);
+        assert!(
+            (poly.len() - 1) as f64 <= 1.2 * opt + 2.0,
+            "tol {tol}: {} segments, optimum {opt}",
+            poly.len() - 1
+        );
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(32))]
 

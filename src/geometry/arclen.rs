@@ -427,17 +427,19 @@ fn speed_discs<V: Vector, const N: usize, const Z: usize>(
 /// `ρ = σ + √(σ² − 1)`.
 fn analytic_rho<const Z: usize>(discs: &Discs<Z>, t0: f64, t1: f64) -> (f64, (Cx, f64)) {
     let h = t1 - t0;
-    let (mut sigma, mut at) = (f64::INFINITY, (Cx::new(0.5 * (t0 + t1), 0.0), 0.0));
+    // The least σ·h over the discs, then one division (by h > 0, monotone).
+    let (mut sigma_h, mut at) = (f64::INFINITY, (Cx::new(0.5 * (t0 + t1), 0.0), 0.0));
     for (c, r) in discs.iter() {
         let a = Cx::new(c.re - t0, c.im).abs();
         let b = Cx::new(c.re - t1, c.im).abs();
         // The moduli and differences round by a few ε of the magnitudes involved.
         let slack = 8.0 * f64::EPSILON * (a + b + t0.abs() + t1.abs());
-        let s = (a + b - 2.0 * r - slack) / h;
-        if s < sigma {
-            (sigma, at) = (s, (c, r));
+        let s = a + b - 2.0 * r - slack;
+        if s < sigma_h {
+            (sigma_h, at) = (s, (c, r));
         }
     }
+    let sigma = sigma_h / h;
     let rho = if sigma > 1.0 {
         (sigma + Float::sqrt(sigma * sigma - 1.0)).min(RHO_MAX)
     } else {

@@ -5,7 +5,8 @@
 //! `Δs` deviates by `≈ κΔs²/8`, so the fewest on-curve vertices for a tolerance `tol` are
 //! spaced evenly in `F(t) = ∫₀ᵗ √|p′×p″| / √|p′| dt` (`= ∫ √|κ| ds`), `√(8·tol)` apart: the
 //! asymptotic optimum `F(1)/√(8·tol)` segments (SPEC §9). `F` is estimated cheaply (a 2-point
-//! Gauss rule on `max(8, 4n)` intervals, piecewise linear, from the Taylor coefficients of
+//! Gauss rule on `max(8, 4n)` intervals, on 32 where the integrand varies sharply within
+//! them, piecewise linear, from the Taylor coefficients of
 //! `p′` at `½` and a division-free quarter root — a plan, which no bound relies on); each
 //! segment is planned `√(8·σ·tol)` further in `F` (`σ = 0.85` leaves room for the estimate's
 //! error and the curvature's variation) and **verified**: a segment that fails is shortened
@@ -50,6 +51,14 @@ use crate::Curve;
 
 /// The planned deviation as a fraction of the tolerance.
 const SIGMA: f64 = 0.85;
+/// The density estimate is refined when the node values' differences within the intervals,
+/// summed, exceed this fraction of the values' sum (a sharp turn, whose peak of curvature
+/// the coarse estimate would smear: the plan then costs up to 1.7 × the optimum count of
+/// segments for tight quadratics, against 1.17 refined, in a study of 7326 random Bézier
+/// curves of degrees 1–12 at `tol = 10⁻⁴`).
+const ROUGH: f64 = 0.15;
+/// The number of intervals of the refined estimate.
+const REFINED: usize = 32;
 
 /// The rounding margin of the flattening and cubic export of `b`, and the refusal of a `tol`
 /// not above four times it.
@@ -146,7 +155,7 @@ impl Weights {
 }
 
 /// The piecewise linear estimate of `F(t) = ∫₀ᵗ √|p′×p″|/√|p′|` on `K = max(8, 4n)` equal
-/// intervals (at most 50): only the plan of the walk, never a bound, rests on it.
+/// intervals (at most 50; 32 when `K` is smaller and the integrand rough, see [`ROUGH`]): only the plan of the walk, never a bound, rests on it.
 struct Density {
     k: usize,
     cum: [f64; 2 * MAX_POINTS + 1],
@@ -162,8 +171,6 @@ impl Density {
     /// The estimate for `b` (degree `n ≥ 1`).
     fn new<V: Vector, const N: usize>(b: &Bez<V, N>) -> Self {
         let n = b.degree();
-        let k = (4 * n).clamp(8, 2 * MAX_POINTS);
-        let dt = 1.0 / k as f64;
         // p′ scaled by 4⁻ᵐ ≈ 1/max|p′| (exact), so that the powers below stay in range; the
         // integrand scales by 2⁻ᵐ, undone at the end.
         let h = b.hodograph();
@@ -201,24 +208,45 @@ impl Density {
         let (x0, x1) = (0.5 - r3, 0.5 + r3);
         let mut c2s = [0.0; 4 * MAX_POINTS];
         let mut xs = [0.0; 4 * MAX_POINTS];
-        let exact = N >= 2 && d + 2 == N;
-        for (i, (c2, x)) in c2s.iter_mut().zip(xs.iter_mut()).enumerate().take(2 * k) {
-            let node = if i % 2 == 0 { x0 } else { x1 };
-            let v = 2.0 * ((i / 2) as f64 + node) * dt - 1.0;
-            // Degree N − 2 exactly: a slice of constant length (the loop unrolls).
-            let (d1, d2) = if exact {
-                horner_with_derivative(&coef[..N.saturating_sub(1)], v)
-            } else {
-                horner_with_derivative(&coef[..=d], v)
-            };
-            *c2 = d1.cross_sq(d2 * 2.0);
-            *x = *c2 * *c2 * *c2 * d1.dot(d1);
-        }
-        // A separate pass of plain arithmetic (it vectorizes).
         let mut f = [0.0; 4 * MAX_POINTS];
-        for ((f, c2), x) in f.iter_mut().zip(&c2s).zip(&xs).take(2 * k) {
-            let y = *c2 * inv_fourth_root(*x) * up;
-            *f = if *x > 1e-250 { y } else { 0.0 };
+        let exact = N >= 2 && d + 2 == N;
+        // `max(8, 4n)` intervals; where the integrand varies sharply within them (the
+        // differences of the node pairs more than `ROUGH` of their sum: a tight turn),
+        // once more on `REFINED` intervals.
+        let mut k = (4 * n).clamp(8, 2 * MAX_POINTS);
+        let mut dt = 1.0 / k as f64;
+        loop {
+            for (i, (c2, x)) in c2s.iter_mut().zip(xs.iter_mut()).enumerate().take(2 * k) {
+                let node = if i % 2 == 0 { x0 } else { x1 };
+                let v = 2.0 * ((i / 2) as f64 + node) * dt - 1.0;
+                // Degree N − 2 exactly: a slice of constant length (the loop unrolls).
+                let (d1, d2) = if exact {
+                    horner_with_derivative(&coef[..N.saturating_sub(1)], v)
+                } else {
+                    horner_with_derivative(&coef[..=d], v)
+                };
+                *c2 = d1.cross_sq(d2 * 2.0);
+                *x = *c2 * *c2 * *c2 * d1.dot(d1);
+            }
+            // A separate pass of plain arithmetic (it vectorizes).
+            for ((f, c2), x) in f.iter_mut().zip(&c2s).zip(&xs).take(2 * k) {
+                let y = *c2 * inv_fourth_root(*x) * up;
+                *f = if *x > 1e-250 { y } else { 0.0 };
+            }
+            if k >= REFINED {
+                break;
+            }
+            let (mut var, mut sum) = (0.0, 0.0);
+            for p in f[..2 * k].chunks_exact(2) {
+                var += (p[0] - p[1]).abs();
+                sum += p[0] + p[1];
+            }
+            let rough = var > ROUGH * sum;
+            if !rough {
+                break;
+            }
+            k = REFINED;
+            dt = 1.0 / k as f64;
         }
         let mut cum = [0.0; 2 * MAX_POINTS + 1];
         for i in 0..k {

@@ -3,11 +3,12 @@
 //! operations.
 //!
 //! **Approximations.** The zeros of `P(x) = Σⱼ aⱼ xʲ` (complex `aⱼ`, degree `D`, `a_D ≠ 0`)
-//! come from the closed form for `D ≤ 2` and from the Aberth–Ehrlich iteration (Gauss–Seidel
-//! updates `zᵢ ← zᵢ − Nᵢ / (1 − Nᵢ Σⱼ≠ᵢ 1/(zᵢ − zⱼ))`, `Nᵢ = P(zᵢ)/P′(zᵢ)`) otherwise, a zero
-//! left alone once its step is below `10⁻⁸` of its modulus (the iteration converges cubically,
-//! so that step already took it far closer). They need not be accurate: the discs are what is
-//! relied on.
+//! come from the closed form for `D ≤ 2` and from the Aberth–Ehrlich iteration (simultaneous
+//! updates `zᵢ ← zᵢ − Nᵢ / (1 − Nᵢ Σⱼ≠ᵢ 1/(zᵢ − zⱼ))`, `Nᵢ = P(zᵢ)/P′(zᵢ)`, every step of a
+//! sweep from the same approximations) otherwise, a zero left alone once its step is below
+//! `10⁻⁴·max(1, |zᵢ|)` (the iteration converges cubically, so that step already took it to
+//! about `10⁻¹²`; the zeros that matter lie near `[−1, 1]`). They need not be accurate: the
+//! discs are what is relied on, and a poorer approximation only widens its disc.
 //!
 //! **Certification (Braess–Hadeler).** For distinct approximations `z₁ … z_D` of the zeros
 //! of a polynomial `P` of degree `D` with leading coefficient `c`, Lagrange interpolation at
@@ -188,25 +189,24 @@ pub(crate) fn approximate(a: &[Cx], z: &mut [Cx]) -> bool {
     match d {
         1 => z[0] = a[0].div(lead).scale(-1.0),
         2 => {
-            // x² + b x + c with b, c normalised; the root of larger modulus without
-            // cancellation, the other from the product c.
-            // One real division for 1/lead (a lead out of range gives non-finite
-            // approximations: `false`, and the caller's fallback).
-            let inv = lead.recip();
-            let (b, c) = (a[1].mul(inv), a[0].mul(inv));
-            let s = b.mul(b).sub(c.scale(4.0)).sqrt();
-            let sign = if b.re * s.re + b.im * s.im >= 0.0 {
+            // a₂x² + a₁x + a₀: the root of larger modulus without cancellation, q/a₂ with
+            // q = −(a₁ ± √(a₁² − 4a₀a₂))/2, the other from the product, a₀/q. The two
+            // reciprocals are independent of each other's chains. (Coefficients whose
+            // squares overflow give non-finite approximations: `false`.)
+            let inv_lead = lead.recip();
+            let s = a[1].mul(a[1]).sub(a[0].mul(lead).scale(4.0)).sqrt();
+            let sign = if a[1].re * s.re + a[1].im * s.im >= 0.0 {
                 1.0
             } else {
                 -1.0
             };
-            let q = b.add(s.scale(sign)).scale(-0.5);
+            let q = a[1].add(s.scale(sign)).scale(-0.5);
             if q == Cx::ZERO {
                 z[0] = Cx::ZERO;
                 z[1] = Cx::ZERO;
             } else {
-                z[0] = q;
-                z[1] = c.mul(q.recip());
+                z[0] = q.mul(inv_lead);
+                z[1] = a[0].mul(q.recip());
             }
         }
         _ => {
@@ -236,10 +236,26 @@ pub(crate) fn approximate(a: &[Cx], z: &mut [Cx]) -> bool {
                 *zi = w;
                 w = w.mul(rot);
             }
+            // Simultaneous (Jacobi) sweeps: every step of a sweep from the same
+            // approximations, so the roots' Horner and division chains are independent of
+            // each other (they overlap in the pipeline), and each pair's reciprocal
+            // 1/(zᵢ − zⱼ) serves both of its sums.
             let mut done = [false; MAX_ZEROS];
+            let mut sums = [Cx::ZERO; MAX_ZEROS];
+            let mut steps = [Cx::ZERO; MAX_ZEROS];
             for _ in 0..80 {
-                let mut all = true;
+                for s in sums[..d].iter_mut() {
+                    *s = Cx::ZERO;
+                }
                 for i in 0..d {
+                    for j in i + 1..d {
+                        let r = z[i].sub(z[j]).recip();
+                        sums[i] = sums[i].add(r);
+                        sums[j] = sums[j].sub(r);
+                    }
+                }
+                for i in 0..d {
+                    steps[i] = Cx::ZERO;
                     if done[i] {
                         continue;
                     }
@@ -248,21 +264,23 @@ pub(crate) fn approximate(a: &[Cx], z: &mut [Cx]) -> bool {
                         done[i] = true;
                         continue;
                     }
-                    // N = p/p′ and Σ 1/(zᵢ − zⱼ), each reciprocal with one real division
-                    // (the approximations' accuracy does not matter, only the discs').
+                    // N = p/p′, then the Aberth step N/(1 − N·Σ 1/(zᵢ − zⱼ)), each
+                    // reciprocal with one real division (the approximations' accuracy does
+                    // not matter, only the discs').
                     let newton = p.mul(dp.recip());
-                    let mut sum = Cx::ZERO;
-                    for (j, zj) in z[..d].iter().enumerate() {
-                        if j != i {
-                            sum = sum.add(z[i].sub(*zj).recip());
-                        }
-                    }
-                    let step = newton.mul(Cx::new(1.0, 0.0).sub(newton.mul(sum)).recip());
+                    let step = newton.mul(Cx::new(1.0, 0.0).sub(newton.mul(sums[i])).recip());
                     if !(step.re.is_finite() && step.im.is_finite()) {
                         return false;
                     }
-                    z[i] = z[i].sub(step);
-                    if step.norm_sq() <= 1e-16 * z[i].norm_sq() {
+                    steps[i] = step;
+                }
+                let mut all = true;
+                for i in 0..d {
+                    if done[i] {
+                        continue;
+                    }
+                    z[i] = z[i].sub(steps[i]);
+                    if steps[i].norm_sq() <= 1e-8 * z[i].norm_sq().max(1.0) {
                         done[i] = true;
                     } else {
                         all = false;
