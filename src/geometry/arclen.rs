@@ -242,6 +242,26 @@ fn gauss<V: Vector>(d: &[V], h: f64, rule: &[(f64, f64)], u: f64) -> f64 {
     }
     0.5 * h * u * acc
 }
+/// [`gauss`] over the whole piece (`u = 1`) on the coefficients `d[..=k]` of an array whose
+/// entries beyond `k` are zero: for capacities up to 4, the even and odd parts of all four
+/// (a loop of constant shape).
+#[inline]
+fn gauss_full<V: Vector, const N: usize>(d: &[V; N], k: usize, h: f64, rule: &[(f64, f64)]) -> f64 {
+    if N > 4 {
+        return gauss(&d[..=k], h, rule, 1.0);
+    }
+    let at = |j: usize| if j < N { d[j] } else { V::ORIGIN };
+    let (d0, d1, d2, d3) = (at(0), at(1), at(2), at(3));
+    let mut acc = 0.0;
+    for &(x, w) in rule {
+        let x2 = x * x;
+        let even = d2 * x2 + d0;
+        let odd = (d3 * x2 + d1) * x;
+        acc += w * ((even + odd).length() + (even - odd).length());
+    }
+    0.5 * h * acc
+}
+
 /// The Taylor coefficients `dⱼ` of `g(s)` at `s = ½` in the variable `x = 2s − 1`
 /// (`g = Σ dⱼ xʲ`), into `d[..=k]`, and a bound `δ` such that the rounding error of `dⱼ` is
 /// at most `δ·C(k, j)`.
@@ -421,11 +441,13 @@ fn speed_discs<V: Vector, const N: usize, const Z: usize>(
 
 /// The largest `ρ` such that the open Bernstein ellipse `E_ρ` of the piece `[t0, t1]` (foci
 /// `t0`, `t1`, semi-axes summing to `ρ·(t1 − t0)/2`) meets none of the discs (`1` when one
-/// touches the segment), and the real part of the disc that limits it. A point `z` lies on the ellipse of semi-major axis
+/// touches the segment), the normalized semi-major axis `σ = (ρ + ρ⁻¹)/2` of that ellipse
+/// (before `ρ` is capped at `RHO_MAX`), and the disc that limits it. A point `z` lies on the
+/// ellipse of semi-major axis
 /// `σ(z)·(t1 − t0)/2`, `σ(z) = (|z − t0| + |z − t1|)/(t1 − t0)`, and `σ` is
 /// `2/(t1 − t0)`-Lipschitz, so a disc of radius `r` keeps `σ ≥ σ(c) − 2r/(t1 − t0)`; then
 /// `ρ = σ + √(σ² − 1)`.
-fn analytic_rho<const Z: usize>(discs: &Discs<Z>, t0: f64, t1: f64) -> (f64, (Cx, f64)) {
+fn analytic_rho<const Z: usize>(discs: &Discs<Z>, t0: f64, t1: f64) -> (f64, f64, (Cx, f64)) {
     let h = t1 - t0;
     // The least σ·h over the discs, then one division (by h > 0, monotone).
     let (mut sigma_h, mut at) = (f64::INFINITY, (Cx::new(0.5 * (t0 + t1), 0.0), 0.0));
@@ -445,49 +467,56 @@ fn analytic_rho<const Z: usize>(discs: &Discs<Z>, t0: f64, t1: f64) -> (f64, (Cx
     } else {
         1.0
     };
-    (rho, at)
+    (rho, sigma, at)
 }
 
 /// How many rules `m` of [`SIZES`] have `ρ²ᵐ < x` (`rho2 = ρ² > 1`): the ladder
-/// `ρ⁸, ρ¹², …, ρ¹²⁸` by products of `ρ⁴, ρ⁸, ρ¹⁶, ρ³²`, compared without branches (an
+/// `ρ⁸, ρ¹², …, ρ¹²⁸` by products of `ρ⁴, ρ⁸, …, ρ⁶⁴`, compared without branches (an
 /// overflow to `∞` only ends the count).
 #[inline]
 fn powers_below(rho2: f64, x: f64) -> usize {
+    // Each power from the squarings by at most one product (short dependency chains), for
+    // the sizes 4, 6, 8, 12, 16, 20, 24, 32, 40, 48, 64 (the unit test checks the count
+    // against the powers themselves).
     let r4 = rho2 * rho2;
     let r8 = r4 * r4;
     let r16 = r8 * r8;
     let r32 = r16 * r16;
-    let mut pw = r8; // ρ^(2·4)
-    let mut count = usize::from(pw < x);
-    let mut m = SIZES[0];
-    for &size in &SIZES[1..] {
-        // The steps 2, 4, 8 and 16 in m: factors ρ⁴, ρ⁸, ρ¹⁶, ρ³².
-        pw *= match size - m {
-            2 => r4,
-            4 => r8,
-            8 => r16,
-            _ => r32,
-        };
-        m = size;
-        count += usize::from(pw < x);
-    }
-    count
+    let r64 = r32 * r32;
+    let ladder: [f64; SIZES.len()] = [
+        r8,
+        r8 * r4,
+        r16,
+        r16 * r8,
+        r32,
+        r32 * r8,
+        r32 * r16,
+        r64,
+        r64 * r16,
+        r64 * r32,
+        r64 * r64,
+    ];
+    ladder.iter().map(|&pw| usize::from(pw < x)).sum()
 }
 
 /// The Gauss rule for a piece whose integrand is analytic in `E_ρ` for every `ρ < rho_max`
-/// (the ellipse test), hodograph control points of modulus ≤ `gmax`, width `h`, `budget`:
+/// (the ellipse test; `sigma_max ≥ (ρ_max + ρ_max⁻¹)/2` its semi-axis), hodograph control points of modulus ≤ `gmax`, width `h`, `budget`:
 /// the smallest rule of [`SIZES`] meeting the budget over `ρ ∈ {ρ_max} ∪ RHOS` (`< ρ_max`),
 /// or `None`. On `E_ρ`, `|s| + |1 − s| ≤ a = (ρ + ρ⁻¹)/2` (`s = (1 + x)/2`), so each
 /// coordinate `|gᶜ(s)| ≤ Σⱼ |Gⱼᶜ| C(k, j)|s|ʲ|1 − s|ᵏ⁻ʲ` and, by Minkowski's inequality over
 /// the coordinates, `|√q| ≤ gmax·aᵏ = M`.
-fn rule_for(k: usize, rho_max: f64, gmax: f64, h: f64, budget: f64) -> Option<usize> {
-    let need = |rho: f64| {
-        // x = (h/2)·error_bound(M, ρ², 1)/budget with M = gmax·aᵏ, a = (ρ² + 1)/(2ρ) and
+fn rule_for(
+    k: usize,
+    (rho_max, sigma_max): (f64, f64),
+    gmax: f64,
+    h: f64,
+    budget: f64,
+) -> Option<usize> {
+    let need = |rho: f64, a: f64| {
+        // x = (h/2)·error_bound(M, ρ², 1)/budget with M = gmax·aᵏ and
         // 1 − ρ⁻² = (ρ² − 1)/ρ², over one division.
         let rho2 = rho * rho;
-        let a2 = (rho2 + 1.0) * 0.5;
-        let x =
-            32.0 * h * gmax * powi(a2, k) * rho2 / (15.0 * (rho2 - 1.0) * budget * powi(rho, k));
+        let x = 32.0 * h * gmax * powi(a, k) * rho2 / (15.0 * (rho2 - 1.0) * budget);
         // The rule m meets the budget iff ρ²ᵐ ≥ x: the smallest is the number of sizes
         // whose power falls short (the powers ascend with m), counted without branches.
         if !x.is_finite() {
@@ -501,12 +530,13 @@ fn rule_for(k: usize, rho_max: f64, gmax: f64, h: f64, budget: f64) -> Option<us
     if rho <= 1.0 {
         return None;
     }
-    let mut best = need(rho);
+    // The semi-axis `(ρ + ρ⁻¹)/2` of this ellipse is below that of `E_ρmax`, `σ_max`.
+    let mut best = need(rho, sigma_max);
     // For k < 2m the bound decreases with ρ (aᵏ/ρ²ᵐ), so ρ_max is best; for higher degrees a
     // smaller ellipse can win.
     if k > 2 * SIZES[0] {
         for &r in RHOS.iter().filter(|&&r| r < rho) {
-            if let Some(idx) = need(r) {
+            if let Some(idx) = need(r, 0.5 * (r + 1.0 / r)) {
                 if best.is_none_or(|b| idx < b) {
                     best = Some(idx);
                 }
@@ -577,8 +607,8 @@ fn assess<V: Vector, const N: usize, const Z: usize>(
     }
     let k = ctx.k;
     if let Some(discs) = discs {
-        let (rho, (at, r)) = analytic_rho(discs, t0, t1);
-        let Some(idx) = rule_for(k, rho, gmax, h, budget) else {
+        let (rho, sigma, (at, r)) = analytic_rho(discs, t0, t1);
+        let Some(idx) = rule_for(k, (rho, sigma), gmax, h, budget) else {
             // Cut at the limiting zero's real part when it is well inside: the zero then
             // sits at an end of both halves, where it narrows their ellipses least.
             let u = (at.re - t0) / h;
@@ -589,7 +619,7 @@ fn assess<V: Vector, const N: usize, const Z: usize>(
             });
         };
         taylor_at_centre(ctx, g, d);
-        let len = gauss(&d[..=k], h, RULES[idx], 1.0);
+        let len = gauss_full(d, k, h, RULES[idx]);
         return Ok((Method::Gauss(idx), crate::float::clamp(len, lo, hi)));
     }
     let delta = taylor_at_centre(ctx, g, d);
@@ -1019,7 +1049,7 @@ mod tests {
         assert_eq!(powers_below(1e200, 1e300), 0);
         assert_eq!(powers_below(2.0, 0.5), 0);
         // A bound that is not finite selects no rule.
-        assert_eq!(rule_for(3, 2.0, f64::INFINITY, 1.0, 1e-9), None);
-        assert_eq!(rule_for(3, 2.0, 1.0, 1.0, 0.0), None);
+        assert_eq!(rule_for(3, (2.0, 1.25), f64::INFINITY, 1.0, 1e-9), None);
+        assert_eq!(rule_for(3, (2.0, 1.25), 1.0, 1.0, 0.0), None);
     }
 }
