@@ -112,6 +112,9 @@ struct Ctx<const N: usize> {
 
 impl<const N: usize> Ctx<N> {
     const fn new(k: usize) -> Self {
+        // `k < N` (the capacity holds the degree); clamped so that the indexing below is
+        // seen to stay in bounds.
+        let k = if k < N { k } else { N - 1 };
         let mut binom = [0.0; N];
         let mut j = 0;
         while j <= k {
@@ -646,17 +649,50 @@ fn assess<V: Vector, const N: usize, const Z: usize>(
     for (x, dj) in dn.iter_mut().zip(ds.iter()).take(k + 1) {
         *x = dj.length();
     }
+    match disk_rule(
+        k,
+        &ctx.binom[..=k],
+        &q[..=2 * k],
+        &dn[..=k],
+        delta,
+        sigma,
+        h,
+        budget,
+    ) {
+        Some(idx) => {
+            let len = gauss(&d[..=k], h, RULES[idx], 1.0);
+            Ok((Method::Gauss(idx), crate::float::clamp(len, lo, hi)))
+        }
+        None => Err(0.5),
+    }
+}
+
+/// The rule of the Taylor-disk test ([`assess`]'s fallback) from the coordinates-free data
+/// of the scaled Taylor form `dⱼ/σ`: the coefficients `q` of `q(x)/σ²`, the norms `dn` of the
+/// `dⱼ/σ` and their rounding bound `delta` (per `C(k, j)`); `None` when no ellipse of the
+/// ladder passes. Not generic (one copy for 2D and 3D).
+#[allow(clippy::too_many_arguments)]
+fn disk_rule(
+    k: usize,
+    binom: &[f64],
+    q: &[f64],
+    dn: &[f64],
+    delta: f64,
+    sigma: f64,
+    h: f64,
+    budget: f64,
+) -> Option<usize> {
     let d0 = dn[0];
     let q0_low = (d0 - delta).max(0.0);
     let q0_low = q0_low * q0_low;
     if q0_low == 0.0 {
-        return Err(0.5);
+        return None;
     }
     // D_eff(R): D(R) = Σₘ≥₁ |qₘ| Rᵐ plus the effect of the rounding of the dⱼ: with
     // S = Σ|dⱼ|Rʲ and e = Σ δ C(k, j) Rʲ, |q(z) − q(0)| grows by at most 2Se + 2|d₀|δ + 2e².
     let d_eff = |r: f64| {
         let (mut s, mut e, mut rj) = (0.0, 0.0, 1.0);
-        for (dj, cj) in dn.iter().zip(&ctx.binom).take(k + 1) {
+        for (dj, cj) in dn.iter().zip(binom) {
             s += dj * rj;
             e += cj * rj;
             rj *= r;
@@ -672,7 +708,7 @@ fn assess<V: Vector, const N: usize, const Z: usize>(
     // Largest admissible ρ of the ladder (D_eff increases with R): binary search.
     let limit = THETA * q0_low;
     if d_eff(radius(RHOS[0])) > limit {
-        return Err(0.5);
+        return None;
     }
     let (mut ok, mut bad) = (0usize, RHOS.len());
     while bad - ok > 1 {
@@ -694,11 +730,10 @@ fn assess<V: Vector, const N: usize, const Z: usize>(
             m_done += 1;
         }
         if 0.5 * h * quadrature::error_bound(big_m, rho2, rho2m) <= budget {
-            let len = gauss(&d[..=k], h, RULES[idx], 1.0);
-            return Ok((Method::Gauss(idx), crate::float::clamp(len, lo, hi)));
+            return Some(idx);
         }
     }
-    Err(0.5)
+    None
 }
 
 /// Visits the accepted pieces of `[t0, t1]` in order (hodograph `g` on that range, budget

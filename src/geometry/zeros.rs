@@ -236,26 +236,23 @@ pub(crate) fn approximate(a: &[Cx], z: &mut [Cx]) -> bool {
                 *zi = w;
                 w = w.mul(rot);
             }
-            // Simultaneous (Jacobi) sweeps: every step of a sweep from the same
-            // approximations, so the roots' Horner and division chains are independent of
-            // each other (they overlap in the pipeline), and each pair's reciprocal
-            // 1/(zᵢ − zⱼ) serves both of its sums.
+            // Simultaneous (Jacobi) sweeps: the sums Σⱼ 1/(zᵢ − zⱼ) of a sweep from the same
+            // approximations (each pair's reciprocal serving both of its sums), so that the
+            // roots' Horner and division chains are independent of each other (they overlap
+            // in the pipeline); a step then only moves its own zᵢ.
             let mut done = [false; MAX_ZEROS];
             let mut sums = [Cx::ZERO; MAX_ZEROS];
-            let mut steps = [Cx::ZERO; MAX_ZEROS];
             for _ in 0..80 {
-                for s in sums[..d].iter_mut() {
-                    *s = Cx::ZERO;
-                }
                 for i in 0..d {
-                    for j in i + 1..d {
+                    sums[i] = Cx::ZERO;
+                    for j in 0..i {
                         let r = z[i].sub(z[j]).recip();
                         sums[i] = sums[i].add(r);
                         sums[j] = sums[j].sub(r);
                     }
                 }
+                let mut all = true;
                 for i in 0..d {
-                    steps[i] = Cx::ZERO;
                     if done[i] {
                         continue;
                     }
@@ -272,15 +269,8 @@ pub(crate) fn approximate(a: &[Cx], z: &mut [Cx]) -> bool {
                     if !(step.re.is_finite() && step.im.is_finite()) {
                         return false;
                     }
-                    steps[i] = step;
-                }
-                let mut all = true;
-                for i in 0..d {
-                    if done[i] {
-                        continue;
-                    }
-                    z[i] = z[i].sub(steps[i]);
-                    if steps[i].norm_sq() <= 1e-8 * z[i].norm_sq().max(1.0) {
+                    z[i] = z[i].sub(step);
+                    if step.norm_sq() <= 1e-8 * z[i].norm_sq().max(1.0) {
                         done[i] = true;
                     } else {
                         all = false;
