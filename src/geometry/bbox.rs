@@ -257,7 +257,10 @@ impl<const N: usize> Range<N> {
         }
     }
 
-    /// `(f, f′, f″, f‴)` at `t` (powers of `t/(1 − t)` for `t ≤ ½`, of `(1 − t)/t` above).
+    /// `(f, f′, f″, f‴)` at `t`: `Σ aᵢ tⁱ sⁿ⁻ⁱ` (`s = 1 − t`) and its like for `b`, `d`, `g`,
+    /// by the division-free Horner scheme `r ← r·s + aᵢ·tⁱ` (every term a positive multiple
+    /// of its coefficient on `[0, 1]`: the rounding of Volk–Schumaker's, without its
+    /// division `t/s` and its two branches).
     #[inline]
     fn jet(&self, t: f64) -> (f64, f64, f64, f64) {
         let n = self.degree();
@@ -268,44 +271,25 @@ impl<const N: usize> Range<N> {
             &self.d[..n - 1],
             &self.g[..n - 2],
         );
-        if t <= 0.5 {
-            let u = t / s;
-            let (mut p, mut p1, mut p2, mut p3) = (a[n], b[n - 1], d[n - 2], g[n - 3]);
-            // sⁿ⁻² and sⁿ⁻³ by the loop.
-            let (mut sk, mut sk3) = (1.0, 1.0);
-            for i in (0..n - 2).rev() {
-                p = p * u + a[i + 2];
-                p1 = p1 * u + b[i + 1];
-                p2 = p2 * u + d[i];
-                if i + 3 < n {
-                    p3 = p3 * u + g[i];
-                }
-                sk3 = sk;
-                sk *= s;
-            }
-            p = (p * u + a[1]) * u + a[0];
-            p1 = p1 * u + b[0];
-            let sk1 = sk * s;
-            (p * (sk1 * s), p1 * sk1, p2 * sk, p3 * sk3)
-        } else {
-            let w = s / t;
-            let (mut p, mut p1, mut p2, mut p3) = (a[0], b[0], d[0], g[0]);
-            let (mut tk, mut tk3) = (1.0, 1.0);
-            for i in 1..n - 1 {
-                p = p * w + a[i];
-                p1 = p1 * w + b[i];
-                p2 = p2 * w + d[i];
-                if i + 2 < n {
-                    p3 = p3 * w + g[i];
-                }
-                tk3 = tk;
-                tk *= t;
-            }
-            p = (p * w + a[n - 1]) * w + a[n];
-            p1 = p1 * w + b[n - 1];
-            let tk1 = tk * t;
-            (p * (tk1 * t), p1 * tk1, p2 * tk, p3 * tk3)
+        let (mut p, mut p1, mut p2, mut p3) = (a[0], b[0], d[0], g[0]);
+        let mut tk = 1.0;
+        for i in 1..n - 2 {
+            tk *= t;
+            p = p * s + a[i] * tk;
+            p1 = p1 * s + b[i] * tk;
+            p2 = p2 * s + d[i] * tk;
+            p3 = p3 * s + g[i] * tk;
         }
+        tk *= t;
+        p = p * s + a[n - 2] * tk;
+        p1 = p1 * s + b[n - 2] * tk;
+        p2 = p2 * s + d[n - 2] * tk;
+        tk *= t;
+        p = p * s + a[n - 1] * tk;
+        p1 = p1 * s + b[n - 1] * tk;
+        tk *= t;
+        p = p * s + a[n] * tk;
+        (p, p1, p2, p3)
     }
 
     #[inline(always)]
