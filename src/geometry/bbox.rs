@@ -294,8 +294,8 @@ impl<const N: usize> Range<N> {
 
     #[inline(always)]
     fn include(&mut self, f: f64) {
-        self.l = self.l.min(f);
-        self.h = self.h.max(f);
+        self.l = min(self.l, f);
+        self.h = max(self.h, f);
     }
 
     /// `q` is `f` on `[lo, hi]`: its Bernstein coefficients there, each within `e` of the
@@ -306,8 +306,8 @@ impl<const N: usize> Range<N> {
         let n = self.degree();
         let (mut qmin, mut qmax) = (q[0], q[0]);
         for &x in &q[1..=n] {
-            qmin = qmin.min(x);
-            qmax = qmax.max(x);
+            qmin = min(qmin, x);
+            qmax = max(qmax, x);
         }
         // f lies within [qmin, qmax] on the piece (convex hull): inside the range found so
         // far, it cannot extend it.
@@ -317,7 +317,8 @@ impl<const N: usize> Range<N> {
         }
         // The sign test of `Bernstein::classify` on f′'s coefficients on the piece (up to the
         // factor n/(hi − lo)): the differences dᵢ = qᵢ₊₁ − qᵢ, each within 2e of the exact
-        // ones and rounded once, so of certain sign beyond 2e(1 + 2u).
+        // ones and rounded once, so of certain sign beyond 2e(1 + 2u). Branch free: the
+        // changes counted, the first one's index kept.
         let tol = 2.0 * e * (1.0 + 2.0 * U);
         let mut prev = q[1] - q[0];
         let (mut certain, mut flat) = (prev.abs() > tol, prev.abs() <= tol);
@@ -326,12 +327,9 @@ impl<const N: usize> Range<N> {
             let d = q[i + 1] - q[i];
             certain &= d.abs() > tol;
             flat &= d.abs() <= tol;
-            if (d < 0.0) != (prev < 0.0) {
-                if changes == 0 {
-                    j = i - 1;
-                }
-                changes += 1;
-            }
+            let change = (d < 0.0) != (prev < 0.0);
+            j = if change && changes == 0 { i - 1 } else { j };
+            changes += change as u32;
             prev = d;
         }
         if certain && changes <= 1 {
@@ -341,7 +339,8 @@ impl<const N: usize> Range<N> {
             if changes == 1 && ((max && up) || (!max && down)) {
                 // From where f′'s control polygon crosses zero.
                 let (d0, d1) = (q[j + 1] - q[j], q[j + 2] - q[j + 1]);
-                let s = (j as f64 + d0 / (d0 - d1)) / (n - 1) as f64;
+                let dd = d0 - d1;
+                let s = (j as f64 * dd + d0) / (dd * (n - 1) as f64);
                 self.refine(lo, hi, lo + (hi - lo) * s, max);
             }
         } else if flat || hi - lo <= MIN_WIDTH || self.visits >= BUDGET {
@@ -351,7 +350,7 @@ impl<const N: usize> Range<N> {
             self.include(f);
         } else {
             let (left, right) = halves(q, n);
-            let e = e + gamma(n) * (qmax.max(-qmin) + e);
+            let e = e + gamma(n) * (max(qmax, -qmin) + e);
             // The value at the split point: a point of the curve (de Casteljau).
             self.include(right[0]);
             let mid = 0.5 * (lo + hi);
@@ -400,6 +399,27 @@ impl<const N: usize> Range<N> {
                 x = 0.5 * (a + b);
             }
         }
+    }
+}
+
+/// The smaller of `a`, `b` by one comparison (`a` when `b` is NaN: as `f64::min` on the
+/// finite coordinates here, without its NaN handling on both sides).
+#[inline(always)]
+fn min(a: f64, b: f64) -> f64 {
+    if b < a {
+        b
+    } else {
+        a
+    }
+}
+
+/// The larger of `a`, `b` by one comparison (`a` when `b` is NaN).
+#[inline(always)]
+fn max(a: f64, b: f64) -> f64 {
+    if b > a {
+        b
+    } else {
+        a
     }
 }
 
