@@ -11,8 +11,9 @@
 //!   where the coefficient differences (those of `f′`, up to a factor) have certain signs with
 //!   exactly one change holds one simple extremum: refined by Halley's method on `f′`,
 //!   safeguarded by the bracket, until the quadratic model puts `f(x)` within `u·maxᵢ|cᵢ|` of
-//!   the extreme value — and only when it is a maximum that the piece's coefficients put
-//!   above the range, or a minimum below it. Other pieces are halved, the value at the split
+//!   the extreme value (or the cubic convergence of the last two steps puts the next
+//!   iterate's value there: that value is taken, without a further step) — and only when it
+//!   is a maximum that the piece's coefficients put above the range, or a minimum below it. Other pieces are halved, the value at the split
 //!   point (a point of the curve) joining the range.
 //!
 //! Every value taken is the coordinate at a computed parameter, so the box is never wider
@@ -188,8 +189,8 @@ fn coord_range<const N: usize>(c: &[f64; N], n: usize, lh: (f64, f64)) -> (f64, 
 }
 
 /// The branch and bound of [`coord_range`]: the range `[l, h]` found so far, and `f`
-/// prepared for Halley's method on `f′` — value and three derivatives in one Volk–Schumaker
-/// pass ([`crate::eval`]) over `aᵢ = C(n, i)·cᵢ`, `bᵢ = n·C(n − 1, i)·Δcᵢ`,
+/// prepared for Halley's method on `f′` — value and three derivatives in one division-free
+/// Horner pass ([`Range::jet`]) over `aᵢ = C(n, i)·cᵢ`, `bᵢ = n·C(n − 1, i)·Δcᵢ`,
 /// `dᵢ = n(n − 1)·C(n − 2, i)·Δ²cᵢ`, `gᵢ = n(n − 1)(n − 2)·C(n − 3, i)·Δ³cᵢ`.
 struct Range<const N: usize> {
     n: usize,
@@ -292,6 +293,19 @@ impl<const N: usize> Range<N> {
         (p, p1, p2, p3)
     }
 
+    /// `f(t)` alone, by the scheme of [`Range::jet`].
+    #[inline]
+    fn value(&self, t: f64) -> f64 {
+        let n = self.degree();
+        let s = 1.0 - t;
+        let (mut p, mut tk) = (self.a[0], 1.0);
+        for i in 1..=n {
+            tk *= t;
+            p = p * s + self.a[i] * tk;
+        }
+        p
+    }
+
     #[inline(always)]
     fn include(&mut self, f: f64) {
         self.l = min(self.l, f);
@@ -346,10 +360,10 @@ impl<const N: usize> Range<N> {
         } else if flat || hi - lo <= MIN_WIDTH || self.visits >= BUDGET {
             // f′ within its rounding of 0 on the piece (or the guards of the root finder): f
             // is within rounding of its value anywhere on it.
-            let (f, ..) = self.jet(0.5 * (lo + hi));
+            let f = self.value(0.5 * (lo + hi));
             self.include(f);
         } else {
-            let (left, right) = halves(q, n);
+            let (left, right) = halve(q, n);
             let e = e + gamma(n) * (max(qmax, -qmin) + e);
             // The value at the split point: a point of the curve (de Casteljau).
             self.include(right[0]);
@@ -365,13 +379,19 @@ impl<const N: usize> Range<N> {
     /// the value at every iterate joins the range. Stops when the quadratic model puts `f(x)`
     /// within `target` of the extreme value — `f′²/(2|f″|) ≤ target`, with `f″` of the
     /// extremum's sign and `|f′/f″| ≤ 10⁻⁷` (where the model holds) — or when the bracket is
-    /// a few ulps wide.
+    /// a few ulps wide; or, one evaluation of `f` later, when two Halley steps in a row,
+    /// `δ₀` then `δ₁` (`|δ₁| ≤ 10⁻³`), show the cubic convergence that puts the next iterate
+    /// within `e = |δ₁|⁴/|δ₀|³` of the extremum (the error constant `δ₁/δ₀³`) with
+    /// `|f″|e²/2 ≤ target/1000`: the value at that iterate is taken without a further step.
+    #[inline(never)]
     fn refine(&mut self, lo: f64, hi: f64, mut x: f64, max: bool) {
         let (mut a, mut b) = (lo, hi);
         if !(x > a && x < b) {
             x = 0.5 * (a + b);
         }
         let mut prev = f64::INFINITY;
+        // The size of the last step when it was Halley's (else 0).
+        let mut halley = 0.0;
         for _ in 0..128 {
             let (f, f1, f2, f3) = self.jet(x);
             self.include(f);
@@ -392,14 +412,47 @@ impl<const N: usize> Range<N> {
             let nx = x - 2.0 * f1 * f2 / (2.0 * f2 * f2 - f1 * f3);
             let step = (x - nx).abs();
             if curving && nx > a && nx < b && step <= 0.5 * prev {
+                // e = δ₁⁴/δ₀³: |f″|e²/2 ≤ target/1000 without the division.
+                let (s2, h2) = (step * step, halley * halley);
+                let (s4, h3) = (s2 * s2, h2 * halley);
+                if step <= 1e-3 && 500.0 * f2.abs() * (s4 * s4) <= self.target * (h3 * h3) {
+                    let f = self.value(nx);
+                    self.include(f);
+                    return;
+                }
                 prev = step;
+                halley = step;
                 x = nx;
             } else {
                 prev = b - a;
+                halley = 0.0;
                 x = 0.5 * (a + b);
             }
         }
     }
+}
+
+/// [`halves`] of `c[..=n]`; for the capacities of one degree (`N = n + 1`) every level runs
+/// over the whole array (constant trip counts: the loops unroll; the values past a level's
+/// last are never read), the same operations on the values kept, so the same bits.
+#[inline(always)]
+fn halve<const N: usize>(c: &[f64; N], n: usize) -> ([f64; N], [f64; N]) {
+    if N == MAX_POINTS {
+        return halves(c, n);
+    }
+    let mut w = *c;
+    let mut left = [0.0; N];
+    let mut right = [0.0; N];
+    left[0] = w[0];
+    right[N - 1] = w[N - 1];
+    for level in 1..N {
+        for i in 0..N - 1 {
+            w[i] = 0.5 * (w[i] + w[i + 1]);
+        }
+        left[level] = w[0];
+        right[N - 1 - level] = w[N - 1 - level];
+    }
+    (left, right)
 }
 
 /// The smaller of `a`, `b` by one comparison (`a` when `b` is NaN: as `f64::min` on the
