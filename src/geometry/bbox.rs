@@ -93,17 +93,16 @@ pub(crate) fn bounding_box_of<P: GeoPoint>(v: &[P]) -> (P::F64, P::F64) {
     let n = v.len() - 1;
     let (s, e) = (v[0].to_f64v(), v[n].to_f64v());
     let (mut lo, mut hi) = (s.min_v(e), s.max_v(e));
-    // The box of the interior control points.
-    let (mut clo, mut chi) = (lo, hi);
-    for p in v.iter().take(n).skip(1) {
-        let p = p.to_f64v();
-        clo = clo.min_v(p);
-        chi = chi.max_v(p);
-    }
     for k in 0..P::DIM {
         let (l, h) = (lo.coord(k), hi.coord(k));
-        if clo.coord(k) >= l && chi.coord(k) <= h {
-            // Convex hull: the end points are extreme.
+        // Convex hull: interior control values within the end range, the end points are
+        // extreme (every value tested: no branch per point).
+        let mut inside = true;
+        for p in &v[1..n.max(1)] {
+            let x = p.to_f64v().coord(k);
+            inside &= (x >= l) & (x <= h);
+        }
+        if inside {
             continue;
         }
         let at = |i: usize| v[i].to_f64v().coord(k);
