@@ -317,11 +317,21 @@ impl<const N: usize> Range<N> {
     fn visit(&mut self, q: &[f64; N], e: f64, lo: f64, hi: f64) {
         self.visits += 1;
         let n = self.degree();
-        let (mut qmin, mut qmax) = (q[0], q[0]);
-        for &x in &q[1..=n] {
-            qmin = min(qmin, x);
-            qmax = max(qmax, x);
+        // Two running minima and maxima (even and odd indices: pairs of lanes).
+        let (mut mn, mut mx) = ([q[0], q[1]], [q[0], q[1]]);
+        let mut i = 2;
+        while i < n {
+            for l in 0..2 {
+                mn[l] = min(mn[l], q[i + l]);
+                mx[l] = max(mx[l], q[i + l]);
+            }
+            i += 2;
         }
+        if i == n {
+            mn[0] = min(mn[0], q[n]);
+            mx[0] = max(mx[0], q[n]);
+        }
+        let (qmin, qmax) = (min(mn[0], mn[1]), max(mx[0], mx[1]));
         // f lies within [qmin, qmax] on the piece (convex hull): inside the range found so
         // far, it cannot extend it.
         let (up, down) = (qmax > self.h, qmin < self.l);
@@ -330,26 +340,27 @@ impl<const N: usize> Range<N> {
         }
         // The sign test of `Bernstein::classify` on f′'s coefficients on the piece (up to the
         // factor n/(hi − lo)): the differences dᵢ = qᵢ₊₁ − qᵢ, each within 2e of the exact
-        // ones and rounded once, so of certain sign beyond 2e(1 + 2u). Branch free: the
-        // changes counted, the first one's index kept.
+        // ones and rounded once, so of certain sign beyond 2e(1 + 2u). Branch free, on bit
+        // masks: bit i of `flips` set where dᵢ and dᵢ₊₁ differ in sign.
         let tol = 2.0 * e * (1.0 + 2.0 * U);
-        let mut prev = q[1] - q[0];
-        let (mut certain, mut flat) = (prev.abs() > tol, prev.abs() <= tol);
-        let (mut changes, mut j) = (0u32, 0usize);
-        for i in 1..n {
+        let (mut neg, mut big, mut small) = (0u32, 0u32, 0u32);
+        for i in 0..n {
             let d = q[i + 1] - q[i];
-            certain &= d.abs() > tol;
-            flat &= d.abs() <= tol;
-            let change = (d < 0.0) != (prev < 0.0);
-            j = if change && changes == 0 { i - 1 } else { j };
-            changes += change as u32;
-            prev = d;
+            neg |= ((d < 0.0) as u32) << i;
+            big |= ((d.abs() > tol) as u32) << i;
+            small |= ((d.abs() <= tol) as u32) << i;
         }
-        if certain && changes <= 1 {
+        let all = (1u32 << n) - 1;
+        let (certain, flat) = (big == all, small == all);
+        let flips = (neg ^ (neg >> 1)) & (all >> 1);
+        // At most one change; exactly one, the first between d_j and d_{j+1}.
+        let (few, one) = (flips & flips.wrapping_sub(1) == 0, flips != 0);
+        let j = flips.trailing_zeros() as usize;
+        if certain && few {
             // No change: f monotone, its ends extreme (not reached: the convex hull test has
             // returned). One change: one simple extremum, a maximum when f rises first.
             let max = q[1] > q[0];
-            if changes == 1 && ((max && up) || (!max && down)) {
+            if one && ((max && up) || (!max && down)) {
                 // From where f′'s control polygon crosses zero.
                 let (d0, d1) = (q[j + 1] - q[j], q[j + 2] - q[j + 1]);
                 let dd = d0 - d1;
