@@ -11,9 +11,10 @@
 //!   where the coefficient differences (those of `f′`, up to a factor) have certain signs with
 //!   exactly one change holds one simple extremum: refined by Halley's method on `f′`,
 //!   safeguarded by the bracket, until the quadratic model puts `f(x)` within `u·maxᵢ|cᵢ|` of
-//!   the extreme value (or the cubic convergence of the last two steps puts the next
-//!   iterate's value there: that value is taken, without a further step) — and only when it
-//!   is a maximum that the piece's coefficients put above the range, or a minimum below it. Other pieces are halved, the value at the split
+//!   the extreme value (or the cubic convergence of the last two steps puts the next iterate
+//!   there: that iterate is taken, without a further step), the value at the last iterate
+//!   joining the range — and only when it is a maximum that the piece's coefficients put
+//!   above the range, or a minimum below it. Other pieces are halved, the value at the split
 //!   point (a point of the curve) joining the range.
 //!
 //! Every value taken is the coordinate at a computed parameter, so the box is never wider
@@ -188,9 +189,10 @@ fn coord_range<const N: usize>(c: &[f64; N], n: usize, lh: (f64, f64)) -> (f64, 
 }
 
 /// The branch and bound of [`coord_range`]: the range `[l, h]` found so far, and `f`
-/// prepared for Halley's method on `f′` — value and three derivatives in one division-free
-/// Horner pass ([`Range::jet`]) over `aᵢ = C(n, i)·cᵢ`, `bᵢ = n·C(n − 1, i)·Δcᵢ`,
-/// `dᵢ = n(n − 1)·C(n − 2, i)·Δ²cᵢ`, `gᵢ = n(n − 1)(n − 2)·C(n − 3, i)·Δ³cᵢ`.
+/// prepared for Halley's method on `f′` — three derivatives in one division-free Horner pass
+/// ([`Range::jet`]), the value in another ([`Range::value`]) — over `aᵢ = C(n, i)·cᵢ`,
+/// `bᵢ = n·C(n − 1, i)·Δcᵢ`, `dᵢ = n(n − 1)·C(n − 2, i)·Δ²cᵢ`,
+/// `gᵢ = n(n − 1)(n − 2)·C(n − 3, i)·Δ³cᵢ`.
 struct Range<const N: usize> {
     n: usize,
     a: [f64; N],
@@ -257,42 +259,32 @@ impl<const N: usize> Range<N> {
         }
     }
 
-    /// `(f, f′, f″, f‴)` at `t`: `Σ aᵢ tⁱ sⁿ⁻ⁱ` (`s = 1 − t`) and its like for `b`, `d`, `g`,
-    /// by the division-free Horner scheme `r ← r·s + aᵢ·tⁱ` (every term a positive multiple
-    /// of its coefficient on `[0, 1]`: the rounding of Volk–Schumaker's, without its
-    /// division `t/s` and its two branches).
+    /// `(f′, f″, f‴)` at `t`: `Σ bᵢ tⁱ sⁿ⁻¹⁻ⁱ` (`s = 1 − t`) and its like for `d`, `g`, by the
+    /// division-free Horner scheme `r ← r·s + bᵢ·tⁱ` (every term a positive multiple of its
+    /// coefficient on `[0, 1]`: the rounding of Volk–Schumaker's, without its division `t/s`
+    /// and its two branches).
     #[inline]
-    fn jet(&self, t: f64) -> (f64, f64, f64, f64) {
+    fn jet(&self, t: f64) -> (f64, f64, f64) {
         let n = self.degree();
         let s = 1.0 - t;
-        let (a, b, d, g) = (
-            &self.a[..=n],
-            &self.b[..n],
-            &self.d[..n - 1],
-            &self.g[..n - 2],
-        );
-        let (mut p, mut p1, mut p2, mut p3) = (a[0], b[0], d[0], g[0]);
+        let (b, d, g) = (&self.b[..n], &self.d[..n - 1], &self.g[..n - 2]);
+        let (mut p1, mut p2, mut p3) = (b[0], d[0], g[0]);
         let mut tk = 1.0;
         for i in 1..n - 2 {
             tk *= t;
-            p = p * s + a[i] * tk;
             p1 = p1 * s + b[i] * tk;
             p2 = p2 * s + d[i] * tk;
             p3 = p3 * s + g[i] * tk;
         }
         tk *= t;
-        p = p * s + a[n - 2] * tk;
         p1 = p1 * s + b[n - 2] * tk;
         p2 = p2 * s + d[n - 2] * tk;
         tk *= t;
-        p = p * s + a[n - 1] * tk;
         p1 = p1 * s + b[n - 1] * tk;
-        tk *= t;
-        p = p * s + a[n] * tk;
-        (p, p1, p2, p3)
+        (p1, p2, p3)
     }
 
-    /// `f(t)` alone, by the scheme of [`Range::jet`].
+    /// `f(t) = Σ aᵢ tⁱ sⁿ⁻ⁱ`, by the scheme of [`Range::jet`].
     #[inline]
     fn value(&self, t: f64) -> f64 {
         let n = self.degree();
@@ -365,7 +357,9 @@ impl<const N: usize> Range<N> {
                 let (d0, d1) = (q[j + 1] - q[j], q[j + 2] - q[j + 1]);
                 let dd = d0 - d1;
                 let s = (j as f64 * dd + d0) / (dd * (n - 1) as f64);
-                self.refine(lo, hi, lo + (hi - lo) * s, max);
+                let t = self.refine(lo, hi, lo + (hi - lo) * s, max);
+                let f = self.value(t);
+                self.include(f);
             }
         } else if flat || hi - lo <= MIN_WIDTH || self.visits >= BUDGET {
             // f′ within its rounding of 0 on the piece (or the guards of the root finder): f
@@ -383,18 +377,18 @@ impl<const N: usize> Range<N> {
         }
     }
 
-    /// The extremum of `f` in `(lo, hi)` (a maximum when `max`: `f′ > 0` at `lo`, `< 0` at
-    /// `hi`) by Halley's method on `f′` from `x`, safeguarded by bisection on the bracket (a
-    /// step outside it, or one not at most half the previous step, is replaced by bisection);
-    /// the value at every iterate joins the range. Stops when the quadratic model puts `f(x)`
-    /// within `target` of the extreme value — `f′²/(2|f″|) ≤ target`, with `f″` of the
-    /// extremum's sign and `|f′/f″| ≤ 10⁻⁷` (where the model holds) — or when the bracket is
-    /// a few ulps wide; or, one evaluation of `f` later, when two Halley steps in a row,
-    /// `δ₀` then `δ₁` (`|δ₁| ≤ 10⁻³`), show the cubic convergence that puts the next iterate
-    /// within `e = |δ₁|⁴/|δ₀|³` of the extremum (the error constant `δ₁/δ₀³`) with
-    /// `|f″|e²/2 ≤ target/1000`: the value at that iterate is taken without a further step.
+    /// The parameter of the extremum of `f` in `(lo, hi)` (a maximum when `max`: `f′ > 0` at
+    /// `lo`, `< 0` at `hi`) by Halley's method on `f′` from `x` (derivatives only: the caller
+    /// takes the value at the result), safeguarded by bisection on the bracket (a step outside
+    /// it, or one not at most half the previous step, is replaced by bisection). Returns the
+    /// iterate where the quadratic model puts `f` within `target` of the extreme value —
+    /// `f′²/(2|f″|) ≤ target`, with `f″` of the extremum's sign and `|f′/f″| ≤ 10⁻⁷` (where
+    /// the model holds) — or where the bracket is a few ulps wide; or the next iterate, unseen,
+    /// when two Halley steps in a row, `δ₀` then `δ₁` (`|δ₁| ≤ 10⁻³`), show the cubic
+    /// convergence that puts it within `e = |δ₁|⁴/|δ₀|³` of the extremum (the error constant
+    /// `δ₁/δ₀³`) with `|f″|e²/2 ≤ target/1000`.
     #[inline(never)]
-    fn refine(&mut self, lo: f64, hi: f64, mut x: f64, max: bool) {
+    fn refine(&self, lo: f64, hi: f64, mut x: f64, max: bool) -> f64 {
         let (mut a, mut b) = (lo, hi);
         if !(x > a && x < b) {
             x = 0.5 * (a + b);
@@ -403,13 +397,12 @@ impl<const N: usize> Range<N> {
         // The size of the last step when it was Halley's (else 0).
         let mut halley = 0.0;
         for _ in 0..128 {
-            let (f, f1, f2, f3) = self.jet(x);
-            self.include(f);
+            let (f1, f2, f3) = self.jet(x);
             let curving = if max { f2 < 0.0 } else { f2 > 0.0 };
             let converged =
                 curving && f1.abs() <= 1e-7 * f2.abs() && 0.5 * f1 * f1 <= self.target * f2.abs();
             if f1 == 0.0 || converged {
-                return;
+                return x;
             }
             if (f1 > 0.0) == max {
                 a = x;
@@ -417,7 +410,7 @@ impl<const N: usize> Range<N> {
                 b = x;
             }
             if b - a <= 4.0 * f64::EPSILON * x.abs().max(f64::MIN_POSITIVE) {
-                return;
+                return x;
             }
             let nx = x - 2.0 * f1 * f2 / (2.0 * f2 * f2 - f1 * f3);
             let step = (x - nx).abs();
@@ -426,9 +419,7 @@ impl<const N: usize> Range<N> {
                 let (s2, h2) = (step * step, halley * halley);
                 let (s4, h3) = (s2 * s2, h2 * halley);
                 if step <= 1e-3 && 500.0 * f2.abs() * (s4 * s4) <= self.target * (h3 * h3) {
-                    let f = self.value(nx);
-                    self.include(f);
-                    return;
+                    return nx;
                 }
                 prev = step;
                 halley = step;
@@ -439,6 +430,7 @@ impl<const N: usize> Range<N> {
                 x = 0.5 * (a + b);
             }
         }
+        x
     }
 }
 
