@@ -91,7 +91,26 @@ fn coord_extrema_in<V: Vector, const M: usize, const N: usize>(
 /// The tight box `(min, max)` over `[0, 1]` of the Bézier curve with control points `v`
 /// (`1 ≤ len ≤ 25`), read in place (module docs).
 pub(crate) fn bounding_box_of<P: GeoPoint>(v: &[P]) -> (P::F64, P::F64) {
-    let n = v.len() - 1;
+    let compact = super::roots::COMPACT;
+    // One compiled copy per number of points 3…8 (unrolled loops), one for the others.
+    match v.len() {
+        3 => box_of::<P, 3>(v),
+        4 => box_of::<P, 4>(v),
+        5 if !compact => box_of::<P, 5>(v),
+        6 if !compact => box_of::<P, 6>(v),
+        7 if !compact => box_of::<P, 7>(v),
+        8 if !compact => box_of::<P, 8>(v),
+        _ => box_of::<P, MAX_POINTS>(v),
+    }
+}
+
+/// [`bounding_box_of`] for `len ≤ N` points: `N` is either the length (a copy per degree:
+/// the loops unroll) or [`MAX_POINTS`] (any degree).
+#[inline(always)]
+fn box_of<P: GeoPoint, const N: usize>(v: &[P]) -> (P::F64, P::F64) {
+    let len = if N == MAX_POINTS { v.len() } else { N };
+    let v = &v[..len];
+    let n = len - 1;
     let (s, e) = (v[0].to_f64v(), v[n].to_f64v());
     let (mut lo, mut hi) = (s.min_v(e), s.max_v(e));
     for k in 0..P::DIM {
@@ -106,17 +125,11 @@ pub(crate) fn bounding_box_of<P: GeoPoint>(v: &[P]) -> (P::F64, P::F64) {
         if inside {
             continue;
         }
-        let at = |i: usize| v[i].to_f64v().coord(k);
-        let compact = super::roots::COMPACT;
+        let c = coords::<P, N>(v, k);
         let (l, h) = match n {
-            2 => quadratic_range([at(0), at(1), at(2)], (l, h)),
-            3 => cubic_range([at(0), at(1), at(2), at(3)], (l, h)),
-            // One compiled copy per degree 4…7 (unrolled loops), one for the others.
-            4 if !compact => coord_range::<5>(&coords(v, k), n, (l, h)),
-            5 if !compact => coord_range::<6>(&coords(v, k), n, (l, h)),
-            6 if !compact => coord_range::<7>(&coords(v, k), n, (l, h)),
-            7 if !compact => coord_range::<8>(&coords(v, k), n, (l, h)),
-            _ => coord_range::<MAX_POINTS>(&coords(v, k), n, (l, h)),
+            2 => quadratic_range([c[0], c[1], c[2]], (l, h)),
+            3 => cubic_range([c[0], c[1], c[2], c[3]], (l, h)),
+            _ => coord_range::<N>(&c, n, (l, h)),
         };
         lo.set_coord(k, l);
         hi.set_coord(k, h);
