@@ -6,7 +6,9 @@
 //! within their range needs nothing more (convex hull). Otherwise:
 //! - degrees 2 and 3: `f` at the roots of `f′` in closed form;
 //! - higher degrees: a branch and bound over the Bernstein coefficients of `f` on halved
-//!   intervals (de Casteljau at ½, as the root finder's isolation). A piece whose coefficients
+//!   intervals (de Casteljau at ½, as the root finder's isolation), from the two halves of
+//!   `[0, 1]` (the whole interval, overhanging, rarely holds a single extremum at these
+//!   degrees: it is halved untested). A piece whose coefficients
 //!   lie within the range found so far cannot extend it (convex hull) and is dropped. A piece
 //!   where the coefficient differences (those of `f′`, up to a factor) have certain signs with
 //!   exactly one change holds one simple extremum: refined by Halley's method on `f′`,
@@ -197,7 +199,10 @@ fn cubic_range(c: [f64; 4], (mut l, mut h): (f64, f64)) -> (f64, f64) {
 #[inline(never)]
 fn coord_range<const N: usize>(c: &[f64; N], n: usize, lh: (f64, f64)) -> (f64, f64) {
     let mut r = Range::new(c, n, lh);
-    r.visit(c, 0.0, 0.0, 1.0);
+    // The whole interval is halved at once: its interior control values overhang the end
+    // range (why it is here), and at these degrees it rarely holds a single extremum.
+    let e = gamma(n) * r.scale;
+    r.split(c, e, 0.0, 1.0);
     (r.l, r.h)
 }
 
@@ -214,6 +219,8 @@ struct Range<const N: usize> {
     g: [f64; N],
     l: f64,
     h: f64,
+    /// `maxᵢ|cᵢ|`.
+    scale: f64,
     /// `u·maxᵢ|cᵢ|`: a refinement stops once `f(x)` is this close to the extreme value.
     target: f64,
     visits: usize,
@@ -258,7 +265,7 @@ impl<const N: usize> Range<N> {
         for i in 0..n - 2 {
             g[i] = n3 * b3[i] * (d2[i + 1] - d2[i]);
         }
-        let scale = c[..=n].iter().fold(0.0, |m: f64, x| m.max(x.abs()));
+        let scale = c[..=n].iter().fold(0.0, |m: f64, x| max(m, x.abs()));
         Range {
             n,
             a,
@@ -267,6 +274,7 @@ impl<const N: usize> Range<N> {
             g,
             l,
             h,
+            scale,
             target: U * scale,
             visits: 0,
         }
@@ -380,14 +388,20 @@ impl<const N: usize> Range<N> {
             let f = self.value(0.5 * (lo + hi));
             self.include(f);
         } else {
-            let (left, right) = halve(q, n);
-            let e = e + gamma(n) * (max(qmax, -qmin) + e);
-            // The value at the split point: a point of the curve (de Casteljau).
-            self.include(right[0]);
-            let mid = 0.5 * (lo + hi);
-            self.visit(&left, e, lo, mid);
-            self.visit(&right, e, mid, hi);
+            self.split(q, e + gamma(n) * (max(qmax, -qmin) + e), lo, hi);
         }
+    }
+
+    /// Halves the piece `q` on `[lo, hi]` and visits both halves, `e` the error bound of
+    /// their coefficients.
+    #[inline(always)]
+    fn split(&mut self, q: &[f64; N], e: f64, lo: f64, hi: f64) {
+        let (left, right) = halve(q, self.degree());
+        // The value at the split point: a point of the curve (de Casteljau).
+        self.include(right[0]);
+        let mid = 0.5 * (lo + hi);
+        self.visit(&left, e, lo, mid);
+        self.visit(&right, e, mid, hi);
     }
 
     /// The parameter of the extremum of `f` in `(lo, hi)` (a maximum when `max`: `f′ > 0` at
