@@ -158,8 +158,8 @@ fn quadratic_range(c: [f64; 3], (mut l, mut h): (f64, f64)) -> (f64, f64) {
     if (0.0..=1.0).contains(&t) {
         let s = 1.0 - t;
         let v = s * (s * c[0] + 2.0 * t * c[1]) + t * t * c[2];
-        l = l.min(v);
-        h = h.max(v);
+        l = min(l, v);
+        h = max(h, v);
     }
     (l, h)
 }
@@ -179,8 +179,8 @@ fn cubic_range(c: [f64; 4], (mut l, mut h): (f64, f64)) -> (f64, f64) {
         if (0.0..=1.0).contains(&t) {
             let s = 1.0 - t;
             let v = s * s * (s * c[0] + 3.0 * t * c[1]) + t * t * (3.0 * s * c[2] + t * c[3]);
-            l = l.min(v);
-            h = h.max(v);
+            l = min(l, v);
+            h = max(h, v);
         }
     };
     if disc >= 0.0 {
