@@ -8,16 +8,16 @@
 //! - higher degrees: a branch and bound over the Bernstein coefficients of `f` on halved
 //!   intervals (de Casteljau at ½, as the root finder's isolation), from the two halves of
 //!   `[0, 1]` (the whole interval, overhanging, rarely holds a single extremum at these
-//!   degrees: it is halved untested). A piece whose coefficients
-//!   lie within the range found so far cannot extend it (convex hull) and is dropped. A piece
-//!   where the coefficient differences (those of `f′`, up to a factor) have certain signs with
-//!   exactly one change holds one simple extremum: refined by Halley's method on `f′`,
-//!   safeguarded by the bracket, until the quadratic model puts `f(x)` within `u·maxᵢ|cᵢ|` of
-//!   the extreme value (or the cubic convergence of the last two steps puts the next iterate
-//!   there: that iterate is taken, without a further step), the value at the last iterate
-//!   joining the range — and only when it is a maximum that the piece's coefficients put
-//!   above the range, or a minimum below it. Other pieces are halved, the value at the split
-//!   point (a point of the curve) joining the range.
+//!   degrees: it is halved untested). A piece whose coefficients lie within the range found
+//!   so far cannot extend it (convex hull) and is dropped. A piece where the coefficient
+//!   differences (those of `f′`, up to a factor) have certain signs with exactly one change
+//!   holds one simple extremum: refined by Halley's method on `f′`, safeguarded by the
+//!   bracket, until the quadratic model puts `f(x)` within `u·maxᵢ|cᵢ|` of the extreme value
+//!   (or the cubic convergence of the last two steps puts the next iterate there: that
+//!   iterate is taken, without a further step), the value at the last iterate joining the
+//!   range — and only when it is a maximum that the piece's coefficients put above the range,
+//!   or a minimum below it. Other pieces are halved, the value at the split point (a point of
+//!   the curve) joining the range.
 //!
 //! Every value taken is the coordinate at a computed parameter, so the box is never wider
 //! than the exact one beyond the rounding of evaluation; a dropped piece is inside it up to
