@@ -6,14 +6,18 @@
 //! within their range needs nothing more (convex hull). Otherwise:
 //! - degrees 2 and 3: `f` at the roots of `f′` in closed form;
 //! - higher degrees: a branch and bound over the Bernstein coefficients of `f` on halved
-//!   intervals (de Casteljau at ½, as the root finder's isolation). A piece whose coefficients
-//!   lie within the range found so far cannot extend it (convex hull) and is dropped. A piece
-//!   where the coefficient differences (those of `f′`, up to a factor) have certain signs with
-//!   exactly one change holds one simple extremum: refined by Halley's method on `f′`,
-//!   safeguarded by the bracket, until the quadratic model puts `f(x)` within `u·maxᵢ|cᵢ|` of
-//!   the extreme value — and only when it is a maximum that the piece's coefficients put
-//!   above the range, or a minimum below it. Other pieces are halved, the value at the split
-//!   point (a point of the curve) joining the range.
+//!   intervals (de Casteljau at ½, as the root finder's isolation), from the two halves of
+//!   `[0, 1]` (the whole interval, overhanging, rarely holds a single extremum at these
+//!   degrees: it is halved untested). A piece whose coefficients lie within the range found
+//!   so far cannot extend it (convex hull) and is dropped. A piece where the coefficient
+//!   differences (those of `f′`, up to a factor) have certain signs with exactly one change
+//!   holds one simple extremum: refined by Halley's method on `f′`, safeguarded by the
+//!   bracket, until the quadratic model puts `f(x)` within `u·maxᵢ|cᵢ|` of the extreme value
+//!   (or the cubic convergence of the last two steps puts the next iterate there: that
+//!   iterate is taken, without a further step), the value at the last iterate joining the
+//!   range — and only when it is a maximum that the piece's coefficients put above the range,
+//!   or a minimum below it. Other pieces are halved, the value at the split point (a point of
+//!   the curve) joining the range.
 //!
 //! Every value taken is the coordinate at a computed parameter, so the box is never wider
 //! than the exact one beyond the rounding of evaluation; a dropped piece is inside it up to
@@ -89,33 +93,45 @@ fn coord_extrema_in<V: Vector, const M: usize, const N: usize>(
 /// The tight box `(min, max)` over `[0, 1]` of the Bézier curve with control points `v`
 /// (`1 ≤ len ≤ 25`), read in place (module docs).
 pub(crate) fn bounding_box_of<P: GeoPoint>(v: &[P]) -> (P::F64, P::F64) {
-    let n = v.len() - 1;
+    let compact = super::roots::COMPACT;
+    // One compiled copy per number of points 3…8 (unrolled loops), one for the others.
+    match v.len() {
+        3 => box_of::<P, 3>(v),
+        4 => box_of::<P, 4>(v),
+        5 if !compact => box_of::<P, 5>(v),
+        6 if !compact => box_of::<P, 6>(v),
+        7 if !compact => box_of::<P, 7>(v),
+        8 if !compact => box_of::<P, 8>(v),
+        _ => box_of::<P, MAX_POINTS>(v),
+    }
+}
+
+/// [`bounding_box_of`] for `len ≤ N` points: `N` is either the length (a copy per degree:
+/// the loops unroll) or [`MAX_POINTS`] (any degree).
+#[inline(always)]
+fn box_of<P: GeoPoint, const N: usize>(v: &[P]) -> (P::F64, P::F64) {
+    let len = if N == MAX_POINTS { v.len() } else { N };
+    let v = &v[..len];
+    let n = len - 1;
     let (s, e) = (v[0].to_f64v(), v[n].to_f64v());
     let (mut lo, mut hi) = (s.min_v(e), s.max_v(e));
-    // The box of the interior control points.
-    let (mut clo, mut chi) = (lo, hi);
-    for p in v.iter().take(n).skip(1) {
-        let p = p.to_f64v();
-        clo = clo.min_v(p);
-        chi = chi.max_v(p);
-    }
     for k in 0..P::DIM {
         let (l, h) = (lo.coord(k), hi.coord(k));
-        if clo.coord(k) >= l && chi.coord(k) <= h {
-            // Convex hull: the end points are extreme.
+        // Convex hull: interior control values within the end range, the end points are
+        // extreme (every value tested: no branch per point).
+        let mut inside = true;
+        for p in &v[1..n.max(1)] {
+            let x = p.to_f64v().coord(k);
+            inside &= (x >= l) & (x <= h);
+        }
+        if inside {
             continue;
         }
-        let at = |i: usize| v[i].to_f64v().coord(k);
-        let compact = super::roots::COMPACT;
+        let c = coords::<P, N>(v, k);
         let (l, h) = match n {
-            2 => quadratic_range([at(0), at(1), at(2)], (l, h)),
-            3 => cubic_range([at(0), at(1), at(2), at(3)], (l, h)),
-            // One compiled copy per degree 4…7 (unrolled loops), one for the others.
-            4 if !compact => coord_range::<5>(&coords(v, k), n, (l, h)),
-            5 if !compact => coord_range::<6>(&coords(v, k), n, (l, h)),
-            6 if !compact => coord_range::<7>(&coords(v, k), n, (l, h)),
-            7 if !compact => coord_range::<8>(&coords(v, k), n, (l, h)),
-            _ => coord_range::<MAX_POINTS>(&coords(v, k), n, (l, h)),
+            2 => quadratic_range([c[0], c[1], c[2]], (l, h)),
+            3 => cubic_range([c[0], c[1], c[2], c[3]], (l, h)),
+            _ => coord_range::<N>(&c, n, (l, h)),
         };
         lo.set_coord(k, l);
         hi.set_coord(k, h);
@@ -142,8 +158,8 @@ fn quadratic_range(c: [f64; 3], (mut l, mut h): (f64, f64)) -> (f64, f64) {
     if (0.0..=1.0).contains(&t) {
         let s = 1.0 - t;
         let v = s * (s * c[0] + 2.0 * t * c[1]) + t * t * c[2];
-        l = l.min(v);
-        h = h.max(v);
+        l = min(l, v);
+        h = max(h, v);
     }
     (l, h)
 }
@@ -163,8 +179,8 @@ fn cubic_range(c: [f64; 4], (mut l, mut h): (f64, f64)) -> (f64, f64) {
         if (0.0..=1.0).contains(&t) {
             let s = 1.0 - t;
             let v = s * s * (s * c[0] + 3.0 * t * c[1]) + t * t * (3.0 * s * c[2] + t * c[3]);
-            l = l.min(v);
-            h = h.max(v);
+            l = min(l, v);
+            h = max(h, v);
         }
     };
     if disc >= 0.0 {
@@ -183,14 +199,18 @@ fn cubic_range(c: [f64; 4], (mut l, mut h): (f64, f64)) -> (f64, f64) {
 #[inline(never)]
 fn coord_range<const N: usize>(c: &[f64; N], n: usize, lh: (f64, f64)) -> (f64, f64) {
     let mut r = Range::new(c, n, lh);
-    r.visit(c, 0.0, 0.0, 1.0);
+    // The whole interval is halved at once: its interior control values overhang the end
+    // range (why it is here), and at these degrees it rarely holds a single extremum.
+    let e = gamma(n) * r.scale;
+    r.split(c, e, 0.0, 1.0);
     (r.l, r.h)
 }
 
 /// The branch and bound of [`coord_range`]: the range `[l, h]` found so far, and `f`
-/// prepared for Halley's method on `f′` — value and three derivatives in one Volk–Schumaker
-/// pass ([`crate::eval`]) over `aᵢ = C(n, i)·cᵢ`, `bᵢ = n·C(n − 1, i)·Δcᵢ`,
-/// `dᵢ = n(n − 1)·C(n − 2, i)·Δ²cᵢ`, `gᵢ = n(n − 1)(n − 2)·C(n − 3, i)·Δ³cᵢ`.
+/// prepared for Halley's method on `f′` — three derivatives in one division-free Horner pass
+/// ([`Range::jet`]), the value in another ([`Range::value`]) — over `aᵢ = C(n, i)·cᵢ`,
+/// `bᵢ = n·C(n − 1, i)·Δcᵢ`, `dᵢ = n(n − 1)·C(n − 2, i)·Δ²cᵢ`,
+/// `gᵢ = n(n − 1)(n − 2)·C(n − 3, i)·Δ³cᵢ`.
 struct Range<const N: usize> {
     n: usize,
     a: [f64; N],
@@ -199,6 +219,8 @@ struct Range<const N: usize> {
     g: [f64; N],
     l: f64,
     h: f64,
+    /// `maxᵢ|cᵢ|`.
+    scale: f64,
     /// `u·maxᵢ|cᵢ|`: a refinement stops once `f(x)` is this close to the extreme value.
     target: f64,
     visits: usize,
@@ -243,7 +265,7 @@ impl<const N: usize> Range<N> {
         for i in 0..n - 2 {
             g[i] = n3 * b3[i] * (d2[i + 1] - d2[i]);
         }
-        let scale = c[..=n].iter().fold(0.0, |m: f64, x| m.max(x.abs()));
+        let scale = c[..=n].iter().fold(0.0, |m: f64, x| max(m, x.abs()));
         Range {
             n,
             a,
@@ -252,66 +274,54 @@ impl<const N: usize> Range<N> {
             g,
             l,
             h,
+            scale,
             target: U * scale,
             visits: 0,
         }
     }
 
-    /// `(f, f′, f″, f‴)` at `t` (powers of `t/(1 − t)` for `t ≤ ½`, of `(1 − t)/t` above).
+    /// `(f′, f″, f‴)` at `t`: `Σ bᵢ tⁱ sⁿ⁻¹⁻ⁱ` (`s = 1 − t`) and its like for `d`, `g`, by the
+    /// division-free Horner scheme `r ← r·s + bᵢ·tⁱ` (every term a positive multiple of its
+    /// coefficient on `[0, 1]`: the rounding of Volk–Schumaker's, without its division `t/s`
+    /// and its two branches).
     #[inline]
-    fn jet(&self, t: f64) -> (f64, f64, f64, f64) {
+    fn jet(&self, t: f64) -> (f64, f64, f64) {
         let n = self.degree();
         let s = 1.0 - t;
-        let (a, b, d, g) = (
-            &self.a[..=n],
-            &self.b[..n],
-            &self.d[..n - 1],
-            &self.g[..n - 2],
-        );
-        if t <= 0.5 {
-            let u = t / s;
-            let (mut p, mut p1, mut p2, mut p3) = (a[n], b[n - 1], d[n - 2], g[n - 3]);
-            // sⁿ⁻² and sⁿ⁻³ by the loop.
-            let (mut sk, mut sk3) = (1.0, 1.0);
-            for i in (0..n - 2).rev() {
-                p = p * u + a[i + 2];
-                p1 = p1 * u + b[i + 1];
-                p2 = p2 * u + d[i];
-                if i + 3 < n {
-                    p3 = p3 * u + g[i];
-                }
-                sk3 = sk;
-                sk *= s;
-            }
-            p = (p * u + a[1]) * u + a[0];
-            p1 = p1 * u + b[0];
-            let sk1 = sk * s;
-            (p * (sk1 * s), p1 * sk1, p2 * sk, p3 * sk3)
-        } else {
-            let w = s / t;
-            let (mut p, mut p1, mut p2, mut p3) = (a[0], b[0], d[0], g[0]);
-            let (mut tk, mut tk3) = (1.0, 1.0);
-            for i in 1..n - 1 {
-                p = p * w + a[i];
-                p1 = p1 * w + b[i];
-                p2 = p2 * w + d[i];
-                if i + 2 < n {
-                    p3 = p3 * w + g[i];
-                }
-                tk3 = tk;
-                tk *= t;
-            }
-            p = (p * w + a[n - 1]) * w + a[n];
-            p1 = p1 * w + b[n - 1];
-            let tk1 = tk * t;
-            (p * (tk1 * t), p1 * tk1, p2 * tk, p3 * tk3)
+        let (b, d, g) = (&self.b[..n], &self.d[..n - 1], &self.g[..n - 2]);
+        let (mut p1, mut p2, mut p3) = (b[0], d[0], g[0]);
+        let mut tk = 1.0;
+        for i in 1..n - 2 {
+            tk *= t;
+            p1 = p1 * s + b[i] * tk;
+            p2 = p2 * s + d[i] * tk;
+            p3 = p3 * s + g[i] * tk;
         }
+        tk *= t;
+        p1 = p1 * s + b[n - 2] * tk;
+        p2 = p2 * s + d[n - 2] * tk;
+        tk *= t;
+        p1 = p1 * s + b[n - 1] * tk;
+        (p1, p2, p3)
+    }
+
+    /// `f(t) = Σ aᵢ tⁱ sⁿ⁻ⁱ`, by the scheme of [`Range::jet`].
+    #[inline]
+    fn value(&self, t: f64) -> f64 {
+        let n = self.degree();
+        let s = 1.0 - t;
+        let (mut p, mut tk) = (self.a[0], 1.0);
+        for i in 1..=n {
+            tk *= t;
+            p = p * s + self.a[i] * tk;
+        }
+        p
     }
 
     #[inline(always)]
     fn include(&mut self, f: f64) {
-        self.l = self.l.min(f);
-        self.h = self.h.max(f);
+        self.l = min(self.l, f);
+        self.h = max(self.h, f);
     }
 
     /// `q` is `f` on `[lo, hi]`: its Bernstein coefficients there, each within `e` of the
@@ -320,11 +330,21 @@ impl<const N: usize> Range<N> {
     fn visit(&mut self, q: &[f64; N], e: f64, lo: f64, hi: f64) {
         self.visits += 1;
         let n = self.degree();
-        let (mut qmin, mut qmax) = (q[0], q[0]);
-        for &x in &q[1..=n] {
-            qmin = qmin.min(x);
-            qmax = qmax.max(x);
+        // Two running minima and maxima (even and odd indices: pairs of lanes).
+        let (mut mn, mut mx) = ([q[0], q[1]], [q[0], q[1]]);
+        let mut i = 2;
+        while i < n {
+            for l in 0..2 {
+                mn[l] = min(mn[l], q[i + l]);
+                mx[l] = max(mx[l], q[i + l]);
+            }
+            i += 2;
         }
+        if i == n {
+            mn[0] = min(mn[0], q[n]);
+            mx[0] = max(mx[0], q[n]);
+        }
+        let (qmin, qmax) = (min(mn[0], mn[1]), max(mx[0], mx[1]));
         // f lies within [qmin, qmax] on the piece (convex hull): inside the range found so
         // far, it cannot extend it.
         let (up, down) = (qmax > self.h, qmin < self.l);
@@ -333,70 +353,83 @@ impl<const N: usize> Range<N> {
         }
         // The sign test of `Bernstein::classify` on f′'s coefficients on the piece (up to the
         // factor n/(hi − lo)): the differences dᵢ = qᵢ₊₁ − qᵢ, each within 2e of the exact
-        // ones and rounded once, so of certain sign beyond 2e(1 + 2u).
+        // ones and rounded once, so of certain sign beyond 2e(1 + 2u). Branch free, on bit
+        // masks: bit i of `flips` set where dᵢ and dᵢ₊₁ differ in sign.
         let tol = 2.0 * e * (1.0 + 2.0 * U);
-        let mut prev = q[1] - q[0];
-        let (mut certain, mut flat) = (prev.abs() > tol, prev.abs() <= tol);
-        let (mut changes, mut j) = (0u32, 0usize);
-        for i in 1..n {
+        let (mut neg, mut big, mut small) = (0u32, 0u32, 0u32);
+        for i in 0..n {
             let d = q[i + 1] - q[i];
-            certain &= d.abs() > tol;
-            flat &= d.abs() <= tol;
-            if (d < 0.0) != (prev < 0.0) {
-                if changes == 0 {
-                    j = i - 1;
-                }
-                changes += 1;
-            }
-            prev = d;
+            neg |= ((d < 0.0) as u32) << i;
+            big |= ((d.abs() > tol) as u32) << i;
+            small |= ((d.abs() <= tol) as u32) << i;
         }
-        if certain && changes <= 1 {
+        let all = (1u32 << n) - 1;
+        let (certain, flat) = (big == all, small == all);
+        let flips = (neg ^ (neg >> 1)) & (all >> 1);
+        // At most one change; exactly one, the first between d_j and d_{j+1}.
+        let (few, one) = (flips & flips.wrapping_sub(1) == 0, flips != 0);
+        let j = flips.trailing_zeros() as usize;
+        if certain && few {
             // No change: f monotone, its ends extreme (not reached: the convex hull test has
             // returned). One change: one simple extremum, a maximum when f rises first.
             let max = q[1] > q[0];
-            if changes == 1 && ((max && up) || (!max && down)) {
+            if one && ((max && up) || (!max && down)) {
                 // From where f′'s control polygon crosses zero.
                 let (d0, d1) = (q[j + 1] - q[j], q[j + 2] - q[j + 1]);
-                let s = (j as f64 + d0 / (d0 - d1)) / (n - 1) as f64;
-                self.refine(lo, hi, lo + (hi - lo) * s, max);
+                let dd = d0 - d1;
+                let s = (j as f64 * dd + d0) / (dd * (n - 1) as f64);
+                let t = self.refine(lo, hi, lo + (hi - lo) * s, max);
+                let f = self.value(t);
+                self.include(f);
             }
         } else if flat || hi - lo <= MIN_WIDTH || self.visits >= BUDGET {
             // f′ within its rounding of 0 on the piece (or the guards of the root finder): f
             // is within rounding of its value anywhere on it.
-            let (f, ..) = self.jet(0.5 * (lo + hi));
+            let f = self.value(0.5 * (lo + hi));
             self.include(f);
         } else {
-            let (left, right) = halves(q, n);
-            let e = e + gamma(n) * (qmax.max(-qmin) + e);
-            // The value at the split point: a point of the curve (de Casteljau).
-            self.include(right[0]);
-            let mid = 0.5 * (lo + hi);
-            self.visit(&left, e, lo, mid);
-            self.visit(&right, e, mid, hi);
+            self.split(q, e + gamma(n) * (max(qmax, -qmin) + e), lo, hi);
         }
     }
 
-    /// The extremum of `f` in `(lo, hi)` (a maximum when `max`: `f′ > 0` at `lo`, `< 0` at
-    /// `hi`) by Halley's method on `f′` from `x`, safeguarded by bisection on the bracket (a
-    /// step outside it, or one not at most half the previous step, is replaced by bisection);
-    /// the value at every iterate joins the range. Stops when the quadratic model puts `f(x)`
-    /// within `target` of the extreme value — `f′²/(2|f″|) ≤ target`, with `f″` of the
-    /// extremum's sign and `|f′/f″| ≤ 10⁻⁷` (where the model holds) — or when the bracket is
-    /// a few ulps wide.
-    fn refine(&mut self, lo: f64, hi: f64, mut x: f64, max: bool) {
+    /// Halves the piece `q` on `[lo, hi]` and visits both halves, `e` the error bound of
+    /// their coefficients.
+    #[inline(always)]
+    fn split(&mut self, q: &[f64; N], e: f64, lo: f64, hi: f64) {
+        let (left, right) = halve(q, self.degree());
+        // The value at the split point: a point of the curve (de Casteljau).
+        self.include(right[0]);
+        let mid = 0.5 * (lo + hi);
+        self.visit(&left, e, lo, mid);
+        self.visit(&right, e, mid, hi);
+    }
+
+    /// The parameter of the extremum of `f` in `(lo, hi)` (a maximum when `max`: `f′ > 0` at
+    /// `lo`, `< 0` at `hi`) by Halley's method on `f′` from `x` (derivatives only: the caller
+    /// takes the value at the result), safeguarded by bisection on the bracket (a step outside
+    /// it, or one not at most half the previous step, is replaced by bisection). Returns the
+    /// iterate where the quadratic model puts `f` within `target` of the extreme value —
+    /// `f′²/(2|f″|) ≤ target`, with `f″` of the extremum's sign and `|f′/f″| ≤ 10⁻⁷` (where
+    /// the model holds) — or where the bracket is a few ulps wide; or the next iterate, unseen,
+    /// when two Halley steps in a row, `δ₀` then `δ₁` (`|δ₁| ≤ 10⁻³`), show the cubic
+    /// convergence that puts it within `e = |δ₁|⁴/|δ₀|³` of the extremum (the error constant
+    /// `δ₁/δ₀³`) with `|f″|e²/2 ≤ target/1000`.
+    #[inline(never)]
+    fn refine(&self, lo: f64, hi: f64, mut x: f64, max: bool) -> f64 {
         let (mut a, mut b) = (lo, hi);
         if !(x > a && x < b) {
             x = 0.5 * (a + b);
         }
         let mut prev = f64::INFINITY;
+        // The size of the last step when it was Halley's (else 0).
+        let mut halley = 0.0;
         for _ in 0..128 {
-            let (f, f1, f2, f3) = self.jet(x);
-            self.include(f);
+            let (f1, f2, f3) = self.jet(x);
             let curving = if max { f2 < 0.0 } else { f2 > 0.0 };
             let converged =
                 curving && f1.abs() <= 1e-7 * f2.abs() && 0.5 * f1 * f1 <= self.target * f2.abs();
             if f1 == 0.0 || converged {
-                return;
+                return x;
             }
             if (f1 > 0.0) == max {
                 a = x;
@@ -404,18 +437,71 @@ impl<const N: usize> Range<N> {
                 b = x;
             }
             if b - a <= 4.0 * f64::EPSILON * x.abs().max(f64::MIN_POSITIVE) {
-                return;
+                return x;
             }
             let nx = x - 2.0 * f1 * f2 / (2.0 * f2 * f2 - f1 * f3);
             let step = (x - nx).abs();
             if curving && nx > a && nx < b && step <= 0.5 * prev {
+                // e = δ₁⁴/δ₀³: |f″|e²/2 ≤ target/1000 without the division.
+                let (s2, h2) = (step * step, halley * halley);
+                let (s4, h3) = (s2 * s2, h2 * halley);
+                if step <= 1e-3 && 500.0 * f2.abs() * (s4 * s4) <= self.target * (h3 * h3) {
+                    return nx;
+                }
                 prev = step;
+                halley = step;
                 x = nx;
             } else {
                 prev = b - a;
+                halley = 0.0;
                 x = 0.5 * (a + b);
             }
         }
+        x
+    }
+}
+
+/// [`halves`] of `c[..=n]`; for the capacities of one degree (`N = n + 1`) every level runs
+/// over the whole array (constant trip counts: the loops unroll; the values past a level's
+/// last are never read), the same operations on the values kept, so the same bits.
+#[inline(always)]
+fn halve<const N: usize>(c: &[f64; N], n: usize) -> ([f64; N], [f64; N]) {
+    if N == MAX_POINTS {
+        return halves(c, n);
+    }
+    let mut w = *c;
+    let mut left = [0.0; N];
+    let mut right = [0.0; N];
+    left[0] = w[0];
+    right[N - 1] = w[N - 1];
+    for level in 1..N {
+        for i in 0..N - 1 {
+            w[i] = 0.5 * (w[i] + w[i + 1]);
+        }
+        left[level] = w[0];
+        right[N - 1 - level] = w[N - 1 - level];
+    }
+    (left, right)
+}
+
+/// The smaller of `a`, `b` by one comparison (`a` when `b` is NaN: as `f64::min` on the
+/// finite coordinates here, without its NaN handling on both sides).
+#[inline(always)]
+fn min(a: f64, b: f64) -> f64 {
+    if b < a {
+        b
+    } else {
+        a
+    }
+}
+
+/// The larger of `a`, `b` by one comparison (`a` when `b` is NaN).
+#[inline(always)]
+fn max(a: f64, b: f64) -> f64 {
+    if b > a {
+        b
+    } else {
+        a
     }
 }
 
