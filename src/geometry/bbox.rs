@@ -94,10 +94,12 @@ fn coord_extrema_in<V: Vector, const M: usize, const N: usize>(
 /// (`1 ≤ len ≤ 25`), read in place (module docs).
 pub(crate) fn bounding_box_of<P: GeoPoint>(v: &[P]) -> (P::F64, P::F64) {
     let compact = super::roots::COMPACT;
-    // One compiled copy per number of points 3…8 (unrolled loops), one for the others.
+    // One compiled copy per number of points 3…8 (unrolled loops), one for the others; with
+    // `compact`, the one only (in the `.wasm`, a box call's time is mostly the boundary's,
+    // and the six copies would be 2.4 KB).
     match v.len() {
-        3 => box_of::<P, 3>(v),
-        4 => box_of::<P, 4>(v),
+        3 if !compact => box_of::<P, 3>(v),
+        4 if !compact => box_of::<P, 4>(v),
         5 if !compact => box_of::<P, 5>(v),
         6 if !compact => box_of::<P, 6>(v),
         7 if !compact => box_of::<P, 7>(v),

@@ -13,8 +13,8 @@
 //   3. npm binaryen's wasm-opt -O3 on each .wasm (never Debian's binaryen)
 //   4. pkg/node.js and pkg/node-fit.js (Node ESM entries: the web builds initialised
 //      synchronously from the bytes), pkg/cjs/package.json, pkg/package.json, pkg/README.md
-//   5. prints the .wasm sizes, raw and gzipped; fails over each module's ceiling (main: 86 KiB
-//      gzipped, 204 KiB raw; fit: 118 KiB gzipped, 286 KiB raw)
+//   5. prints the .wasm sizes, raw and gzipped; fails over each module's ceiling (main: 88 KiB
+//      gzipped, 207 KiB raw; fit: 120 KiB gzipped, 289 KiB raw)
 //
 // Usage: node scripts/build.mjs   (or `npm run build` in wasm/);
 //        BALLCURVE_WASM_OPT_LEVEL=s npm run build   for a smaller, slower .wasm;
@@ -250,12 +250,17 @@ for (const s of sizes) {
 // a decision, not an accident: the last raises (main from 180 / 78 KiB to 204 / 86 KiB, fit
 // from 254 / 109 KiB to 286 / 118 KiB) paid for the 2D arc length and nearest point on the
 // planar curve (15 KB raw, 4.5–4.8 KB gzipped; 1.5–1.7× and 1.2–1.3× faster) and for the
-// faster flattening (8.7 KB raw, 2.6 KB gzipped in the main module; wasm/README.md, "Size"). The fit module is a superset of the main one (the curves and
-// their geometry as well as fitting and splines), loaded only by pages that fit.
+// faster flattening (8.7 KB raw, 2.6 KB gzipped in the main module; wasm/README.md, "Size");
+// the raise to 207 / 88 KiB (fit 289 / 120 KiB) paid for the faster arc length (the 40-,
+// 48- and 64-point rules, the simultaneous Aberth sweeps, the rule's power ladder: 3.4 KB
+// raw, 2.3 KB gzipped after 2.4 KB won back elsewhere in arclen.rs; `length` 1.3–1.6× faster
+// in Node) and the flattening plan's refinement at tight turns. The fit module is a
+// superset of the main one (the curves and their geometry as well as fitting and splines),
+// loaded only by pages that fit.
 const target = { raw: 128 * 1024, gzip: 48 * 1024 };
 const budgets = {
-  ballcurve: { raw: 204 * 1024, gzip: 86 * 1024 },
-  ballcurve_fit: { raw: 286 * 1024, gzip: 118 * 1024 },
+  ballcurve: { raw: 207 * 1024, gzip: 88 * 1024 },
+  ballcurve_fit: { raw: 289 * 1024, gzip: 120 * 1024 },
 };
 for (const s of sizes) {
   if (s.module === 'ballcurve' && (s.raw > target.raw || s.gzip > target.gzip)) {
