@@ -217,10 +217,8 @@ fn taylor_eval<V: Vector>(d: &[V], y: f64) -> V {
 /// `yᵢ^± = −1 + u(1 ± xᵢ)`. For `u = 1` the even and odd parts are evaluated once per pair.
 #[inline]
 fn gauss<V: Vector>(d: &[V], h: f64, rule: &[(f64, f64)], u: f64) -> f64 {
-    let mut acc = 0.0;
     if u == 1.0 {
-        for &(x, w) in rule {
-            let x2 = x * x;
+        return symmetric_sum(h, rule, |x2| {
             // Horner in x² on the pairs (d₂ᵢ, d₂ᵢ₊₁) from the top; an odd count starts the
             // even part with the top coefficient.
             let (mut even, mut odd) = (V::ORIGIN, V::ORIGIN);
@@ -232,19 +230,32 @@ fn gauss<V: Vector>(d: &[V], h: f64, rule: &[(f64, f64)], u: f64) -> f64 {
                 odd = odd * x2 + pair[1];
                 even = even * x2 + pair[0];
             }
-            // p′(±x) = even(x²) ± x·odd(x²).
-            let odd = odd * x;
-            acc += w * ((even + odd).length() + (even - odd).length());
-        }
-    } else {
-        for &(x, w) in rule {
-            acc += w
-                * (taylor_eval(d, -1.0 + u * (1.0 + x)).length()
-                    + taylor_eval(d, -1.0 + u * (1.0 - x)).length());
-        }
+            (even, odd)
+        });
+    }
+    let mut acc = 0.0;
+    for &(x, w) in rule {
+        acc += w
+            * (taylor_eval(d, -1.0 + u * (1.0 + x)).length()
+                + taylor_eval(d, -1.0 + u * (1.0 - x)).length());
     }
     0.5 * h * u * acc
 }
+
+/// The rule over a whole piece of width `h` from the even and odd parts of `p′`:
+/// `(h/2)·Σ wᵢ (|p′(xᵢ)| + |p′(−xᵢ)|)` with `p′(±x) = even(x²) ± x·odd(x²)`, `parts(x²)`
+/// returning `(even, odd)`.
+#[inline(always)]
+fn symmetric_sum<V: Vector>(h: f64, rule: &[(f64, f64)], parts: impl Fn(f64) -> (V, V)) -> f64 {
+    let mut acc = 0.0;
+    for &(x, w) in rule {
+        let (even, odd) = parts(x * x);
+        let odd = odd * x;
+        acc += w * ((even + odd).length() + (even - odd).length());
+    }
+    0.5 * h * acc
+}
+
 /// [`gauss`] over the whole piece (`u = 1`) on the coefficients `d[..=k]` of an array whose
 /// entries beyond `k` are zero: for capacities up to 4, the even and odd parts of all four
 /// (a loop of constant shape).
@@ -255,14 +266,7 @@ fn gauss_full<V: Vector, const N: usize>(d: &[V; N], k: usize, h: f64, rule: &[(
     }
     let at = |j: usize| if j < N { d[j] } else { V::ORIGIN };
     let (d0, d1, d2, d3) = (at(0), at(1), at(2), at(3));
-    let mut acc = 0.0;
-    for &(x, w) in rule {
-        let x2 = x * x;
-        let even = d2 * x2 + d0;
-        let odd = (d3 * x2 + d1) * x;
-        acc += w * ((even + odd).length() + (even - odd).length());
-    }
-    0.5 * h * acc
+    symmetric_sum(h, rule, |x2| (d2 * x2 + d0, d3 * x2 + d1))
 }
 
 /// The Taylor coefficients `dⱼ` of `g(s)` at `s = ½` in the variable `x = 2s − 1`
@@ -279,26 +283,21 @@ fn taylor_at_centre<V: Vector, const N: usize>(ctx: &Ctx<N>, g: &Bez<V, N>, d: &
     for p in pts {
         scale = scale.max(p.max_abs());
     }
-    if N <= 8 {
-        // Small capacities: the products over all `N` columns of a zero-padded copy (the
-        // matrix is zero beyond column `k`), loops of a compile-time length.
-        let mut pad = [V::ORIGIN; N];
+    // Small capacities: the products over all `N` columns of a zero-padded copy (the matrix
+    // is zero beyond column `k`), loops of a compile-time length.
+    let mut pad = [V::ORIGIN; N];
+    let cols: &[V] = if N <= 8 {
         pad[..=k].copy_from_slice(pts);
-        for (dj, row) in d.iter_mut().zip(&ctx.t).take(k + 1) {
-            let mut acc = V::ORIGIN;
-            for (p, tji) in pad.iter().zip(row) {
-                acc = acc + *p * *tji;
-            }
-            *dj = acc;
-        }
+        &pad
     } else {
-        for (dj, row) in d.iter_mut().zip(&ctx.t).take(k + 1) {
-            let mut acc = V::ORIGIN;
-            for (p, tji) in pts.iter().zip(row) {
-                acc = acc + *p * *tji;
-            }
-            *dj = acc;
+        pts
+    };
+    for (dj, row) in d.iter_mut().zip(&ctx.t).take(k + 1) {
+        let mut acc = V::ORIGIN;
+        for (p, tji) in cols.iter().zip(row) {
+            acc = acc + *p * *tji;
         }
+        *dj = acc;
     }
     // γₖ₊₁ ≤ (k + 2)ε/2 per coordinate; the factor 4(k + 2)ε also covers the Euclidean norm
     // of a 2D or 3D vector (≤ √3 × the ∞-norm) with a wide margin.
@@ -516,10 +515,9 @@ fn rule_for(
     budget: f64,
 ) -> Option<usize> {
     let need = |rho: f64, a: f64| {
-        // x = (h/2)·error_bound(M, ρ², 1)/budget with M = gmax·aᵏ and
-        // 1 − ρ⁻² = (ρ² − 1)/ρ², over one division.
+        // The rule m meets the budget iff (h/2)·error_scale(M, ρ²)/ρ²ᵐ ≤ budget, M = gmax·aᵏ.
         let rho2 = rho * rho;
-        let x = 32.0 * h * gmax * powi(a, k) * rho2 / (15.0 * (rho2 - 1.0) * budget);
+        let x = 0.5 * h * quadrature::error_scale(gmax * powi(a, k), rho2) / budget;
         // The rule m meets the budget iff ρ²ᵐ ≥ x: the smallest is the number of sizes
         // whose power falls short (the powers ascend with m), counted without branches.
         if !x.is_finite() {
@@ -562,7 +560,7 @@ fn graded_cut(k: usize, (c, r): (Cx, f64), (t0, t1): (f64, f64), gmax: f64, budg
     // The rule's requirement depends on the width only through `budget/h`.
     let meets = |rho: f64| {
         let a = 0.5 * (rho + 1.0 / rho);
-        let x = 0.5 * h * quadrature::error_bound(gmax * powi(a, k), rho * rho, 1.0) / budget;
+        let x = 0.5 * h * quadrature::error_scale(gmax * powi(a, k), rho * rho) / budget;
         powi(rho * rho, m) >= x
     };
     let rho = RHOS

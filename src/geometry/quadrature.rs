@@ -29,7 +29,14 @@ pub(crate) const RULES: [&[(f64, f64)]; 11] = [
 /// integrand analytic in `E_ρ` and bounded by `M` there; `rho2m` is `ρ²ᵐ`, `rho2` is `ρ²`.
 #[inline]
 pub(crate) fn error_bound(big_m: f64, rho2: f64, rho2m: f64) -> f64 {
-    64.0 * big_m / (15.0 * (1.0 - 1.0 / rho2) * rho2m)
+    error_scale(big_m, rho2) / rho2m
+}
+
+/// `64 M / (15 (1 − ρ⁻²)) = 64 M ρ² / (15 (ρ² − 1))`: [`error_bound`] times `ρ²ᵐ`, the part
+/// that does not depend on the rule (one division).
+#[inline]
+pub(crate) fn error_scale(big_m: f64, rho2: f64) -> f64 {
+    64.0 * big_m * rho2 / (15.0 * (rho2 - 1.0))
 }
 
 /// 4-point rule: positive nodes and their weights.

@@ -252,7 +252,7 @@ for (const s of sizes) {
 // planar curve (15 KB raw, 4.5–4.8 KB gzipped; 1.5–1.7× and 1.2–1.3× faster) and for the
 // faster flattening (8.7 KB raw, 2.6 KB gzipped in the main module; wasm/README.md, "Size");
 // the raise to 207 / 88 KiB (fit 289 / 120 KiB) paid for the faster arc length (the 40-,
-// 48- and 64-point rules, the simultaneous Aberth sweeps, the rule's power ladder: 3.4 KB
+// 48- and 64-point rules, the simultaneous Aberth sweeps, the rule's power ladder: 3.5 KB
 // raw, 2.3 KB gzipped after 2.4 KB won back elsewhere in arclen.rs; `length` 1.3–1.6× faster
 // in Node) and the flattening plan's refinement at tight turns. The fit module is a
 // superset of the main one (the curves and their geometry as well as fitting and splines),
