@@ -6,7 +6,8 @@
 //! spaced evenly in `F(t) = ∫₀ᵗ √|p′×p″| / √|p′| dt` (`= ∫ √|κ| ds`), `√(8·tol)` apart: the
 //! asymptotic optimum `F(1)/√(8·tol)` segments (SPEC §9). `F` is estimated cheaply (a 2-point
 //! Gauss rule on `max(8, 4n)` intervals, on 32 where the integrand varies sharply within
-//! them, piecewise linear, from the Taylor coefficients of
+//! them, piecewise linear on their halves (with the density linear between each interval's
+//! two nodes: a third of the failed segments of a constant one), from the Taylor coefficients of
 //! `p′` at `½` and a division-free quarter root — a plan, which no bound relies on); each
 //! segment is planned `√(8·σ·tol)` further in `F` (`σ = 0.85` leaves room for the estimate's
 //! error and the curvature's variation) and **verified**: a segment that fails is shortened
@@ -59,6 +60,8 @@ const SIGMA: f64 = 0.85;
 const ROUGH: f64 = 0.15;
 /// The number of intervals of the refined estimate.
 const REFINED: usize = 32;
+/// The most pieces of the density's piecewise linear `F`: two per interval.
+const PIECES: usize = 4 * MAX_POINTS;
 
 /// The rounding margin of the flattening and cubic export of `b`, and the refusal of a `tol`
 /// not above four times it.
@@ -154,16 +157,19 @@ impl Weights {
     }
 }
 
-/// The piecewise linear estimate of `F(t) = ∫₀ᵗ √|p′×p″|/√|p′|` on `K = max(8, 4n)` equal
-/// intervals (at most 50; 32 when `K` is smaller and the integrand rough, see [`ROUGH`]): only the plan of the walk, never a bound, rests on it.
+/// The piecewise linear estimate of `F(t) = ∫₀ᵗ √|p′×p″|/√|p′|` on the halves of
+/// `K = max(8, 4n)` equal intervals (at most 50; 32 when `K` is smaller and the integrand
+/// rough, see [`ROUGH`]), each half's increment from the density linear through its
+/// interval's two Gauss nodes: only the plan of the walk, never a bound, rests on it.
 struct Density {
+    /// The number of pieces, `2K`.
     k: usize,
-    cum: [f64; 2 * MAX_POINTS + 1],
-    /// `1/(cum[i+1] − cum[i])` (0 for an empty interval).
-    /// The inverse on interval `i`: `t = base[i] + slope[i]·F`.
-    base: [f64; 2 * MAX_POINTS],
-    slope: [f64; 2 * MAX_POINTS],
-    /// Interval of the last lookup (targets increase from there).
+    cum: [f64; PIECES + 1],
+    /// The inverse on piece `i`: `t = base[i] + slope[i]·F` (`slope[i] = 0` for an empty
+    /// piece).
+    base: [f64; PIECES],
+    slope: [f64; PIECES],
+    /// Piece of the last lookup (targets increase from there).
     cursor: usize,
 }
 
@@ -248,29 +254,37 @@ impl Density {
             k = REFINED;
             dt = 1.0 / k as f64;
         }
-        let mut cum = [0.0; 2 * MAX_POINTS + 1];
+        // F on the halves of the intervals, from the linear density through each
+        // interval's two node values: ∫ over the first half = ½·dt·f(¼), f(¼) =
+        // f₀ + c·(f₁ − f₀), c = (¼ − x₀)/(x₁ − x₀) (the halves sum to the interval's rule).
+        let c = (0.25 - x0) / (x1 - x0);
+        let pieces = 2 * k;
+        let half = 0.5 * dt;
+        let mut cum = [0.0; PIECES + 1];
         for i in 0..k {
-            cum[i + 1] = cum[i] + 0.5 * dt * (f[2 * i] + f[2 * i + 1]);
+            let (f0, f1) = (f[2 * i], f[2 * i + 1]);
+            cum[2 * i + 1] = cum[2 * i] + half * (f0 + c * (f1 - f0));
+            cum[2 * i + 2] = cum[2 * i] + half * (f0 + f1);
         }
-        if !cum[k].is_finite() {
+        if !cum[pieces].is_finite() {
             // Overflow (coordinates near the largest float): plan uniformly in t.
-            for (i, c) in cum.iter_mut().enumerate().take(k + 1) {
-                *c = i as f64 / k as f64;
+            for (i, c) in cum.iter_mut().enumerate().take(pieces + 1) {
+                *c = i as f64 / pieces as f64;
             }
         }
-        let (mut base, mut slope) = ([0.0; 2 * MAX_POINTS], [0.0; 2 * MAX_POINTS]);
-        for i in 0..k {
+        let (mut base, mut slope) = ([0.0; PIECES], [0.0; PIECES]);
+        for i in 0..pieces {
             let w = cum[i + 1] - cum[i];
-            // An empty interval maps to its end.
+            // An empty piece maps to its end.
             (base[i], slope[i]) = if w > 0.0 {
-                let s = dt / w;
-                (i as f64 * dt - cum[i] * s, s)
+                let s = half / w;
+                (i as f64 * half - cum[i] * s, s)
             } else {
-                ((i + 1) as f64 * dt, 0.0)
+                ((i + 1) as f64 * half, 0.0)
             };
         }
         Density {
-            k,
+            k: pieces,
             cum,
             base,
             slope,
@@ -376,65 +390,132 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
     let mut density = Density::new(b);
     let total = density.total();
     let step = Float::sqrt(8.0 * SIGMA * tol_eff);
+    let bounds = (m3, m4);
     let (mut cur, mut f_cur) = (0.0f64, 0.0f64);
-    let [mut p_cur, mut d1_cur, mut d2_cur] = jet.at(0.0); // p_cur = b(0) exactly
+    let mut at_cur = jet.at(0.0); // at_cur[0] = b(0) exactly
     loop {
-        let target = f_cur + step;
-        let mut next = if target >= total - 0.25 * step {
-            1.0
-        } else {
-            density.inverse(target).max(cur + (1.0 - cur) * 1e-9)
-        };
-        let mut shortened = false;
-        loop {
-            // At t = 1 the jet's Horner variable is 0: p = b(1) exactly (as p = b(0) at 0).
-            let [p, d1, d2] = jet.at(next);
-            let q = p - p_cur;
-            let l = q.length();
-            let h = next - cur;
-            let slack = 0.125 * h * h;
-            // Scaled by |q|: with A, B the end values of |p″×q| (d″ = h²·p″×q̂ is linear
-            // up to h²·slack·M₄), d = −∫G·d″ gives |d(s)| ≤ h²·s(1−s)(A(2−s) + B(1+s))/6 ≤
-            // h²·0.06416·(A + B) (max of s(1−s)(2−s) is 0.38490…), and ≤ h²·max(A, B)/8.
-            let (ea, eb) = (d2_cur.curvature_cross(q).abs(), d2.curvature_cross(q).abs());
-            let bend = (0.125 * ea.max(eb)).min(0.06416 * (ea + eb));
-            let line = h * h * bend + slack * slack * m4 * l;
-            let monotone = d1.dot(q).min(d1_cur.dot(q)) > slack * m3 * l;
-            let dev = if line <= tol_eff * l && monotone {
-                None
-            } else if monotone || line > 1.25 * tol_eff * l {
-                // Too long: shorten by the quick bound.
-                // The deviation at which the shrink by √(tol/dev) lands the two terms
-                // (∝ h², ∝ h⁴) on tol: (Q + √(Q² + 4·R·tol))/2 (= line/|q| for a cubic).
-                let (quad, quart) = (h * h * bend / l, slack * slack * m4);
-                Some(0.5 * (quad + Float::sqrt(quad * quad + 4.0 * quart * tol_eff)))
-            } else {
-                // Not monotone (or closed): the tight bound of the sub-polygon.
-                Weights::new(b.degree()).exceeds(&b.subsegment(cur, next), tol_eff)
-            };
-            // A piece this short deviates far below any admissible tol (|p″|h²/8 with
-            // h < 10⁻¹²), and a non-finite bound means an overflow (coordinates near the
-            // largest float): either way the segment is taken, so the loop always ends.
-            match dev {
-                Some(dev) if dev.is_finite() && h >= 1e-12 => {
-                    let shrink = crate::float::clamp(0.95 * Float::sqrt(tol_eff / dev), 0.1, 0.95);
-                    next = cur + h * shrink;
-                    shortened = true;
-                }
-                _ => {
-                    emit(p);
-                    if next >= 1.0 {
-                        return;
+        // The next `batch::<N>()` planned vertices, `step` apart in F, evaluated together:
+        // their evaluations are independent, so they overlap in the processor instead of
+        // each waiting for the previous segment's test (the plan does not depend on the
+        // tests unless one fails, which discards the rest of the batch). The vertices are
+        // those of planning one at a time.
+        let mut ts = [1.0f64; BATCH];
+        let mut fs = [0.0f64; BATCH];
+        let mut count = 0;
+        let (mut t, mut f) = (cur, f_cur);
+        while count < batch::<N>() {
+            f += step;
+            fs[count] = f;
+            if f >= total - 0.25 * step {
+                count += 1;
+                break;
+            }
+            t = density.inverse(f).max(t + (1.0 - t) * 1e-9);
+            ts[count] = t;
+            count += 1;
+        }
+        let mut at = [[V::ORIGIN; 3]; BATCH];
+        for (a, t) in at.iter_mut().zip(&ts).take(count) {
+            // At t = 1 the jet's Horner variable is 0: b(1) exactly (as b(0) at 0).
+            *a = jet.at(*t);
+        }
+        let mut shrink = None;
+        for ((next, at_next), f) in ts.iter().zip(&at).zip(&fs).take(count) {
+            if let Some(s) = segment_verdict(b, tol_eff, bounds, (cur, &at_cur), (*next, at_next)) {
+                shrink = Some((s, *next - cur));
+                break;
+            }
+            emit(at_next[0]);
+            if *next >= 1.0 {
+                return;
+            }
+            (cur, at_cur) = (*next, *at_next);
+            // The planned vertex is at F = f (up to the clamp above, which only moves it
+            // where F is flat).
+            f_cur = *f;
+        }
+        // A failed segment: shortened until it passes; F is then looked up afresh.
+        if let Some((mut s, mut h)) = shrink {
+            loop {
+                let next = cur + h * s;
+                let at_next = jet.at(next);
+                match segment_verdict(b, tol_eff, bounds, (cur, &at_cur), (next, &at_next)) {
+                    Some(s2) => (s, h) = (s2, next - cur),
+                    None => {
+                        emit(at_next[0]);
+                        if next >= 1.0 {
+                            return;
+                        }
+                        (cur, at_cur) = (next, at_next);
+                        f_cur = density.at(cur);
+                        break;
                     }
-                    cur = next;
-                    (p_cur, d1_cur, d2_cur) = (p, d1, d2);
-                    // The planned vertex is at F = target (up to the clamp above, which only
-                    // moves it where F is flat).
-                    f_cur = if shortened { density.at(cur) } else { target };
-                    break;
                 }
             }
         }
+    }
+}
+
+/// The most planned vertices [`flatten_bez`] evaluates together.
+const BATCH: usize = 3;
+
+/// The number of planned vertices [`flatten_bez`] evaluates together for capacity `N`: for
+/// the cubics' 3 (a quarter fewer instructions and time per segment), for the larger jets of
+/// higher degrees 1 (batches of them were slower: the jets no longer stay in registers).
+const fn batch<const N: usize>() -> usize {
+    if N <= 4 {
+        BATCH
+    } else {
+        1
+    }
+}
+
+/// The verification of the segment from `b(cur)` to `b(next)` (with the jets `[b, b′, b″]`
+/// at both ends) by the quick bound, or where it cannot decide by the sub-polygon's
+/// ([`flatten_bez`]): `None` when it is within `tol_eff` (or is taken as is: shorter than
+/// `10⁻¹²`, or a non-finite bound), else the factor by which to shorten it. Not inlined:
+/// its two call sites inlined made the walk a quarter slower for the sextics (measured).
+#[inline(never)]
+fn segment_verdict<V: Vector, const N: usize>(
+    b: &Bez<V, N>,
+    tol_eff: f64,
+    (m3, m4): (f64, f64),
+    (cur, [p_cur, d1_cur, d2_cur]): (f64, &[V; 3]),
+    (next, [p, d1, d2]): (f64, &[V; 3]),
+) -> Option<f64> {
+    let q = *p - *p_cur;
+    let l = q.length();
+    let h = next - cur;
+    let slack = 0.125 * h * h;
+    // Scaled by |q|: with A, B the end values of |p″×q| (d″ = h²·p″×q̂ is linear up to
+    // h²·slack·M₄), d = −∫G·d″ gives |d(s)| ≤ h²·s(1−s)(A(2−s) + B(1+s))/6 ≤
+    // h²·0.06416·(A + B) (max of s(1−s)(2−s) is 0.38490…), and ≤ h²·max(A, B)/8.
+    let (ea, eb) = (d2_cur.curvature_cross(q).abs(), d2.curvature_cross(q).abs());
+    let bend = (0.125 * ea.max(eb)).min(0.06416 * (ea + eb));
+    let line = h * h * bend + slack * slack * m4 * l;
+    let monotone = d1.dot(q).min(d1_cur.dot(q)) > slack * m3 * l;
+    let dev = if line <= tol_eff * l && monotone {
+        None
+    } else if monotone || line > 1.25 * tol_eff * l {
+        // Too long: shorten by the quick bound.
+        // The deviation at which the shrink by √(tol/dev) lands the two terms (∝ h², ∝ h⁴)
+        // on tol: (Q + √(Q² + 4·R·tol))/2 (= line/|q| for a cubic).
+        let (quad, quart) = (h * h * bend / l, slack * slack * m4);
+        Some(0.5 * (quad + Float::sqrt(quad * quad + 4.0 * quart * tol_eff)))
+    } else {
+        // Not monotone (or closed): the tight bound of the sub-polygon.
+        Weights::new(b.degree()).exceeds(&b.subsegment(cur, next), tol_eff)
+    };
+    // A piece this short deviates far below any admissible tol (|p″|h²/8 with h < 10⁻¹²),
+    // and a non-finite bound means an overflow (coordinates near the largest float):
+    // either way the segment is taken, so the walk always ends.
+    match dev {
+        Some(dev) if dev.is_finite() && h >= 1e-12 => Some(crate::float::clamp(
+            0.95 * Float::sqrt(tol_eff / dev),
+            0.1,
+            0.95,
+        )),
+        _ => None,
     }
 }
 
