@@ -492,18 +492,24 @@ fn segment_verdict<V: Vector, const N: usize>(
     // h²·0.06416·(A + B) (max of s(1−s)(2−s) is 0.38490…), and ≤ h²·max(A, B)/8.
     let (ea, eb) = (d2_cur.curvature_cross(q).abs(), d2.curvature_cross(q).abs());
     let bend = (0.125 * ea.max(eb)).min(0.06416 * (ea + eb));
-    let line = h * h * bend + slack * slack * m4 * l;
+    let bent = h * h * bend;
+    let line = bent + slack * slack * m4 * l;
     let monotone = d1.dot(q).min(d1_cur.dot(q)) > slack * m3 * l;
     let dev = if line <= tol_eff * l && monotone {
         None
-    } else if monotone || line > 1.25 * tol_eff * l {
+    } else if if monotone {
+        bent > tol_eff * l
+    } else {
+        line > 1.25 * tol_eff * l
+    } {
         // Too long: shorten by the quick bound.
         // The deviation at which the shrink by √(tol/dev) lands the two terms (∝ h², ∝ h⁴)
         // on tol: (Q + √(Q² + 4·R·tol))/2 (= line/|q| for a cubic).
-        let (quad, quart) = (h * h * bend / l, slack * slack * m4);
+        let (quad, quart) = (bent / l, slack * slack * m4);
         Some(0.5 * (quad + Float::sqrt(quad * quad + 4.0 * quart * tol_eff)))
     } else {
-        // Not monotone (or closed): the tight bound of the sub-polygon.
+        // Not monotone (or closed), or only the global `M₄` term fails (long segments of
+        // high degrees): the tight bound of the sub-polygon.
         Weights::new(b.degree()).exceeds(&b.subsegment(cur, next), tol_eff)
     };
     // A piece this short deviates far below any admissible tol (|p″|h²/8 with h < 10⁻¹²),
