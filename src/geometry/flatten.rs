@@ -15,7 +15,8 @@
 //! bound's `h⁴` term, of the ratio that lands both terms on `tol`) and verified again. Never is an unverified segment emitted. The verification is a quick bound from
 //! `p′`, `p″` at the segment's ends (see `flatten_bez`); the tight bound below decides only
 //! where the quick one cannot (the arc's projection onto the chord not shown monotone, as
-//! near a cusp, or a closed piece) — elsewhere, on these curves, computing the sub-polygon
+//! near a cusp, or a closed piece), or where only its term from the global bound of `p⁗`
+//! fails (long segments of high degrees) — elsewhere, on these curves, computing the sub-polygon
 //! costs more than the few segments it saves.
 //!
 //! **The per-segment bound.** The segment's Bézier polygon `W₀…Wₙ` (de Casteljau) has
@@ -371,8 +372,8 @@ fn derivative_bounds<V: Vector, const N: usize>(b: &Bez<V, N>) -> (f64, f64) {
 /// chord is monotone, so the distance to the line is the distance to the segment. A segment
 /// failing this quick test is shortened by the ratio of its bound, except where only the
 /// monotonicity failed with the line bound at most `1.25·tol` (near a cusp, or a closed
-/// piece): there the tight sub-polygon bound ([`Weights::exceeds`]) decides (and gives the
-/// ratio).
+/// piece), or where the arc is monotone and only the `h⁴M₄` term fails: there the tight
+/// sub-polygon bound ([`Weights::exceeds`]) decides (and gives the ratio).
 pub(crate) fn flatten_bez<V: Vector, const N: usize>(
     b: &Bez<V, N>,
     tol: f64,
