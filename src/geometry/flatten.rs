@@ -494,12 +494,13 @@ fn segment_verdict<V: Vector, const N: usize>(
     let (ea, eb) = (d2_cur.curvature_cross(q).abs(), d2.curvature_cross(q).abs());
     let bend = (0.125 * ea.max(eb)).min(0.06416 * (ea + eb));
     let bent = h * h * bend;
-    let line = bent + slack * slack * m4 * l;
+    let quartic = slack * slack * m4 * l;
+    let line = bent + quartic;
     let monotone = d1.dot(q).min(d1_cur.dot(q)) > slack * m3 * l;
     let dev = if line <= tol_eff * l && monotone {
         None
     } else if if monotone {
-        bent > tol_eff * l
+        bent > tol_eff * l || quartic < 0.25 * tol_eff * l
     } else {
         line > 1.25 * tol_eff * l
     } {
@@ -509,8 +510,8 @@ fn segment_verdict<V: Vector, const N: usize>(
         let (quad, quart) = (bent / l, slack * slack * m4);
         Some(0.5 * (quad + Float::sqrt(quad * quad + 4.0 * quart * tol_eff)))
     } else {
-        // Not monotone (or closed), or only the global `M₄` term fails (long segments of
-        // high degrees): the tight bound of the sub-polygon.
+        // Not monotone (or closed), or only the global `M₄` term fails, being at least a
+        // quarter of tol (long segments of high degrees): the tight bound of the sub-polygon.
         Weights::new(b.degree()).exceeds(&b.subsegment(cur, next), tol_eff)
     };
     // A piece this short deviates far below any admissible tol (|p″|h²/8 with h < 10⁻¹²),
