@@ -6,8 +6,9 @@
 //! spaced evenly in `F(t) = ∫₀ᵗ √|p′×p″| / √|p′| dt` (`= ∫ √|κ| ds`), `√(8·tol)` apart: the
 //! asymptotic optimum `F(1)/√(8·tol)` segments (SPEC §9). `F` is estimated cheaply (a 2-point
 //! Gauss rule on `max(8, 4n)` intervals, on 32 where the integrand varies sharply within
-//! them, piecewise linear on their halves (with the density linear between each interval's
-//! two nodes: a third of the failed segments of a constant one), from the Taylor coefficients of
+//! them (for walks of at least 16 planned segments), piecewise linear on their halves there
+//! (with the density linear between each interval's two nodes: a third of the failed
+//! segments of a constant one), from the Taylor coefficients of
 //! `p′` at `½` and a division-free quarter root — a plan, which no bound relies on); each
 //! segment is planned `√(8·σ·tol)` further in `F` (`σ = 0.85` leaves room for the estimate's
 //! error and the curvature's variation) and **verified**: a segment that fails is shortened
@@ -61,6 +62,9 @@ const SIGMA: f64 = 0.85;
 const ROUGH: f64 = 0.15;
 /// The number of intervals of the refined estimate.
 const REFINED: usize = 32;
+/// The estimate is not refined for walks of fewer planned segments than this (the refinement
+/// costs more than the segments it saves).
+const FEW: f64 = 16.0;
 /// The most pieces of the density's piecewise linear `F`: two per interval.
 const PIECES: usize = 4 * MAX_POINTS;
 
@@ -161,9 +165,10 @@ impl Weights {
 /// The piecewise linear estimate of `F(t) = ∫₀ᵗ √|p′×p″|/√|p′|` on the halves of
 /// `K = max(8, 4n)` equal intervals (at most 50; 32 when `K` is smaller and the integrand
 /// rough, see [`ROUGH`]), each half's increment from the density linear through its
-/// interval's two Gauss nodes: only the plan of the walk, never a bound, rests on it.
+/// interval's two Gauss nodes; for walks of fewer than [`FEW`] steps on the `K` intervals
+/// themselves, unrefined. Only the plan of the walk, never a bound, rests on it.
 struct Density {
-    /// The number of pieces, `2K`.
+    /// The number of pieces, `2K` (or `K`).
     k: usize,
     cum: [f64; PIECES + 1],
     /// The inverse on piece `i`: `t = base[i] + slope[i]·F` (`slope[i] = 0` for an empty
@@ -175,8 +180,9 @@ struct Density {
 }
 
 impl Density {
-    /// The estimate for `b` (degree `n ≥ 1`).
-    fn new<V: Vector, const N: usize>(b: &Bez<V, N>) -> Self {
+    /// The estimate for `b` (degree `n ≥ 1`), for a walk of `step` in `F` (the refinement
+    /// is skipped where the coarse `F(1)` is below [`FEW`] steps).
+    fn new<V: Vector, const N: usize>(b: &Bez<V, N>, step: f64) -> Self {
         let n = b.degree();
         // p′ scaled by 4⁻ᵐ ≈ 1/max|p′| (exact), so that the powers below stay in range; the
         // integrand scales by 2⁻ᵐ, undone at the end.
@@ -249,7 +255,7 @@ impl Density {
                 sum += p[0] + p[1];
             }
             let rough = var > ROUGH * sum;
-            if !rough {
+            if !rough || 0.5 * dt * sum < FEW * step {
                 break;
             }
             k = REFINED;
@@ -258,14 +264,22 @@ impl Density {
         // F on the halves of the intervals, from the linear density through each
         // interval's two node values: ∫ over the first half = ½·dt·f(¼), f(¼) =
         // f₀ + c·(f₁ − f₀), c = (¼ − x₀)/(x₁ − x₀) (the halves sum to the interval's rule).
+        // (Whole intervals for walks of fewer than FEW steps, where the halves cost more
+        // than the failed segments they save.)
         let c = (0.25 - x0) / (x1 - x0);
-        let pieces = 2 * k;
         let half = 0.5 * dt;
         let mut cum = [0.0; PIECES + 1];
+        let coarse: f64 = half * f[..2 * k].iter().sum::<f64>();
+        let split = coarse >= FEW * step;
+        let (pieces, width) = if split { (2 * k, half) } else { (k, dt) };
         for i in 0..k {
             let (f0, f1) = (f[2 * i], f[2 * i + 1]);
-            cum[2 * i + 1] = cum[2 * i] + half * (f0 + c * (f1 - f0));
-            cum[2 * i + 2] = cum[2 * i] + half * (f0 + f1);
+            if split {
+                cum[2 * i + 1] = cum[2 * i] + half * (f0 + c * (f1 - f0));
+                cum[2 * i + 2] = cum[2 * i] + half * (f0 + f1);
+            } else {
+                cum[i + 1] = cum[i] + half * (f0 + f1);
+            }
         }
         if !cum[pieces].is_finite() {
             // Overflow (coordinates near the largest float): plan uniformly in t.
@@ -278,10 +292,10 @@ impl Density {
             let w = cum[i + 1] - cum[i];
             // An empty piece maps to its end.
             (base[i], slope[i]) = if w > 0.0 {
-                let s = half / w;
-                (i as f64 * half - cum[i] * s, s)
+                let s = width / w;
+                (i as f64 * width - cum[i] * s, s)
             } else {
-                ((i + 1) as f64 * half, 0.0)
+                ((i + 1) as f64 * width, 0.0)
             };
         }
         Density {
@@ -374,7 +388,9 @@ fn derivative_bounds<V: Vector, const N: usize>(b: &Bez<V, N>) -> (f64, f64) {
 /// monotonicity failed with the line bound at most `1.25·tol` (near a cusp, or a closed
 /// piece), or where the arc is monotone and only the `h⁴M₄` term fails: there the tight
 /// sub-polygon bound ([`Weights::exceeds`]) decides (and gives the ratio).
-pub(crate) fn flatten_bez<V: Vector, const N: usize>(
+///
+/// The vertices are planned and evaluated `B` at a time ([`batch`]).
+pub(crate) fn flatten_bez<V: Vector, const N: usize, const B: usize>(
     b: &Bez<V, N>,
     tol: f64,
     margin: f64,
@@ -388,23 +404,23 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
     let tol_eff = tol - margin;
     let jet = Jet::new(b);
     let (m3, m4) = derivative_bounds(b);
-    let mut density = Density::new(b);
-    let total = density.total();
     let step = Float::sqrt(8.0 * SIGMA * tol_eff);
+    let mut density = Density::new(b, step);
+    let total = density.total();
     let bounds = (m3, m4);
     let (mut cur, mut f_cur) = (0.0f64, 0.0f64);
     let mut at_cur = jet.at(0.0); // at_cur[0] = b(0) exactly
     loop {
-        // The next `batch::<N>()` planned vertices, `step` apart in F, evaluated together:
+        // The next `B` planned vertices, `step` apart in F, evaluated together:
         // their evaluations are independent, so they overlap in the processor instead of
         // each waiting for the previous segment's test (the plan does not depend on the
         // tests unless one fails, which discards the rest of the batch). The vertices are
         // those of planning one at a time.
-        let mut ts = [1.0f64; BATCH];
-        let mut fs = [0.0f64; BATCH];
+        let mut ts = [1.0f64; B];
+        let mut fs = [0.0f64; B];
         let mut count = 0;
         let (mut t, mut f) = (cur, f_cur);
-        while count < batch::<N>() {
+        while count < B {
             f += step;
             fs[count] = f;
             if f >= total - 0.25 * step {
@@ -415,7 +431,7 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
             ts[count] = t;
             count += 1;
         }
-        let mut at = [[V::ORIGIN; 3]; BATCH];
+        let mut at = [[V::ORIGIN; 3]; B];
         for (a, t) in at.iter_mut().zip(&ts).take(count) {
             // At t = 1 the jet's Horner variable is 0: b(1) exactly (as b(0) at 0).
             *a = jet.at(*t);
@@ -457,26 +473,32 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize>(
     }
 }
 
-/// The most planned vertices [`flatten_bez`] evaluates together.
-const BATCH: usize = 3;
+/// The lowest degree at which a segment that fails only by the quick bound's `h⁴M₄` term
+/// (at least a quarter of the tolerance) is decided by its sub-polygon's tight bound rather
+/// than shortened: for high degrees the global bound `M₄` is crude (random curves of degrees
+/// 22–24 took up to 1.28 × the optimum count of segments at `tol = 10⁻³`, 1.14 × with the
+/// tight bound); for the sextics the sub-polygon costs more than the segments it saves
+/// (28 % more instructions at `tol = 0.25` for 5 % fewer segments).
+const TIGHT_DEGREE: usize = 8;
 
-/// The number of planned vertices [`flatten_bez`] evaluates together for capacity `N`: for
-/// the cubics' 3 (a quarter fewer instructions and time per segment), for the larger jets of
-/// higher degrees 1 (batches of them were slower: the jets no longer stay in registers).
-const fn batch<const N: usize>() -> usize {
+/// [`flatten_bez`] with the vertices planned and evaluated 4 at a time for capacities
+/// `N ≤ 4` (cubics: 30 % less time per segment at `tol = 10⁻³`, the same at `0.25`, as one
+/// segment's evaluation and test no longer wait on the previous one's; batches of 2 or 3
+/// were slower), one at a time for the larger jets of higher degrees (batches of them were
+/// slower: the jets no longer stay in registers).
+fn batch<V: Vector, const N: usize>(b: &Bez<V, N>, tol: f64, margin: f64, emit: impl FnMut(V)) {
     if N <= 4 {
-        BATCH
+        flatten_bez::<V, N, 4>(b, tol, margin, emit)
     } else {
-        1
+        flatten_bez::<V, N, 1>(b, tol, margin, emit)
     }
 }
 
 /// The verification of the segment from `b(cur)` to `b(next)` (with the jets `[b, b′, b″]`
 /// at both ends) by the quick bound, or where it cannot decide by the sub-polygon's
 /// ([`flatten_bez`]): `None` when it is within `tol_eff` (or is taken as is: shorter than
-/// `10⁻¹²`, or a non-finite bound), else the factor by which to shorten it. Not inlined:
-/// its two call sites inlined made the walk a quarter slower for the sextics (measured).
-#[inline(never)]
+/// `10⁻¹²`, or a non-finite bound), else the factor by which to shorten it.
+#[inline(always)]
 fn segment_verdict<V: Vector, const N: usize>(
     b: &Bez<V, N>,
     tol_eff: f64,
@@ -500,7 +522,7 @@ fn segment_verdict<V: Vector, const N: usize>(
     let dev = if line <= tol_eff * l && monotone {
         None
     } else if if monotone {
-        bent > tol_eff * l || quartic < 0.25 * tol_eff * l
+        bent > tol_eff * l || quartic < 0.25 * tol_eff * l || b.degree() < TIGHT_DEGREE
     } else {
         line > 1.25 * tol_eff * l
     } {
@@ -511,7 +533,7 @@ fn segment_verdict<V: Vector, const N: usize>(
         Some(0.5 * (quad + Float::sqrt(quad * quad + 4.0 * quart * tol_eff)))
     } else {
         // Not monotone (or closed), or only the global `M₄` term fails, being at least a
-        // quarter of tol (long segments of high degrees): the tight bound of the sub-polygon.
+        // quarter of tol, for a degree ≥ TIGHT_DEGREE: the tight bound of the sub-polygon.
         Weights::new(b.degree()).exceeds(&b.subsegment(cur, next), tol_eff)
     };
     // A piece this short deviates far below any admissible tol (|p″|h²/8 with h < 10⁻¹²),
@@ -535,7 +557,7 @@ fn flatten_in<P: GeoPoint, const N: usize>(
 ) -> Result<(), Error> {
     let b = Bez::<_, N>::from_points(pts);
     let m = margin::<P, N>(&b, tol)?;
-    flatten_bez(&b, tol, m, emit);
+    batch(&b, tol, m, emit);
     Ok(())
 }
 
@@ -666,7 +688,7 @@ mod tests {
             for s in [1.0, 2f64.powi(-300), 2f64.powi(300)] {
                 let scaled: Vec<DVec2> = pts.iter().map(|p| *p * s).collect();
                 let b = Bez::<DVec2, N>::new(&scaled);
-                let (got, want) = (Density::new(&b).total(), direct(&b));
+                let (got, want) = (Density::new(&b, 0.0).total(), direct(&b));
                 assert!((got - want).abs() <= 1e-4 * want, "{got} vs {want}");
             }
         }
