@@ -115,9 +115,11 @@ macro_rules! impl_point_glam {
             }
             #[inline(always)]
             fn max_abs(&self) -> $s {
-                let mut m: $s = 0.0;
-                $( let a = Scalar::abs(self.$f); if a > m || a.is_nan() { m = a; } )*
-                m
+                // Branch-free: a running maximum (NaN-ignoring) and a NaN flag, NaN when any
+                // coordinate is NaN.
+                let (mut m, mut nan): ($s, bool) = (0.0, false);
+                $( let a = Scalar::abs(self.$f); m = if a > m { a } else { m }; nan |= a.is_nan(); )*
+                if nan { <$s>::NAN } else { m }
             }
             #[inline(always)]
             fn coord(&self, k: usize) -> $s {
