@@ -214,8 +214,10 @@ impl<V: Vector, const N: usize> Jet<V, N> {
         let (w, other) = if low { (s, t) } else { (t, s) };
         let u = other / w;
         let n = self.b[0].degree();
-        if N >= 3 && n == N - 1 {
-            // Degree N − 1 exactly: slices of constant length, so the loops unroll.
+        if !super::roots::COMPACT && N >= 3 && n == N - 1 {
+            // Degree N − 1 exactly: slices of constant length, so the loops unroll (not in
+            // `compact` builds, whose one capacity makes this degree 24: unrolled 25-point
+            // loops are kilobytes of code for the rarest degree).
             return [
                 horner(&self.b[0].v[..N], u, w, low),
                 horner(&self.b[1].v[..N - 1], u, w, low),

@@ -209,7 +209,7 @@ impl Density {
         let mut c2s = [0.0; 4 * MAX_POINTS];
         let mut xs = [0.0; 4 * MAX_POINTS];
         let mut f = [0.0; 4 * MAX_POINTS];
-        let exact = N >= 2 && d + 2 == N;
+        let exact = !super::roots::COMPACT && N >= 2 && d + 2 == N;
         // `max(8, 4n)` intervals; where the integrand varies sharply within them (the
         // differences of the node pairs more than `ROUGH` of their sum: a tight turn),
         // once more on `REFINED` intervals.
