@@ -226,9 +226,16 @@ impl Shape {
         let p = if deriv {
             self.curve.deriv_accurate_certified(t).value
         } else {
-            self.curve.eval_accurate_certified(t).value
+            self.eval_certified(t).value
         };
         Ok(to_flat(&[p], self.dim))
+    }
+
+    /// The compensated point at `t` with its bound: one compiled copy for `evalAccurate` and
+    /// `evalWithErrorBound` (the core's `#[inline]` method would be inlined into both).
+    #[inline(never)]
+    fn eval_certified(&self, t: f64) -> ballcurve::accurate::Accurate<DVec3> {
+        self.curve.eval_accurate_certified(t)
     }
 
     /// The JavaScript array `[point, bound, faithful]` of the compensated point at `t`
@@ -237,7 +244,7 @@ impl Shape {
     #[inline(never)]
     pub(crate) fn accurate_with_bound(&self, t: f64) -> Result<Array, Error> {
         check_t(t)?;
-        let r = self.curve.eval_accurate_certified(t);
+        let r = self.eval_certified(t);
         let (v, b) = (r.value.to_array(), r.bound.to_array());
         let faithful = (0..self.dim).all(|k| ballcurve::accurate::certifies_faithful(v[k], b[k]));
         Ok(Array::of3(
