@@ -21,7 +21,8 @@ pub(crate) struct Bez<V, const N: usize = MAX_POINTS> {
 
 impl<V: Vector, const N: usize> Bez<V, N> {
     /// The same polygon with capacity `M` (`degree < M`; extra points are dropped otherwise).
-    #[inline]
+    #[cfg_attr(not(feature = "compact"), inline)]
+    #[cfg_attr(feature = "compact", inline(never))]
     pub(crate) fn resized<const M: usize>(&self) -> Bez<V, M> {
         let mut v = [V::ORIGIN; M];
         let n = self.n.min(M - 1);
@@ -30,7 +31,8 @@ impl<V: Vector, const N: usize> Bez<V, N> {
     }
 
     /// The polygon of `points` (`1 ≤ len ≤ 25`), widened to `f64`.
-    #[inline]
+    #[cfg_attr(not(feature = "compact"), inline)]
+    #[cfg_attr(feature = "compact", inline(never))]
     pub(crate) fn from_points<P: GeoPoint<F64 = V>>(points: &[P]) -> Self {
         let mut v = [V::ORIGIN; N];
         let n = points.len().clamp(1, N) - 1;
@@ -82,7 +84,8 @@ impl<V: Vector, const N: usize> Bez<V, N> {
 
     /// The hodograph `b′` as a polygon of degree `n − 1`: `n (Vᵢ₊₁ − Vᵢ)`; for `n = 0` the
     /// zero polygon of degree 0.
-    #[inline]
+    #[cfg_attr(not(feature = "compact"), inline)]
+    #[cfg_attr(feature = "compact", inline(never))]
     pub(crate) fn hodograph(&self) -> Self {
         let mut v = [V::ORIGIN; N];
         if self.n == 0 {
@@ -150,7 +153,8 @@ impl<V: Vector, const N: usize> Bez<V, N> {
     }
 
     /// The same curve traversed backwards.
-    #[inline]
+    #[cfg_attr(not(feature = "compact"), inline)]
+    #[cfg_attr(feature = "compact", inline(never))]
     pub(crate) fn reversed(&self) -> Self {
         let mut v = [V::ORIGIN; N];
         for (dst, src) in v.iter_mut().zip(self.v[..=self.n].iter().rev()) {
@@ -173,7 +177,8 @@ impl<V: Vector, const N: usize> Bez<V, N> {
     }
 
     /// Largest absolute coordinate of the control points (the scale for rounding margins).
-    #[inline]
+    #[cfg_attr(not(feature = "compact"), inline)]
+    #[cfg_attr(feature = "compact", inline(never))]
     pub(crate) fn max_abs(&self) -> f64 {
         self.points()
             .iter()
