@@ -30,10 +30,19 @@ impl<V: Vector, const N: usize> Bez<V, N> {
         Bez { n, v }
     }
 
-    /// The polygon of `points` (`1 ≤ len ≤ 25`), widened to `f64`.
+    /// The polygon of `points` (`1 ≤ len ≤ 25`), widened to `f64`. In `compact` builds (the
+    /// `.wasm`) this and the other cold helpers marked so are compiled once, not inlined at
+    /// every use.
     #[cfg_attr(not(feature = "compact"), inline)]
     #[cfg_attr(feature = "compact", inline(never))]
     pub(crate) fn from_points<P: GeoPoint<F64 = V>>(points: &[P]) -> Self {
+        Self::from_points_inline(points)
+    }
+
+    /// [`Self::from_points`], always inlined: for the per-point operations (curvature), whose
+    /// work is as small as the call and the copies of a compiled `from_points`.
+    #[inline(always)]
+    pub(crate) fn from_points_inline<P: GeoPoint<F64 = V>>(points: &[P]) -> Self {
         let mut v = [V::ORIGIN; N];
         let n = points.len().clamp(1, N) - 1;
         for (dst, src) in v.iter_mut().zip(points.iter()).take(n + 1) {
@@ -87,6 +96,12 @@ impl<V: Vector, const N: usize> Bez<V, N> {
     #[cfg_attr(not(feature = "compact"), inline)]
     #[cfg_attr(feature = "compact", inline(never))]
     pub(crate) fn hodograph(&self) -> Self {
+        self.hodograph_inline()
+    }
+
+    /// [`Self::hodograph`], always inlined (as [`Self::from_points_inline`]).
+    #[inline(always)]
+    pub(crate) fn hodograph_inline(&self) -> Self {
         let mut v = [V::ORIGIN; N];
         if self.n == 0 {
             return Bez { n: 0, v };

@@ -28,9 +28,10 @@ impl<P: GeoPoint> Curve<P> {
     /// # Ok::<(), ballcurve::Error>(())
     /// ```
     pub fn curvature(&self, t: f64) -> f64 {
-        let h = Bez::<_>::from_points(self.bezier_points()).hodograph();
+        // Inlined (in `compact` builds these two are compiled once, a call each).
+        let h = Bez::<_>::from_points_inline(self.bezier_points()).hodograph_inline();
         let d1 = h.eval(t);
-        let d2 = h.hodograph().eval(t);
+        let d2 = h.hodograph_inline().eval(t);
         let speed = d1.length();
         d1.curvature_cross(d2) / (speed * speed * speed)
     }
