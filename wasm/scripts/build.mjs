@@ -13,8 +13,8 @@
 //   3. npm binaryen's wasm-opt -O3 on each .wasm (never Debian's binaryen)
 //   4. pkg/node.js and pkg/node-fit.js (Node ESM entries: the web builds initialised
 //      synchronously from the bytes), pkg/cjs/package.json, pkg/package.json, pkg/README.md
-//   5. prints the .wasm sizes, raw and gzipped; fails over each module's ceiling (main: 88 KiB
-//      gzipped, 207 KiB raw; fit: 120 KiB gzipped, 289 KiB raw)
+//   5. prints the .wasm sizes, raw and gzipped; fails over each module's ceiling (main: 85 KiB
+//      gzipped, 198 KiB raw; fit: 116 KiB gzipped, 272 KiB raw)
 //
 // Usage: node scripts/build.mjs   (or `npm run build` in wasm/);
 //        BALLCURVE_WASM_OPT_LEVEL=s npm run build   for a smaller, slower .wasm;
@@ -254,13 +254,16 @@ for (const s of sizes) {
 // the raise to 207 / 88 KiB (fit 289 / 120 KiB) paid for the faster arc length (the 40-,
 // 48- and 64-point rules, the simultaneous Aberth sweeps, the rule's power ladder: 3.5 KB
 // raw, 2.3 KB gzipped after 2.4 KB won back elsewhere in arclen.rs; `length` 1.3–1.6× faster
-// in Node) and the flattening plan's refinement at tight turns. The fit module is a
+// in Node) and the flattening plan's refinement at tight turns. Lowered to 198 / 85 KiB
+// (fit 272 / 116 KiB) when `compact` builds dropped the flattening's degree-24 unrolled
+// loops and inlined copies of cold helpers (200 725 / 85 992 B, fit 276 934 / 117 934 B;
+// wasm/README.md, "Size"). The fit module is a
 // superset of the main one (the curves and their geometry as well as fitting and splines),
 // loaded only by pages that fit.
 const target = { raw: 128 * 1024, gzip: 48 * 1024 };
 const budgets = {
-  ballcurve: { raw: 207 * 1024, gzip: 88 * 1024 },
-  ballcurve_fit: { raw: 289 * 1024, gzip: 120 * 1024 },
+  ballcurve: { raw: 198 * 1024, gzip: 85 * 1024 },
+  ballcurve_fit: { raw: 272 * 1024, gzip: 116 * 1024 },
 };
 for (const s of sizes) {
   if (s.module === 'ballcurve' && (s.raw > target.raw || s.gzip > target.gzip)) {
