@@ -21,7 +21,8 @@ pub(crate) struct Bez<V, const N: usize = MAX_POINTS> {
 
 impl<V: Vector, const N: usize> Bez<V, N> {
     /// The same polygon with capacity `M` (`degree < M`; extra points are dropped otherwise).
-    #[inline]
+    #[cfg_attr(not(feature = "compact"), inline)]
+    #[cfg_attr(feature = "compact", inline(never))]
     pub(crate) fn resized<const M: usize>(&self) -> Bez<V, M> {
         let mut v = [V::ORIGIN; M];
         let n = self.n.min(M - 1);
@@ -29,9 +30,19 @@ impl<V: Vector, const N: usize> Bez<V, N> {
         Bez { n, v }
     }
 
-    /// The polygon of `points` (`1 ≤ len ≤ 25`), widened to `f64`.
-    #[inline]
+    /// The polygon of `points` (`1 ≤ len ≤ 25`), widened to `f64`. In `compact` builds (the
+    /// `.wasm`) this and the other cold helpers marked so are compiled once, not inlined at
+    /// every use.
+    #[cfg_attr(not(feature = "compact"), inline)]
+    #[cfg_attr(feature = "compact", inline(never))]
     pub(crate) fn from_points<P: GeoPoint<F64 = V>>(points: &[P]) -> Self {
+        Self::from_points_inline(points)
+    }
+
+    /// [`Self::from_points`], always inlined: for the per-point operations (curvature), whose
+    /// work is as small as the call and the copies of a compiled `from_points`.
+    #[inline(always)]
+    pub(crate) fn from_points_inline<P: GeoPoint<F64 = V>>(points: &[P]) -> Self {
         let mut v = [V::ORIGIN; N];
         let n = points.len().clamp(1, N) - 1;
         for (dst, src) in v.iter_mut().zip(points.iter()).take(n + 1) {
@@ -82,8 +93,15 @@ impl<V: Vector, const N: usize> Bez<V, N> {
 
     /// The hodograph `b′` as a polygon of degree `n − 1`: `n (Vᵢ₊₁ − Vᵢ)`; for `n = 0` the
     /// zero polygon of degree 0.
-    #[inline]
+    #[cfg_attr(not(feature = "compact"), inline)]
+    #[cfg_attr(feature = "compact", inline(never))]
     pub(crate) fn hodograph(&self) -> Self {
+        self.hodograph_inline()
+    }
+
+    /// [`Self::hodograph`], always inlined (as [`Self::from_points_inline`]).
+    #[inline(always)]
+    pub(crate) fn hodograph_inline(&self) -> Self {
         let mut v = [V::ORIGIN; N];
         if self.n == 0 {
             return Bez { n: 0, v };
@@ -150,7 +168,8 @@ impl<V: Vector, const N: usize> Bez<V, N> {
     }
 
     /// The same curve traversed backwards.
-    #[inline]
+    #[cfg_attr(not(feature = "compact"), inline)]
+    #[cfg_attr(feature = "compact", inline(never))]
     pub(crate) fn reversed(&self) -> Self {
         let mut v = [V::ORIGIN; N];
         for (dst, src) in v.iter_mut().zip(self.v[..=self.n].iter().rev()) {
@@ -173,7 +192,8 @@ impl<V: Vector, const N: usize> Bez<V, N> {
     }
 
     /// Largest absolute coordinate of the control points (the scale for rounding margins).
-    #[inline]
+    #[cfg_attr(not(feature = "compact"), inline)]
+    #[cfg_attr(feature = "compact", inline(never))]
     pub(crate) fn max_abs(&self) -> f64 {
         self.points()
             .iter()
@@ -214,8 +234,10 @@ impl<V: Vector, const N: usize> Jet<V, N> {
         let (w, other) = if low { (s, t) } else { (t, s) };
         let u = other / w;
         let n = self.b[0].degree();
-        if N >= 3 && n == N - 1 {
-            // Degree N − 1 exactly: slices of constant length, so the loops unroll.
+        if !super::roots::COMPACT && N >= 3 && n == N - 1 {
+            // Degree N − 1 exactly: slices of constant length, so the loops unroll (not in
+            // `compact` builds, whose one capacity makes this degree 24: unrolled 25-point
+            // loops are kilobytes of code for the rarest degree).
             return [
                 horner(&self.b[0].v[..N], u, w, low),
                 horner(&self.b[1].v[..N - 1], u, w, low),
