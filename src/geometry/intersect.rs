@@ -53,10 +53,10 @@ const SAME_WINDOW: f64 = 1.0 / (1u64 << 16) as f64;
 /// The signed distance to the line through `a` with direction `d`, times `|d|`:
 /// `d × (Vᵢ − a)` as a Bernstein polynomial of the curve's degree. Rounding: the differences,
 /// the direction, the two products and their difference, at most `5u·(|dₓ||wᵧ| + |dᵧ||wₓ|)`.
-fn line_distance<const N: usize>(b: &Bez<DVec2>, a: DVec2, d: DVec2) -> Bernstein<N> {
-    let v = b.points();
-    Bernstein::from_fn(b.degree(), |i| {
-        let w = v[i] - a;
+/// (On the curve's cached polygon itself: no copy of it is made.)
+fn line_distance<P: Planar, const N: usize>(v: &[P], a: DVec2, d: DVec2) -> Bernstein<N> {
+    Bernstein::from_fn(v.len().saturating_sub(1), |i| {
+        let w = v[i].to_f64v() - a;
         let c = d.x * w.y - d.y * w.x;
         (
             c,
@@ -559,17 +559,17 @@ impl<P: Planar> Curve<P> {
                 allowed: "a nonzero vector (a and b must be distinct points)",
             });
         }
-        let bez = Bez::from_points(self.bezier_points());
+        let v = self.bezier_points();
         let mut out = FixedVec::new();
         let mut push = |t| {
             out.push(t);
         };
-        let found = if !COMPACT && bez.degree() <= 7 {
-            for_each_root(&line_distance::<8>(&bez, a, d), &mut push)
+        let found = if !COMPACT && v.len() <= 8 {
+            for_each_root(&line_distance::<P, 8>(v, a, d), &mut push)
         } else if !COMPACT {
-            for_each_root(&line_distance::<25>(&bez, a, d), &mut push)
+            for_each_root(&line_distance::<P, 25>(v, a, d), &mut push)
         } else {
-            for_each_root(&line_distance::<MAX_COEFFS>(&bez, a, d), &mut push)
+            for_each_root(&line_distance::<P, MAX_COEFFS>(v, a, d), &mut push)
         };
         if !found {
             out.push(0.0);

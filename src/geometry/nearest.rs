@@ -2,27 +2,45 @@
 //! branch and bound over the Bernstein form of the squared distance.
 
 use super::bezier::Bez;
-use super::roots::{Bernstein, Class, BUDGET, MIN_WIDTH, U};
+use super::roots::{gamma, Bernstein, Class, BUDGET, MIN_WIDTH};
 use super::{check_point, check_tol, GeoPoint, Vector};
 use crate::curve::Curve;
 use crate::error::Error;
 use crate::float::Float;
 
-/// `D(t) = |b(t) − q|²` as a Bernstein polynomial of degree `2n`: the sum over coordinates of
-/// the squares (products) of `bₖ(t) − qₖ` (coefficients `Vᵢ,ₖ − qₖ`, one rounding each).
+/// `D(t) = |b(t) − q|²` as a Bernstein polynomial of degree `2n`, in one pass over the pairs
+/// of control points: with `aᵢ = C(n, i)·(Vᵢ − q)`,
+/// `dₘ = Σ_{i+j=m} aᵢ·aⱼ / C(2n, m)` (each pair `i < j` once, doubled). Rounding: with
+/// `Aₖ = maxᵢ |Vᵢ,ₖ − qₖ|` and `M = Σₖ Aₖ²`, every `|aᵢ·aⱼ| ≤ C(n,i)C(n,j)·M`, whose sum
+/// over `i + j = m` is `C(2n, m)·M` (Vandermonde), and each term carries the roundings of the
+/// difference and the binomial factor (twice), the dot product, the sum and the division:
+/// `err = γ(n + dim + 6)·M`.
 fn squared_distance<V: Vector, const N: usize>(b: &Bez<V>, q: V) -> Bernstein<N> {
-    let n = b.degree();
     let v = b.points();
-    let mut d = Bernstein::<N>::new(&[0.0], 0.0);
-    for k in 0..V::DIM {
-        let a = Bernstein::<N>::from_fn(n, |i| {
-            let x = v[i].coord(k) - q.coord(k);
-            (x, U * x.abs())
-        });
-        let sq = a.mul(&a);
-        d = if k == 0 { sq } else { d.add_scaled(&sq, 1.0) };
+    // At most N − 1 = 2n coefficients fit: the degree the capacity allows.
+    let n = b.degree().min((N - 1) / 2);
+    let bn = crate::math::binomial_row(n);
+    let mut a = [V::ORIGIN; N];
+    let mut big = V::ORIGIN;
+    for i in 0..=n {
+        let w = v[i] - q;
+        big = big.max_v(w.max_v(w * -1.0));
+        a[i] = w * bn[i];
     }
-    d
+    let mut c = [0.0; N];
+    for i in 0..=n {
+        let ai = a[i];
+        c[2 * i] += ai.dot(ai);
+        for j in i + 1..=n {
+            c[i + j] += 2.0 * ai.dot(a[j]);
+        }
+    }
+    let b2 = crate::math::binomial_row(2 * n);
+    for (x, d) in c.iter_mut().zip(b2) {
+        *x /= *d;
+    }
+    let err = gamma(n + V::DIM + 6) * big.dot(big);
+    Bernstein::from_array(2 * n, c, err)
 }
 
 /// The branch and bound state: the best `(t, |b(t) − q|)` so far.
@@ -43,10 +61,10 @@ impl<V: Vector, const N: usize> Search<'_, V, N> {
         }
     }
 
-    /// `D ≥ minᵢ dᵢ − err` on the interval (convex hull); prune when that lower bound cannot
-    /// beat the best distance by more than `tol`.
-    fn prunable(&self, dp: &Bernstein<N>) -> bool {
-        let lb = (dp.min_coeff() - dp.err()).max(0.0);
+    /// `D ≥ lb = minᵢ dᵢ − err` on the interval (convex hull, `min` its smallest coefficient);
+    /// prune when that lower bound cannot beat the best distance by more than `tol`.
+    fn prunable(&self, min: f64, err: f64) -> bool {
+        let lb = (min - err).max(0.0);
         Float::sqrt(lb) >= self.best.1 - self.tol
     }
 
@@ -87,8 +105,14 @@ impl<V: Vector, const N: usize> Search<'_, V, N> {
             Class::Negative => self.candidate(hi),
             Class::OneRoot => {
                 if f.coeffs()[0] < 0.0 {
-                    // − to +: a local minimum inside.
-                    self.candidate(lo + (hi - lo) * f.refine_root());
+                    // − to +: the minimum of D on the interval is at the root r of D′.
+                    // A point x with D(x) − D(r) ≤ ε(2√lb + ε) has |b(x) − q| ≤ |b(r) − q| + ε
+                    // (as D(r) ≥ lb): with ε = tol/4, a candidate as good as the root within
+                    // a quarter of the tolerance, which is all the search needs of it.
+                    let eps = 0.25 * self.tol;
+                    let lb = (dp.min_coeff() - dp.err()).max(0.0);
+                    let budget = eps * (2.0 * Float::sqrt(lb) + eps);
+                    self.candidate(lo + (hi - lo) * f.refine_root_within(budget));
                 } else {
                     self.candidate(lo);
                     self.candidate(hi);
@@ -101,14 +125,17 @@ impl<V: Vector, const N: usize> Search<'_, V, N> {
                     return;
                 }
                 let (l, r) = dp.split_half();
-                let (first, second) = if l.min_coeff() <= r.min_coeff() {
-                    ((l, lo, mid), (r, mid, hi))
+                let (lm, rm) = (l.min_coeff(), r.min_coeff());
+                // The half with the smaller bound first (by reference: no copies of the
+                // halves).
+                let order = if lm <= rm {
+                    [(&l, lm, lo, mid), (&r, rm, mid, hi)]
                 } else {
-                    ((r, mid, hi), (l, lo, mid))
+                    [(&r, rm, mid, hi), (&l, lm, lo, mid)]
                 };
-                for (p, a, b) in [first, second] {
-                    if !self.prunable(&p) {
-                        self.visit(&p, a, b);
+                for (p, m, a, b) in order {
+                    if !self.prunable(m, p.err()) {
+                        self.visit(p, a, b);
                     }
                 }
             }
@@ -155,7 +182,7 @@ fn nearest_in<V: Vector, const N: usize>(b: &Bez<V>, q: V, tol: f64) -> (f64, f6
     if i > 0 && i < d.degree() {
         s.candidate(i as f64 / d.degree() as f64);
     }
-    if !s.prunable(&d) {
+    if !s.prunable(d.min_coeff(), d.err()) {
         s.visit(&d, 0.0, 1.0);
     }
     s.best

@@ -143,64 +143,6 @@ pub(crate) fn gamma(m: usize) -> f64 {
     1.01 * m as f64 * U
 }
 
-/// A polynomial prepared for repeated evaluation of value and derivative (Newton): the
-/// coefficients times their binomials, `aᵢ = C(k, i)·cᵢ` and `bᵢ = C(k − 1, i)·(cᵢ₊₁ − cᵢ)`, so
-/// that each evaluation is two Volk–Schumaker Horner passes without divisions:
-/// `p = sᵏ Σ aᵢ (t/s)ⁱ`, `p′ = k sᵏ⁻¹ Σ bᵢ (t/s)ⁱ` for `t ≤ ½` (in `s/t` and powers of `t`
-/// above).
-struct Scaled<const N: usize> {
-    k: usize,
-    a: [f64; N],
-    b: [f64; N],
-}
-
-impl<const N: usize> Scaled<N> {
-    fn new(p: &Bernstein<N>) -> Self {
-        let k = p.k;
-        let (bk, bd) = (binomials(k), binomials(k.saturating_sub(1)));
-        let (mut a, mut b) = ([0.0; N], [0.0; N]);
-        for i in 0..=k {
-            a[i] = bk[i] * p.c[i];
-            if i < k {
-                b[i] = bd[i] * (p.c[i + 1] - p.c[i]);
-            }
-        }
-        Scaled { k, a, b }
-    }
-
-    fn eval(&self, t: f64) -> (f64, f64) {
-        let k = self.k;
-        if k == 0 {
-            return (self.a[0], 0.0);
-        }
-        let s = 1.0 - t;
-        let (a, b) = (&self.a[..=k], &self.b[..k]);
-        if t <= 0.5 {
-            let u = t / s;
-            let (mut p, mut q) = (a[k], b[k - 1]);
-            for &x in a[..k].iter().rev() {
-                p = p * u + x;
-            }
-            for &x in b[..k - 1].iter().rev() {
-                q = q * u + x;
-            }
-            let sk1 = powi(s, k - 1);
-            (p * sk1 * s, k as f64 * q * sk1)
-        } else {
-            let v = s / t;
-            let (mut p, mut q) = (a[0], b[0]);
-            for &x in &a[1..] {
-                p = p * v + x;
-            }
-            for &x in &b[1..] {
-                q = q * v + x;
-            }
-            let tk1 = powi(t, k - 1);
-            (p * tk1 * t, k as f64 * q * tk1)
-        }
-    }
-}
-
 /// `xⁿ` by repeated squaring.
 #[inline]
 pub(crate) fn powi(mut x: f64, mut n: usize) -> f64 {
@@ -225,6 +167,17 @@ impl<const N: usize> Bernstein<N> {
         Bernstein {
             k: len - 1,
             c: a,
+            err,
+        }
+    }
+
+    /// The polynomial of degree `k < N` with the coefficients `c[..=k]` (the rest are
+    /// ignored) and coefficient error bound `err`.
+    #[inline(always)]
+    pub(crate) fn from_array(k: usize, c: [f64; N], err: f64) -> Self {
+        Bernstein {
+            k: k.min(N - 1),
+            c,
             err,
         }
     }
@@ -435,18 +388,97 @@ impl<const N: usize> Bernstein<N> {
         }
     }
 
-    /// The root in `(0, 1)` of a polynomial with `c₀` and `cₖ` of certain opposite signs
-    /// ([`Class::OneRoot`]): Newton's method from the zero crossing of the control polygon
-    /// (for `k = 2` from the closed form, so that one step polishes it),
-    /// safeguarded by the bracket (a step outside it, or one not at most half the previous
-    /// step, is replaced by bisection), until `|p|` is below its rounding bound (then one last
-    /// step) or the step or the bracket is below a few ulps of `t`.
-    pub(crate) fn refine_root(&self) -> f64 {
-        self.refine_root_with_slope().0
+    /// `(p(t), p′(t))` by two Volk–Schumaker Horner passes without divisions but one, on the
+    /// coefficients times their binomials (formed as they are used: nothing is stored),
+    /// `aᵢ = C(k, i)·cᵢ` and `bᵢ = C(k − 1, i)·(cᵢ₊₁ − cᵢ)`: `p = sᵏ Σ aᵢ (t/s)ⁱ`,
+    /// `p′ = k sᵏ⁻¹ Σ bᵢ (t/s)ⁱ` for `t ≤ ½` (in `s/t` and powers of `t` above), `s = 1 − t`.
+    #[inline]
+    fn value_slope(&self, t: f64) -> (f64, f64) {
+        let k = self.k;
+        let c = &self.c[..=k];
+        if k == 0 {
+            return (c[0], 0.0);
+        }
+        let (bk, bd) = (binomials(k), binomials(k - 1));
+        let s = 1.0 - t;
+        if t <= 0.5 {
+            let u = t / s;
+            let (mut p, mut q) = (bk[k] * c[k], bd[k - 1] * (c[k] - c[k - 1]));
+            for i in (0..k - 1).rev() {
+                p = p * u + bk[i + 1] * c[i + 1];
+                q = q * u + bd[i] * (c[i + 1] - c[i]);
+            }
+            p = p * u + bk[0] * c[0];
+            let sk1 = powi(s, k - 1);
+            (p * sk1 * s, k as f64 * q * sk1)
+        } else {
+            let v = s / t;
+            let (mut p, mut q) = (bk[0] * c[0], bd[0] * (c[1] - c[0]));
+            for i in 1..k {
+                p = p * v + bk[i] * c[i];
+                q = q * v + bd[i] * (c[i + 1] - c[i]);
+            }
+            p = p * v + bk[k] * c[k];
+            let tk1 = powi(t, k - 1);
+            (p * tk1 * t, k as f64 * q * tk1)
+        }
     }
 
-    /// [`Bernstein::refine_root`] and `|p′|` there.
+    /// A bound `M₂ ≥ |p″|` on `[0, 1]`: `p″ = k(k − 1) Σ Δ²cᵢ Bᵢᵏ⁻²` lies in the convex hull
+    /// of its coefficients, so `M₂ = k(k − 1)·maxᵢ |cᵢ₊₂ − 2cᵢ₊₁ + cᵢ|`, rounded up by
+    /// `16u·maxᵢ |cᵢ|` for the rounding of the differences (0 for `k < 2`).
+    fn second_derivative_bound(&self) -> f64 {
+        let k = self.k;
+        if k < 2 {
+            return 0.0;
+        }
+        let c = &self.c[..=k];
+        let (mut d2, mut m): (f64, f64) = (0.0, 0.0);
+        for w in c.windows(3) {
+            d2 = d2.max((w[2] - 2.0 * w[1] + w[0]).abs());
+            m = m.max(w[0].abs());
+        }
+        m = m.max(c[k - 1].abs()).max(c[k].abs());
+        (k * (k - 1)) as f64 * (d2 + 16.0 * U * m)
+    }
+
+    /// The root in `(0, 1)` of a polynomial with `c₀` and `cₖ` of certain opposite signs
+    /// ([`Class::OneRoot`]): [`Bernstein::newton`] to a few ulps.
+    pub(crate) fn refine_root(&self) -> f64 {
+        self.newton(0.0).0
+    }
+
+    /// [`Bernstein::refine_root`] and `|p′|` at the last Newton iterate (within the last step
+    /// of the root: the slope is for the conditioning of the root, not to full precision).
     pub(crate) fn refine_root_with_slope(&self) -> (f64, f64) {
+        self.newton(0.0)
+    }
+
+    /// A point `x` of the bracket of the root `r` of a [`Class::OneRoot`] polynomial with
+    /// `|∫ᵣˣ p| ≤ budget` (within rounding, below): what a minimum of `D` needs of a root of
+    /// its derivative `p = D′` (`nearest.rs`, where `budget` is from the distance tolerance);
+    /// also stops at the ulps of [`Bernstein::refine_root`], whichever comes first.
+    pub(crate) fn refine_root_within(&self, budget: f64) -> f64 {
+        self.newton(budget).0
+    }
+
+    /// Newton's method from the zero crossing of the control polygon (for `k = 2` from the
+    /// closed form, so that one step polishes it), safeguarded by the bracket (a step outside
+    /// it, or one not at most half the previous step, is replaced by bisection), until `|p|`
+    /// is below its rounding bound (then one last step), or the step or the bracket is below
+    /// a few ulps of `t`, or the step is **provably** converged: from `x` with `f = p(x)`,
+    /// `m = |p′(x)|`, step `δ = f/p′(x)`, and `M₂ ≥ |p″|` on `[0, 1]`
+    /// ([`Bernstein::second_derivative_bound`]), when `4M₂|δ| ≤ m` then `|p′| ≥ m/2` within
+    /// `2|δ|` of `x`, so `p(x − 2δ)` has the sign opposite to `f` (or vanishes) and the root
+    /// `r` lies between (the only root in `(0, 1)`, when `x − 2δ` is inside it): `|x − r| ≤
+    /// 2|δ|`, and Taylor's formula at `x` gives for `x′ = x − δ`
+    /// `|x′ − r| = |p″(ξ)|(x − r)²/(2m) ≤ e = 2M₂δ²/m`. The iteration ends at `x′` when
+    /// `e ≤ ε|x′|` (below an ulp of `x′`), or when `∫ᵣ^x′ |p| ≤ (m + M₂·3|δ|)·e²/2 ≤ m·e²`
+    /// (plus the coefficient error `err`'s share: the root of the exact polynomial is within
+    /// `2·err/m` of `r`) is within `budget`. These bounds are for the computed polynomial in
+    /// exact arithmetic: the evaluation's rounding moves the iterates by up to its bound
+    /// over `m`, as for the other stops. Returns the root and `|p′|` at the last iterate.
+    fn newton(&self, budget: f64) -> (f64, f64) {
         let k = self.k;
         let neg_at_a = self.c[0] < 0.0;
         let (mut a, mut b) = (0.0f64, 1.0f64);
@@ -461,50 +493,60 @@ impl<const N: usize> Bernstein<N> {
                 .unwrap_or(0);
             (j as f64 + c[j] / (c[j] - c[j + 1])) / k as f64
         };
-        let prepared = Scaled::new(self);
         if !(x > 0.0 && x < 1.0) {
             x = 0.5;
         }
         // |p(x)| below this is at the rounding floor of the evaluation (the coefficients are
         // taken as given: Newton converges to the root of the computed polynomial).
         let noise = gamma(4 * (k + 1)) * self.max_abs();
+        let m2 = self.second_derivative_bound();
         let mut prev_step = f64::INFINITY;
-        let (x, _, _) = 'search: {
-            for _ in 0..128 {
-                let (f, df) = prepared.eval(x);
-                if f.abs() <= noise {
-                    // One more Newton step from a root within rounding, if it stays in the
-                    // bracket.
-                    let nx = x - f / df;
-                    break 'search (if nx > a && nx < b { nx } else { x }, a, b);
-                }
-                if (f < 0.0) == neg_at_a {
-                    a = x;
-                } else {
-                    b = x;
-                }
-                let small = 2.0 * f64::EPSILON * x.abs().max(f64::MIN_POSITIVE);
-                if b - a <= small {
-                    break 'search (0.5 * (a + b), a, b);
-                }
-                let step = f / df;
-                let nx = x - step;
-                // Newton while it stays in the bracket and its steps at least halve; else
-                // bisect.
-                if nx > a && nx < b && step.abs() <= 0.5 * prev_step {
-                    if step.abs() <= small {
-                        break 'search (nx, a, b);
-                    }
-                    prev_step = step.abs();
-                    x = nx;
-                } else {
-                    x = 0.5 * (a + b);
-                    prev_step = b - a;
-                }
+        let mut slope = 0.0;
+        for _ in 0..128 {
+            let (f, df) = self.value_slope(x);
+            slope = df.abs();
+            if f.abs() <= noise {
+                // One more Newton step from a root within rounding, if it stays in the
+                // bracket.
+                let nx = x - f / df;
+                return (if nx > a && nx < b { nx } else { x }, slope);
             }
-            (x, a, b)
-        };
-        (x, prepared.eval(x).1.abs())
+            if (f < 0.0) == neg_at_a {
+                a = x;
+            } else {
+                b = x;
+            }
+            let small = 2.0 * f64::EPSILON * x.abs().max(f64::MIN_POSITIVE);
+            if b - a <= small {
+                return (0.5 * (a + b), slope);
+            }
+            let step = f / df;
+            let nx = x - step;
+            // Newton while it stays in the bracket and its steps at least halve; else
+            // bisect.
+            if nx > a && nx < b && step.abs() <= 0.5 * prev_step {
+                if step.abs() <= small {
+                    return (nx, slope);
+                }
+                let far = x - 2.0 * step;
+                if 4.0 * m2 * step.abs() <= slope && far > 0.0 && far < 1.0 {
+                    let e = 2.0 * m2 * step * step / slope;
+                    if e <= f64::EPSILON * nx {
+                        return (nx, slope);
+                    }
+                    let e = e + 2.0 * self.err / slope;
+                    if e * (slope * e + self.err) <= budget {
+                        return (nx, slope);
+                    }
+                }
+                prev_step = step.abs();
+                x = nx;
+            } else {
+                x = 0.5 * (a + b);
+                prev_step = b - a;
+            }
+        }
+        (x, slope)
     }
 }
 
@@ -531,13 +573,12 @@ impl<const N: usize> Bernstein<N> {
             let r = crate::accurate::horner::eval::<f64, false>(&h[..=k], &l[..=k], 0.0, t);
             r.v + r.e
         };
-        let prepared = Scaled::new(self);
         let mut f = value(x);
         for _ in 0..3 {
             if f == 0.0 {
                 break;
             }
-            let (_, df) = prepared.eval(x);
+            let (_, df) = self.value_slope(x);
             let nx = x - f / df;
             if !(nx > lo && nx < hi) || nx == x {
                 break;
