@@ -160,6 +160,7 @@ pub(crate) fn powi(mut x: f64, mut n: usize) -> f64 {
 impl<const N: usize> Bernstein<N> {
     /// The polynomial with coefficients `c` (`1 ≤ len ≤ 49`) and coefficient error bound `err`.
     #[inline]
+    #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) fn new(c: &[f64], err: f64) -> Self {
         let len = c.len().clamp(1, N);
         let mut a = [0.0; N];
@@ -235,24 +236,28 @@ impl<const N: usize> Bernstein<N> {
     }
 
     /// The derivative `p′ = k Σ (cᵢ₊₁ − cᵢ) Bᵢᵏ⁻¹` (degree `k − 1`; the zero constant for `k = 0`).
+    /// (Built in place: no copy of the array, which is large in `compact` builds.)
     pub(crate) fn deriv(&self) -> Self {
         let k = self.k;
-        if k == 0 {
-            return Self::new(&[0.0], 0.0);
-        }
-        let kf = k as f64;
-        let mut c = [0.0; N];
-        for (i, x) in c.iter_mut().enumerate().take(k) {
-            *x = kf * (self.c[i + 1] - self.c[i]);
-        }
-        let d = Bernstein {
-            k: k - 1,
-            c,
+        let mut d = Bernstein {
+            k: k.saturating_sub(1),
+            c: [0.0; N],
             err: 0.0,
         };
+        let kf = k as f64;
+        let mut big: f64 = 0.0;
+        for i in 0..k {
+            let x = kf * (self.c[i + 1] - self.c[i]);
+            d.c[i] = x;
+            big = big.max(x.abs());
+        }
         // Each input error enters twice, times k; a subtraction and a product round.
-        let err = 2.0 * kf * self.err + gamma(2) * d.max_abs();
-        Bernstein { err, ..d }
+        d.err = if k == 0 {
+            0.0
+        } else {
+            2.0 * kf * self.err + gamma(2) * big
+        };
+        d
     }
 
     /// The product `p·q` (degree `k + l ≤ 48`): `(pq)ₘ = Σ_{i+j=m} C(k,i)C(l,j)/C(k+l,m) pᵢ qⱼ`.
@@ -292,27 +297,30 @@ impl<const N: usize> Bernstein<N> {
     }
 
     /// The two halves on `[0, ½]` and `[½, 1]`, each reparametrised to `[0, 1]` (de Casteljau
-    /// at ½: each level's values are midpoints, one rounding of at most `u·max|c|` each).
+    /// at ½: each level's values are midpoints, one rounding of at most `u·max|c|` each). The
+    /// right half is computed in place of the copy of the coefficients (level `j` leaves its
+    /// last value at `k − j`, which no later level touches): one copy and one new array.
     #[inline]
     pub(crate) fn split_half(&self) -> (Self, Self) {
         let k = self.k;
-        let mut w = self.c;
-        let mut left = [0.0; N];
-        let mut right = [0.0; N];
-        left[0] = w[0];
-        right[k] = w[k];
+        let err = self.err + gamma(k) * (self.max_abs() + self.err);
+        let mut halves = (
+            Bernstein {
+                k,
+                c: [0.0; N],
+                err,
+            },
+            Bernstein { k, c: self.c, err },
+        );
+        let (left, right) = (&mut halves.0.c, &mut halves.1.c);
+        left[0] = right[0];
         for level in 1..=k {
             for i in 0..=k - level {
-                w[i] = 0.5 * (w[i] + w[i + 1]);
+                right[i] = 0.5 * (right[i] + right[i + 1]);
             }
-            left[level] = w[0];
-            right[k - level] = w[k - level];
+            left[level] = right[0];
         }
-        let err = self.err + gamma(k) * (self.max_abs() + self.err);
-        (
-            Bernstein { k, c: left, err },
-            Bernstein { k, c: right, err },
-        )
+        halves
     }
 
     /// Divides out a root at 0: with `c₀` replaced by 0 (a change of at most `|c₀|`, within
