@@ -172,6 +172,132 @@ fn exact_line_crossings_of_sextics() {
     assert!(total > 20, "the cases have crossings to compare ({total})");
 }
 
+/// A Bézier curve of degree `n` with integer points in `[−10, 10]²` and its exact coordinate
+/// polynomials.
+fn exact_bezier(n: usize, rng: &mut Rng) -> (Curve<DVec2>, Vec<Poly>) {
+    let pts: Vec<DVec2> = (0..=n)
+        .map(|_| {
+            DVec2::new(
+                rng.uniform(-10.0, 10.0).round(),
+                rng.uniform(-10.0, 10.0).round(),
+            )
+        })
+        .collect();
+    let c = Curve::bezier(&pts).unwrap();
+    let qpts: Vec<Vec<Q>> = pts.iter().map(|p| common::dvec2_q(*p)).collect();
+    (c, coords(&Fam::of(Family::Bernstein), &qpts))
+}
+
+/// The degree-3 polynomials of the root finder (a cubic's signed distance to a line and its
+/// inflection polynomial `x′y″ − y′x″`, a quartic's hodograph coordinates), solved between
+/// their critical points (`roots.rs`, `cubic`): against the exact roots (Sturm isolation of
+/// the rational polynomials), including touching lines (double roots, through the general
+/// isolation's clusters).
+#[test]
+fn exact_roots_of_degree_three() {
+    let mut rng = Rng(19);
+    let (mut crossings, mut inflections, mut extrema, mut touching) = (0, 0, 0, 0);
+    for _ in 0..300 {
+        let (c, xy) = exact_bezier(3, &mut rng);
+        let a = DVec2::new(
+            rng.uniform(-6.0, 6.0).round(),
+            rng.uniform(-6.0, 6.0).round(),
+        );
+        let b = a + DVec2::new(
+            rng.uniform(-5.0, 5.0).round(),
+            rng.uniform(-5.0, 5.0).round(),
+        );
+        if a != b {
+            let (ax, ay, dx, dy) = (
+                f64_to_q(a.x),
+                f64_to_q(a.y),
+                f64_to_q(b.x - a.x),
+                f64_to_q(b.y - a.y),
+            );
+            let dist = &(&xy[1] - &Poly::constant(ay)).scale(&dx)
+                - &(&xy[0] - &Poly::constant(ax)).scale(&dy);
+            if !dist.is_zero() {
+                let exact = roots01(&dist);
+                crossings += exact.len();
+                touching += exact.iter().filter(|r| !r.odd).count();
+                let what = format!("line {:?} through {a} {b}", c.points());
+                let got = c.intersect_line(a, b).unwrap();
+                // A double root (a touching line) is listed once, within the cluster's width.
+                let tol = if exact.iter().all(|r| r.odd) {
+                    1e-13
+                } else {
+                    1e-6
+                };
+                assert_roots(&got, &exact, tol, &what);
+            }
+        }
+        let (x1, y1) = (xy[0].deriv(), xy[1].deriv());
+        let (x2, y2) = (x1.deriv(), y1.deriv());
+        let k = &(&x1 * &y2) - &(&y1 * &x2);
+        if !k.is_zero() {
+            let exact: Vec<Root> = roots_open(&k).into_iter().filter(|r| r.odd).collect();
+            inflections += exact.len();
+            let what = format!("inflections {:?}", c.points());
+            assert_roots(&c.inflections(), &exact, 1e-13, &what);
+        }
+        let (q, qxy) = exact_bezier(4, &mut rng);
+        let mut ex: Vec<Root> = Vec::new();
+        // (The Sturm reference needs no root at the ends: such cases are skipped.)
+        let (zero, one) = (Q::from_integer(0.into()), Q::from_integer(1.into()));
+        let at_ends = qxy.iter().any(|p| {
+            let d = p.deriv();
+            d.eval(&zero) == zero || d.eval(&one) == zero
+        });
+        for p in &qxy {
+            ex.extend(roots_open(&p.deriv()));
+        }
+        ex.sort_by_key(Root::mid);
+        let what = format!("extrema {:?}", q.points());
+        if !at_ends && ex.iter().all(|r| r.odd) {
+            extrema += ex.len();
+            assert_roots(&q.extrema(), &ex, 1e-13, &what);
+        }
+    }
+    assert!(
+        crossings > 200 && inflections > 50 && extrema > 300,
+        "the cases have roots to compare ({crossings}, {inflections}, {extrema}, {touching})"
+    );
+}
+
+/// Cubics in closed form: `y = 4t(1 − t)` (the cubic elevation of a parabola, control
+/// ordinates `0, 4/3, 4/3, 0`) crosses `y = ¾` at `t = ¼, ¾` and touches `y = 1` at `t = ½`
+/// (a double root, listed once); `y = 192(t − ¼)(t − ½)(t − ¾)`, whose Bernstein
+/// coefficients are the integers `−18, 26, −26, 18` (blossoms: `c_j = 192[j = 3] −
+/// 96·C(j, 2) + 44j − 18`), crosses `y = 0` at exactly `¼, ½, ¾` (three monotone pieces
+/// between its critical points).
+#[test]
+fn cubic_line_crossings_in_closed_form() {
+    let p = Curve::bezier(&[
+        v(0.0, 0.0),
+        v(1.0, 4.0 / 3.0),
+        v(2.0, 4.0 / 3.0),
+        v(3.0, 0.0),
+    ])
+    .unwrap();
+    let ts = p.intersect_line(v(0.0, 0.75), v(1.0, 0.75)).unwrap();
+    assert_eq!(ts.len(), 2, "{ts:?}");
+    assert!(
+        (ts[0] - 0.25).abs() < 1e-15 && (ts[1] - 0.75).abs() < 1e-15,
+        "{ts:?}"
+    );
+    let touch = p.intersect_line(v(0.0, 1.0), v(1.0, 1.0)).unwrap();
+    assert_eq!(touch.len(), 1, "{touch:?}");
+    assert!((touch[0] - 0.5).abs() < 1e-7, "{touch:?}");
+    let s = Curve::bezier(&[v(0.0, -18.0), v(1.0, 26.0), v(2.0, -26.0), v(3.0, 18.0)]).unwrap();
+    for (a, b) in [(v(0.0, 0.0), v(1.0, 0.0)), (v(5.0, 0.0), v(-2.0, 0.0))] {
+        let ts = s.intersect_line(a, b).unwrap();
+        assert_eq!(ts.len(), 3, "{ts:?}");
+        for (t, want) in ts.iter().zip([0.25, 0.5, 0.75]) {
+            assert!((t - want).abs() < 1e-15, "{ts:?}");
+        }
+    }
+}
+
 #[test]
 fn exact_crossings_of_sextics_with_a_segment_curve() {
     // intersect() against a degree-1 curve along a line: its t are the exact roots of the
@@ -552,6 +678,42 @@ fn loops_cusps_and_straight_curves() {
     let tu = dot.intersect(&through, 1e-9).unwrap();
     assert_eq!(tu.len(), 1, "{tu:?}");
     assert!((tu[0].1 - 0.5).abs() < 1e-9);
+}
+
+/// `nearest` at coarse and fine tolerances (the root of `D′` is refined only as far as the
+/// tolerance needs): the parabola `x = 2t − 1, y = x²` as a cubic (the elevation of the
+/// quadratic `(−1, 1), (0, −1), (1, 1)`), from `q = (0, b)`: `D = x² + (x² − b)²` on
+/// `x ∈ [−1, 1]` has its critical points at `x = 0` (distance `|b|`) and `x² = b − ½` (for
+/// `½ < b ≤ 3/2`, distance `√(b − ¼)`), and the ends `x = ±1` (distance `√(1 + (1 − b)²)`):
+/// the minimum is the least of these.
+#[test]
+fn nearest_within_the_tolerance_in_closed_form() {
+    let c = Curve::bezier(&[
+        v(-1.0, 1.0),
+        v(-1.0 / 3.0, -1.0 / 3.0),
+        v(1.0 / 3.0, -1.0 / 3.0),
+        v(1.0, 1.0),
+    ])
+    .unwrap();
+    for b in [0.3f64, -1.0, 0.6, 0.75, 1.2, 1.5, 2.0, 5.0] {
+        let mut exact = b.abs().min((1.0 + (1.0 - b) * (1.0 - b)).sqrt());
+        if b > 0.5 && b <= 1.5 {
+            exact = exact.min((b - 0.25).sqrt());
+        }
+        let q = v(0.0, b);
+        for tol in [1e-1, 1e-2, 1e-4, 1e-6, 1e-9, 1e-12] {
+            let (t, d) = c.nearest(q, tol).unwrap();
+            assert!((0.0..=1.0).contains(&t));
+            assert!(
+                ((c.eval(t) - q).length() - d).abs() <= 1e-14,
+                "b = {b}: d at t"
+            );
+            assert!(
+                d >= exact - 1e-14 && d <= exact + tol,
+                "b = {b}, tol {tol}: {d} vs {exact}"
+            );
+        }
+    }
 }
 
 #[test]

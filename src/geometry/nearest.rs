@@ -27,7 +27,8 @@ fn squared_distance<V: Vector, const N: usize>(b: &Bez<V>, q: V) -> Bernstein<N>
         big = big.max_v(w.max_v(w * -1.0));
         a[i] = w * bn[i];
     }
-    let mut c = [0.0; N];
+    let mut d = Bernstein::from_array(2 * n, [0.0; N], gamma(n + V::DIM + 6) * big.dot(big));
+    let c = d.coeffs_mut();
     for i in 0..=n {
         let ai = a[i];
         c[2 * i] += ai.dot(ai);
@@ -39,8 +40,7 @@ fn squared_distance<V: Vector, const N: usize>(b: &Bez<V>, q: V) -> Bernstein<N>
     for (x, d) in c.iter_mut().zip(b2) {
         *x /= *d;
     }
-    let err = gamma(n + V::DIM + 6) * big.dot(big);
-    Bernstein::from_array(2 * n, c, err)
+    d
 }
 
 /// The branch and bound state: the best `(t, |b(t) − q|)` so far.
@@ -95,7 +95,7 @@ impl<V: Vector, const N: usize> Search<'_, V, N> {
     }
 
     /// `dp` is `D` on `[lo, hi]`; the sign of `D′ ∝ (b − q)·b′` decides where its minimum is.
-    fn visit(&mut self, dp: &Bernstein<N>, lo: f64, hi: f64) {
+    fn visit(&mut self, dp: &mut Bernstein<N>, lo: f64, hi: f64) {
         self.visits += 1;
         let f = dp.deriv();
         let mid = 0.5 * (lo + hi);
@@ -124,14 +124,14 @@ impl<V: Vector, const N: usize> Search<'_, V, N> {
                     self.geometric(&self.b.subsegment(lo, hi), lo, hi, 0);
                     return;
                 }
-                let (l, r) = dp.split_half();
-                let (lm, rm) = (l.min_coeff(), r.min_coeff());
-                // The half with the smaller bound first (by reference: no copies of the
-                // halves).
+                // Halved in place (dp becomes the right half): the half with the smaller
+                // bound first, by reference (no copies of the halves).
+                let mut l = dp.split_half_in_place();
+                let (lm, rm) = (l.min_coeff(), dp.min_coeff());
                 let order = if lm <= rm {
-                    [(&l, lm, lo, mid), (&r, rm, mid, hi)]
+                    [(&mut l, lm, lo, mid), (dp, rm, mid, hi)]
                 } else {
-                    [(&r, rm, mid, hi), (&l, lm, lo, mid)]
+                    [(dp, rm, mid, hi), (&mut l, lm, lo, mid)]
                 };
                 for (p, m, a, b) in order {
                     if !self.prunable(m, p.err()) {
@@ -174,7 +174,7 @@ fn nearest_in<V: Vector, const N: usize>(b: &Bez<V>, q: V, tol: f64) -> (f64, f6
         visits: 0,
     };
     s.candidate(1.0);
-    let d = squared_distance::<V, N>(b, q);
+    let mut d = squared_distance::<V, N>(b, q);
     // A first interior candidate where D's control polygon is lowest (the Bernstein
     // coefficient dᵢ sits over t = i/2n): a good best distance early prunes more.
     let c = d.coeffs();
@@ -183,7 +183,7 @@ fn nearest_in<V: Vector, const N: usize>(b: &Bez<V>, q: V, tol: f64) -> (f64, f6
         s.candidate(i as f64 / d.degree() as f64);
     }
     if !s.prunable(d.min_coeff(), d.err()) {
-        s.visit(&d, 0.0, 1.0);
+        s.visit(&mut d, 0.0, 1.0);
     }
     s.best
 }
@@ -205,7 +205,9 @@ impl<P: GeoPoint> Curve<P> {
     /// `minᵢ dᵢ` (convex hull, minus the rounding bound of the coefficients) cannot beat the best
     /// distance found so far by more than `tol` is pruned; otherwise the variation-diminishing
     /// sign test on `D′` proves `D` monotone (minimum at an end), isolates one root (refined by
-    /// safeguarded Newton), or halves the interval (the half with the smaller bound first). The
+    /// safeguarded Newton only until the distance there is provably within `tol/4` of the
+    /// interval's minimum: `D(x) − D(r) ≤ ε(2√lb + ε)`, `ε = tol/4`, `lb` the interval's lower
+    /// bound of `D`), or halves the interval (the half with the smaller bound first). The
     /// end points are candidates too. Where `D′` is flat within its rounding bound (a cusp, `q`
     /// at a centre of curvature) the squared distance is too coarse, and the search continues
     /// on the curve's own sub-polygons with the distance to their control boxes as the bound. Query points on the curve, at a cusp, and zero-length

@@ -24,7 +24,12 @@
 //!   cluster too.
 //!
 //! Degrees 1 and 2 with every coefficient certain and (for 2) well-separated roots are solved
-//! in closed form (then one Newton step). A coefficient `c₀` (or `cₖ`) within `err` of 0 at an
+//! in closed form (then one Newton step); degree 3 between its critical points (the closed
+//! form of its derivative's roots: monotone pieces, each with a sign change holding one
+//! simple root) when its end coefficients and its values there are certain and the critical
+//! points well separated, else by the general isolation. Newton stops as soon as its step is
+//! provably converged (a bound on the next error from `max |p″|`), without a confirming
+//! evaluation. A coefficient `c₀` (or `cₖ`) within `err` of 0 at an
 //! end of an interval, with all the others clearly nonzero (beyond `(k + 1)·err`), is a simple
 //! root at that end within rounding: it is reported and divided out (`p = t·q`, *deflation*),
 //! so simple roots at `0`, `1` and the split points cost nothing extra (a multiple root there
@@ -143,6 +148,20 @@ pub(crate) fn gamma(m: usize) -> f64 {
     1.01 * m as f64 * U
 }
 
+/// `(p, p′, p″)` at `t` of the cubic `c[..4]` by de Casteljau (six interpolations
+/// `s·a + t·b`, no division; within the rounding bound of the Volk–Schumaker evaluation).
+#[inline(always)]
+fn cubic_jet(c: &[f64], t: f64) -> (f64, f64, f64) {
+    let s = 1.0 - t;
+    let (a0, a1, a2) = (
+        s * c[0] + t * c[1],
+        s * c[1] + t * c[2],
+        s * c[2] + t * c[3],
+    );
+    let (b0, b1) = (s * a0 + t * a1, s * a1 + t * a2);
+    (s * b0 + t * b1, 3.0 * (b1 - b0), 6.0 * (a2 - 2.0 * a1 + a0))
+}
+
 /// `xⁿ` by repeated squaring.
 #[inline]
 pub(crate) fn powi(mut x: f64, mut n: usize) -> f64 {
@@ -207,6 +226,12 @@ impl<const N: usize> Bernstein<N> {
     #[inline(always)]
     pub(crate) fn coeffs(&self) -> &[f64] {
         &self.c[..=self.k]
+    }
+
+    /// The `k + 1` coefficients, to fill in place.
+    #[inline(always)]
+    pub(crate) fn coeffs_mut(&mut self) -> &mut [f64] {
+        &mut self.c[..=self.k]
     }
 
     /// The coefficient error bound.
@@ -297,30 +322,38 @@ impl<const N: usize> Bernstein<N> {
     }
 
     /// The two halves on `[0, ½]` and `[½, 1]`, each reparametrised to `[0, 1]` (de Casteljau
-    /// at ½: each level's values are midpoints, one rounding of at most `u·max|c|` each). The
-    /// right half is computed in place of the copy of the coefficients (level `j` leaves its
-    /// last value at `k − j`, which no later level touches): one copy and one new array.
+    /// at ½: each level's values are midpoints, one rounding of at most `u·max|c|` each), by
+    /// [`Bernstein::split_half_in_place`] on a copy.
     #[inline]
     pub(crate) fn split_half(&self) -> (Self, Self) {
+        let mut right = *self;
+        let left = right.split_half_in_place();
+        (left, right)
+    }
+
+    /// [`Bernstein::split_half`] in place: `self` becomes the right half, the left half is
+    /// returned (no copy of the coefficients: what a search that no longer needs the whole
+    /// piece uses). Level `j` of de Casteljau leaves its last value at `k − j`, which no
+    /// later level touches: the right half is the working array itself.
+    #[inline(never)]
+    pub(crate) fn split_half_in_place(&mut self) -> Self {
         let k = self.k;
-        let err = self.err + gamma(k) * (self.max_abs() + self.err);
-        let mut halves = (
-            Bernstein {
-                k,
-                c: [0.0; N],
-                err,
-            },
-            Bernstein { k, c: self.c, err },
-        );
-        let (left, right) = (&mut halves.0.c, &mut halves.1.c);
-        left[0] = right[0];
+        self.err += gamma(k) * (self.max_abs() + self.err);
+        let mut left = Bernstein {
+            k,
+            c: [0.0; N],
+            err: self.err,
+        };
+        let right = &mut self.c;
+        left.c[0] = right[0];
+        #[allow(clippy::needless_range_loop)]
         for level in 1..=k {
             for i in 0..=k - level {
                 right[i] = 0.5 * (right[i] + right[i + 1]);
             }
-            left[level] = right[0];
+            left.c[level] = right[0];
         }
-        halves
+        left
     }
 
     /// Divides out a root at 0: with `c₀` replaced by 0 (a change of at most `|c₀|`, within
@@ -470,28 +503,12 @@ impl<const N: usize> Bernstein<N> {
         self.newton(budget).0
     }
 
-    /// Newton's method from the zero crossing of the control polygon (for `k = 2` from the
-    /// closed form, so that one step polishes it), safeguarded by the bracket (a step outside
-    /// it, or one not at most half the previous step, is replaced by bisection), until `|p|`
-    /// is below its rounding bound (then one last step), or the step or the bracket is below
-    /// a few ulps of `t`, or the step is **provably** converged: from `x` with `f = p(x)`,
-    /// `m = |p′(x)|`, step `δ = f/p′(x)`, and `M₂ ≥ |p″|` on `[0, 1]`
-    /// ([`Bernstein::second_derivative_bound`]), when `4M₂|δ| ≤ m` then `|p′| ≥ m/2` within
-    /// `2|δ|` of `x`, so `p(x − 2δ)` has the sign opposite to `f` (or vanishes) and the root
-    /// `r` lies between (the only root in `(0, 1)`, when `x − 2δ` is inside it): `|x − r| ≤
-    /// 2|δ|`, and Taylor's formula at `x` gives for `x′ = x − δ`
-    /// `|x′ − r| = |p″(ξ)|(x − r)²/(2m) ≤ e = 2M₂δ²/m`. The iteration ends at `x′` when
-    /// `e ≤ ε|x′|` (below an ulp of `x′`), or when `∫ᵣ^x′ |p| ≤ (m + M₂·3|δ|)·e²/2 ≤ m·e²`
-    /// (plus the coefficient error `err`'s share: the root of the exact polynomial is within
-    /// `2·err/m` of `r`) is within `budget`. These bounds are for the computed polynomial in
-    /// exact arithmetic: the evaluation's rounding moves the iterates by up to its bound
-    /// over `m`, as for the other stops. Returns the root and `|p′|` at the last iterate.
+    /// [`Bernstein::newton_in`] on `(0, 1)` from the zero crossing of the control polygon (for
+    /// `k = 2` from the closed form, so that one step polishes it).
     fn newton(&self, budget: f64) -> (f64, f64) {
         let k = self.k;
-        let neg_at_a = self.c[0] < 0.0;
-        let (mut a, mut b) = (0.0f64, 1.0f64);
         let (c0, ck) = (self.c[0], self.c[k]);
-        let mut x = if k == 2 {
+        let x = if k == 2 {
             quadratic_root(c0, self.c[1], ck)
         } else {
             // Where the control polygon crosses zero (its one sign change).
@@ -501,8 +518,40 @@ impl<const N: usize> Bernstein<N> {
                 .unwrap_or(0);
             (j as f64 + c[j] / (c[j] - c[j + 1])) / k as f64
         };
-        if !(x > 0.0 && x < 1.0) {
-            x = 0.5;
+        self.newton_in((0.0, 1.0), x, c0 < 0.0, budget)
+    }
+
+    /// The root of `p` in a bracket `(lo, hi) ⊆ [0, 1]` holding its only root there (`p(lo) < 0`
+    /// when `neg_at_a`), from `x` (the middle when `x` is not inside), and `|p′|` at the last
+    /// iterate. Newton's method (for `k = 3` Halley's step `x − δ/(1 − δp″/(2p′))` where its
+    /// correction is at most ½, `p″` coming with de Casteljau), safeguarded by the bracket (a
+    /// step outside it, or one not at most half the previous step, is replaced by bisection),
+    /// until `|p|` is below its rounding bound (then one last step), or the step or the
+    /// bracket is below a few ulps of `t`, or the Newton step is **provably** converged: from
+    /// `x` with `f = p(x)`, `m = |p′(x)|`, step `δ = f/p′(x)`, and `M₂ ≥ |p″|` on `[0, 1]`
+    /// ([`Bernstein::second_derivative_bound`]), when `4M₂|δ| ≤ m` then `|p′| ≥ m/2` within
+    /// `2|δ|` of `x`, so `p(x − 2δ)` has the sign opposite to `f` (or vanishes) and the root
+    /// `r` lies between (the only one in `(lo, hi)`, when `x − 2δ` is inside it):
+    /// `|x − r| ≤ 2|δ|`, and Taylor's formula at `x` gives for `x′ = x − δ`
+    /// `|x′ − r| = |p″(ξ)|(x − r)²/(2m) ≤ e = 2M₂δ²/m`. The iteration ends at `x′` when
+    /// `e ≤ ε|x′|` (below an ulp of `x′`), or when `∫ᵣ^x′ |p| ≤ (m + M₂·3|δ|)·e²/2 ≤ m·e²`
+    /// (plus the coefficient error `err`'s share: the root of the exact polynomial is within
+    /// `2·err/m` of `r`) is within `budget`. These bounds are for the computed polynomial in
+    /// exact arithmetic: the evaluation's rounding moves the iterates by up to its bound over
+    /// `m`, as for the other stops. Not inlined: one copy for every caller (the line
+    /// crossings', the cubic's and the nearest point's refinements).
+    #[inline(never)]
+    fn newton_in(
+        &self,
+        (mut a, mut b): (f64, f64),
+        mut x: f64,
+        neg_at_a: bool,
+        budget: f64,
+    ) -> (f64, f64) {
+        let k = self.k;
+        let (lo, hi) = (a, b);
+        if !(x > a && x < b) {
+            x = 0.5 * (a + b);
         }
         // |p(x)| below this is at the rounding floor of the evaluation (the coefficients are
         // taken as given: Newton converges to the root of the computed polynomial).
@@ -511,7 +560,13 @@ impl<const N: usize> Bernstein<N> {
         let mut prev_step = f64::INFINITY;
         let mut slope = 0.0;
         for _ in 0..128 {
-            let (f, df) = self.value_slope(x);
+            // p″ for Halley's step where it is free (the cubic's de Casteljau), else NaN.
+            let (f, df, ddf) = if k == 3 {
+                cubic_jet(&self.c[..4], x)
+            } else {
+                let (f, df) = self.value_slope(x);
+                (f, df, f64::NAN)
+            };
             slope = df.abs();
             if f.abs() <= noise {
                 // One more Newton step from a root within rounding, if it stays in the
@@ -537,7 +592,7 @@ impl<const N: usize> Bernstein<N> {
                     return (nx, slope);
                 }
                 let far = x - 2.0 * step;
-                if 4.0 * m2 * step.abs() <= slope && far > 0.0 && far < 1.0 {
+                if 4.0 * m2 * step.abs() <= slope && far > lo && far < hi {
                     let e = 2.0 * m2 * step * step / slope;
                     if e <= f64::EPSILON * nx {
                         return (nx, slope);
@@ -547,8 +602,18 @@ impl<const N: usize> Bernstein<N> {
                         return (nx, slope);
                     }
                 }
-                prev_step = step.abs();
-                x = nx;
+                // Halley's step x − δ/(1 − δp″/(2p′)) (cubic convergence) when its correction
+                // is moderate and it stays in the bracket.
+                let mut next = nx;
+                if k == 3 {
+                    let h = step * ddf / (2.0 * df);
+                    let hx = x - step / (1.0 - h);
+                    if h.abs() <= 0.5 && hx > a && hx < b {
+                        next = hx;
+                    }
+                }
+                prev_step = (x - next).abs();
+                x = next;
             } else {
                 x = 0.5 * (a + b);
                 prev_step = b - a;
@@ -816,7 +881,111 @@ pub(crate) fn for_each_root_where<const N: usize>(
             return done;
         }
     }
+    if p.k == 3 {
+        if let Some(done) = cubic(p, &want, &mut f) {
+            return done;
+        }
+    }
     collect(p, &want, &mut f, true)
+}
+
+/// Degree 3 between its critical points, without subdivision: the roots of
+/// `p′/3 = Σ (cᵢ₊₁ − cᵢ) Bᵢ²` in `(0, 1)` (none when those three differences are certainly of
+/// one sign, or the discriminant is certainly negative; else the cancellation-free quadratic
+/// formula) cut `[0, 1]` into pieces on which `p` is monotone, and each piece whose end
+/// values have certain opposite signs (beyond the rounding bound of the coefficients and
+/// the evaluation, `err + γ(16)·max|cᵢ|`) holds exactly one root, a simple one, refined by
+/// [`Bernstein::newton_in`] on the whole polynomial (from the crossing of the control
+/// polygon when there is one piece, of the chord of the piece's end values else), then the
+/// compensated polish when the rounding bound over the slope is beyond `256ε` of it, as for
+/// an isolated root of the general isolation. A piece with end values of one certain sign
+/// has no root. `None` (the general isolation decides: clusters, roots at the ends) when an
+/// end coefficient or a value at a critical point is within that bound of 0, or when the
+/// discriminant is within `10⁻⁸` of its scale (two critical points too close for the
+/// formula: at rounding level, the computed critical points are then within a relative
+/// `≈ u·10⁴` of the exact ones, and `p` there within `≈ u²·10⁸·max|cᵢ|`, far below the bound,
+/// of its extremum). Not inlined: one copy per capacity, not one per caller's closures.
+#[inline(never)]
+fn cubic<const N: usize>(
+    p: &Bernstein<N>,
+    want: &dyn Fn(bool) -> bool,
+    f: &mut dyn FnMut(f64),
+) -> Option<bool> {
+    let c = p.coeffs();
+    let floor = k_err(p);
+    if !(c[0].abs() > floor && c[3].abs() > floor) {
+        return None;
+    }
+    let (d0, d1, d2) = (c[1] - c[0], c[2] - c[1], c[3] - c[2]);
+    // The differences' own error: the two coefficient errors and one rounding.
+    let de = 2.0 * p.err + gamma(1) * p.max_abs();
+    let monotone = (d0 > de && d1 > de && d2 > de) || (d0 < -de && d1 < -de && d2 < -de);
+    // The cuts 0, the critical points in (0, 1), 1, and p there.
+    let (mut cuts, mut vals, mut n) = ([0.0f64; 4], [0.0f64; 4], 1);
+    vals[0] = c[0];
+    if !monotone {
+        let (a, b, cc) = (d0 - 2.0 * d1 + d2, 2.0 * (d1 - d0), d0);
+        let disc = b * b - 4.0 * a * cc;
+        let scale = b * b + (4.0 * a * cc).abs();
+        if disc.is_nan() || disc.abs() <= 1e-8 * scale {
+            return None;
+        }
+        if disc > 0.0 {
+            let q = -0.5 * (b + b.signum() * crate::float::Float::sqrt(disc));
+            let (mut r1, mut r2) = (q / a, cc / q);
+            if r1 > r2 {
+                core::mem::swap(&mut r1, &mut r2);
+            }
+            for r in [r1, r2] {
+                if r > 0.0 && r < 1.0 {
+                    let v = cubic_jet(c, r).0;
+                    if v.is_nan() || v.abs() <= floor {
+                        return None;
+                    }
+                    cuts[n] = r;
+                    vals[n] = v;
+                    n += 1;
+                }
+            }
+        }
+    }
+    cuts[n] = 1.0;
+    vals[n] = c[3];
+    for i in 0..n {
+        let ((u, w), (pu, pw)) = ((cuts[i], cuts[i + 1]), (vals[i], vals[i + 1]));
+        if (pu < 0.0) != (pw < 0.0) && want(pu > 0.0) {
+            // The start: the crossing of the control polygon on the monotone [0, 1]; else
+            // from the shape of p between its ends, ρ = pu/(pu − pw) ∈ (0, 1) the fraction of
+            // the rise: between two critical points p is exactly pu + (pw − pu)(3σ² − 2σ³),
+            // whose inverse is ≈ √(ρ/3)(1 + 0.45ρ) (within 0.006 for ρ ≤ ½, mirrored above);
+            // with one critical end it is ≈ a parabola with its vertex there.
+            let rho = pu / (pu - pw);
+            let sigma = |r: f64| crate::float::Float::sqrt(r / 3.0) * (1.0 + 0.45 * r);
+            let x = if n == 1 {
+                let j = (0..3)
+                    .find(|&j| (c[j] < 0.0) != (c[j + 1] < 0.0))
+                    .unwrap_or(0);
+                (j as f64 + c[j] / (c[j] - c[j + 1])) / 3.0
+            } else if i > 0 && i + 1 < n {
+                let f = if rho <= 0.5 {
+                    sigma(rho)
+                } else {
+                    1.0 - sigma(1.0 - rho)
+                };
+                u + (w - u) * f
+            } else if i > 0 {
+                u + (w - u) * crate::float::Float::sqrt(rho)
+            } else {
+                w - (w - u) * crate::float::Float::sqrt(1.0 - rho)
+            };
+            let (mut t, slope) = p.newton_in((u, w), x, pu < 0.0, 0.0);
+            if floor / slope > 256.0 * f64::EPSILON * t {
+                t = p.polish_compensated(t, (u, w));
+            }
+            f(t);
+        }
+    }
+    Some(true)
 }
 
 /// The general isolation of [`for_each_root_where`] (after its closed forms), with the
@@ -923,6 +1092,58 @@ mod tests {
         assert_eq!(got.len(), 4, "{got:?}");
         for (g, r) in got.iter().zip(rs) {
             assert!((g - r).abs() < 1e-15, "{g} vs {r}");
+        }
+    }
+
+    /// Degree 3 between the critical points (`cubic`): three simple roots, the `want`
+    /// filter by direction, a double root (the general isolation's cluster) and roots at the
+    /// ends (deflation), against the exact factors.
+    #[test]
+    fn cubics_between_critical_points() {
+        let p = product(&[0.1, 0.5, 0.9]);
+        assert_eq!(p.degree(), 3);
+        let got = found(&p);
+        assert_eq!(got.len(), 3, "{got:?}");
+        for (g, r) in got.iter().zip([0.1, 0.5, 0.9]) {
+            assert!((g - r).abs() < 1e-15, "{g} vs {r}");
+        }
+        // p < 0 at 0: rising at 0.1 and 0.9, falling at 0.5.
+        let pick = |falling: bool| {
+            let mut v = Vec::new();
+            for_each_root_where(&p, |f| f == falling, |t| v.push(t));
+            v
+        };
+        let (fall, rise) = (pick(true), pick(false));
+        assert!(fall.len() == 1 && (fall[0] - 0.5).abs() < 1e-15, "{fall:?}");
+        assert!(rise.len() == 2 && (rise[1] - 0.9).abs() < 1e-15, "{rise:?}");
+        let got = found(&product(&[0.3, 0.3, 0.8]));
+        assert_eq!(got.len(), 2, "{got:?}");
+        assert!(
+            (got[0] - 0.3).abs() < 1e-7 && (got[1] - 0.8).abs() < 1e-14,
+            "{got:?}"
+        );
+        assert_eq!(found(&product(&[0.0, 0.5, 1.0])), vec![0.0, 0.5, 1.0]);
+    }
+
+    /// The refinement to a budget on `|∫ᵣˣ p|`: `p = (t − r)(t + 1)(t + 2)`, whose integral
+    /// from `r` is `F(x) − F(r)` with `F(t) = t⁴/4 + (3 − r)t³/3 + (2 − 3r)t²/2 − 2rt`.
+    #[test]
+    fn refinement_within_a_budget() {
+        for r in [0.3, 0.71, 0.05, 0.97] {
+            let p = product(&[r, -1.0, -2.0]);
+            let f = |t: f64| {
+                t.powi(4) / 4.0 + (3.0 - r) * t.powi(3) / 3.0 + (2.0 - 3.0 * r) * t * t / 2.0
+                    - 2.0 * r * t
+            };
+            for budget in [1e-1, 1e-3, 1e-6, 1e-10, 0.0] {
+                let x = p.refine_root_within(budget);
+                let got = f(x) - f(r);
+                assert!(
+                    (0.0..=budget + 1e-15).contains(&got.abs()) && (0.0..=1.0).contains(&x),
+                    "r = {r}, budget {budget}: x = {x}, ∫ = {got}"
+                );
+            }
+            assert!((p.refine_root() - r).abs() <= 2.0 * f64::EPSILON * r);
         }
     }
 
