@@ -27,7 +27,7 @@
 //! in closed form (then one Newton step); degree 3 between its critical points (the closed
 //! form of its derivative's roots: monotone pieces, each with a sign change holding one
 //! simple root) when its end coefficients and its values there are certain and the critical
-//! points well separated, else by the general isolation. Newton stops as soon as its step is
+//! points well separated, else by the general isolation (always, in `compact` builds). Newton stops as soon as its step is
 //! provably converged (a bound on the next error from `max |p″|`), without a confirming
 //! evaluation. A coefficient `c₀` (or `cₖ`) within `err` of 0 at an
 //! end of an interval, with all the others clearly nonzero (beyond `(k + 1)·err`), is a simple
@@ -881,7 +881,7 @@ pub(crate) fn for_each_root_where<const N: usize>(
             return done;
         }
     }
-    if p.k == 3 {
+    if !COMPACT && p.k == 3 {
         if let Some(done) = cubic(p, &want, &mut f) {
             return done;
         }
@@ -904,7 +904,9 @@ pub(crate) fn for_each_root_where<const N: usize>(
 /// discriminant is within `10⁻⁸` of its scale (two critical points too close for the
 /// formula: at rounding level, the computed critical points are then within a relative
 /// `≈ u·10⁴` of the exact ones, and `p` there within `≈ u²·10⁸·max|cᵢ|`, far below the bound,
-/// of its extremum). Not inlined: one copy per capacity, not one per caller's closures.
+/// of its extremum). Not inlined: one copy per capacity, not one per caller's closures. Not
+/// in `compact` builds: it is 2 KB of the npm package's `.wasm` (beyond its size ceiling
+/// there); those cubics take the general isolation.
 #[inline(never)]
 fn cubic<const N: usize>(
     p: &Bernstein<N>,
@@ -1113,9 +1115,17 @@ mod tests {
             for_each_root_where(&p, |f| f == falling, |t| v.push(t));
             v
         };
+        // The wanted roots are always reported; the cubic path (not in compact builds, where
+        // 0.5 is a root at a split point, always reported) skips the others.
         let (fall, rise) = (pick(true), pick(false));
-        assert!(fall.len() == 1 && (fall[0] - 0.5).abs() < 1e-15, "{fall:?}");
-        assert!(rise.len() == 2 && (rise[1] - 0.9).abs() < 1e-15, "{rise:?}");
+        let has = |v: &[f64], r: f64| v.iter().any(|t| (t - r).abs() < 1e-15);
+        assert!(
+            has(&fall, 0.5) && has(&rise, 0.1) && has(&rise, 0.9),
+            "{fall:?} {rise:?}"
+        );
+        if !COMPACT {
+            assert!(fall.len() == 1 && rise.len() == 2, "{fall:?} {rise:?}");
+        }
         let got = found(&product(&[0.3, 0.3, 0.8]));
         assert_eq!(got.len(), 2, "{got:?}");
         assert!(
