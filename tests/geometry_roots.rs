@@ -132,6 +132,29 @@ fn exact_inflections_of_sextics() {
     );
 }
 
+/// A random line through integer points, `a` in `[−r, r]²` and `b − a` in `[−5, 5]²` (`None`
+/// when they coincide), and the exact signed distance `(y − a_y)·d_x − (x − a_x)·d_y` of the
+/// curve with coordinates `xy` to it (`d = b − a`), a polynomial in `t`.
+fn random_line(xy: &[Poly], r: f64, rng: &mut Rng) -> Option<(DVec2, DVec2, Poly)> {
+    let a = DVec2::new(rng.uniform(-r, r).round(), rng.uniform(-r, r).round());
+    let b = a + DVec2::new(
+        rng.uniform(-5.0, 5.0).round(),
+        rng.uniform(-5.0, 5.0).round(),
+    );
+    if a == b {
+        return None;
+    }
+    let (ax, ay, dx, dy) = (
+        f64_to_q(a.x),
+        f64_to_q(a.y),
+        f64_to_q(b.x - a.x),
+        f64_to_q(b.y - a.y),
+    );
+    let dist =
+        &(&xy[1] - &Poly::constant(ay)).scale(&dx) - &(&xy[0] - &Poly::constant(ax)).scale(&dy);
+    Some((a, b, dist))
+}
+
 #[test]
 fn exact_line_crossings_of_sextics() {
     let mut rng = Rng(13);
@@ -139,25 +162,9 @@ fn exact_line_crossings_of_sextics() {
     for f in sextic_families() {
         for _ in 0..6 {
             let (c, xy) = exact_case(f, &mut rng);
-            let a = DVec2::new(
-                rng.uniform(-4.0, 4.0).round(),
-                rng.uniform(-4.0, 4.0).round(),
-            );
-            let b = a + DVec2::new(
-                rng.uniform(-5.0, 5.0).round(),
-                rng.uniform(-5.0, 5.0).round(),
-            );
-            if a == b {
+            let Some((a, b, dist)) = random_line(&xy, 4.0, &mut rng) else {
                 continue;
-            }
-            let (ax, ay, dx, dy) = (
-                f64_to_q(a.x),
-                f64_to_q(a.y),
-                f64_to_q(b.x - a.x),
-                f64_to_q(b.y - a.y),
-            );
-            let dist = &(&xy[1] - &Poly::constant(ay)).scale(&dx)
-                - &(&xy[0] - &Poly::constant(ax)).scale(&dy);
+            };
             let exact = roots01(&dist);
             total += exact.len();
             let got = c.intersect_line(a, b).unwrap();
@@ -199,23 +206,7 @@ fn exact_roots_of_degree_three() {
     let (mut crossings, mut inflections, mut extrema, mut touching) = (0, 0, 0, 0);
     for _ in 0..300 {
         let (c, xy) = exact_bezier(3, &mut rng);
-        let a = DVec2::new(
-            rng.uniform(-6.0, 6.0).round(),
-            rng.uniform(-6.0, 6.0).round(),
-        );
-        let b = a + DVec2::new(
-            rng.uniform(-5.0, 5.0).round(),
-            rng.uniform(-5.0, 5.0).round(),
-        );
-        if a != b {
-            let (ax, ay, dx, dy) = (
-                f64_to_q(a.x),
-                f64_to_q(a.y),
-                f64_to_q(b.x - a.x),
-                f64_to_q(b.y - a.y),
-            );
-            let dist = &(&xy[1] - &Poly::constant(ay)).scale(&dx)
-                - &(&xy[0] - &Poly::constant(ax)).scale(&dy);
+        if let Some((a, b, dist)) = random_line(&xy, 6.0, &mut rng) {
             if !dist.is_zero() {
                 let exact = roots01(&dist);
                 crossings += exact.len();
