@@ -482,9 +482,9 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize, const B: usize>(
 const TIGHT_DEGREE: usize = 8;
 
 /// [`flatten_bez`] with the vertices planned and evaluated 4 at a time for capacities
-/// `N ≤ 4` (cubics: 30 % less time per segment at `tol = 10⁻³`, the same at `0.25`, as one
-/// segment's evaluation and test no longer wait on the previous one's; batches of 2 or 3
-/// were slower), one at a time for the larger jets of higher degrees (batches of them were
+/// `N ≤ 4` (cubics: about a fifth less time per segment at `tol = 10⁻³` than one at a time
+/// with the same plan, the same at `0.25`, as one segment's evaluation and test no longer
+/// wait on the previous one's; batches of 2 or 3 were slower), one at a time for the larger jets of higher degrees (batches of them were
 /// slower: the jets no longer stay in registers).
 fn batch<V: Vector, const N: usize>(b: &Bez<V, N>, tol: f64, margin: f64, emit: impl FnMut(V)) {
     if N <= 4 {
