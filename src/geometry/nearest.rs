@@ -8,6 +8,12 @@ use crate::curve::Curve;
 use crate::error::Error;
 use crate::float::Float;
 
+/// The lower bound `max(0, min − err)` of `D` on an interval from its smallest coefficient
+/// `min` and their rounding bound `err` (convex hull).
+fn lower_bound(min: f64, err: f64) -> f64 {
+    (min - err).max(0.0)
+}
+
 /// `D(t) = |b(t) − q|²` as a Bernstein polynomial of degree `2n`, in one pass over the pairs
 /// of control points: with `aᵢ = C(n, i)·(Vᵢ − q)`,
 /// `dₘ = Σ_{i+j=m} aᵢ·aⱼ / C(2n, m)` (each pair `i < j` once, doubled). Rounding: with
@@ -64,8 +70,7 @@ impl<V: Vector, const N: usize> Search<'_, V, N> {
     /// `D ≥ lb = minᵢ dᵢ − err` on the interval (convex hull, `min` its smallest coefficient);
     /// prune when that lower bound cannot beat the best distance by more than `tol`.
     fn prunable(&self, min: f64, err: f64) -> bool {
-        let lb = (min - err).max(0.0);
-        Float::sqrt(lb) >= self.best.1 - self.tol
+        Float::sqrt(lower_bound(min, err)) >= self.best.1 - self.tol
     }
 
     /// Where `D′` is below its rounding bound (a flat minimum: a cusp, `q` at a centre of
@@ -110,7 +115,7 @@ impl<V: Vector, const N: usize> Search<'_, V, N> {
                     // (as D(r) ≥ lb): with ε = tol/4, a candidate as good as the root within
                     // a quarter of the tolerance, which is all the search needs of it.
                     let eps = 0.25 * self.tol;
-                    let lb = (dp.min_coeff() - dp.err()).max(0.0);
+                    let lb = lower_bound(dp.min_coeff(), dp.err());
                     let budget = eps * (2.0 * Float::sqrt(lb) + eps);
                     self.candidate(lo + (hi - lo) * f.refine_root_within(budget));
                 } else {

@@ -257,8 +257,8 @@ for (const s of sizes) {
 // in Node) and the flattening plan's refinement at tight turns. Lowered to 198 / 85 KiB
 // (fit 272 / 116 KiB) when `compact` builds dropped the flattening's degree-24 unrolled
 // loops and inlined copies of cold helpers (200 725 / 85 992 B, fit 276 934 / 117 934 B;
-// today, with faster line crossings and flattening, 200 566 / 85 763 B, fit 278 132 /
-// 118 110 B; wasm/README.md, "Size"). The fit module is a
+// today, with faster line crossings and flattening, 200 564 / 85 744 B, fit 278 154 /
+// 118 123 B; wasm/README.md, "Size"). The fit module is a
 // superset of the main one (the curves and their geometry as well as fitting and splines),
 // loaded only by pages that fit.
 const target = { raw: 128 * 1024, gzip: 48 * 1024 };
