@@ -173,7 +173,8 @@ impl<const N: usize> Ctx<N> {
     }
 }
 
-/// The walks' contexts for the small capacities (hodograph degrees below 4 and 8).
+/// The walks' contexts for the small capacities (hodograph degrees below 3, 4 and 8).
+static CTX3: [Ctx<3>; 3] = Ctx::table();
 static CTX4: [Ctx<4>; 4] = Ctx::table();
 static CTX8: [Ctx<8>; 8] = Ctx::table();
 
@@ -266,6 +267,10 @@ fn gauss_full<V: Vector, const N: usize>(d: &[V; N], k: usize, h: f64, rule: &[(
     }
     let at = |j: usize| if j < N { d[j] } else { V::ORIGIN };
     let (d0, d1, d2, d3) = (at(0), at(1), at(2), at(3));
+    if N <= 3 {
+        // Degree 2 at most: the odd part is d₁.
+        return symmetric_sum(h, rule, |x2| (d2 * x2 + d0, d1));
+    }
     symmetric_sum(h, rule, |x2| (d2 * x2 + d0, d3 * x2 + d1))
 }
 
@@ -917,6 +922,7 @@ impl<P: GeoPoint> Curve<P> {
                 (a, b),
                 tol,
             ),
+            3 => length_in::<_, 3, 6>(&CTX3[2], &hodograph(self), (a, b), tol),
             n @ 0..=4 => length_in::<_, 4, 8>(&CTX4[n.max(1) - 1], &hodograph(self), (a, b), tol),
             n @ 5..=8 => length_in::<_, 8, 16>(&CTX8[n - 1], &hodograph(self), (a, b), tol),
             n => length_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(
