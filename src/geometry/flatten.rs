@@ -5,8 +5,8 @@
 //! `Δs` deviates by `≈ κΔs²/8`, so the fewest on-curve vertices for a tolerance `tol` are
 //! spaced evenly in `F(t) = ∫₀ᵗ √|p′×p″| / √|p′| dt` (`= ∫ √|κ| ds`), `√(8·tol)` apart: the
 //! asymptotic optimum `F(1)/√(8·tol)` segments (SPEC §9). `F` is estimated cheaply (a 2-point
-//! Gauss rule on `max(8, 4n)` intervals, on 32 where the integrand varies sharply within
-//! them (for walks of at least 16 planned segments), piecewise linear on their halves there
+//! Gauss rule on 6 intervals for walks of fewer than 16 planned segments, else on
+//! `max(8, 4n)`, and on 32 where the integrand varies sharply within them, piecewise linear on their halves there
 //! (with the density linear between each interval's two nodes: a third of the failed
 //! segments of a constant one), from the Taylor coefficients of
 //! `p′` at `½` and a division-free quarter root — a plan, which no bound relies on); each
@@ -65,6 +65,12 @@ const REFINED: usize = 32;
 /// The estimate is not refined for walks of fewer planned segments than this (the refinement
 /// costs more than the segments it saves).
 const FEW: f64 = 16.0;
+/// The number of intervals of the first, coarse estimate: kept for walks of fewer than
+/// [`FEW`] planned steps, else replaced by `max(8, 4n)`. For such short walks the finer
+/// estimate costs more than it saves: 1000 random cubics in a 100 × 100 box at `tol = 0.25`
+/// take 12 % fewer instructions per curve for 0.7 % more segments (5000 random Bézier
+/// curves of degrees 1–12 in a 200 × 200 box: −0.1 to +0.6 % segments at `tol` 0.1–10).
+const COARSE: usize = 6;
 /// The most pieces of the density's piecewise linear `F`: two per interval.
 const PIECES: usize = 4 * MAX_POINTS;
 
@@ -165,8 +171,8 @@ impl Weights {
 /// The piecewise linear estimate of `F(t) = ∫₀ᵗ √|p′×p″|/√|p′|` on the halves of
 /// `K = max(8, 4n)` equal intervals (at most 50; 32 when `K` is smaller and the integrand
 /// rough, see [`ROUGH`]), each half's increment from the density linear through its
-/// interval's two Gauss nodes; for walks of fewer than [`FEW`] steps on the `K` intervals
-/// themselves, unrefined. Only the plan of the walk, never a bound, rests on it.
+/// interval's two Gauss nodes; for walks of fewer than [`FEW`] steps on [`COARSE`]
+/// intervals themselves, unrefined. Only the plan of the walk, never a bound, rests on it.
 struct Density {
     /// The number of pieces, `2K` (or `K`).
     k: usize,
@@ -223,10 +229,11 @@ impl Density {
         let mut xs = [0.0; 4 * MAX_POINTS];
         let mut f = [0.0; 4 * MAX_POINTS];
         let exact = !super::roots::COMPACT && N >= 2 && d + 2 == N;
-        // `max(8, 4n)` intervals; where the integrand varies sharply within them (the
-        // differences of the node pairs more than `ROUGH` of their sum: a tight turn),
-        // once more on `REFINED` intervals.
-        let mut k = (4 * n).clamp(8, 2 * MAX_POINTS);
+        // `COARSE` intervals, kept for a walk of fewer than `FEW` steps; else `max(8, 4n)`;
+        // where the integrand varies sharply within them (the differences of the node pairs
+        // more than `ROUGH` of their sum: a tight turn), once more on `REFINED` intervals.
+        let full = (4 * n).clamp(8, 2 * MAX_POINTS);
+        let mut k = COARSE.min(full);
         let mut dt = 1.0 / k as f64;
         loop {
             for (i, (c2, x)) in c2s.iter_mut().zip(xs.iter_mut()).enumerate().take(2 * k) {
@@ -246,16 +253,22 @@ impl Density {
                 let y = *c2 * inv_fourth_root(*x) * up;
                 *f = if *x > 1e-250 { y } else { 0.0 };
             }
-            if k >= REFINED {
-                break;
-            }
             let (mut var, mut sum) = (0.0, 0.0);
             for p in f[..2 * k].chunks_exact(2) {
                 var += (p[0] - p[1]).abs();
                 sum += p[0] + p[1];
             }
+            let short = 0.5 * dt * sum < FEW * step;
+            if k < full && !short {
+                k = full;
+                dt = 1.0 / k as f64;
+                continue;
+            }
+            if k >= REFINED {
+                break;
+            }
             let rough = var > ROUGH * sum;
-            if !rough || 0.5 * dt * sum < FEW * step {
+            if !rough || short {
                 break;
             }
             k = REFINED;
