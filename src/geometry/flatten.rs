@@ -177,10 +177,8 @@ struct Density {
     /// The number of pieces, `2K` (or `K`).
     k: usize,
     cum: [f64; PIECES + 1],
-    /// The inverse on piece `i`: `t = base[i] + slope[i]·F` (`slope[i] = 0` for an empty
-    /// piece).
-    base: [f64; PIECES],
-    slope: [f64; PIECES],
+    /// The width of a piece in `t`.
+    width: f64,
     /// Piece of the last lookup (targets increase from there).
     cursor: usize,
 }
@@ -226,7 +224,7 @@ impl Density {
         let r3 = 0.5 / Float::sqrt(3.0);
         let (x0, x1) = (0.5 - r3, 0.5 + r3);
         let mut c2s = [0.0; 4 * MAX_POINTS];
-        let mut xs = [0.0; 4 * MAX_POINTS];
+        // `c⁶s`, then (in place) the integrand's values.
         let mut f = [0.0; 4 * MAX_POINTS];
         let exact = !super::roots::COMPACT && N >= 2 && d + 2 == N;
         // `COARSE` intervals, kept for a walk of fewer than `FEW` steps; else `max(8, 4n)`;
@@ -236,7 +234,7 @@ impl Density {
         let mut k = COARSE.min(full);
         let mut dt = 1.0 / k as f64;
         loop {
-            for (i, (c2, x)) in c2s.iter_mut().zip(xs.iter_mut()).enumerate().take(2 * k) {
+            for (i, (c2, x)) in c2s.iter_mut().zip(f.iter_mut()).enumerate().take(2 * k) {
                 let node = if i % 2 == 0 { x0 } else { x1 };
                 let v = 2.0 * ((i / 2) as f64 + node) * dt - 1.0;
                 // Degree N − 2 exactly: a slice of constant length (the loop unrolls).
@@ -249,9 +247,9 @@ impl Density {
                 *x = *c2 * *c2 * *c2 * d1.dot(d1);
             }
             // A separate pass of plain arithmetic (it vectorizes).
-            for ((f, c2), x) in f.iter_mut().zip(&c2s).zip(&xs).take(2 * k) {
+            for (x, c2) in f.iter_mut().zip(&c2s).take(2 * k) {
                 let y = *c2 * inv_fourth_root(*x) * up;
-                *f = if *x > 1e-250 { y } else { 0.0 };
+                *x = if *x > 1e-250 { y } else { 0.0 };
             }
             let (mut var, mut sum) = (0.0, 0.0);
             for p in f[..2 * k].chunks_exact(2) {
@@ -300,22 +298,10 @@ impl Density {
                 *c = i as f64 / pieces as f64;
             }
         }
-        let (mut base, mut slope) = ([0.0; PIECES], [0.0; PIECES]);
-        for i in 0..pieces {
-            let w = cum[i + 1] - cum[i];
-            // An empty piece maps to its end.
-            (base[i], slope[i]) = if w > 0.0 {
-                let s = width / w;
-                (i as f64 * width - cum[i] * s, s)
-            } else {
-                ((i + 1) as f64 * width, 0.0)
-            };
-        }
         Density {
             k: pieces,
             cum,
-            base,
-            slope,
+            width,
             cursor: 0,
         }
     }
@@ -338,7 +324,14 @@ impl Density {
             self.cursor += 1;
         }
         let i = self.cursor;
-        self.base[i] + self.slope[i] * target
+        let (lo, hi) = (self.cum[i], self.cum[i + 1]);
+        // Linear on the piece (an empty one maps to its end).
+        let u = if hi > lo {
+            (target - lo) / (hi - lo)
+        } else {
+            1.0
+        };
+        (i as f64 + u) * self.width
     }
 }
 
