@@ -97,23 +97,52 @@ struct Piece<'a, V, const N: usize> {
 }
 
 /// Per-degree constants of a walk: the degree `k < N` of the hodograph, `C(k, j)` as `f64`,
-/// and the matrix `T` that maps a Bézier polygon of degree `k` on `s ∈ [0, 1]` to its Taylor
-/// coefficients at `s = ½` in `x = 2s − 1`: `dⱼ = Σᵢ Tⱼᵢ Gᵢ`.
+/// and (for the static tables of the small capacities) the matrix `T` that maps a Bézier
+/// polygon of degree `k` on `s ∈ [0, 1]` to its Taylor coefficients at `s = ½` in
+/// `x = 2s − 1`: `dⱼ = Σᵢ Tⱼᵢ Gᵢ`.
 ///
 /// `Bᵢ(s) = C(k, i) sⁱ(1 − s)ᵏ⁻ⁱ = C(k, i)·2⁻ᵏ·Pᵢ(x)` with `Pᵢ = (1 + x)ⁱ(1 − x)ᵏ⁻ⁱ`, so
 /// `Tⱼᵢ = C(k, i)·[xʲ]Pᵢ / 2ᵏ`: integers below `2²ᵏ` over a power of two, exact in `f64`.
 /// `P₀ = (1 − x)ᵏ` and `Pᵢ₊₁ = Pᵢ·(1 + x)/(1 − x)` (multiply, then divide exactly by
-/// running sums), `O(k²)` exact operations once per call.
+/// running sums, [`next_column`]), `O(k²)` exact operations. Without the matrix
+/// ([`Ctx::light`], the capacity of every degree, where the `N × N` matrix would be kilobytes
+/// to clear per call) [`taylor_at_centre`] makes the same columns as it goes.
 struct Ctx<const N: usize> {
     k: usize,
     binom: [f64; N],
-    t: [[f64; N]; N],
+    t: Option<[[f64; N]; N]>,
+}
+
+/// The coefficients of `(1 − x)ᵏ` (`k < N`): `P₀` of [`Ctx`].
+const fn first_column<const N: usize>(k: usize, binom: &[f64; N]) -> [f64; N] {
+    let mut p = [0.0; N];
+    let mut j = 0;
+    while j <= k {
+        p[j] = if j % 2 == 0 { binom[j] } else { -binom[j] };
+        j += 1;
+    }
+    p
+}
+
+/// `Pᵢ` to `Pᵢ₊₁` in place ([`Ctx`]): `·(1 + x)`, then `÷(1 − x)`: `q₀ = r₀`,
+/// `qⱼ = rⱼ + qⱼ₋₁` (degree `k` again); exact.
+const fn next_column<const N: usize>(p: &mut [f64; N], k: usize) {
+    let mut j = k;
+    while j >= 1 {
+        p[j] += p[j - 1];
+        j -= 1;
+    }
+    let mut j = 1;
+    while j <= k {
+        p[j] += p[j - 1];
+        j += 1;
+    }
 }
 
 impl<const N: usize> Ctx<N> {
-    const fn new(k: usize) -> Self {
-        // `k < N` (the capacity holds the degree); clamped so that the indexing below is
-        // seen to stay in bounds.
+    /// The degree and binomials (`k < N`; clamped so that the indexing is seen to stay in
+    /// bounds), without the matrix.
+    const fn light(k: usize) -> Self {
         let k = if k < N { k } else { N - 1 };
         let mut binom = [0.0; N];
         let mut j = 0;
@@ -121,14 +150,14 @@ impl<const N: usize> Ctx<N> {
             binom[j] = binomial(k, j) as f64;
             j += 1;
         }
+        Ctx { k, binom, t: None }
+    }
+
+    /// With the matrix `T`.
+    const fn new(k: usize) -> Self {
+        let Ctx { k, binom, .. } = Ctx::<N>::light(k);
         let mut t = [[0.0; N]; N];
-        // p = the coefficients of Pᵢ, starting from (1 − x)ᵏ.
-        let mut p = [0.0; N];
-        let mut j = 0;
-        while j <= k {
-            p[j] = if j % 2 == 0 { binom[j] } else { -binom[j] };
-            j += 1;
-        }
+        let mut p = first_column(k, &binom);
         let inv = 1.0 / (1u64 << k) as f64;
         let mut i = 0;
         while i <= k {
@@ -138,21 +167,15 @@ impl<const N: usize> Ctx<N> {
                 j += 1;
             }
             if i < k {
-                // ·(1 + x), then ÷(1 − x): q₀ = r₀, qⱼ = rⱼ + qⱼ₋₁ (degree k again).
-                let mut j = k;
-                while j >= 1 {
-                    p[j] += p[j - 1];
-                    j -= 1;
-                }
-                let mut j = 1;
-                while j <= k {
-                    p[j] += p[j - 1];
-                    j += 1;
-                }
+                next_column(&mut p, k);
             }
             i += 1;
         }
-        Ctx { k, binom, t }
+        Ctx {
+            k,
+            binom,
+            t: Some(t),
+        }
     }
 
     /// The contexts of every degree `k < N`, built at compile time.
@@ -161,7 +184,7 @@ impl<const N: usize> Ctx<N> {
             Ctx {
                 k: 0,
                 binom: [0.0; N],
-                t: [[0.0; N]; N],
+                t: None,
             }
         }; N];
         let mut k = 0;
@@ -298,12 +321,31 @@ fn taylor_at_centre<V: Vector, const N: usize>(ctx: &Ctx<N>, g: &Bez<V, N>, d: &
     } else {
         pts
     };
-    for (dj, row) in d.iter_mut().zip(&ctx.t).take(k + 1) {
-        let mut acc = V::ORIGIN;
-        for (p, tji) in cols.iter().zip(row) {
-            acc = acc + *p * *tji;
+    // (`compact` builds make only light contexts: no code for the matrix of `ctx`.)
+    if let (Some(t), false) = (&ctx.t, super::roots::COMPACT) {
+        for (dj, row) in d.iter_mut().zip(t).take(k + 1) {
+            let mut acc = V::ORIGIN;
+            for (p, tji) in cols.iter().zip(row) {
+                acc = acc + *p * *tji;
+            }
+            *dj = acc;
         }
-        *dj = acc;
+    } else {
+        // The same products `Gᵢ·Tⱼᵢ`, summed in the same order (ascending `i`), column by
+        // column of `T` as the recurrence makes them: the same values.
+        let mut p = first_column(k, &ctx.binom);
+        let inv = 1.0 / (1u64 << k) as f64;
+        for dj in d.iter_mut().take(k + 1) {
+            *dj = V::ORIGIN;
+        }
+        for (i, gi) in pts.iter().enumerate() {
+            for (dj, pj) in d.iter_mut().zip(&p).take(k + 1) {
+                *dj = *dj + *gi * (ctx.binom[i] * *pj * inv);
+            }
+            if i < k {
+                next_column(&mut p, k);
+            }
+        }
     }
     // γₖ₊₁ ≤ (k + 2)ε/2 per coordinate; the factor 4(k + 2)ε also covers the Euclidean norm
     // of a 2D or 3D vector (≤ √3 × the ∞-norm) with a wide margin.
@@ -918,7 +960,7 @@ impl<P: GeoPoint> Curve<P> {
         }
         Ok(match self.degree() {
             _ if super::roots::COMPACT => length_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(
-                &Ctx::new(self.degree().max(1) - 1),
+                &Ctx::light(self.degree().max(1) - 1),
                 &hodograph(self),
                 (a, b),
                 tol,
@@ -928,7 +970,7 @@ impl<P: GeoPoint> Curve<P> {
             n @ 0..=4 => length_in::<_, 4, 8>(&CTX4[n.max(1) - 1], &hodograph(self), (a, b), tol),
             n @ 5..=8 => length_in::<_, 8, 16>(&CTX8[n - 1], &hodograph(self), (a, b), tol),
             n => length_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(
-                &Ctx::new(n - 1),
+                &Ctx::light(n - 1),
                 &hodograph(self),
                 (a, b),
                 tol,
@@ -971,7 +1013,7 @@ impl<P: GeoPoint> Curve<P> {
         }
         Ok(match self.degree() {
             _ if super::roots::COMPACT => inverse_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(
-                &Ctx::new(self.degree().max(1) - 1),
+                &Ctx::light(self.degree().max(1) - 1),
                 &hodograph(self),
                 s,
                 tol,
@@ -981,7 +1023,7 @@ impl<P: GeoPoint> Curve<P> {
             n @ 0..=4 => inverse_in::<_, 4, 8>(&CTX4[n.max(1) - 1], &hodograph(self), s, tol),
             n @ 5..=8 => inverse_in::<_, 8, 16>(&CTX8[n - 1], &hodograph(self), s, tol),
             n => inverse_in::<_, MAX_POINTS, { 2 * MAX_POINTS }>(
-                &Ctx::new(n - 1),
+                &Ctx::light(n - 1),
                 &hodograph(self),
                 s,
                 tol,
