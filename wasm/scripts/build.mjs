@@ -14,7 +14,7 @@
 //   4. pkg/node.js and pkg/node-fit.js (Node ESM entries: the web builds initialised
 //      synchronously from the bytes), pkg/cjs/package.json, pkg/package.json, pkg/README.md
 //   5. prints the .wasm sizes, raw and gzipped; fails over each module's ceiling (main: 85 KiB
-//      gzipped, 198 KiB raw; fit: 116 KiB gzipped, 272 KiB raw)
+//      gzipped, 202 KiB raw; fit: 117 KiB gzipped, 280 KiB raw)
 //
 // Usage: node scripts/build.mjs   (or `npm run build` in wasm/);
 //        BALLCURVE_WASM_OPT_LEVEL=s npm run build   for a smaller, slower .wasm;
@@ -83,12 +83,14 @@ const simd = process.env.BALLCURVE_WASM_SIMD !== '0';
 if (simd) {
   cargoEnv.RUSTFLAGS = `${cargoEnv.RUSTFLAGS} -C target-feature=+simd128`;
 }
-// The core crate's own code (constructors, conversions, matrices, errors: everything but the
-// batch kernel, which is generic and compiled into the wrapper at opt-level 3) at opt-level
-// "z": 3.6 KiB smaller, evalMany as fast (same-run comparison, issue 4 note).
+// The core crate at the release profile's opt-level 3 like the wrapper. (Built at "z" it was
+// 3.6 KiB smaller before the geometry; with the geometry, whose root finder, nearest-point and
+// intersection searches are the core's own code, "z" is 4.2 KB raw but only 0.15 KB gzipped
+// smaller, and project, intersectLine, intersect, inflections and the sextic's
+// selfIntersections took 1.1–1.7× their time at opt-level 3: wasm/README.md, "Size".)
 function cargoBuild(features) {
   run('cargo', [
-    'build', '--config', 'profile.release.package.ballcurve.opt-level="z"',
+    'build',
     '-p', 'ballcurve-wasm', '--target', 'wasm32-unknown-unknown', '--release',
     ...(features.length > 0 ? ['--features', features.join(',')] : []),
   ], {
@@ -257,14 +259,18 @@ for (const s of sizes) {
 // in Node) and the flattening plan's refinement at tight turns. Lowered to 198 / 85 KiB
 // (fit 272 / 116 KiB) when `compact` builds dropped the flattening's degree-24 unrolled
 // loops and inlined copies of cold helpers (200 725 / 85 992 B, fit 276 934 / 117 934 B;
-// today, with faster line crossings and flattening, 200 564 / 85 744 B, fit 278 154 /
-// 118 123 B; wasm/README.md, "Size"). The fit module is a
+// with faster line crossings and flattening, 200 564 / 85 744 B, fit 278 154 / 118 123 B).
+// Raised to 202 / 85 KiB (fit 280 / 117 KiB) for the core at opt-level 3 (4.2 KB raw, 0.15 KB
+// gzipped; 6–7 KB raw in the fit module; see cargoBuild) and the arc length's contexts
+// without the clearing of a 25 × 25 matrix per call (1.3 KB raw, 0.5 KB gzipped; `length`
+// 0.91–0.99 of the time), today 205 596 / 86 112 B, fit 285 255 / 118 589 B (wasm/README.md,
+// "Size"). The fit module is a
 // superset of the main one (the curves and their geometry as well as fitting and splines),
 // loaded only by pages that fit.
 const target = { raw: 128 * 1024, gzip: 48 * 1024 };
 const budgets = {
-  ballcurve: { raw: 198 * 1024, gzip: 85 * 1024 },
-  ballcurve_fit: { raw: 272 * 1024, gzip: 116 * 1024 },
+  ballcurve: { raw: 202 * 1024, gzip: 85 * 1024 },
+  ballcurve_fit: { raw: 280 * 1024, gzip: 117 * 1024 },
 };
 for (const s of sizes) {
   if (s.module === 'ballcurve' && (s.raw > target.raw || s.gzip > target.gzip)) {
