@@ -177,8 +177,10 @@ struct Density {
     /// The number of pieces, `2K` (or `K`).
     k: usize,
     cum: [f64; PIECES + 1],
-    /// The width of a piece in `t`.
-    width: f64,
+    /// The inverse on piece `i`: `t = base[i] + slope[i]·F` (`slope[i] = 0` for an empty
+    /// piece).
+    base: [f64; PIECES],
+    slope: [f64; PIECES],
     /// Piece of the last lookup (targets increase from there).
     cursor: usize,
 }
@@ -298,10 +300,22 @@ impl Density {
                 *c = i as f64 / pieces as f64;
             }
         }
+        let (mut base, mut slope) = ([0.0; PIECES], [0.0; PIECES]);
+        for i in 0..pieces {
+            let w = cum[i + 1] - cum[i];
+            // An empty piece maps to its end.
+            (base[i], slope[i]) = if w > 0.0 {
+                let s = width / w;
+                (i as f64 * width - cum[i] * s, s)
+            } else {
+                ((i + 1) as f64 * width, 0.0)
+            };
+        }
         Density {
             k: pieces,
             cum,
-            width,
+            base,
+            slope,
             cursor: 0,
         }
     }
@@ -324,14 +338,7 @@ impl Density {
             self.cursor += 1;
         }
         let i = self.cursor;
-        let (lo, hi) = (self.cum[i], self.cum[i + 1]);
-        // Linear on the piece (an empty one maps to its end).
-        let u = if hi > lo {
-            (target - lo) / (hi - lo)
-        } else {
-            1.0
-        };
-        (i as f64 + u) * self.width
+        self.base[i] + self.slope[i] * target
     }
 }
 
