@@ -14,6 +14,14 @@ function __bcScratch() {
     }
     return __bcScratchView;
 }
+/**
+ * `tol` as two numbers for the wasm side (src/geometry.rs, `Tol`): `[tol, 0]` for a number,
+ * `[0, 1]` for `undefined` (the default), `[0, 2]` for anything else (a TypeError there, after
+ * the other arguments' checks). A JsValue argument cost a twentieth of a length() call.
+ */
+function __bcTolKind(tol) {
+    return typeof tol === 'number' ? 0 : tol === undefined ? 1 : 2;
+}
 /** The length of `v` if it is an array or a Float64Array, else -1 (refused by the wasm side). */
 function __bcLength(v) {
     return Array.isArray(v) || v instanceof Float64Array ? v.length : -1;
@@ -35,9 +43,23 @@ const __bcGeometry = {
     },
     project(q, tol) {
         const n = __bcLength(q);
-        const dim = n < 0 ? this.__project(n, NaN, NaN, NaN, tol) : this.__project(n, q[0], q[1], q[2], tol);
+        const k = __bcTolKind(tol);
+        const x = k === 0 ? tol : 0;
+        const dim = n < 0 ? this.__project(n, NaN, NaN, NaN, x, k) : this.__project(n, q[0], q[1], q[2], x, k);
         const s = __bcScratch();
         return { t: s[0], distance: s[1], point: __bcCopy(s, 2, dim) };
+    },
+    length(tol) {
+        const k = __bcTolKind(tol);
+        return this.__length(k === 0 ? tol : 0, k);
+    },
+    lengthRange(t0, t1, tol) {
+        const k = __bcTolKind(tol);
+        return this.__lengthRange(t0, t1, k === 0 ? tol : 0, k);
+    },
+    tAtLength(s, tol) {
+        const k = __bcTolKind(tol);
+        return this.__tAtLength(s, k === 0 ? tol : 0, k);
     },
     intersectLine(a, b) {
         const na = __bcLength(a);

@@ -150,7 +150,8 @@ macro_rules! curve_methods {
                 self.inner.bbox_raw()
             }
 
-            /// `project(q, tol)` (scripts/glue.js): `q` as its length and first three entries.
+            /// `project(q, tol)` (scripts/glue.js): `q` as its length and first three entries,
+            /// `tol` as a number ([`crate::geometry::Tol`]).
             #[wasm_bindgen(js_name = "__project", skip_typescript)]
             pub fn project_raw(
                 &self,
@@ -158,9 +159,10 @@ macro_rules! curve_methods {
                 x: f64,
                 y: f64,
                 z: f64,
-                #[wasm_bindgen(unchecked_optional_param_type = "number")] tol: JsValue,
+                tol: f64,
+                tol_kind: u32,
             ) -> Result<usize, Error> {
-                self.inner.project_raw([len, x, y, z], tol)
+                self.inner.project_raw([len, x, y, z], crate::geometry::Tol(tol, tol_kind))
             }
 
             /// `intersectLine(a, b)` (scripts/glue.js): each point as its length and first
@@ -185,25 +187,22 @@ macro_rules! curve_methods {
                 self.inner.extrema()
             }
 
-            /// The arc length `∫₀¹ |p′(t)| dt`, within `tol` (absolute, length units; default
-            /// `1e-9`). Throws `RangeError` if `tol` is not a finite number `> 0`.
-            pub fn length(&self, #[wasm_bindgen(unchecked_optional_param_type = "number")] tol: JsValue) -> Result<f64, Error> {
-                self.inner.length(None, tol)
+            /// `length(tol)` (scripts/glue.js), `tol` as a number ([`crate::geometry::Tol`]).
+            #[wasm_bindgen(js_name = "__length", skip_typescript)]
+            pub fn length(&self, tol: f64, tol_kind: u32) -> Result<f64, Error> {
+                self.inner.length(None, crate::geometry::Tol(tol, tol_kind))
             }
 
-            /// The arc length from `t0` to `t1` (`∫ |p′|`, negative when `t1 < t0`), within
-            /// `tol` (default `1e-9`). Throws `RangeError` for a bad `t0`, `t1` or `tol`.
-            #[wasm_bindgen(js_name = lengthRange)]
-            pub fn length_range(&self, t0: f64, t1: f64, #[wasm_bindgen(unchecked_optional_param_type = "number")] tol: JsValue) -> Result<f64, Error> {
-                self.inner.length(Some((t0, t1)), tol)
+            /// `lengthRange(t0, t1, tol)` (scripts/glue.js).
+            #[wasm_bindgen(js_name = "__lengthRange", skip_typescript)]
+            pub fn length_range(&self, t0: f64, t1: f64, tol: f64, tol_kind: u32) -> Result<f64, Error> {
+                self.inner.length(Some((t0, t1)), crate::geometry::Tol(tol, tol_kind))
             }
 
-            /// The parameter `t` whose arc length from `0` is `s` (`0 ≤ s ≤ length()`), within
-            /// `tol` in length (default `1e-9`): `|lengthRange(0, t) − s| ≤ tol`. Throws
-            /// `RangeError` for `s` outside `[0, length]` or a bad `tol`.
-            #[wasm_bindgen(js_name = tAtLength)]
-            pub fn t_at_length(&self, s: f64, #[wasm_bindgen(unchecked_optional_param_type = "number")] tol: JsValue) -> Result<f64, Error> {
-                self.inner.t_at_length(s, tol)
+            /// `tAtLength(s, tol)` (scripts/glue.js).
+            #[wasm_bindgen(js_name = "__tAtLength", skip_typescript)]
+            pub fn t_at_length(&self, s: f64, tol: f64, tol_kind: u32) -> Result<f64, Error> {
+                self.inner.t_at_length(s, crate::geometry::Tol(tol, tol_kind))
             }
 
             /// The signed area between the curve and its chord from `p(1)` back to `p(0)`

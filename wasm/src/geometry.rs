@@ -58,6 +58,23 @@ pub(crate) fn tol_arg(tol: JsValue) -> Result<f64, Error> {
     }
 }
 
+/// A tolerance from the glue (`scripts/glue.js`, `__bcTol`), passed as plain numbers instead
+/// of a `JsValue` (whose reading through the boundary was a twentieth of a `length()` or
+/// `project()` call): `Tol(x, 0)` for a number `x`, `Tol(_, 1)` for `undefined` (the
+/// default), `Tol(_, 2)` for anything else, a `TypeError` naming `tol` ([`tol_arg`]'s rule),
+/// raised here so that the other arguments are checked first, as before.
+pub(crate) struct Tol(pub(crate) f64, pub(crate) u32);
+
+impl Tol {
+    fn value(self) -> Result<f64, Error> {
+        match self.1 {
+            0 => Ok(self.0),
+            1 => Ok(DEFAULT_TOL),
+            _ => Err(Error::NumberType("tol")),
+        }
+    }
+}
+
 /// A query point from the glue: `[len, x, y, z]`, `len` the length of the caller's array
 /// (`-1`: not an array), its first three entries converted by JavaScript (`NaN` where
 /// missing). Accepted when `len = dim` and the `dim` coordinates are finite (`z = 0` in 2D).
@@ -197,8 +214,8 @@ impl Shape {
 
     /// The arc length over `[t0, t1]` (`None`: `[0, 1]`) within `tol`.
     #[inline(never)]
-    pub(crate) fn length(&self, range: Option<(f64, f64)>, tol: JsValue) -> Result<f64, Error> {
-        let tol = tol_arg(tol)?;
+    pub(crate) fn length(&self, range: Option<(f64, f64)>, tol: Tol) -> Result<f64, Error> {
+        let tol = tol.value()?;
         let (t0, t1) = range.unwrap_or((0.0, 1.0));
         Ok(match self.plane() {
             Some(c) => c.arc_length_range(t0, t1, tol)?,
@@ -208,8 +225,8 @@ impl Shape {
 
     /// The `t` whose arc length from 0 is `s`, within `tol` in length.
     #[inline(never)]
-    pub(crate) fn t_at_length(&self, s: f64, tol: JsValue) -> Result<f64, Error> {
-        let tol = tol_arg(tol)?;
+    pub(crate) fn t_at_length(&self, s: f64, tol: Tol) -> Result<f64, Error> {
+        let tol = tol.value()?;
         Ok(match self.plane() {
             Some(c) => c.inverse_arc_length(s, tol)?,
             None => self.curve().inverse_arc_length(s, tol)?,
@@ -243,9 +260,9 @@ impl Shape {
     /// into the scratch buffer (`[t, distance, px, py, pz]`); returns `dim` (`project()`
     /// in the glue reads it).
     #[inline(never)]
-    pub(crate) fn project_raw(&self, q: [f64; 4], tol: JsValue) -> Result<usize, Error> {
+    pub(crate) fn project_raw(&self, q: [f64; 4], tol: Tol) -> Result<usize, Error> {
         let q = point_arg("q", self.dim(), q)?;
-        let tol = tol_arg(tol)?;
+        let tol = tol.value()?;
         let (t, distance, p) = match self.plane() {
             Some(c) => {
                 let (t, d) = c.nearest(q.truncate(), tol)?;

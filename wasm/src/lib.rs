@@ -124,6 +124,17 @@ interface CurveGeometryGlue {
    *  non-finite entry, or a `tol` that is not a finite number `> 0`; `TypeError` if `q` is not
    *  an array. */
   project(q: Float64Array | number[], tol?: number): Projection;
+  /** The arc length `∫₀¹ |p′(t)| dt`, within `tol` (absolute, length units; default
+   *  `1e-9`). Throws `RangeError` if `tol` is not a finite number `> 0`, `TypeError` if it is
+   *  not a number. */
+  length(tol?: number): number;
+  /** The arc length from `t0` to `t1` (`∫ |p′|`, negative when `t1 < t0`), within `tol`
+   *  (default `1e-9`). Throws `RangeError` for a bad `t0`, `t1` or `tol`. */
+  lengthRange(t0: number, t1: number, tol?: number): number;
+  /** The parameter `t` whose arc length from `0` is `s` (`0 ≤ s ≤ length()`), within `tol` in
+   *  length (default `1e-9`): `|lengthRange(0, t) − s| ≤ tol`. Throws `RangeError` for `s`
+   *  outside `[0, length]` or a bad `tol`. */
+  tAtLength(s: number, tol?: number): number;
   /** Every `t ∈ [0, 1]` where the curve meets the infinite line through the points `a ≠ b`
    *  (2 numbers each), ascending, a tangential touching once. 2D only: throws `TypeError`
    *  for a 3D curve, `RangeError` for bad `a`, `b`. */
