@@ -905,8 +905,9 @@ pub(crate) fn for_each_root_where<const N: usize>(
 /// formula: at rounding level, the computed critical points are then within a relative
 /// `≈ u·10⁴` of the exact ones, and `p` there within `≈ u²·10⁸·max|cᵢ|`, far below the bound,
 /// of its extremum). Not inlined: one copy per capacity, not one per caller's closures. Not
-/// in `compact` builds: it is 2 KB of the npm package's `.wasm` (beyond its size ceiling
-/// there); those cubics take the general isolation.
+/// in `compact` builds: in the npm package it measured no faster `intersectLine` beyond the
+/// noise of interleaved runs for about 2 KB more `.wasm` (wasm/README.md, "Size"); those
+/// cubics take the general isolation.
 #[inline(never)]
 fn cubic<const N: usize>(
     p: &Bernstein<N>,

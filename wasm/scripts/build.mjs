@@ -263,7 +263,7 @@ for (const s of sizes) {
 // Raised to 202 / 85 KiB (fit 280 / 117 KiB) for the core at opt-level 3 (4.2 KB raw, 0.15 KB
 // gzipped; 6–7 KB raw in the fit module; see cargoBuild) and the arc length's contexts
 // without the clearing of a 25 × 25 matrix per call (1.3 KB raw, 0.5 KB gzipped; `length`
-// 0.90–1.00 of the time), today 205 918 / 86 211 B, fit 285 537 / 118 721 B (wasm/README.md,
+// 0.90–1.00 of the time), today 205 946 / 86 215 B, fit 285 565 / 118 725 B (wasm/README.md,
 // "Size"). The fit module is a
 // superset of the main one (the curves and their geometry as well as fitting and splines),
 // loaded only by pages that fit.

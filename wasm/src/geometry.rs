@@ -51,14 +51,15 @@ extern "C" {
 /// and `> 0`); anything else (`null` too) is a `TypeError` naming `tol` (never coerced, so
 /// that `length(true)` is not `length(1)`).
 pub(crate) fn tol_arg(tol: JsValue) -> Result<f64, Error> {
-    if tol.is_undefined() {
-        Ok(DEFAULT_TOL)
-    } else {
-        tol.as_f64().ok_or(Error::NumberType("tol"))
-    }
+    let kind = match tol.as_f64() {
+        Some(_) => 0,
+        None if tol.is_undefined() => 1,
+        None => 2,
+    };
+    Tol(tol.as_f64().unwrap_or(0.0), kind).value()
 }
 
-/// A tolerance from the glue (`scripts/glue.js`, `__bcTol`), passed as plain numbers instead
+/// A tolerance from the glue (`scripts/glue.js`, `__bcTolKind`), passed as plain numbers instead
 /// of a `JsValue` (whose reading through the boundary was a twentieth of a `length()` or
 /// `project()` call): `Tol(x, 0)` for a number `x`, `Tol(_, 1)` for `undefined` (the
 /// default), `Tol(_, 2)` for anything else, a `TypeError` naming `tol` ([`tol_arg`]'s rule),
