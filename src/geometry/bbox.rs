@@ -95,11 +95,12 @@ fn coord_extrema_in<V: Vector, const M: usize, const N: usize>(
 pub(crate) fn bounding_box_of<P: GeoPoint>(v: &[P]) -> (P::F64, P::F64) {
     let compact = super::roots::COMPACT;
     // One compiled copy per number of points 3…8 (unrolled loops), one for the others; with
-    // `compact`, the one only (in the `.wasm`, a box call's time is mostly the boundary's,
-    // and the six copies would be 2.4 KB).
+    // `compact`, the cubic's (the package's common case: its `__bbox` 0.73 of the time, for
+    // 0.7 KB raw, 0.26 KB gzipped) and the general one (the other five copies would be
+    // 2.4 KB).
     match v.len() {
         3 if !compact => box_of::<P, 3>(v),
-        4 if !compact => box_of::<P, 4>(v),
+        4 => box_of::<P, 4>(v),
         5 if !compact => box_of::<P, 5>(v),
         6 if !compact => box_of::<P, 6>(v),
         7 if !compact => box_of::<P, 7>(v),

@@ -3,12 +3,12 @@
 //! operations.
 //!
 //! **Approximations.** The zeros of `P(x) = Σⱼ aⱼ xʲ` (complex `aⱼ`, degree `D`, `a_D ≠ 0`)
-//! come from the closed form for `D ≤ 2` and from the Aberth–Ehrlich iteration (simultaneous
-//! updates `zᵢ ← zᵢ − Nᵢ / (1 − Nᵢ Σⱼ≠ᵢ 1/(zᵢ − zⱼ))`, `Nᵢ = P(zᵢ)/P′(zᵢ)`, every step of a
-//! sweep from the same approximations) otherwise, a zero left alone once its step is below
-//! `10⁻⁴·max(1, |zᵢ|)` (the iteration converges cubically, so that step already took it to
-//! about `10⁻¹²`; the zeros that matter lie near `[−1, 1]`). They need not be accurate: the
-//! discs are what is relied on, and a poorer approximation only widens its disc.
+//! come from the closed form for `D ≤ 2` and otherwise from Laguerre's method with deflation
+//! ([`laguerre`]: the zeros of least modulus first, the last two in closed form), with the
+//! Aberth–Ehrlich iteration (simultaneous updates `zᵢ ← zᵢ − Nᵢ / (1 − Nᵢ Σⱼ≠ᵢ 1/(zᵢ − zⱼ))`,
+//! `Nᵢ = P(zᵢ)/P′(zᵢ)`) as the fallback where an iteration does not settle. They need not be
+//! accurate: the discs are what is relied on, and a poorer approximation only widens its
+//! disc.
 //!
 //! **Certification (Braess–Hadeler).** For distinct approximations `z₁ … z_D` of the zeros
 //! of a polynomial `P` of degree `D` with leading coefficient `c`, Lagrange interpolation at
@@ -185,104 +185,198 @@ impl Floor for f64 {
 /// `D ≤ MAX_ZEROS`, `z.len() ≥ D`) into `z[..D]`; `false` when the iteration produced non-finite values.
 pub(crate) fn approximate(a: &[Cx], z: &mut [Cx]) -> bool {
     let d = a.len() - 1;
-    let lead = a[d];
     match d {
-        1 => z[0] = a[0].div(lead).scale(-1.0),
-        2 => {
-            // a₂x² + a₁x + a₀: the root of larger modulus without cancellation, q/a₂ with
-            // q = −(a₁ ± √(a₁² − 4a₀a₂))/2, the other from the product, a₀/q. The two
-            // reciprocals are independent of each other's chains. (Coefficients whose
-            // squares overflow give non-finite approximations: `false`.)
-            let inv_lead = lead.recip();
-            let s = a[1].mul(a[1]).sub(a[0].mul(lead).scale(4.0)).sqrt();
-            let sign = if a[1].re * s.re + a[1].im * s.im >= 0.0 {
-                1.0
-            } else {
-                -1.0
-            };
-            let q = a[1].add(s.scale(sign)).scale(-0.5);
-            if q == Cx::ZERO {
-                z[0] = Cx::ZERO;
-                z[1] = Cx::ZERO;
-            } else {
-                z[0] = q.mul(inv_lead);
-                z[1] = a[0].mul(q.recip());
-            }
-        }
+        1 => z[0] = a[0].div(a[1]).scale(-1.0),
+        2 => quadratic(a, z),
         _ => {
-            // Starting points on a circle of the roots' geometric-mean modulus, rotated off
-            // the axes (the classical choice).
-            let a0 = a[0].abs();
-            let r0 = if a0 > 0.0 {
-                root_guess(a0 / lead.abs(), d)
-            } else {
-                1.0
-            };
-            let r0 = if r0.is_finite() && r0 > 0.0 { r0 } else { 1.0 };
-            // The rotation by 2π/d from its Taylor series (d ≥ 3: the angle is ≤ 2.1).
-            let th = 2.0 * core::f64::consts::PI / d as f64;
-            let (mut c, mut s, mut term) = (0.0, 0.0, 1.0);
-            for k in 0..24 {
-                if k % 2 == 0 {
-                    c += if k % 4 == 0 { term } else { -term };
-                } else {
-                    s += if k % 4 == 1 { term } else { -term };
-                }
-                term *= th / (k + 1) as f64;
-            }
-            let rot = Cx::new(c, s);
-            let mut w = Cx::new(r0 * 0.6, r0 * 0.8);
-            for zi in z[..d].iter_mut() {
-                *zi = w;
-                w = w.mul(rot);
-            }
-            // Simultaneous (Jacobi) sweeps: the sums Σⱼ 1/(zᵢ − zⱼ) of a sweep from the same
-            // approximations (each pair's reciprocal serving both of its sums), so that the
-            // roots' Horner and division chains are independent of each other (they overlap
-            // in the pipeline); a step then only moves its own zᵢ.
-            let mut done = [false; MAX_ZEROS];
-            let mut sums = [Cx::ZERO; MAX_ZEROS];
-            for _ in 0..80 {
-                for i in 0..d {
-                    sums[i] = Cx::ZERO;
-                    for j in 0..i {
-                        let r = z[i].sub(z[j]).recip();
-                        sums[i] = sums[i].add(r);
-                        sums[j] = sums[j].sub(r);
-                    }
-                }
-                let mut all = true;
-                for i in 0..d {
-                    if done[i] {
-                        continue;
-                    }
-                    let (p, dp) = horner2(a, z[i]);
-                    if p == Cx::ZERO {
-                        done[i] = true;
-                        continue;
-                    }
-                    // N = p/p′, then the Aberth step N/(1 − N·Σ 1/(zᵢ − zⱼ)), each
-                    // reciprocal with one real division (the approximations' accuracy does
-                    // not matter, only the discs').
-                    let newton = p.mul(dp.recip());
-                    let step = newton.mul(Cx::new(1.0, 0.0).sub(newton.mul(sums[i])).recip());
-                    if !(step.re.is_finite() && step.im.is_finite()) {
-                        return false;
-                    }
-                    z[i] = z[i].sub(step);
-                    if step.norm_sq() <= 1e-8 * z[i].norm_sq().max(1.0) {
-                        done[i] = true;
-                    } else {
-                        all = false;
-                    }
-                }
-                if all {
-                    break;
-                }
+            if !laguerre(a, z) && !aberth(a, z) {
+                return false;
             }
         }
     }
     z[..d].iter().all(|x| x.re.is_finite() && x.im.is_finite())
+}
+
+/// The two zeros of `a₂x² + a₁x + a₀` into `z[..2]`: the one of larger modulus without
+/// cancellation, `q/a₂` with `q = −(a₁ ± √(a₁² − 4a₀a₂))/2`, the other from the product,
+/// `a₀/q`. The two reciprocals are independent of each other's chains. (Coefficients whose
+/// squares overflow give non-finite approximations.)
+fn quadratic(a: &[Cx], z: &mut [Cx]) {
+    let inv_lead = a[2].recip();
+    let s = a[1].mul(a[1]).sub(a[0].mul(a[2]).scale(4.0)).sqrt();
+    let sign = if a[1].re * s.re + a[1].im * s.im >= 0.0 {
+        1.0
+    } else {
+        -1.0
+    };
+    let q = a[1].add(s.scale(sign)).scale(-0.5);
+    if q == Cx::ZERO {
+        z[0] = Cx::ZERO;
+        z[1] = Cx::ZERO;
+    } else {
+        z[0] = q.mul(inv_lead);
+        z[1] = a[0].mul(q.recip());
+    }
+}
+
+/// `(P(x), P′(x), P″(x)/2)` for `P = Σ aⱼ xʲ` (Horner).
+#[inline(always)]
+fn horner3(a: &[Cx], x: Cx) -> (Cx, Cx, Cx) {
+    let d = a.len() - 1;
+    let (mut p, mut dp, mut d2) = (a[d], Cx::ZERO, Cx::ZERO);
+    for aj in a[..d].iter().rev() {
+        d2 = d2.mul(x).add(dp);
+        dp = dp.mul(x).add(p);
+        p = p.mul(x).add(*aj);
+    }
+    (p, dp, d2)
+}
+
+/// One Laguerre step for the zero of `P = Σ qⱼ xʲ` (degree `n`) near `x`:
+/// `n / (G ± √((n − 1)(nH − G²)))`, `G = P′/P`, `H = G² − P″/P`, the sign giving the larger
+/// denominator; zero at a zero of `P`, `None` when the denominator vanishes or the step is not
+/// finite.
+#[inline(always)]
+fn laguerre_step(q: &[Cx], x: Cx) -> Option<Cx> {
+    let n = (q.len() - 1) as f64;
+    let (p, dp, d2) = horner3(q, x);
+    if p == Cx::ZERO {
+        return Some(Cx::ZERO);
+    }
+    let ip = p.recip();
+    let g = dp.mul(ip);
+    let g2 = g.mul(g);
+    let h = g2.sub(d2.mul(ip).scale(2.0));
+    let s = h.scale(n).sub(g2).scale(n - 1.0).sqrt();
+    let (gp, gm) = (g.add(s), g.sub(s));
+    let den = if gp.norm_sq() >= gm.norm_sq() { gp } else { gm };
+    let step = den.recip().scale(n);
+    (den != Cx::ZERO && step.re.is_finite() && step.im.is_finite()).then_some(step)
+}
+
+/// Laguerre's method with deflation (degree `D ≥ 3`): each zero of the deflated polynomial
+/// from `0`, so that the zeros of least modulus come first and forward deflation is stable;
+/// the last two from the quadratic quotient in closed form. An iteration stops once its step
+/// is below `10⁻⁴·max(1, |x|)`, as the Aberth sweeps did: Laguerre's method converges
+/// cubically to a simple zero (and from almost every start), so that step already took `x`
+/// to about `10⁻¹²` of it. (At `10⁻²` or `10⁻³`, zeros of modulus `10⁻²` got discs as wide
+/// as themselves: the unit test below.) The approximations need not be more accurate:
+/// [`certify`] draws its discs around them on the true polynomial. `false` when an
+/// iteration does not stop in 40 steps or leaves the finite numbers (then [`aberth`] is
+/// used).
+///
+/// Against the Aberth sweeps it replaced (the fallback now), on the sextic α- and β-curves
+/// of the geometry bench (degree-5 `w`): 11.3–11.8 Laguerre steps per curve instead of 5.8
+/// sweeps of 5 updates each; `arc_length` about 30 % fewer instructions. The steps form one
+/// dependency chain (the sweeps' updates were independent), so the time fell less.
+fn laguerre(a: &[Cx], z: &mut [Cx]) -> bool {
+    let d = a.len() - 1;
+    let mut b = [Cx::ZERO; MAX_ZEROS + 1];
+    b[..=d].copy_from_slice(a);
+    for m in (3..=d).rev() {
+        let mut x = Cx::ZERO;
+        let mut done = false;
+        for _ in 0..40 {
+            let Some(step) = laguerre_step(&b[..=m], x) else {
+                return false;
+            };
+            x = x.sub(step);
+            if step.norm_sq() <= 1e-8 * x.norm_sq().max(1.0) {
+                done = true;
+                break;
+            }
+        }
+        if !done {
+            return false;
+        }
+        z[d - m] = x;
+        // b ← b / (· − x): the quotient's coefficients from the top.
+        let mut carry = b[m];
+        for j in (0..m).rev() {
+            let next = b[j].add(carry.mul(x));
+            b[j] = carry;
+            carry = next;
+        }
+    }
+    quadratic(&b[..3], &mut z[d - 2..]);
+    true
+}
+
+/// The Aberth–Ehrlich iteration (degree `D ≥ 3`, the fallback of [`laguerre`]), from starting
+/// points on a circle of the zeros' geometric-mean modulus, rotated off the axes (the
+/// classical choice); `false` when a step is not finite.
+fn aberth(a: &[Cx], z: &mut [Cx]) -> bool {
+    let d = a.len() - 1;
+    let lead = a[d];
+    let a0 = a[0].abs();
+    let r0 = if a0 > 0.0 {
+        root_guess(a0 / lead.abs(), d)
+    } else {
+        1.0
+    };
+    let r0 = if r0.is_finite() && r0 > 0.0 { r0 } else { 1.0 };
+    // The rotation by 2π/d from its Taylor series (d ≥ 3: the angle is ≤ 2.1).
+    let th = 2.0 * core::f64::consts::PI / d as f64;
+    let (mut c, mut s, mut term) = (0.0, 0.0, 1.0);
+    for k in 0..24 {
+        if k % 2 == 0 {
+            c += if k % 4 == 0 { term } else { -term };
+        } else {
+            s += if k % 4 == 1 { term } else { -term };
+        }
+        term *= th / (k + 1) as f64;
+    }
+    let rot = Cx::new(c, s);
+    let mut w = Cx::new(r0 * 0.6, r0 * 0.8);
+    for zi in z[..d].iter_mut() {
+        *zi = w;
+        w = w.mul(rot);
+    }
+    // Simultaneous (Jacobi) sweeps: the sums Σⱼ 1/(zᵢ − zⱼ) of a sweep from the same
+    // approximations (each pair's reciprocal serving both of its sums), so that the
+    // roots' Horner and division chains are independent of each other (they overlap
+    // in the pipeline); a step then only moves its own zᵢ.
+    let mut done = [false; MAX_ZEROS];
+    let mut sums = [Cx::ZERO; MAX_ZEROS];
+    for _ in 0..80 {
+        for i in 0..d {
+            sums[i] = Cx::ZERO;
+            for j in 0..i {
+                let r = z[i].sub(z[j]).recip();
+                sums[i] = sums[i].add(r);
+                sums[j] = sums[j].sub(r);
+            }
+        }
+        let mut all = true;
+        for i in 0..d {
+            if done[i] {
+                continue;
+            }
+            let (p, dp) = horner2(a, z[i]);
+            if p == Cx::ZERO {
+                done[i] = true;
+                continue;
+            }
+            // N = p/p′, then the Aberth step N/(1 − N·Σ 1/(zᵢ − zⱼ)), each
+            // reciprocal with one real division (the approximations' accuracy does
+            // not matter, only the discs').
+            let newton = p.mul(dp.recip());
+            let step = newton.mul(Cx::new(1.0, 0.0).sub(newton.mul(sums[i])).recip());
+            if !(step.re.is_finite() && step.im.is_finite()) {
+                return false;
+            }
+            z[i] = z[i].sub(step);
+            if step.norm_sq() <= 1e-8 * z[i].norm_sq().max(1.0) {
+                done[i] = true;
+            } else {
+                all = false;
+            }
+        }
+        if all {
+            break;
+        }
+    }
+    true
 }
 
 /// The Braess–Hadeler discs of the approximations `z[..d]` (module docs) into `out`:
@@ -397,6 +491,67 @@ mod tests {
             if roots.len() == 2 {
                 for (_, rad) in discs.iter() {
                     assert!(rad < 1e-12);
+                }
+            }
+        }
+    }
+
+    /// Random zero sets of degrees 3–12 (moduli over four decades, some pairs 10⁻⁶ apart):
+    /// Laguerre's method itself settles on every one, and the discs certified around its
+    /// approximations hold every true zero.
+    #[test]
+    fn laguerre_discs_contain_random_zeros() {
+        let mut state = 0x2026_1225_u64;
+        let mut next = move || {
+            state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+            let mut x = state;
+            x = (x ^ (x >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            x = (x ^ (x >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            ((x ^ (x >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..400 {
+            let d = 3 + case % 10;
+            let mut roots = [Cx::ZERO; 12];
+            for i in 0..d {
+                let m = 10f64.powf(4.0 * next() - 2.0);
+                let (u, v) = (2.0 * next() - 1.0, 2.0 * next() - 1.0);
+                roots[i] = if case % 7 == 0 && i == 1 {
+                    roots[0].add(Cx::new(1e-6, 0.0))
+                } else {
+                    Cx::new(m * u, m * v)
+                };
+            }
+            let roots = &roots[..d];
+            let lead = Cx::new(1.0 + next(), next() - 0.5);
+            let (a, _) = poly_from_roots(roots, lead);
+            let a = &a[..=d];
+            let mut z = [Cx::ZERO; MAX_ZEROS];
+            assert!(laguerre(a, &mut z), "case {case}: {roots:?}");
+            let bound = |x: Cx| {
+                let mut m = 0.0;
+                for aj in a.iter().rev() {
+                    m = m * x.abs() + aj.abs();
+                }
+                (horner2(a, x).0, 8.0 * d as f64 * f64::EPSILON * m)
+            };
+            let mut discs = Discs::<MAX_ZEROS>::NONE;
+            assert!(certify(
+                &z[..d],
+                lead.abs() * (1.0 - 1e-15),
+                bound,
+                &mut discs
+            ));
+            for r in roots {
+                assert!(
+                    discs.iter().any(|(c, rad)| c.sub(*r).abs() <= rad),
+                    "case {case}: {r:?} not in {discs:?}"
+                );
+            }
+            // The approximations are close: discs small against their centres' moduli
+            // (separated zeros; the clustered pair shares a wider disc).
+            if case % 7 != 0 {
+                for (c, rad) in discs.iter() {
+                    assert!(rad <= 1e-4 * c.abs().max(1.0), "case {case}: {discs:?}");
                 }
             }
         }
