@@ -629,9 +629,9 @@ proptest! {
 // ---------------------------------------------------------------------------------------------
 // Geometry by delegation: arc length, flattening, cubic export, SVG path data.
 
-/// `∫ |s′(u)| du` by composite 5-point Gauss–Legendre on 256 intervals per knot interval,
-/// through `Spline::deriv` only (independent of the arc-length code): ~1e-14 relative for
-/// these smooth sextic segments.
+/// `∫ |s′(u)| du` by composite 5-point Gauss–Legendre on 4096 intervals per knot interval,
+/// through `Spline::deriv` only (independent of the arc-length code): ~1e-14 relative, also
+/// for segments that nearly stop (where `|s′|` bends sharply).
 fn reference_length(s: &Spline<DVec2>) -> f64 {
     let x = [
         0.0,
@@ -651,7 +651,10 @@ fn reference_length(s: &Spline<DVec2>) -> f64 {
     let mut total = 0.0;
     for k in 0..s.len() {
         let (a, b) = (knots[k], knots[k + 1]);
-        let m = 256;
+        // Fine enough for a segment that nearly stops: with 256 intervals a near-cusp
+        // (speed down to about 0.01 of its mean) left the composite rule 4·10⁻⁸ off (the
+        // saved regression case), 3·10⁻¹⁴ with 4096.
+        let m = 4096;
         let h = (b - a) / m as f64;
         for j in 0..m {
             let c = a + (j as f64 + 0.5) * h;
