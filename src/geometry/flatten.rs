@@ -446,7 +446,7 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize, const B: usize>(
         }
         let mut at = [[V::ORIGIN; 3]; B];
         for (a, t) in at.iter_mut().zip(&ts).take(count) {
-            // At t = 1 the jet's Horner variable is 0: b(1) exactly (as b(0) at 0).
+            // At t = 1 the jet gives b(1) exactly (as b(0) at 0).
             *a = jet.at(*t);
         }
         let mut shrink = None;
