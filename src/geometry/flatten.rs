@@ -421,6 +421,25 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize, const B: usize>(
     let mut density = Density::new(b, step);
     let total = density.total();
     let bounds = (m3, m4);
+    // Batches pay off on long walks: for the sextics (capacities 5–7) a short walk goes one
+    // vertex at a time.
+    if B > 1 && N > 4 && total < LONG_WALK * step {
+        walk::<V, N, 1>(b, &jet, &mut density, bounds, (tol_eff, step), emit)
+    } else {
+        walk::<V, N, B>(b, &jet, &mut density, bounds, (tol_eff, step), emit)
+    }
+}
+
+/// The walk of [`flatten_bez`] from `b(0)` (already emitted), `B` planned vertices at a time.
+fn walk<V: Vector, const N: usize, const B: usize>(
+    b: &Bez<V, N>,
+    jet: &Jet<V, N>,
+    density: &mut Density,
+    bounds: (f64, f64),
+    (tol_eff, step): (f64, f64),
+    mut emit: impl FnMut(V),
+) {
+    let total = density.total();
     let (mut cur, mut f_cur) = (0.0f64, 0.0f64);
     let mut at_cur = jet.at(0.0); // at_cur[0] = b(0) exactly
     loop {
@@ -494,13 +513,20 @@ pub(crate) fn flatten_bez<V: Vector, const N: usize, const B: usize>(
 /// (28 % more instructions at `tol = 0.25` for 5 % fewer segments).
 const TIGHT_DEGREE: usize = 8;
 
+/// Walks of capacities 5–7 (the sextics) with fewer planned segments than this go one vertex
+/// at a time.
+const LONG_WALK: f64 = 32.0;
+
 /// [`flatten_bez`] with the vertices planned and evaluated 4 at a time for capacities
-/// `N ≤ 4` (cubics: about a fifth less time per segment at `tol = 10⁻³` than one at a time
-/// with the same plan, the same at `0.25`, as one segment's evaluation and test no longer
-/// wait on the previous one's; batches of 2 or 3 were slower), one at a time for the larger jets of higher degrees (batches of them were
-/// slower: the jets no longer stay in registers).
+/// `N ≤ 7`, one at a time for the larger jets of higher degrees. For the cubics (`N ≤ 4`)
+/// batches take about a fifth less time per segment at `tol = 10⁻³` than one at a time with
+/// the same plan, the same at `0.25`, as one segment's evaluation and test no longer wait on
+/// the previous one's (batches of 2 or 3 were slower). For the sextics (`N` 5–7), since the
+/// jet's evaluation has no division, batches of 4 take 0.83–0.88 of the time at `10⁻³`
+/// (batches of 2: 0.98) but are slower on short walks, which go one at a time
+/// ([`LONG_WALK`]).
 fn batch<V: Vector, const N: usize>(b: &Bez<V, N>, tol: f64, margin: f64, emit: impl FnMut(V)) {
-    if N <= 4 {
+    if N <= 7 {
         flatten_bez::<V, N, 4>(b, tol, margin, emit)
     } else {
         flatten_bez::<V, N, 1>(b, tol, margin, emit)
