@@ -13,7 +13,7 @@
 //! 2. **Gauss–Legendre on the analyticity ellipse of the speed.** In the piece's variable
 //!    `x ∈ [−1, 1]` the integrand is `√q`, `q = p′·p′` (degree `2k`). Once per call the
 //!    complex zeros of `q` are enclosed in certified discs (`zeros.rs`:
-//!    Aberth–Ehrlich approximations, Braess–Hadeler radii from the true polynomial; in 2D the
+//!    Laguerre approximations with deflation, Braess–Hadeler radii from the true polynomial; in 2D the
 //!    zeros of `w = p′ₓ + i·p′_y` and their conjugates). The largest Bernstein ellipse
 //!    `E_ρ` of the piece that meets no disc is computed exactly from the discs' focal
 //!    distances; in it `q ≠ 0`, so `√q = |p′|` continues analytically, and

@@ -14,7 +14,7 @@
 //   4. pkg/node.js and pkg/node-fit.js (Node ESM entries: the web builds initialised
 //      synchronously from the bytes), pkg/cjs/package.json, pkg/package.json, pkg/README.md
 //   5. prints the .wasm sizes, raw and gzipped; fails over each module's ceiling (main: 85 KiB
-//      gzipped, 202 KiB raw; fit: 117 KiB gzipped, 280 KiB raw)
+//      gzipped, 203 KiB raw; fit: 117 KiB gzipped, 280 KiB raw)
 //
 // Usage: node scripts/build.mjs   (or `npm run build` in wasm/);
 //        BALLCURVE_WASM_OPT_LEVEL=s npm run build   for a smaller, slower .wasm;
@@ -263,13 +263,15 @@ for (const s of sizes) {
 // Raised to 202 / 85 KiB (fit 280 / 117 KiB) for the core at opt-level 3 (4.2 KB raw, 0.15 KB
 // gzipped; 6–7 KB raw in the fit module; see cargoBuild) and the arc length's contexts
 // without the clearing of a 25 × 25 matrix per call (1.3 KB raw, 0.5 KB gzipped; `length`
-// 0.90–1.00 of the time), today 205 946 / 86 215 B, fit 285 565 / 118 725 B (wasm/README.md,
+// 0.90–1.00 of the time), then 205 946 / 86 215 B, fit 285 565 / 118 725 B. Raised to 203 KiB raw
+// for the cubic's box copy in compact builds (0.7 KB raw; bbox() 0.71–0.80 of the time), today
+// 206 737 / 86 701 B, fit 285 516 / 119 171 B (wasm/README.md,
 // "Size"). The fit module is a
 // superset of the main one (the curves and their geometry as well as fitting and splines),
 // loaded only by pages that fit.
 const target = { raw: 128 * 1024, gzip: 48 * 1024 };
 const budgets = {
-  ballcurve: { raw: 202 * 1024, gzip: 85 * 1024 },
+  ballcurve: { raw: 203 * 1024, gzip: 85 * 1024 },
   ballcurve_fit: { raw: 280 * 1024, gzip: 117 * 1024 },
 };
 for (const s of sizes) {

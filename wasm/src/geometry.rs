@@ -93,7 +93,10 @@ fn point_arg(name: &'static str, dim: usize, v: [f64; 4]) -> Result<DVec3, Error
         .into());
     }
     let c = [x, y, if dim == 3 { z } else { 0.0 }];
-    check_finite(name, &c[..dim])?;
+    // The common case without a call; the error names the first bad coordinate.
+    if !(x.is_finite() && y.is_finite() && c[2].is_finite()) {
+        check_finite(name, &c[..dim])?;
+    }
     Ok(DVec3::from_array(c))
 }
 
@@ -105,6 +108,18 @@ thread_local! {
     /// [`scratch_address`]: no array or object is made in Rust, and none crosses the
     /// boundary (those were most of the time of a `bbox()` or `intersectLine()` call).
     static SCRATCH_BUF: Cell<[f64; SCRATCH]> = const { Cell::new([0.0; SCRATCH]) };
+}
+
+/// `values` into the start of the scratch buffer (the rest is left as it is: the glue reads
+/// only what the call reports).
+#[inline(always)]
+fn write_scratch(values: &[f64]) {
+    SCRATCH_BUF.with(|s| {
+        let s: &Cell<[f64]> = s;
+        for (c, v) in s.as_slice_of_cells().iter().zip(values) {
+            c.set(*v);
+        }
+    });
 }
 
 /// The address of the scratch buffer in the module's memory (for the glue's view).
@@ -199,10 +214,7 @@ impl Shape {
     #[inline(never)]
     pub(crate) fn bbox_raw(&self) -> usize {
         let [lo, hi] = self.curve().bounding_box();
-        let mut out = [0.0; SCRATCH];
-        out[..3].copy_from_slice(&lo.to_array());
-        out[3..6].copy_from_slice(&hi.to_array());
-        SCRATCH_BUF.with(|s| s.set(out));
+        write_scratch(&[lo.x, lo.y, lo.z, hi.x, hi.y, hi.z]);
         self.dim()
     }
 
@@ -274,9 +286,7 @@ impl Shape {
                 (t, d, self.curve().eval(t))
             }
         };
-        let mut out = [0.0; SCRATCH];
-        out[..5].copy_from_slice(&[t, distance, p.x, p.y, p.z]);
-        SCRATCH_BUF.with(|s| s.set(out));
+        write_scratch(&[t, distance, p.x, p.y, p.z]);
         Ok(self.dim())
     }
 
@@ -288,10 +298,8 @@ impl Shape {
         let a = point_arg("a", 2, a)?.truncate();
         let b = point_arg("b", 2, b)?.truncate();
         let ts = c.intersect_line(a, b)?;
-        let mut out = [0.0; SCRATCH];
         let n = ts.len().min(SCRATCH);
-        out[..n].copy_from_slice(&ts[..n]);
-        SCRATCH_BUF.with(|s| s.set(out));
+        write_scratch(&ts[..n]);
         Ok(n)
     }
 
