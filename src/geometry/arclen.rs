@@ -312,6 +312,16 @@ fn taylor_at_centre<V: Vector, const N: usize>(ctx: &Ctx<N>, g: &Bez<V, N>, d: &
     for p in pts {
         scale = scale.max(p.max_abs());
     }
+    if k == 2 {
+        // A cubic's matrix in closed form (entries ±¼, ±½), the same products summed in the
+        // same order as below (the same values), without the columns' recurrence (in
+        // `compact` builds most of the cost of a cubic's call).
+        let (g0, g1, g2) = (pts[0], pts[1], pts[2]);
+        d[0] = g0 * 0.25 + g1 * 0.5 + g2 * 0.25;
+        d[1] = g0 * -0.5 + g2 * 0.5;
+        d[2] = g0 * 0.25 + g1 * -0.5 + g2 * 0.25;
+        return 16.0 * f64::EPSILON * scale;
+    }
     // Small capacities: the products over all `N` columns of a zero-padded copy (the matrix
     // is zero beyond column `k`), loops of a compile-time length.
     let mut pad = [V::ORIGIN; N];

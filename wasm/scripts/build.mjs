@@ -264,8 +264,9 @@ for (const s of sizes) {
 // gzipped; 6–7 KB raw in the fit module; see cargoBuild) and the arc length's contexts
 // without the clearing of a 25 × 25 matrix per call (1.3 KB raw, 0.5 KB gzipped; `length`
 // 0.90–1.00 of the time), then 205 946 / 86 215 B, fit 285 565 / 118 725 B. Raised to 203 KiB raw
-// for the cubic's box copy in compact builds (0.7 KB raw; bbox() 0.71–0.80 of the time), today
-// 206 737 / 86 701 B, fit 285 516 / 119 171 B (wasm/README.md,
+// for the cubic's box copy in compact builds (0.7 KB raw; bbox() 0.71–0.80 of the time) and a
+// cubic's Taylor form in closed form (0.6 KB raw; length() best passes 0.80–0.96), today
+// 207 361 / 86 883 B, fit 286 140 / 119 331 B (wasm/README.md,
 // "Size"). The fit module is a
 // superset of the main one (the curves and their geometry as well as fitting and splines),
 // loaded only by pages that fit.
