@@ -54,6 +54,18 @@ use glam::{DVec2, DVec3, Vec2, Vec3};
 use crate::error::Error;
 use crate::point::Point;
 
+/// A deterministic stream of uniform numbers in `[0, 1)` for the unit tests (splitmix64).
+#[cfg(test)]
+pub(crate) fn test_uniform(mut seed: u64) -> impl FnMut() -> f64 {
+    move || {
+        seed = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = seed;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
 mod sealed {
     pub trait Sealed {}
     impl Sealed for glam::DVec2 {}

@@ -1251,14 +1251,7 @@ mod tests {
             }
             a as f64 / scale
         };
-        let mut seed = 0x2026_1217u64;
-        let mut unit = move || {
-            seed = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = seed;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut unit = crate::geometry::test_uniform(0x2026_1217);
         std::println!(
             "| δ = r₂ − r₁ | roots | plain: max / median error (ulps of r) | polished: max / median (ulps) | roots polished |"
         );

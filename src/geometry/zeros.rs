@@ -433,6 +433,16 @@ mod tests {
         (a, d)
     }
 
+    /// `P(x)` (Horner) and a generous bound of its rounding error, `8dε Σ|aⱼ||x|ʲ`.
+    fn value_with_bound(a: &[Cx], x: Cx) -> (Cx, f64) {
+        let d = a.len() - 1;
+        let mut m = 0.0;
+        for aj in a.iter().rev() {
+            m = m * x.abs() + aj.abs();
+        }
+        (horner2(a, x).0, 8.0 * d as f64 * f64::EPSILON * m)
+    }
+
     /// Every true root lies in some disc, and the discs are small for separated roots.
     #[test]
     fn discs_contain_the_roots() {
@@ -468,16 +478,13 @@ mod tests {
             let a = &a[..=d];
             let mut z = [Cx::ZERO; MAX_ZEROS];
             assert!(approximate(a, &mut z));
-            let bound = |x: Cx| {
-                // error bound of Horner: 2dε Σ|aⱼ||x|ʲ, generously
-                let mut m = 0.0;
-                for aj in a.iter().rev() {
-                    m = m * x.abs() + aj.abs();
-                }
-                (horner2(a, x).0, 8.0 * d as f64 * f64::EPSILON * m)
-            };
             let mut discs = Discs::<MAX_ZEROS>::NONE;
-            if !certify(&z[..d], lead.abs() * (1.0 - 1e-15), bound, &mut discs) {
+            if !certify(
+                &z[..d],
+                lead.abs() * (1.0 - 1e-15),
+                |x| value_with_bound(a, x),
+                &mut discs,
+            ) {
                 // coincident approximations of the double root are allowed to fail
                 assert!(roots[0] == roots[1]);
                 continue;
@@ -501,14 +508,7 @@ mod tests {
     /// approximations hold every true zero.
     #[test]
     fn laguerre_discs_contain_random_zeros() {
-        let mut state = 0x2026_1225_u64;
-        let mut next = move || {
-            state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-            let mut x = state;
-            x = (x ^ (x >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-            x = (x ^ (x >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-            ((x ^ (x >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = crate::geometry::test_uniform(0x2026_1225);
         for case in 0..400 {
             let d = 3 + case % 10;
             let mut roots = [Cx::ZERO; 12];
@@ -527,18 +527,11 @@ mod tests {
             let a = &a[..=d];
             let mut z = [Cx::ZERO; MAX_ZEROS];
             assert!(laguerre(a, &mut z), "case {case}: {roots:?}");
-            let bound = |x: Cx| {
-                let mut m = 0.0;
-                for aj in a.iter().rev() {
-                    m = m * x.abs() + aj.abs();
-                }
-                (horner2(a, x).0, 8.0 * d as f64 * f64::EPSILON * m)
-            };
             let mut discs = Discs::<MAX_ZEROS>::NONE;
             assert!(certify(
                 &z[..d],
                 lead.abs() * (1.0 - 1e-15),
-                bound,
+                |x| value_with_bound(a, x),
                 &mut discs
             ));
             for r in roots {
