@@ -196,8 +196,9 @@ impl<const N: usize> Ctx<N> {
     }
 }
 
-/// The walks' contexts for the small capacities (hodograph degrees below 3, 4, 6 and 8).
-static CTX3: [Ctx<3>; 3] = Ctx::table();
+/// The cubics' context: no matrix, as [`taylor_at_centre`] has their degree in closed form.
+static CUBIC: Ctx<3> = Ctx::light(2);
+/// The walks' contexts for the other small capacities (hodograph degrees below 4, 6 and 8).
 static CTX6: [Ctx<6>; 6] = Ctx::table();
 static CTX4: [Ctx<4>; 4] = Ctx::table();
 static CTX8: [Ctx<8>; 8] = Ctx::table();
@@ -320,19 +321,17 @@ fn taylor_at_centre<V: Vector, const N: usize>(ctx: &Ctx<N>, g: &Bez<V, N>, d: &
         d[0] = g0 * 0.25 + g1 * 0.5 + g2 * 0.25;
         d[1] = g0 * -0.5 + g2 * 0.5;
         d[2] = g0 * 0.25 + g1 * -0.5 + g2 * 0.25;
-        return 16.0 * f64::EPSILON * scale;
-    }
-    // Small capacities: the products over all `N` columns of a zero-padded copy (the matrix
-    // is zero beyond column `k`), loops of a compile-time length.
-    let mut pad = [V::ORIGIN; N];
-    let cols: &[V] = if N <= 8 {
-        pad[..=k].copy_from_slice(pts);
-        &pad
-    } else {
-        pts
-    };
-    // (`compact` builds make only light contexts: no code for the matrix of `ctx`.)
-    if let (Some(t), false) = (&ctx.t, super::roots::COMPACT) {
+    } else if let (Some(t), false) = (&ctx.t, super::roots::COMPACT) {
+        // (`compact` builds make only light contexts: no code for the matrix of `ctx`.)
+        // Small capacities: the products over all `N` columns of a zero-padded copy (the
+        // matrix is zero beyond column `k`), loops of a compile-time length.
+        let mut pad = [V::ORIGIN; N];
+        let cols: &[V] = if N <= 8 {
+            pad[..=k].copy_from_slice(pts);
+            &pad
+        } else {
+            pts
+        };
         for (dj, row) in d.iter_mut().zip(t).take(k + 1) {
             let mut acc = V::ORIGIN;
             for (p, tji) in cols.iter().zip(row) {
@@ -975,7 +974,7 @@ impl<P: GeoPoint> Curve<P> {
                 (a, b),
                 tol,
             ),
-            3 => length_in::<_, 3, 6>(&CTX3[2], &hodograph(self), (a, b), tol),
+            3 => length_in::<_, 3, 6>(&CUBIC, &hodograph(self), (a, b), tol),
             6 => length_in::<_, 6, 12>(&CTX6[5], &hodograph(self), (a, b), tol),
             n @ 0..=4 => length_in::<_, 4, 8>(&CTX4[n.max(1) - 1], &hodograph(self), (a, b), tol),
             n @ 5..=8 => length_in::<_, 8, 16>(&CTX8[n - 1], &hodograph(self), (a, b), tol),
@@ -1028,7 +1027,7 @@ impl<P: GeoPoint> Curve<P> {
                 s,
                 tol,
             ),
-            3 => inverse_in::<_, 3, 6>(&CTX3[2], &hodograph(self), s, tol),
+            3 => inverse_in::<_, 3, 6>(&CUBIC, &hodograph(self), s, tol),
             6 => inverse_in::<_, 6, 12>(&CTX6[5], &hodograph(self), s, tol),
             n @ 0..=4 => inverse_in::<_, 4, 8>(&CTX4[n.max(1) - 1], &hodograph(self), s, tol),
             n @ 5..=8 => inverse_in::<_, 8, 16>(&CTX8[n - 1], &hodograph(self), s, tol),

@@ -219,6 +219,14 @@ fn quadratic(a: &[Cx], z: &mut [Cx]) {
     }
 }
 
+/// Whether an iteration that has just stepped by `step` to `x` has settled: `|step|` below
+/// `10⁻⁴·max(1, |x|)` (both [`laguerre`] and [`aberth`] converge cubically, so that step
+/// already took `x` to about `10⁻¹²` of a simple zero).
+#[inline(always)]
+fn settled(step: Cx, x: Cx) -> bool {
+    step.norm_sq() <= 1e-8 * x.norm_sq().max(1.0)
+}
+
 /// `(P(x), P′(x), P″(x)/2)` for `P = Σ aⱼ xʲ` (Horner).
 #[inline(always)]
 fn horner3(a: &[Cx], x: Cx) -> (Cx, Cx, Cx) {
@@ -281,7 +289,7 @@ fn laguerre(a: &[Cx], z: &mut [Cx]) -> bool {
                 return false;
             };
             x = x.sub(step);
-            if step.norm_sq() <= 1e-8 * x.norm_sq().max(1.0) {
+            if settled(step, x) {
                 done = true;
                 break;
             }
@@ -366,7 +374,7 @@ fn aberth(a: &[Cx], z: &mut [Cx]) -> bool {
                 return false;
             }
             z[i] = z[i].sub(step);
-            if step.norm_sq() <= 1e-8 * z[i].norm_sq().max(1.0) {
+            if settled(step, z[i]) {
                 done[i] = true;
             } else {
                 all = false;

@@ -266,7 +266,7 @@ for (const s of sizes) {
 // 0.90–1.00 of the time), then 205 946 / 86 215 B, fit 285 565 / 118 725 B. Raised to 203 KiB raw
 // for the cubic's box copy in compact builds (0.7 KB raw; bbox() 0.71–0.80 of the time) and a
 // cubic's Taylor form in closed form (0.6 KB raw; length() best passes 0.80–0.96), today
-// 207 361 / 86 883 B, fit 286 140 / 119 331 B (wasm/README.md,
+// 207 322 / 86 893 B, fit 286 101 / 119 345 B (wasm/README.md,
 // "Size"). The fit module is a
 // superset of the main one (the curves and their geometry as well as fitting and splines),
 // loaded only by pages that fit.
